@@ -1,0 +1,176 @@
+# The Task Traces home (Porfirio et al. 2023) as used by the paper "Bootstrapping Human-Like Planning
+# via LLMs". Entities: the 24 of the paper's entity-inference prompt, plus the rooms, furniture, items,
+# persons and stories of the Task Traces interface vocabulary, plus what the paper's examples need
+# (phone, broom) and the person giving the command (user). Actions: the 17 Task Traces primitives.
+name: home
+description: A household robot in the Task Traces home, with the 17 Task Traces action primitives.
+
+types:
+  location: null
+  room: location
+  furniture: location
+  appliance: location
+  vehicle: location
+  item: null
+  person: null
+  story: null
+
+entities:
+  room:
+    - kitchen
+    - living_room
+    - {name: bedroom, aliases: [roommate's room, roommates room]}
+    - {name: master_bedroom, aliases: [my bedroom, main bedroom]}
+    - {name: bathroom, aliases: [restroom, toilet]}
+    - {name: hallway, aliases: [hall, corridor]}
+    - {name: entrance, aliases: [entryway, foyer]}
+    - garage
+  furniture:
+    - master_bedroom_lamp
+    - bedside_table
+    - desk
+    - bedroom_lamp
+    - {name: kitchen_cabinets, aliases: [kitchen cabinet, cupboard, cupboards]}
+    - {name: countertop, aliases: [counter, kitchen counter]}
+    - {name: back_door, aliases: [backdoor]}
+    - {name: table, aliases: [dining table, kitchen table]}
+    - {name: living_room_lamp, aliases: [lamp, light, lights]}
+    - coffee_table
+    - {name: front_door, aliases: [door]}
+    - {name: living_room_cabinets, aliases: [living room cabinet]}
+    - {name: end_table, aliases: [side table]}
+    - vanity
+    - {name: clock, aliases: [alarm, alarm clock]}
+  appliance:
+    - {name: refrigerator, aliases: [fridge, refridgerator]}
+    - {name: vacuum, aliases: [vacuum cleaner, hoover]}
+  vehicle:
+    - car
+  item:
+    - {name: phone, aliases: [telephone, cell phone, cellphone, call]}
+    - broom
+    - basketball
+    - {name: clean_dishes, aliases: [dishes, plates]}
+    - groceries
+    - {name: keys, aliases: [key, car keys]}
+    - {name: mail, aliases: [letters, post, package]}
+    - {name: rag, aliases: [cloth, duster]}
+    - rubber_duck
+    - toy_elephant
+    - apple
+    - banana
+    - cake
+    - candy
+    - {name: carrots, aliases: [carrot]}
+    - chips
+    - crackers
+    - leftovers
+    - pie
+    - popcorn
+    - {name: soda, aliases: [drink, coke, pop]}
+    - {name: water, aliases: [glass of water]}
+  person:
+    - {name: user, aliases: [me, myself]}
+    - friend
+    - {name: guest_1, aliases: [guest, guests, visitor, visitors]}
+    - guest_2
+    - guest_3
+    - guest_4
+    - guest_5
+    - guest_6
+    - nephew
+    - {name: roommate, aliases: [flatmate, housemate]}
+    - roommate_1
+    - roommate_2
+  story:
+    - cinderella
+    - great_expectations
+    - hamlet
+    - lord_of_the_rings
+    - paddington
+    - snow_white
+    - three_little_pigs
+
+# Keywords map the verbs of raw model output (VirtualHome's Walk, Grab, PutObjBack..., or free verbs)
+# onto these actions. Where a verb is the keyword of several actions, post-processing picks the one
+# whose parameter types fit the arguments most narrowly (Walk(roommate) -> approach, Walk(kitchen) -> move_to).
+actions:
+  move_to:
+    description: move to a location
+    params: [{name: destination, types: [any]}]
+    keywords: [walk, go, move, run, enter, head, travel, navigate, return, come, leave, crawl, walk to, go to]
+  approach:
+    description: approach a person
+    params: [{name: person, types: [person]}]
+    keywords: [approach, walk, go, move, come, turn to, meet, greet, visit, run, walk to, go to]
+  find:
+    description: search for an object, place or person
+    params: [{name: object, types: [any]}]
+    keywords: [find, search, look for, locate, seek, look, check, look at, lookat, find out, identify]
+  grab:
+    description: grab an object
+    params: [{name: object, types: [item]}]
+    keywords: [grab, pick, pick up, take, get, fetch, hold, collect, retrieve, lift]
+  place:
+    description: place an object somewhere
+    params: [{name: object, types: [item]}, {name: destination, types: [location]}]
+    keywords: [place, put, put back, put obj back, putback, putobjback, put down, set, set down, drop, store, leave, put on, put in]
+  deliver:
+    description: deliver an object to a location or to a person
+    params: [{name: object, types: [item]}, {name: location, types: [any]}]
+    keywords: [deliver, bring, give, hand, hand over, carry, serve, pass, offer, take to, bring to]
+  receive:
+    description: receive an object from someone
+    params: [{name: object, types: [item]}]
+    keywords: [receive, accept, take from, get from]
+  open:
+    description: open a container or a door
+    params: [{name: container, types: [location, item]}]
+    keywords: [open, unlock, uncover, unwrap]
+  close:
+    description: close a container or a door
+    params: [{name: container, types: [location, item]}]
+    keywords: [close, shut, lock, cover]
+  activate:
+    description: turn a device on
+    params: [{name: device, types: [furniture, appliance, item]}]
+    keywords: [activate, switch on, switchon, turn on, power on, start, plug in, plugin, light, set off, ring]
+  deactivate:
+    description: turn a device off
+    params: [{name: device, types: [furniture, appliance, item]}]
+    keywords: [deactivate, switch off, switchoff, turn off, power off, stop, plug out, plugout, silence]
+  say:
+    description: say something
+    params: [{name: speech, types: [text]}]
+    keywords: [say, talk, speak, tell, announce, inform, notify, shout, call, greet, remind, answer, reply, sing, text]
+  ask:
+    description: ask a question
+    params: [{name: question, types: [text]}]
+    keywords: [ask, question, inquire, query, request]
+  tell:
+    description: tell a story
+    params: [{name: story, types: [story]}]
+    keywords: [tell, read, narrate, recite, tell story]
+  vacuum:
+    description: clean a floor by vacuuming it
+    params: [{name: area, types: [room]}]
+    keywords: [vacuum, sweep, hoover, clean floor, mop]
+  wipe:
+    description: clean a surface by wiping it
+    params: [{name: surface, types: [furniture]}]
+    keywords: [wipe, scrub, clean, dust, polish, wash, rinse]
+  wait:
+    description: wait for something to happen
+    params: []
+    keywords: [wait, pause, sleep, stand up, standup, sit, watch, laugh]
+    extraneous: true
+
+# Worked examples for few-shot prompts. Written by the project's maintainers; kept out of the
+# home reference set so that evaluation never grades an example the prompt showed.
+examples:
+  - command: Bring me a soda from the kitchen.
+    actions: 'move_to(kitchen) grab(soda) deliver(soda, user)'
+  - command: Go get the mail and leave it on the table.
+    actions: 'move_to(entrance) grab(mail) place(mail, table)'
+  - command: Turn on the lamp in the living room and welcome the guests.
+    actions: 'activate(living_room_lamp) approach(guest_1) say("Welcome!")'

@@ -1,0 +1,68 @@
+"""Grammars derived from a domain, so that constrained output is admissible by construction.
+
+`sequence_grammar` is a GBNF grammar (llama.cpp, vLLM) of 1..max_steps lines `name(args)`, each
+argument drawn from the entities that fit its parameter's types (free text quoted for `text`), ended
+by a blank line: without a terminator, a model fills every optional line (see docs/architecture.md).
+`entity_list_grammar` constrains entity inference to a comma-separated list of known entities.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+
+from cas.domain.model import Domain, Parameter
+
+TEXT_RULE = 'text ::= "\\"" [^"\\\\\\n]{1,80} "\\""'
+
+
+def _literal(value: str) -> str:
+    return json.dumps(value)
+
+
+def _rule_name(raw: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", raw.lower()).strip("-") or "x"
+
+
+def sequence_grammar(domain: Domain, entities: list[str] | None = None, max_steps: int = 8) -> str:
+    """GBNF for an action sequence. With `entities`, each argument is limited to those of them that
+    fit; a parameter that none of them fits falls back to every fitting entity of the domain, so no
+    action becomes unwritable."""
+    rules: dict[str, str] = {}
+    alternatives = []
+    preferred = set(entities or [])
+    for schema in domain.actions.values():
+        parts = []
+        for i, param in enumerate(schema.params):
+            ref = _param_rule(domain, param, preferred, rules)
+            piece = f"{_literal(', ')} {ref}" if i else ref
+            parts.append(f"({piece})?" if param.optional else piece)
+        body = " ".join([_literal(schema.name + "(")] + parts + [_literal(")")])
+        name = f"act-{_rule_name(schema.name)}"
+        rules[name] = body
+        alternatives.append(name)
+    head = [
+        f'root ::= (step "\\n"){{1,{max_steps}}} "\\n"',
+        "step ::= " + " | ".join(alternatives),
+        TEXT_RULE,
+    ]
+    return "\n".join(head + [f"{k} ::= {v}" for k, v in rules.items()]) + "\n"
+
+
+def _param_rule(domain: Domain, param: Parameter, preferred: set[str], rules: dict[str, str]) -> str:
+    if param.is_text:
+        return "text"
+    names = domain.candidates(param)
+    narrowed = [n for n in names if n in preferred]
+    names = narrowed or names
+    key = f"ent-{_rule_name('-'.join(param.types))}-{'p' if narrowed else 'all'}"
+    if key not in rules:
+        rules[key] = " | ".join(_literal(n) for n in names) if names else '"none"'
+    return key
+
+
+def entity_list_grammar(domain: Domain, max_entities: int = 6) -> str:
+    """GBNF for `a, b, c` over the domain's entity names, ended by a newline."""
+    names = " | ".join(_literal(n) for n in domain.entities)
+    return (f'root ::= ent (", " ent){{0,{max_entities - 1}}} "\\n"\n'
+            f"ent ::= {names}\n")

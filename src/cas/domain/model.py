@@ -1,0 +1,133 @@
+"""The domain model: typed entities and actions, with the queries the pipeline needs.
+
+A parameter accepts a list of entity types (a type accepts its subtypes) or the built-in `text`
+type (free speech, as in `say("...")`). `any` accepts every entity.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+TEXT = "text"
+ANY = "any"
+
+
+@dataclass(frozen=True)
+class Entity:
+    name: str
+    type: str
+    aliases: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Parameter:
+    name: str
+    types: tuple[str, ...]
+    optional: bool = False
+
+    @property
+    def is_text(self) -> bool:
+        return TEXT in self.types
+
+
+@dataclass(frozen=True)
+class ActionSchema:
+    name: str
+    description: str
+    params: tuple[Parameter, ...] = ()
+    keywords: tuple[str, ...] = ()
+    extraneous: bool = False
+
+    @property
+    def min_arity(self) -> int:
+        return sum(1 for p in self.params if not p.optional)
+
+    def signature(self) -> str:
+        """Predicate form used in prompts: `place(object, destination)`."""
+        return f"{self.name}({', '.join(p.name for p in self.params)})"
+
+
+@dataclass(frozen=True)
+class Example:
+    """A worked example (command and its human-like program), for few-shot prompts and tests."""
+
+    command: str
+    actions: tuple  # tuple[cas.actions.Action, ...]
+
+
+@dataclass
+class Domain:
+    name: str
+    description: str
+    types: dict[str, str | None]  # type -> parent type (None for a root)
+    entities: dict[str, Entity]
+    actions: dict[str, ActionSchema]
+    examples: tuple[Example, ...] = ()
+    pddl: dict = field(default_factory=dict)  # PDDL semantics, filled by the evaluation layer
+    source: Path | None = None
+
+    # --- types ---------------------------------------------------------------------------
+    def ancestors(self, type_name: str) -> list[str]:
+        """The type itself and every parent up to the root."""
+        chain = []
+        current: str | None = type_name
+        while current is not None and current not in chain:
+            chain.append(current)
+            current = self.types.get(current)
+        return chain
+
+    def is_a(self, entity: str, type_name: str) -> bool:
+        if type_name == ANY:
+            return entity in self.entities
+        ent = self.entities.get(entity)
+        return ent is not None and type_name in self.ancestors(ent.type)
+
+    def fits(self, value: str, param: Parameter) -> bool:
+        """Whether `value` may fill `param`: any non-empty text for text, else an entity of a fitting type."""
+        if param.is_text:
+            return bool(value.strip())
+        return any(self.is_a(value, t) for t in param.types)
+
+    def candidates(self, param: Parameter) -> list[str]:
+        """Every entity that fits a (non-text) parameter, in domain order."""
+        return [name for name in self.entities if self.fits(name, param)]
+
+    # --- lookups -------------------------------------------------------------------------
+    @cached_property
+    def entity_names(self) -> list[str]:
+        return list(self.entities)
+
+    def action(self, name: str) -> ActionSchema | None:
+        return self.actions.get(name)
+
+    def check(self, action) -> str | None:
+        """Why `action` is not admissible in this domain, or None when it is."""
+        schema = self.actions.get(action.name)
+        if schema is None:
+            return f"unknown action '{action.name}'"
+        if not schema.min_arity <= len(action.args) <= len(schema.params):
+            want = (
+                str(len(schema.params))
+                if schema.min_arity == len(schema.params)
+                else f"{schema.min_arity}-{len(schema.params)}"
+            )
+            return f"{schema.name} takes {want} argument(s), got {len(action.args)}"
+        for value, param in zip(action.args, schema.params):
+            if not self.fits(value, param):
+                if param.is_text:
+                    return f"{schema.name}: empty {param.name}"
+                if value not in self.entities:
+                    return f"unknown entity '{value}'"
+                return f"{schema.name}: '{value}' is not a {' or '.join(param.types)}"
+        return None
+
+    def summary(self) -> dict:
+        return {
+            "name": self.name,
+            "description": self.description,
+            "entities": len(self.entities),
+            "actions": len(self.actions),
+            "types": len(self.types),
+        }

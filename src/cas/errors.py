@@ -1,0 +1,31 @@
+"""Errors a user can cause. The CLI turns each into a one-line message and an exit code."""
+
+
+class CasError(Exception):
+    """Base class of every error a user can cause; `exit_code` is what the CLI exits with."""
+
+    exit_code = 1
+
+
+class BadInputError(CasError):
+    """The user's input (a command, a sequence, an option) is not acceptable."""
+
+    exit_code = 2
+
+
+class DomainError(CasError):
+    """A domain file is missing, malformed or inconsistent."""
+
+    exit_code = 2
+
+
+class BackendError(CasError):
+    """An LLM backend failed: unreachable server, missing key, bad model file."""
+
+    exit_code = 3
+
+
+class DatasetError(CasError):
+    """A dataset is unknown or a data file is malformed."""
+
+    exit_code = 2

@@ -1,0 +1,55 @@
+"""Anthropic's API (the paper used Claude 3.5 Sonnet v2). The key comes from ANTHROPIC_API_KEY and is
+never logged or stored; the optional extra `cas[anthropic]` installs the client."""
+
+from __future__ import annotations
+
+import os
+
+from cas.errors import BackendError
+from cas.llm.base import LLM, GenerationParams, TransientError
+
+
+class AnthropicLLM(LLM):
+    backend = "anthropic"
+    supports_grammar = False
+
+    def __init__(self, spec: str, model: str, timeout: float = 120.0, **kw):
+        super().__init__(spec, **kw)
+        self.model = model
+        self.timeout = timeout
+        self._client = None
+
+    @property
+    def model_id(self) -> str:
+        return self.model
+
+    def _client_or_raise(self):
+        if self._client is None:
+            if not os.environ.get("ANTHROPIC_API_KEY"):
+                raise BackendError("the anthropic backend needs an API key: set ANTHROPIC_API_KEY")
+            try:
+                import anthropic
+            except ImportError:
+                raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from None
+            self._client = anthropic.Anthropic(timeout=self.timeout, max_retries=0)
+        return self._client
+
+    def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
+        client = self._client_or_raise()
+        import anthropic
+
+        kwargs = dict(model=self.model, max_tokens=params.max_tokens, temperature=params.temperature,
+                      messages=[{"role": "user", "content": prompt}])
+        if params.stop:
+            kwargs["stop_sequences"] = [s for s in params.stop if s.strip()]
+        try:
+            message = client.messages.create(**kwargs)
+        except (anthropic.RateLimitError, anthropic.APITimeoutError, anthropic.APIConnectionError,
+                anthropic.InternalServerError) as exc:
+            raise TransientError(f"{exc.__class__.__name__}") from None
+        except anthropic.AuthenticationError:
+            raise BackendError("Anthropic refused the API key in ANTHROPIC_API_KEY") from None
+        except anthropic.APIError as exc:
+            raise BackendError(f"Anthropic API error: {exc.__class__.__name__}: {getattr(exc, 'message', '')}") from None
+        text = "".join(block.text for block in message.content if getattr(block, "type", "") == "text")
+        return text, {"usage": {"input_tokens": message.usage.input_tokens, "output_tokens": message.usage.output_tokens}}

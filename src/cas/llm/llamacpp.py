@@ -1,0 +1,131 @@
+"""The embedded backend: a GGUF model run in-process by llama.cpp (xllamacpp's prebuilt CPU wheels).
+
+Works offline right after install. A loaded model is kept per process (keyed by file, adapter and
+context size) and reused by every command, pipeline and evaluation in that process.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import threading
+from functools import lru_cache
+from pathlib import Path
+
+from cas.errors import BackendError
+from cas.llm.base import LLM, GenerationParams
+
+_servers: dict[tuple, object] = {}
+_servers_lock = threading.Lock()
+
+
+@lru_cache(maxsize=32)
+def file_sha256(path: str, size: int, mtime: float) -> str:
+    """Content hash of a model or adapter file (memoised per file version)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def hash_file(path: str | Path) -> str:
+    st = os.stat(path)
+    return file_sha256(str(path), st.st_size, st.st_mtime)
+
+
+def default_threads() -> int:
+    return int(os.environ.get("CAS_THREADS") or max(1, min(os.cpu_count() or 2, 8)))
+
+
+class LlamaCppLLM(LLM):
+    """`chat=True` sends the prompt as one user turn through the model's chat template (instruct
+    models); `chat=False` continues the raw prompt (base models)."""
+
+    backend = "llamacpp"
+    supports_grammar = True
+    max_retries = 0  # in-process: nothing transient to retry
+
+    def __init__(self, spec: str, model_path: str | Path, chat: bool = True, lora: str | Path | None = None,
+                 n_ctx: int = 2048, label: str | None = None, **kw):
+        super().__init__(spec, **kw)
+        self.model_path = Path(model_path)
+        if not self.model_path.is_file():
+            raise BackendError(f"GGUF model file not found: {self.model_path}")
+        self.lora = Path(lora) if lora else None
+        if self.lora is not None and not self.lora.is_file():
+            raise BackendError(f"LoRA adapter file not found: {self.lora}")
+        self.chat = chat
+        self.n_ctx = n_ctx
+        self.label = label or self.model_path.stem
+
+    @property
+    def model_id(self) -> str:
+        ident = f"{self.label}@sha256:{hash_file(self.model_path)[:16]}"
+        if self.lora is not None:
+            ident += f"+lora@sha256:{hash_file(self.lora)[:16]}"
+        return ident + ("" if self.chat else "#completion")
+
+    def describe(self) -> dict:
+        out = super().describe()
+        out.update(path=str(self.model_path), sha256=hash_file(self.model_path), chat=self.chat)
+        if self.lora is not None:
+            out.update(lora=str(self.lora), lora_sha256=hash_file(self.lora))
+        return out
+
+    def server(self):
+        """The loaded model, shared by every LlamaCppLLM on the same file in this process."""
+        key = (str(self.model_path.resolve()), str(self.lora) if self.lora else None, self.n_ctx)
+        with _servers_lock:
+            server = _servers.get(key)
+            if server is None:
+                server = _servers[key] = self._load()
+            return server
+
+    def _load(self):
+        import xllamacpp as xlc
+
+        params = xlc.CommonParams()
+        params.model.path = str(self.model_path)
+        params.n_ctx = self.n_ctx
+        params.n_parallel = 1
+        params.verbosity = -1
+        threads = default_threads()
+        params.cpuparams.n_threads = threads
+        params.cpuparams_batch.n_threads = threads
+        params.sampling.temp = 0.0
+        params.sampling.seed = 0
+        if self.lora is not None:
+            adapter = xlc.CommonAdapterLoraInfo()
+            adapter.path = str(self.lora)
+            adapter.scale = 1.0
+            params.lora_adapters = [adapter]
+        try:
+            return xlc.Server(params)
+        except Exception as exc:  # the engine raises plain RuntimeErrors on a bad file
+            raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from None
+
+    def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
+        request = {
+            "max_tokens": params.max_tokens,
+            "temperature": params.temperature,
+            "seed": params.seed,
+        }
+        if params.stop:
+            request["stop"] = list(params.stop)
+        if params.grammar:
+            request["grammar"] = params.grammar
+        elif params.json_schema:
+            request["json_schema"] = params.json_schema
+        server = self.server()
+        if self.chat:
+            request["messages"] = [{"role": "user", "content": prompt}]
+            response = server.handle_chat_completions(request)
+        else:
+            request["prompt"] = prompt
+            response = server.handle_completions(request)
+        if not isinstance(response, dict) or "choices" not in response:
+            raise BackendError(f"llama.cpp returned an error: {str(response)[:300]}")
+        choice = response["choices"][0]
+        text = choice["message"]["content"] if self.chat else choice["text"]
+        return text or "", {"timings": response.get("timings", {}), "usage": response.get("usage", {})}

@@ -1,0 +1,1 @@
+"""The paper's three steps (entity inference, command translation, post-processing), composed."""

@@ -1,0 +1,71 @@
+"""Step 1, entity inference: narrow the domain's entities to those the command is about.
+
+The model is asked with the paper's prompt; its answer is split on commas, lines and bullets and each
+name resolved to a known entity (exact, variants, aliases, fuzzy). What cannot be resolved is dropped
+and reported. Entities the command names outright are added too (marked `command`): a small model
+often misses the obvious, and a name in the command is the strongest evidence there is.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from cas.domain.grammar import entity_list_grammar
+from cas.domain.model import Domain
+from cas.llm.base import LLM, Completion, GenerationParams
+from cas.pipeline.prompts import render
+from cas.pipeline.resolve import Mention, resolver_for
+
+
+@dataclass
+class EntityInference:
+    entities: list[str]
+    sources: dict[str, str]  # entity -> "model" | "command"
+    unresolved: list[str]
+    mentions: list[Mention] = field(default_factory=list)
+    prompt: str = ""
+    completion: Completion | None = None
+
+
+def entity_prompt(domain: Domain, command: str) -> str:
+    return render("entities", entities=", ".join(domain.entities), command=command)
+
+
+def split_entity_answer(text: str) -> list[str]:
+    """`phone, roommate`, `- phone\\n- roommate`, `["phone", "roommate"]`, `1. phone` -> names."""
+    text = re.sub(r"^[^:\n]{0,60}:\s*", "", text.strip()) if ":" in text.split("\n")[0] else text
+    pieces = re.split(r"[,\n;]|\band\b", text)
+    names = []
+    for piece in pieces:
+        piece = re.sub(r"^\s*(?:\d+[.)]|[-*\u2022])\s*", "", piece).strip().strip("[]\"'`.").strip()
+        if piece and len(piece) <= 60:
+            names.append(piece)
+    return names
+
+
+def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: bool = True,
+                   max_entities: int = 6, use_mentions: bool = True) -> EntityInference:
+    resolver = resolver_for(domain)
+    prompt = entity_prompt(domain, command)
+    completion = None
+    entities: list[str] = []
+    sources: dict[str, str] = {}
+    unresolved: list[str] = []
+    if llm is not None:
+        params = GenerationParams(max_tokens=48, stop=("\n\n",),
+                                  grammar=entity_list_grammar(domain, max_entities) if constrained else None)
+        completion = llm.complete(prompt, params)
+        for name in split_entity_answer(completion.text):
+            entity = resolver.resolve(name)
+            if entity is None:
+                unresolved.append(name)
+            elif entity not in sources:
+                entities.append(entity)
+                sources[entity] = "model"
+    mentions = resolver.mentions(command) if use_mentions else []
+    for mention in mentions:
+        if mention.entity not in sources:
+            entities.append(mention.entity)
+            sources[mention.entity] = "command"
+    return EntityInference(entities, sources, unresolved, mentions, prompt, completion)

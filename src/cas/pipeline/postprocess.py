@@ -1,0 +1,163 @@
+"""Post-processing (paper section III-C): map raw actions onto the domain and remove what does not fit.
+
+Mapping is keyword-based: a raw verb (VirtualHome's `PutObjBack`, a free `pick up`) is normalised and
+looked up in the keywords of the domain's actions. When a verb is a keyword of several actions, the one
+whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`). Actions are
+removed, each with its reason, when they fail to map, name entities the domain lacks, repeat the
+previous action, or are extraneous (`wait`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from cas.actions import Action, Removal
+from cas.domain.model import ActionSchema, Domain
+from cas.pipeline.parse import ParsedOutput, RawAction
+from cas.pipeline.resolve import EntityResolver, normalize, resolver_for
+
+MAX_TEXT = 200
+_PREPOSITIONS = {"to", "into", "in", "on", "onto", "at", "from", "for", "with", "up", "back", "over", "the", "a", "an"}
+
+
+def verb_forms(verb: str) -> list[str]:
+    """`PutObjBack` -> ['put obj back', 'putobjback']; `move_to` -> ['move to', 'moveto']."""
+    spaced = re.sub(r"(?<=[a-z])(?=[A-Z])", " ", verb.strip())
+    spaced = " ".join(re.findall(r"[a-z]+", spaced.lower()))
+    return [f for f in dict.fromkeys([spaced, spaced.replace(" ", "")]) if f]
+
+
+@dataclass
+class _Binding:
+    action: Action | None
+    problem: str | None
+    specificity: int = 0
+
+
+class PostProcessor:
+    """Built once per domain: the keyword index and the entity resolver."""
+
+    def __init__(self, domain: Domain):
+        self.domain = domain
+        self.resolver: EntityResolver = resolver_for(domain)
+        self.by_name: dict[str, ActionSchema] = {}
+        self.by_keyword: dict[str, list[ActionSchema]] = {}
+        for schema in domain.actions.values():
+            for form in verb_forms(schema.name):
+                self.by_name.setdefault(form, schema)
+            for keyword in schema.keywords:
+                for form in verb_forms(keyword):
+                    self.by_keyword.setdefault(form, []).append(schema)
+        self.max_keyword_words = max((len(k.split()) for k in self.by_keyword), default=1)
+
+    # --- mapping -----------------------------------------------------------------------------
+    def candidates(self, verb: str) -> list[ActionSchema]:
+        """Actions a verb may mean: the action of that name first, then those listing it as a keyword."""
+        found: list[ActionSchema] = []
+        for form in verb_forms(verb):
+            if form in self.by_name:
+                found.append(self.by_name[form])
+            found.extend(self.by_keyword.get(form, []))
+        return list(dict.fromkeys(found))
+
+    def map_action(self, raw: RawAction) -> tuple[Action | None, str | None]:
+        """The domain action a raw action means, or (None, why not)."""
+        verb, args = raw.verb, raw.args
+        if raw.free_form:
+            verb, args = self._split_free_form(raw.verb)
+            if verb is None:
+                return None, f"no action of this domain matches '{raw.text}'"
+        schemas = self.candidates(verb)
+        if not schemas:
+            return None, f"no action of this domain matches '{raw.verb}'"
+        bindings = [self._bind(schema, args) for schema in schemas]
+        good = [b for b in bindings if b.action is not None]
+        if not good:
+            return None, bindings[0].problem
+        named = self.by_name.get(verb_forms(verb)[0])
+        if named is not None and bindings[0].action is not None and schemas[0] is named:
+            return bindings[0].action, None  # the action of that very name beats a keyword
+        return min(good, key=lambda b: b.specificity).action, None
+
+    def _split_free_form(self, phrase: str) -> tuple[str | None, tuple[str, ...]]:
+        """`pick up the phone` -> ('pick up', ('phone',)) by the longest keyword prefix."""
+        words = phrase.split()
+        for n in range(min(self.max_keyword_words, len(words)), 0, -1):
+            head = " ".join(words[:n])
+            if self.candidates(head):
+                rest = [w for w in words[n:]]
+                while rest and rest[0].lower() in _PREPOSITIONS:
+                    rest = rest[1:]
+                tail = " ".join(rest)
+                mentioned = [m.entity for m in self.resolver.mentions(tail)]
+                return head, tuple(mentioned) if mentioned else ((tail,) if tail else ())
+        return None, ()
+
+    def _bind(self, schema: ActionSchema, raw_args: tuple[str, ...]) -> _Binding:
+        values: list[str] = []
+        specificity = 0
+        for i, param in enumerate(schema.params):
+            if i >= len(raw_args):
+                if param.optional:
+                    break
+                return _Binding(None, f"{schema.name} needs its {param.name}; '{schema.name}' got {len(raw_args)} argument(s)")
+            raw = raw_args[i].strip()
+            if param.is_text:
+                entity = self.resolver.resolve(raw, fuzzy=False)
+                if entity is not None and len(schema.params) == 1 and raw.replace(" ", "_").lower() == entity:
+                    return _Binding(None, f"{schema.name} needs words to say, got the entity '{raw}'")
+                text = " ".join(raw.split())[:MAX_TEXT]
+                if not text:
+                    return _Binding(None, f"{schema.name}: empty {param.name}")
+                values.append(text)
+                specificity += 10_000
+                continue
+            entity = self.resolver.resolve(raw)
+            if entity is None:
+                return _Binding(None, f"unknown entity '{raw}'")
+            if not self.domain.fits(entity, param):
+                return _Binding(None, f"'{entity}' is not a {' or '.join(param.types)} ({schema.name} {param.name})")
+            values.append(entity)
+            specificity += len(self.domain.candidates(param))
+        if len(raw_args) > len(schema.params) and not schema.params:
+            return _Binding(None, f"{schema.name} takes no arguments")
+        return _Binding(Action(schema.name, tuple(values)), None, specificity)
+
+    # --- the whole step ----------------------------------------------------------------------
+    def process(self, parsed: ParsedOutput) -> tuple[list[Action], list[Removal]]:
+        kept: list[Action] = []
+        removed: list[Removal] = []
+        for text in parsed.unparsed:
+            removed.append(Removal(text[:MAX_TEXT], "not an action"))
+        for raw in parsed.actions:
+            action, problem = self.map_action(raw)
+            if action is None:
+                removed.append(Removal(raw.text[:MAX_TEXT], problem or "no matching action"))
+                continue
+            if self.domain.actions[action.name].extraneous:
+                removed.append(Removal(raw.text[:MAX_TEXT], f"extraneous: {action.name} does nothing", action))
+                continue
+            if kept and kept[-1] == action:
+                removed.append(Removal(raw.text[:MAX_TEXT], "duplicate of the previous action", action))
+                continue
+            kept.append(action)
+        return kept, removed
+
+
+_processors: dict[int, PostProcessor] = {}
+
+
+def postprocessor_for(domain: Domain) -> PostProcessor:
+    proc = _processors.get(id(domain))
+    if proc is None or proc.domain is not domain:
+        proc = _processors[id(domain)] = PostProcessor(domain)
+    return proc
+
+
+def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Removal]]:
+    """Map and filter parsed model output into the domain's actions (the library entry point)."""
+    return postprocessor_for(domain).process(parsed)
+
+
+__all__ = ["PostProcessor", "ground", "verb_forms", "normalize"]

@@ -1,0 +1,32 @@
+"""Step 2, command translation: the paper's prompt, with the domain's actions listed in predicate form
+(pretrained mode) or not (fine-tuned mode), optional worked examples, and an optional grammar built
+from the domain so that the raw output is admissible by construction."""
+
+from __future__ import annotations
+
+from cas.actions import format_sequence
+from cas.domain.grammar import sequence_grammar
+from cas.domain.model import Domain, Example
+from cas.llm.base import LLM, Completion, GenerationParams
+from cas.pipeline.prompts import render
+
+MODES = ("pretrained", "finetuned")
+
+
+def translation_prompt(domain: Domain, command: str, entities: list[str], mode: str = "pretrained",
+                       examples: list[Example] | tuple[Example, ...] = ()) -> str:
+    entity_text = ", ".join(entities) if entities else "none"
+    if mode == "finetuned":
+        return render("translate_finetuned", entities=entity_text, command=command)
+    shots = "".join(render("example", command=ex.command, steps=format_sequence(list(ex.actions)))
+                    for ex in examples)
+    return render("translate_pretrained", actions=", ".join(a.signature() for a in domain.actions.values()),
+                  examples=shots, entities=entity_text, command=command)
+
+
+def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: str = "pretrained",
+             constrained: bool = True, examples=(), max_steps: int = 8, max_tokens: int = 160) -> tuple[str, Completion]:
+    prompt = translation_prompt(domain, command, entities, mode, examples)
+    grammar = sequence_grammar(domain, entities, max_steps) if constrained else None
+    completion = llm.complete(prompt, GenerationParams(max_tokens=max_tokens, stop=("\n\n",), grammar=grammar))
+    return prompt, completion
