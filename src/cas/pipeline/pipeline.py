@@ -16,6 +16,7 @@ from cas.domain.model import Domain
 from cas.errors import BadInputError
 from cas.llm.base import LLM
 from cas.pipeline.entities import infer_entities
+from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
 from cas.pipeline.translate import MODES, generate
@@ -27,7 +28,7 @@ MAX_COMMAND_CHARS = 500
 class PipelineConfig:
     mode: str = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/results.md)
-    shots: int = 3  # worked examples from the domain file in the pretrained prompt
+    shots: int = 3  # worked examples in the pretrained prompt: the domain's nearest to the command
     max_steps: int = 8
     use_mentions: bool = True  # add entities the command names outright
 
@@ -99,7 +100,7 @@ class Pipeline:
         inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained,
                                    use_mentions=cfg.use_mentions)
         t1 = time.perf_counter()
-        examples = self.domain.examples[: cfg.shots] if cfg.mode == "pretrained" else ()
+        examples = select_examples(self.domain, command, cfg.shots) if cfg.mode == "pretrained" else []
         _, completion = generate(self.domain, self.llm, command, inference.entities, cfg.mode, cfg.constrained,
                                  examples, cfg.max_steps)
         t2 = time.perf_counter()

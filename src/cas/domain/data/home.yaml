@@ -165,8 +165,9 @@ actions:
     keywords: [wait, pause, sleep, stand up, standup, sit, watch, laugh]
     extraneous: true
 
-# Worked examples for few-shot prompts. Written by the project's maintainers; kept out of the
-# home reference set so that evaluation never grades an example the prompt showed.
+# Worked examples for few-shot prompts: the pipeline shows the model the ones most similar to the
+# command (retrieval), so cover every action. Written by the project's maintainers; kept out of the
+# home reference set so that evaluation never grades an example the prompt showed (a test checks).
 examples:
   - command: Bring me a soda from the kitchen.
     actions: 'move_to(kitchen) grab(soda) deliver(soda, user)'
@@ -174,3 +175,91 @@ examples:
     actions: 'move_to(entrance) grab(mail) place(mail, table)'
   - command: Turn on the lamp in the living room and welcome the guests.
     actions: 'activate(living_room_lamp) approach(guest_1) say("Welcome!")'
+  - command: Switch off the master bedroom lamp.
+    actions: 'move_to(master_bedroom) deactivate(master_bedroom_lamp)'
+  - command: Vacuum the hallway.
+    actions: 'vacuum(hallway)'
+  - command: Clean the dining table with a rag.
+    actions: 'grab(rag) wipe(table)'
+  - command: Ask your friend whether they want something to drink.
+    actions: 'approach(friend) ask("Would you like something to drink?")'
+  - command: Read Hamlet to my nephew.
+    actions: 'approach(nephew) tell(hamlet)'
+  - command: Close the kitchen cabinets.
+    actions: 'close(kitchen_cabinets)'
+  - command: Take the keys from your roommate and put them on the end table.
+    actions: 'approach(roommate) receive(keys) place(keys, end_table)'
+  - command: Look for the rubber duck in the bathroom.
+    actions: 'move_to(bathroom) find(rubber_duck)'
+  - command: Let the guest in through the back door and say goodbye to your friend.
+    actions: 'open(back_door) approach(friend) say("Goodbye!")'
+  - command: Put the leftovers in the fridge.
+    actions: 'grab(leftovers) open(refrigerator) place(leftovers, refrigerator) close(refrigerator)'
+  - command: Tell everyone that dinner is ready.
+    actions: 'move_to(living_room) say("Dinner is ready!")'
+  - command: Set off the alarm clock in the bedroom.
+    actions: 'move_to(bedroom) activate(clock)'
+  - command: Check the garage for the basketball and bring it to the living room.
+    actions: 'move_to(garage) find(basketball) grab(basketball) deliver(basketball, living_room)'
+
+# PDDL semantics for the final-state measure (cas.evaluate): what each action needs and does is in
+# home.pddl; here is where everything is at the start (facts over home.pddl's predicates).
+pddl:
+  domain: home.pddl
+  init:
+    - robot_at living_room
+    # furniture and appliances by room (static)
+    - in_room master_bedroom_lamp master_bedroom
+    - in_room bedside_table master_bedroom
+    - in_room vanity master_bedroom
+    - in_room clock master_bedroom
+    - in_room desk bedroom
+    - in_room bedroom_lamp bedroom
+    - in_room kitchen_cabinets kitchen
+    - in_room countertop kitchen
+    - in_room back_door kitchen
+    - in_room table kitchen
+    - in_room refrigerator kitchen
+    - in_room living_room_lamp living_room
+    - in_room coffee_table living_room
+    - in_room living_room_cabinets living_room
+    - in_room end_table living_room
+    - in_room front_door entrance
+    - in_room vacuum hallway
+    - in_room car garage
+    # what opens and what switches (static)
+    - openable refrigerator
+    - openable kitchen_cabinets
+    - openable living_room_cabinets
+    - openable front_door
+    - openable back_door
+    - openable car
+    - switchable master_bedroom_lamp
+    - switchable bedroom_lamp
+    - switchable living_room_lamp
+    - switchable vacuum
+    - switchable clock
+    - switchable phone
+    # where the items are
+    - item_at phone coffee_table
+    - item_at broom garage
+    - item_at basketball garage
+    - item_at clean_dishes countertop
+    - item_at groceries car
+    - item_at keys end_table
+    - item_at mail entrance
+    - item_at rag kitchen_cabinets
+    - item_at rubber_duck bathroom
+    - item_at toy_elephant bedroom
+    - item_at apple countertop
+    - item_at banana countertop
+    - item_at cake refrigerator
+    - item_at candy living_room_cabinets
+    - item_at carrots refrigerator
+    - item_at chips kitchen_cabinets
+    - item_at crackers kitchen_cabinets
+    - item_at leftovers refrigerator
+    - item_at pie refrigerator
+    - item_at popcorn kitchen_cabinets
+    - item_at soda refrigerator
+    - item_at water refrigerator

@@ -1,0 +1,68 @@
+"""Choose the worked examples a prompt shows: the domain's examples most similar to the command.
+
+Small models copy the structure of the examples they are shown, so showing the nearest ones matters
+more than showing many. Similarity is TF-IDF cosine over word stems plus the types of the entities
+each text mentions (so "turn off the bedroom lamp" is near "switch off the master bedroom lamp").
+The most similar example comes last, nearest the command.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections import Counter
+
+from cas.domain.model import Domain, Example
+from cas.pipeline.resolve import resolver_for
+
+_STOP = {"the", "a", "an", "to", "and", "of", "in", "on", "for", "with", "my", "your", "me", "it", "them",
+         "is", "that", "this", "from", "at", "please", "can", "you", "i", "they", "their", "be", "are"}
+
+
+def _stem(word: str) -> str:
+    for suffix in ("ing", "ed", "es", "s"):
+        if word.endswith(suffix) and len(word) - len(suffix) >= 3:
+            return word[: -len(suffix)]
+    return word
+
+
+def features(domain: Domain, text: str) -> Counter:
+    words = [_stem(w) for w in re.findall(r"[a-z]+", text.lower()) if w not in _STOP]
+    types = [f"<{domain.entities[m.entity].type}>" for m in resolver_for(domain).mentions(text)]
+    return Counter(words + types)
+
+
+class ExampleIndex:
+    """TF-IDF vectors of a domain's example commands, built once per domain."""
+
+    def __init__(self, domain: Domain):
+        self.domain = domain
+        self.examples = list(domain.examples)
+        docs = [features(domain, ex.command) for ex in self.examples]
+        df = Counter(term for doc in docs for term in doc)
+        n = len(docs)
+        self.idf = {term: math.log((1 + n) / (1 + count)) + 1 for term, count in df.items()}
+        self.vectors = [self._weigh(doc) for doc in docs]
+
+    def _weigh(self, doc: Counter) -> dict[str, float]:
+        vec = {t: c * self.idf.get(t, math.log(1 + len(self.examples)) + 1) for t, c in doc.items()}
+        norm = math.sqrt(sum(v * v for v in vec.values())) or 1.0
+        return {t: v / norm for t, v in vec.items()}
+
+    def nearest(self, command: str, k: int) -> list[Example]:
+        if k <= 0 or not self.examples:
+            return []
+        query = self._weigh(features(self.domain, command))
+        scored = [(sum(w * vec.get(t, 0.0) for t, w in query.items()), -i) for i, vec in enumerate(self.vectors)]
+        best = sorted(scored, reverse=True)[:k]
+        return [self.examples[-i] for _, i in reversed(best)]
+
+
+_indexes: dict[int, ExampleIndex] = {}
+
+
+def select_examples(domain: Domain, command: str, k: int) -> list[Example]:
+    index = _indexes.get(id(domain))
+    if index is None or index.domain is not domain:
+        index = _indexes[id(domain)] = ExampleIndex(domain)
+    return index.nearest(command, k)
