@@ -1,0 +1,118 @@
+"""Critical-action reduction: keep only the actions people write in an end-user program (EUP).
+
+The paper (section IV-C) calls an action *not critical* when a later action implies it: in
+`move_to(broom) grab(broom)` the move is implied by the grab. People writing EUP programs leave such
+steps to a planner; VirtualHome programs spell them out. This module turns a full program into its
+critical actions with a documented rule set derived from domain data:
+
+- Roles come from the domain: an action with `role: navigation` in its domain file (VirtualHome: walk,
+  run, find, turn_to, look_at; generated into virtualhome.yaml) or, for domains that carry no roles, in
+  `cas/datasets/data/eup_roles.yaml` (home: move_to, approach, find).
+- Rule `same-target`: a navigation action on X is implied when a later action (of any kind) has X among
+  its arguments (`walk(broom) find(broom) grab(broom)` -> `grab(broom)`).
+- Rule `place`: a navigation action on a place P is implied when a later action has an argument located
+  at P according to the initial state (`location(cup, kitchen)`: `walk(kitchen) grab(cup)` -> `grab(cup)`).
+- Everything else is critical, including a final navigation nothing later uses (`walk(bedroom)` alone).
+
+The rules look at the whole rest of the sequence (implied by *a* future action, as in the paper), not
+only at the next step. When a planner-based state check exists (`cas.evaluate.state`), the reduction can
+be based on it instead; the rule set is the default because it needs no PDDL semantics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from cas.actions import Action
+from cas.domain.model import Domain
+
+NAVIGATION = "navigation"
+
+
+@lru_cache(maxsize=8)
+def _roles_from_file(source: str | None, name: str) -> tuple[tuple[str, str], ...]:
+    roles: dict[str, str] = {}
+    fallback = Path(str(resources.files("cas.datasets") / "data" / "eup_roles.yaml"))
+    table = yaml.safe_load(fallback.read_text(encoding="utf-8")) or {}
+    roles.update({str(k): str(v) for k, v in (table.get(name) or {}).items()})
+    if source and Path(source).exists():
+        data = yaml.safe_load(Path(source).read_text(encoding="utf-8")) or {}
+        for action, spec in (data.get("actions") or {}).items():
+            if isinstance(spec, dict) and spec.get("role"):
+                roles[str(action)] = str(spec["role"])
+    return tuple(sorted(roles.items()))
+
+
+def action_roles(domain: Domain) -> dict[str, str]:
+    """Action name -> role, from the domain file's `role:` keys, then the fallback table."""
+    roles = dict(_roles_from_file(str(domain.source) if domain.source else None, domain.name))
+    return {a: r for a, r in roles.items() if a in domain.actions}
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """Whether one action is critical, and if not, which later step implies it by which rule."""
+
+    index: int
+    action: Action
+    critical: bool
+    rule: str | None = None
+    implied_by: int | None = None
+
+    def to_dict(self) -> dict:
+        return {"index": self.index, "action": str(self.action), "critical": self.critical,
+                "rule": self.rule, "implied_by": self.implied_by}
+
+
+def locations(initial_state) -> dict[str, set[str]]:
+    """Place -> things located there, from `("location", thing, place)` facts."""
+    places: dict[str, set[str]] = {}
+    for fact in initial_state or ():
+        if len(fact) == 3 and fact[0] == "location":
+            places.setdefault(fact[2], set()).add(fact[1])
+    return places
+
+
+def judge(actions, domain: Domain, initial_state=()) -> list[Judgement]:
+    """One judgement per action, in order (see the module docstring for the rules)."""
+    actions = list(actions)
+    roles = action_roles(domain)
+    places = locations(initial_state)
+    out = []
+    for i, action in enumerate(actions):
+        verdict = Judgement(i, action, True)
+        if roles.get(action.name) == NAVIGATION and action.args:
+            target = action.args[0]
+            inside = places.get(target, set())
+            for j in range(i + 1, len(actions)):
+                later = actions[j].args
+                if target in later:
+                    verdict = Judgement(i, action, False, "same-target", j)
+                    break
+                if inside and any(a in inside for a in later):
+                    verdict = Judgement(i, action, False, "place", j)
+                    break
+        out.append(verdict)
+    return out
+
+
+def critical_actions(actions, domain: Domain, initial_state=()) -> list[Action]:
+    """The critical actions of a sequence, in order."""
+    return [j.action for j in judge(actions, domain, initial_state) if j.critical]
+
+
+def reduce_item(item, domain: Domain):
+    """A dataset item with its reference reduced to critical actions (meta records what was dropped)."""
+    from dataclasses import replace
+
+    judgements = judge(item.reference, domain, item.initial_state)
+    kept = tuple(j.action for j in judgements if j.critical)
+    meta = dict(item.meta)
+    meta["full_length"] = len(item.reference)
+    meta["implied"] = [j.to_dict() for j in judgements if not j.critical]
+    return replace(item, reference=kept, meta=meta)
