@@ -27,7 +27,8 @@ def translate(
     adapter: Optional[str] = typer.Option(None, "--adapter", help="LoRA adapter (GGUF for llama.cpp, peft dir for hf)."),
     mode: str = typer.Option("pretrained", "--mode", help="pretrained (actions listed in the prompt) or finetuned."),
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
-    shots: int = typer.Option(3, "--shots", help="Worked examples from the domain in the pretrained prompt."),
+    shots: int = typer.Option(3, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
+    entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object (with entities, raw output, removals)."),
     no_cache: bool = typer.Option(False, "--no-cache", help="Do not read or write the response cache."),
 ) -> None:
@@ -39,7 +40,7 @@ def translate(
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
     pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache),
-                        PipelineConfig(mode=mode, constrained=constrained, shots=shots))
+                        PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities))
     if command is not None:
         result = pipeline.translate(command)
         if as_json:

@@ -3,7 +3,8 @@
 The model is asked with the paper's prompt; its answer is split on commas, lines and bullets and each
 name resolved to a known entity (exact, variants, aliases, fuzzy). What cannot be resolved is dropped
 and reported. Entities the command names outright are added too (marked `command`): a small model
-often misses the obvious, and a name in the command is the strongest evidence there is.
+often misses the obvious, and a name in the command is the strongest evidence there is. Which
+source is used is a setting (`source`), recorded per entity in the result.
 """
 
 from __future__ import annotations
@@ -44,15 +45,23 @@ def split_entity_answer(text: str) -> list[str]:
     return names
 
 
+SOURCES = ("auto", "model", "command", "both")
+
+
 def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: bool = True,
-                   max_entities: int = 6, use_mentions: bool = True) -> EntityInference:
+                   max_entities: int = 6, source: str = "auto") -> EntityInference:
+    """`source`: "model" (the paper's step alone), "command" (only what the command names), "both",
+    or "auto": what the command names when it names anything, else ask the model (measured best with
+    the embedded models, which list unrelated entities; docs/results.md)."""
     resolver = resolver_for(domain)
     prompt = entity_prompt(domain, command)
     completion = None
     entities: list[str] = []
     sources: dict[str, str] = {}
     unresolved: list[str] = []
-    if llm is not None:
+    mentions = resolver.mentions(command)
+    ask_model = source in ("model", "both") or (source == "auto" and not mentions)
+    if llm is not None and ask_model:
         params = GenerationParams(max_tokens=48, stop=("\n\n",),
                                   grammar=entity_list_grammar(domain, max_entities) if constrained else None)
         completion = llm.complete(prompt, params)
@@ -63,8 +72,7 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
             elif entity not in sources:
                 entities.append(entity)
                 sources[entity] = "model"
-    mentions = resolver.mentions(command) if use_mentions else []
-    for mention in mentions:
+    for mention in mentions if source != "model" else []:
         if mention.entity not in sources:
             entities.append(mention.entity)
             sources[mention.entity] = "command"

@@ -15,7 +15,7 @@ from cas.actions import Action, Removal
 from cas.domain.model import Domain
 from cas.errors import BadInputError
 from cas.llm.base import LLM
-from cas.pipeline.entities import infer_entities
+from cas.pipeline.entities import SOURCES, infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
@@ -30,11 +30,13 @@ class PipelineConfig:
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/results.md)
     shots: int = 3  # worked examples in the pretrained prompt: the domain's nearest to the command
     max_steps: int = 8
-    use_mentions: bool = True  # add entities the command names outright
+    entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py)
 
     def __post_init__(self):
         if self.mode not in MODES:
             raise BadInputError(f"unknown mode '{self.mode}': use {' or '.join(MODES)}")
+        if self.entities not in SOURCES:
+            raise BadInputError(f"unknown entity source '{self.entities}': use {', '.join(SOURCES)}")
         if self.shots < 0 or self.max_steps < 1:
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
 
@@ -98,7 +100,7 @@ class Pipeline:
         cfg = self.config
         t0 = time.perf_counter()
         inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained,
-                                   use_mentions=cfg.use_mentions)
+                                   source=cfg.entities)
         t1 = time.perf_counter()
         examples = select_examples(self.domain, command, cfg.shots) if cfg.mode == "pretrained" else []
         _, completion = generate(self.domain, self.llm, command, inference.entities, cfg.mode, cfg.constrained,
@@ -123,5 +125,5 @@ class Pipeline:
             entity_sources=inference.sources,
             provenance=provenance,
             timings={"entities": t1 - t0, "translation": t2 - t1, "postprocess": t3 - t2, "total": t3 - t0},
-            cached=bool(inference.completion and inference.completion.cached) and completion.cached,
+            cached=completion.cached and (inference.completion is None or inference.completion.cached),
         )

@@ -102,11 +102,11 @@ actions:
   approach:
     description: approach a person
     params: [{name: person, types: [person]}]
-    keywords: [approach, walk, go, move, come, turn to, meet, greet, visit, run, walk to, go to]
+    keywords: [approach, walk, go, move, come, meet, visit, run, walk to, go to]
   find:
     description: search for an object, place or person
     params: [{name: object, types: [any]}]
-    keywords: [find, search, look for, locate, seek, look, check, look at, lookat, find out, identify]
+    keywords: [find, search, look for, locate, seek, check, find out, identify]
   grab:
     description: grab an object
     params: [{name: object, types: [item]}]

@@ -1,0 +1,116 @@
+"""Backends through real parts: the SQLite cache, a real local HTTP server for the OpenAI-compatible
+client (scripted answers, real sockets), and the error paths a user meets."""
+
+import json
+import threading
+from http.server import BaseHTTPRequestHandler, HTTPServer
+
+import pytest
+
+from cas.errors import BackendError, BadInputError
+from cas.llm.base import GenerationParams
+from cas.llm.cache import ResponseCache
+from cas.llm.openai_compat import OpenAICompatLLM
+from cas.llm.registry import get_llm
+from cas.llm.scripted import ScriptedLLM
+
+
+def test_cache_makes_reruns_identical_and_free(tmp_path):
+    db = tmp_path / "c.db"
+    answers = iter(["first", "second"])
+    llm = ScriptedLLM(lambda p: next(answers), use_cache=True, db_path=db)
+    a = llm.complete("hello", GenerationParams(max_tokens=5))
+    b = llm.complete("hello", GenerationParams(max_tokens=5))
+    assert (a.text, a.cached) == ("first", False)
+    assert (b.text, b.cached) == ("first", True)
+    assert len(llm.prompts) == 1
+    c = llm.complete("hello", GenerationParams(max_tokens=6))  # other parameters: another key
+    assert c.text == "second" and not c.cached
+    assert ResponseCache(db).get("scripted", "scripted", "hello", GenerationParams(max_tokens=5)) == "first"
+
+
+def test_no_cache_bypasses(tmp_path):
+    llm = ScriptedLLM(["x"], use_cache=False, db_path=tmp_path / "c.db")
+    llm.complete("p")
+    llm.complete("p")
+    assert len(llm.prompts) == 2
+
+
+class _Handler(BaseHTTPRequestHandler):
+    script: list = []
+    bodies: list = []
+
+    def do_POST(self):
+        body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+        type(self).bodies.append((self.path, body))
+        status, payload = type(self).script.pop(0)
+        data = json.dumps(payload).encode()
+        self.send_response(status)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture
+def server():
+    httpd = HTTPServer(("127.0.0.1", 0), _Handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    _Handler.script, _Handler.bodies = [], []
+    yield f"http://127.0.0.1:{httpd.server_port}/v1", _Handler
+    httpd.shutdown()
+
+
+def _chat(text):
+    return {"choices": [{"message": {"content": text}}], "usage": {"completion_tokens": 3}}
+
+
+def test_openai_compat_retries_transient_errors_then_succeeds(server):
+    url, handler = server
+    handler.script = [(503, {"error": "busy"}), (429, {"error": "slow down"}), (200, _chat("grab(apple)"))]
+    llm = OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False)
+    llm.retry_base_delay = 0.01
+    out = llm.complete("p", GenerationParams(grammar="root ::= \"x\"", stop=("\n\n",)))
+    assert out.text == "grab(apple)"
+    path, body = handler.bodies[-1]
+    assert path == "/v1/chat/completions" and body["model"] == "m" and body["grammar"] and body["stop"] == ["\n\n"]
+    assert len(handler.bodies) == 3
+
+
+def test_openai_compat_gives_up_after_bounded_retries(server):
+    url, handler = server
+    handler.script = [(500, {})] * 4
+    llm = OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False)
+    llm.retry_base_delay = 0.01
+    with pytest.raises(BackendError, match="gave up after 4 tries"):
+        llm.complete("p")
+
+
+def test_openai_compat_auth_error_names_the_variable(server):
+    url, handler = server
+    handler.script = [(401, {"error": "no"})]
+    with pytest.raises(BackendError, match="OPENAI_API_KEY"):
+        OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False).complete("p")
+
+
+def test_unreachable_server_is_a_clear_error():
+    llm = OpenAICompatLLM("openai:m", "m", base_url="http://127.0.0.1:9/v1", use_cache=False)
+    with pytest.raises(BackendError, match="CAS_OPENAI_BASE_URL"):
+        llm.complete("p")
+
+
+def test_anthropic_without_key_names_the_variable(monkeypatch):
+    monkeypatch.delenv("ANTHROPIC_API_KEY", raising=False)
+    with pytest.raises(BackendError, match="ANTHROPIC_API_KEY"):
+        get_llm("anthropic:claude-3-5-sonnet-20241022", use_cache=False).complete("p")
+
+
+def test_registry_errors():
+    with pytest.raises(BadInputError, match="unknown model"):
+        get_llm("nonsense")
+    with pytest.raises(BackendError, match="not found"):
+        get_llm("gguf:/nonexistent/model.gguf")

@@ -1,0 +1,62 @@
+from cas.actions import Action
+from cas.pipeline.parse import parse_output
+from cas.pipeline.postprocess import ground, verb_forms
+from cas.pipeline.resolve import resolver_for
+
+PAPER_RAW = ('Walk(roommate), Find(phone), Grab(phone), TurnTo(roommate), LookAt(roommate), PointAt(phone), '
+             'Talk("I found my phone!"), PutObjBack(phone)')
+
+
+def test_verb_forms():
+    assert verb_forms("PutObjBack") == ["put obj back", "putobjback"]
+    assert verb_forms("move_to") == ["move to", "moveto"]
+
+
+def test_paper_worked_example_into_home(home_domain):
+    actions, removed = ground(home_domain, parse_output(PAPER_RAW))
+    assert actions == [
+        Action("approach", ("roommate",)),  # Walk to a person: the narrowest fitting action
+        Action("find", ("phone",)),
+        Action("grab", ("phone",)),
+        Action("say", ("I found my phone!",)),
+    ]
+    reasons = {r.text: r.reason for r in removed}
+    assert set(reasons) == {"TurnTo(roommate)", "LookAt(roommate)", "PointAt(phone)", "PutObjBack(phone)"}
+    assert reasons["TurnTo(roommate)"] == "no action of this domain matches 'TurnTo'"
+    assert "needs its destination" in reasons["PutObjBack(phone)"]
+
+
+def test_removal_reasons(home_domain):
+    raw = "grab(apple)\ngrab(apple)\nwait()\ngrab(unicorn)\nfly(kitchen)\ngrab(car)\nsay(roommate)"
+    actions, removed = ground(home_domain, parse_output(raw))
+    assert actions == [Action("grab", ("apple",))]
+    reasons = [r.reason for r in removed]
+    assert reasons[0] == "duplicate of the previous action"
+    assert reasons[1].startswith("extraneous")
+    assert "unknown entity 'unicorn'" in reasons[2]
+    assert "no action of this domain matches 'fly'" in reasons[3]
+    assert "is not a item" in reasons[4]
+    assert "words to say" in reasons[5]
+
+
+def test_virtualhome_lines_and_aliases(home_domain):
+    raw = "[Walk] <KITCHEN> (1)\n[Open] <FRIDGE> (1)\n[Grab] <Carrot> (1)\n[SwitchOn] <living room lamp> (1)"
+    actions, _ = ground(home_domain, parse_output(raw))
+    assert actions == [Action("move_to", ("kitchen",)), Action("open", ("refrigerator",)),
+                       Action("grab", ("carrots",)), Action("activate", ("living_room_lamp",))]
+
+
+def test_free_form_steps(home_domain):
+    actions, _ = ground(home_domain, parse_output("1. Pick up the phone\n2. Walk to the bedroom\n3. Bring the phone to my roommate"))
+    assert actions == [Action("grab", ("phone",)), Action("move_to", ("bedroom",)), Action("deliver", ("phone", "roommate"))]
+
+
+def test_resolver_variants_and_fuzzy(home_domain):
+    r = resolver_for(home_domain)
+    assert r.resolve("Living Room") == "living_room"
+    assert r.resolve("the fridge") == "refrigerator"
+    assert r.resolve("roommates") == "roommate"
+    assert r.resolve("Refridgerator") == "refrigerator"
+    assert r.resolve("livng room") == "living_room"  # fuzzy
+    assert r.resolve("spaceship") is None
+    assert [m.entity for m in r.mentions("Put the groceries in the kitchen cabinets")] == ["groceries", "kitchen_cabinets"]
