@@ -1,0 +1,318 @@
+"""The editor's HTTP API and page (FastAPI): thin routes over the library, nothing else.
+
+Routes (all JSON unless noted; the OpenAPI schema is at /openapi.json, the docs at /docs):
+    GET  /                          the editor page
+    GET  /api/domain                the served domain: actions with each parameter's fitting entities
+    POST /api/translate             run the pipeline on a command (and check its result)
+    POST /api/check                 check a program against the domain
+    POST /api/export                an unsaved program as json, pddl or isl (text)
+    GET  /api/programs              saved programs, newest first
+    POST /api/programs              save a new program with its edit history
+    GET  /api/programs/{id}         one saved program (with its history when ?history=true)
+    PUT  /api/programs/{id}         save a new version, appending its edits
+    DELETE /api/programs/{id}       delete a program and its history
+    GET  /api/programs/{id}/export/{fmt}   a saved program as a download
+
+Why it is safe to run on a laptop: it binds to localhost unless told otherwise (the CLI warns), bodies
+over MAX_BODY_BYTES are refused before they are read, every field has a length limit, no route takes a
+file path from the client, and every error is JSON `{"detail": message}`, which the page shows as text.
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+from typing import Annotated, Literal
+
+from fastapi import FastAPI, Path as PathParam, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from starlette.middleware.trustedhost import TrustedHostMiddleware
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+
+from cas.actions import Action
+from cas.domain.load import load_domain
+from cas.domain.model import Domain
+from cas.errors import BackendError, CasError
+from cas.web import store
+from cas.web.checks import check_actions
+from cas.web.export import FORMATS, export_program
+
+MAX_BODY_BYTES = 512 * 1024
+MAX_STEPS = 64
+MAX_EDITS = 500
+STATIC_DIR = Path(__file__).parent / "static"
+BLOCKLY_DIR = Path(__file__).parent / "node_modules" / "blockly"
+
+Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")]
+Arg = Annotated[str, StringConstraints(max_length=300)]
+Short = Annotated[str, StringConstraints(max_length=500)]
+
+
+class _Body(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class ActionIn(_Body):
+    name: Name
+    args: list[Arg] = Field(default_factory=list, max_length=8)
+
+    def to_action(self) -> Action:
+        return Action(self.name, tuple(self.args))
+
+
+class RemovedIn(_Body):
+    text: Short
+    reason: Short
+    action: ActionIn | None = None
+
+
+class EditIn(_Body):
+    kind: Annotated[str, StringConstraints(max_length=32)] = "edit"
+    actions: list[ActionIn] = Field(max_length=MAX_STEPS)
+
+
+class TranslateIn(_Body):
+    command: Annotated[str, StringConstraints(max_length=2000)]
+
+
+class ProgramIn(_Body):
+    actions: list[ActionIn] = Field(max_length=MAX_STEPS)
+
+
+class ExportIn(ProgramIn):
+    format: Literal["json", "pddl", "isl"]
+    command: Annotated[str, StringConstraints(max_length=2000)] = ""
+    name: Annotated[str, StringConstraints(max_length=200)] = ""
+
+
+class SaveIn(ProgramIn):
+    command: Annotated[str, StringConstraints(max_length=2000)]
+    name: Annotated[str, StringConstraints(max_length=200)] | None = None
+    proposed: list[ActionIn] = Field(default_factory=list, max_length=MAX_STEPS)
+    removed: list[RemovedIn] = Field(default_factory=list, max_length=MAX_STEPS)
+    provenance: list[list[Arg]] = Field(default_factory=list, max_length=MAX_STEPS)
+    model: Annotated[str, StringConstraints(max_length=512)] = ""
+    edits: list[EditIn] = Field(default_factory=list, max_length=MAX_EDITS)
+
+
+class UpdateIn(ProgramIn):
+    name: Annotated[str, StringConstraints(max_length=200)] | None = None
+    edits: list[EditIn] = Field(default_factory=list, max_length=MAX_EDITS)
+
+
+class BodyLimit:
+    """ASGI middleware: refuse request bodies over `limit` bytes (declared or streamed) with 413.
+
+    A body is small by design (a program, a command), so it is read up to the limit here and replayed
+    to the app; a chunked body without Content-Length cannot slip past.
+    """
+
+    def __init__(self, app, limit: int = MAX_BODY_BYTES):
+        self.app, self.limit = app, limit
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        for key, value in scope.get("headers", []):
+            if key == b"content-length" and (not value.isdigit() or int(value) > self.limit):
+                return await _too_large(self.limit, scope, send)
+        body, more = b"", True
+        while more:
+            message = await receive()
+            if message["type"] != "http.request":
+                return  # the client went away
+            body += message.get("body", b"")
+            more = message.get("more_body", False)
+            if len(body) > self.limit:
+                return await _too_large(self.limit, scope, send)
+        replayed = False
+
+        async def replay():
+            nonlocal replayed
+            if not replayed:
+                replayed = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()
+
+        await self.app(scope, replay, send)
+
+
+async def _too_large(limit: int, scope, send) -> None:
+    response = JSONResponse({"detail": f"request body too large (limit {limit} bytes)"}, status_code=413)
+    await response(scope, None, send)
+
+
+class Editor:
+    """What the routes share: the domain, the database and one pipeline (one loaded model) per process."""
+
+    def __init__(self, domain: Domain, model: str = "default", db_path=None, llm=None):
+        self.domain, self.model_spec, self.db_path = domain, model, db_path
+        self._llm = llm
+        self._pipeline = None
+        self._lock = threading.Lock()  # one translation at a time: the embedded model is one llama.cpp context
+
+    def pipeline(self):
+        from cas.pipeline.pipeline import Pipeline
+
+        if self._pipeline is None:
+            if self._llm is None:
+                from cas.llm.registry import get_llm
+
+                self._llm = get_llm(self.model_spec, db_path=self.db_path)
+            self._pipeline = Pipeline(self.domain, self._llm)
+        return self._pipeline
+
+    def translate(self, command: str) -> dict:
+        with self._lock:
+            result = self.pipeline().translate(command)
+        out = result.to_dict()
+        out["check"] = check_actions(self.domain, result.actions)
+        return out
+
+
+def domain_view(domain: Domain) -> dict:
+    """The served domain as the page needs it: every action, each parameter with its fitting entities."""
+    return {
+        "name": domain.name,
+        "description": domain.description,
+        "entities": [{"name": e.name, "type": e.type} for e in domain.entities.values()],
+        "actions": [
+            {
+                "name": a.name,
+                "description": a.description,
+                "params": [{"name": p.name, "types": list(p.types), "text": p.is_text, "optional": p.optional,
+                            "candidates": [] if p.is_text else domain.candidates(p)} for p in a.params],
+            }
+            for a in domain.actions.values()
+        ],
+    }
+
+
+def create_app(domain: str | Domain = "home", model: str = "default", db_path=None, llm=None,
+               allowed_hosts: list[str] | None = None) -> FastAPI:
+    """The editor app for one domain and one model; `llm` injects a ready backend (tests).
+
+    `allowed_hosts` (the CLI passes the localhost names when bound to localhost) refuses requests whose
+    Host header names another host, so a web page cannot reach the editor through DNS rebinding.
+    """
+    dom = domain if isinstance(domain, Domain) else load_domain(domain)
+    editor = Editor(dom, model, db_path, llm)
+    app = FastAPI(title="CAS editor", version="0.1.0",
+                  description="Say a household command, see it as blocks, refine, check, save and export.")
+    app.state.editor = editor
+
+    @app.exception_handler(store.NotFoundError)
+    async def _not_found(_req: Request, exc: store.NotFoundError):
+        return JSONResponse({"detail": str(exc)}, status_code=404)
+
+    @app.exception_handler(BackendError)
+    async def _backend(_req: Request, exc: BackendError):
+        return JSONResponse({"detail": str(exc)}, status_code=503)
+
+    @app.exception_handler(CasError)
+    async def _cas(_req: Request, exc: CasError):
+        return JSONResponse({"detail": str(exc)}, status_code=400)
+
+    @app.exception_handler(RequestValidationError)
+    async def _invalid(_req: Request, exc: RequestValidationError):
+        errors = [{"loc": [str(p) for p in e.get("loc", ())], "msg": str(e.get("msg", ""))} for e in exc.errors()]
+        first = errors[0] if errors else {"loc": [], "msg": "invalid request"}
+        where = ".".join(p for p in first["loc"] if p != "body") or "body"
+        return JSONResponse({"detail": f"bad request: {where}: {first['msg']}", "errors": errors}, status_code=422)
+
+    @app.exception_handler(Exception)
+    async def _internal(_req: Request, exc: Exception):
+        return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
+
+    @app.get("/", include_in_schema=False)
+    def page() -> FileResponse:
+        return FileResponse(STATIC_DIR / "index.html", headers=_PAGE_HEADERS)
+
+    app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
+    if BLOCKLY_DIR.is_dir():
+        app.mount("/vendor/blockly", StaticFiles(directory=BLOCKLY_DIR), name="blockly")
+    else:
+        @app.get("/vendor/blockly/{rest:path}", include_in_schema=False)
+        def no_blockly(rest: str):
+            return JSONResponse({"detail": "the block library is not installed: run bin/setup "
+                                 "(npm ci in src/cas/web)"}, status_code=503)
+
+    @app.get("/api/domain")
+    def get_domain() -> dict:
+        """The served domain: actions (palette), parameters with their fitting entities, model spec."""
+        return {**domain_view(editor.domain), "model": editor.model_spec}
+
+    @app.post("/api/translate")
+    def translate(body: TranslateIn) -> dict:
+        """Run the pipeline on a command: entities, actions, removed actions, provenance and a check."""
+        return editor.translate(body.command)
+
+    @app.post("/api/check")
+    def check(body: ProgramIn) -> dict:
+        """Check each step: ok, needs_steps (with the implied steps) or impossible (with the reason)."""
+        return check_actions(editor.domain, [a.to_action() for a in body.actions])
+
+    @app.post("/api/export")
+    def export(body: ExportIn) -> Response:
+        """An unsaved program as JSON, PDDL plan lines or an ISL chain automaton."""
+        text = export_program(editor.domain, [a.to_action() for a in body.actions], body.format, body.command,
+                              body.name)
+        return Response(text, media_type=FORMATS[body.format][0] + "; charset=utf-8")
+
+    @app.get("/api/programs")
+    def programs() -> list[dict]:
+        """Saved programs of every domain, most recently saved first."""
+        return store.list_programs(editor.db_path)
+
+    @app.post("/api/programs", status_code=201)
+    def save(body: SaveIn) -> dict:
+        """Save a new program: the command, what the pipeline proposed, the edits, the final program."""
+        return store.create_program(
+            command=body.command, domain=editor.domain.name,
+            proposed=[a.to_action() for a in body.proposed], actions=[a.to_action() for a in body.actions],
+            name=body.name, model=body.model, removed=[r.model_dump(exclude_none=True) for r in body.removed],
+            provenance=body.provenance, edits=[e.model_dump() for e in body.edits], db_path=editor.db_path)
+
+    ProgramId = Annotated[int, PathParam(ge=1, le=2**62)]
+
+    @app.get("/api/programs/{program_id}")
+    def program(program_id: ProgramId, history: bool = False) -> dict:
+        return store.get_program(program_id, editor.db_path, with_history=history)
+
+    @app.put("/api/programs/{program_id}")
+    def update(program_id: ProgramId, body: UpdateIn) -> dict:
+        """Save a new version of a program; its edits since the last save join its history."""
+        return store.update_program(program_id, [a.to_action() for a in body.actions], name=body.name,
+                                    edits=[e.model_dump() for e in body.edits], db_path=editor.db_path)
+
+    @app.delete("/api/programs/{program_id}", status_code=204)
+    def delete(program_id: ProgramId) -> Response:
+        store.delete_program(program_id, editor.db_path)
+        return Response(status_code=204)
+
+    @app.get("/api/programs/{program_id}/export/{fmt}")
+    def export_saved(program_id: ProgramId, fmt: Literal["json", "pddl", "isl"]) -> Response:
+        """A saved program as a file download (the file name comes from the id, never from the client)."""
+        saved = store.get_program(program_id, editor.db_path)
+        actions = [Action.from_dict(a) for a in saved["actions"]]
+        text = export_program(editor.domain, actions, fmt, saved["command"], saved["name"])
+        media, ext = FORMATS[fmt]
+        return Response(text, media_type=media + "; charset=utf-8",
+                        headers={"Content-Disposition": f'attachment; filename="program-{program_id}.{ext}"'})
+
+    app.add_middleware(BodyLimit, limit=MAX_BODY_BYTES)
+    if allowed_hosts:
+        app.add_middleware(TrustedHostMiddleware, allowed_hosts=[h.strip("[]") for h in allowed_hosts])
+    return app
+
+
+# The page loads scripts only from this server; no inline scripts, no framing.
+_PAGE_HEADERS = {
+    "Content-Security-Policy": "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; "
+                               "img-src 'self' data: blob:; media-src 'self' data:; frame-ancestors 'none'",
+    "X-Content-Type-Options": "nosniff",
+    "Cache-Control": "no-store",
+}
+

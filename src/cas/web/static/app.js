@@ -1,0 +1,512 @@
+// The CAS editor page: command -> blocks (Blockly), live checks, removed actions, save/open, export.
+//
+// Every string that comes from the user, the model or the server is put on the page with textContent
+// or as a Blockly field value (SVG text), never as HTML. Blocks are derived from GET /api/domain: one
+// block type per domain action, one dropdown per entity parameter, a text field per text parameter.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+const NONE = "__none__";
+const HAT = "cas_program";
+
+const state = {
+  domain: null,
+  workspace: null,
+  programId: null,
+  command: "",
+  model: "",
+  proposed: [],
+  removed: [],
+  provenance: [],
+  edits: [],           // edits since the last save: {kind, actions}
+  lastSnapshot: "[]",
+  pendingKind: null,    // what the next recorded edit was (set by buttons; else derived from events)
+  eventKinds: new Set(),
+  suppress: 0,          // > 0 while the page itself builds blocks (not a user edit)
+  checkRevision: 0,
+  checkTimer: null,
+};
+
+// ---- helpers -----------------------------------------------------------------------------------
+
+function el(tag, attrs = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === "class") node.className = v;
+    else if (k.startsWith("data-")) node.setAttribute(k, v);
+    else node[k] = v;
+  }
+  for (const child of children) node.append(child instanceof Node ? child : document.createTextNode(String(child)));
+  return node;
+}
+
+function actionText(a) {
+  const args = (a.args || []).map((x) => (/^[A-Za-z_][A-Za-z0-9_]*$/.test(x) ? x : JSON.stringify(x)));
+  return `${a.name}(${args.join(", ")})`;
+}
+
+function showError(message) {
+  const box = $("error");
+  box.textContent = message;
+  box.hidden = !message;
+}
+
+async function api(method, url, body) {
+  const opts = { method, headers: {} };
+  if (body !== undefined) {
+    opts.headers["Content-Type"] = "application/json";
+    opts.body = JSON.stringify(body);
+  }
+  let response;
+  try {
+    response = await fetch(url, opts);
+  } catch (err) {
+    throw new Error(`cannot reach the server: ${err.message}`);
+  }
+  const type = response.headers.get("content-type") || "";
+  const data = type.includes("application/json") ? await response.json().catch(() => null) : await response.text();
+  if (!response.ok) {
+    let detail = data && (data.detail || data.message);
+    if (Array.isArray(detail)) detail = detail.map((d) => d.msg || JSON.stringify(d)).join("; ");
+    throw new Error(detail ? String(detail) : `${response.status} ${response.statusText}`);
+  }
+  return data;
+}
+
+// ---- blocks ------------------------------------------------------------------------------------
+
+function defineBlocks(domain) {
+  const n = domain.actions.length;
+  domain.actions.forEach((action, i) => {
+    const hue = Math.round((i * 360) / Math.max(n, 1));
+    Blockly.Blocks[`cas_${action.name}`] = {
+      init() {
+        const input = this.appendDummyInput("MAIN").appendField(action.name.replace(/_/g, " "));
+        action.params.forEach((param, j) => {
+          if (j > 0) input.appendField(param.name);
+          input.appendField(makeField(param), `A${j}`);
+        });
+        this.appendDummyInput("STATUS_IN").appendField(new Blockly.FieldLabel(""), "STATUS");
+        this.setInputsInline(true);
+        this.setPreviousStatement(true, "cas_step");
+        this.setNextStatement(true, "cas_step");
+        this.setColour(hue);
+        this.setTooltip(action.description || action.name);
+      },
+    };
+  });
+  Blockly.Blocks[HAT] = {
+    init() {
+      this.appendDummyInput().appendField("program");
+      this.setNextStatement(true, "cas_step");
+      this.setColour(210);
+      this.setDeletable(false);
+      this.setTooltip("Blocks attached below run in order, top to bottom.");
+    },
+  };
+}
+
+function makeField(param) {
+  if (param.text) return new Blockly.FieldTextInput("");
+  const base = param.candidates.map((c) => [c.replace(/_/g, " "), c]);
+  if (param.optional || base.length === 0) base.unshift(["(none)", NONE]);
+  // A generator, so that a value that does not fit (a restored or foreign step) can still be shown
+  // (marked "?"); the check then says why it is impossible.
+  return new Blockly.FieldDropdown(function () {
+    const block = this.getSourceBlock && this.getSourceBlock();
+    const extra = (block && block.casExtra) || [];
+    return base.concat(extra.filter((v) => !param.candidates.includes(v)).map((v) => [`${v} (?)`, v]));
+  });
+}
+
+function actionSchema(name) {
+  return state.domain.actions.find((a) => a.name === name);
+}
+
+function setArgs(block, schema, args) {
+  block.casExtra = [];
+  schema.params.forEach((param, j) => {
+    const value = args[j];
+    if (value === undefined || value === null) return;
+    if (!param.text && !param.candidates.includes(value)) block.casExtra.push(String(value));
+    block.getField(`A${j}`).setValue(String(value));
+  });
+}
+
+function blockToAction(block) {
+  const name = block.type.slice(4);
+  const schema = actionSchema(name);
+  const args = [];
+  if (!schema) return { name, args };
+  schema.params.forEach((param, j) => {
+    const field = block.getField(`A${j}`);
+    const value = field ? field.getValue() : "";
+    if (param.optional && (value === NONE || value === "")) return;
+    args.push(value === NONE ? "" : value);
+  });
+  return { name, args };
+}
+
+function hatBlock() {
+  return state.workspace.getTopBlocks(false).find((b) => b.type === HAT);
+}
+
+function programBlocks() {
+  const out = [];
+  let block = hatBlock() && hatBlock().getNextBlock();
+  while (block) {
+    out.push(block);
+    block = block.getNextBlock();
+  }
+  return out;
+}
+
+function currentActions() {
+  return programBlocks().map(blockToAction);
+}
+
+function newBlock(action, from) {
+  const schema = actionSchema(action.name);
+  if (!schema) {
+    showError(`the domain has no action '${action.name}'; it was left out`);
+    return null;
+  }
+  const block = state.workspace.newBlock(`cas_${action.name}`);
+  setArgs(block, schema, action.args || []);
+  block.data = JSON.stringify({ from: from || [] });
+  if (from && from.length) block.setTooltip(`${schema.description || schema.name}\nfrom the command: ${from.join(", ")}`);
+  block.initSvg();
+  block.render();
+  return block;
+}
+
+function quietly(fn) {
+  state.suppress += 1;
+  try {
+    return fn();
+  } finally {
+    // Blockly fires events asynchronously; release after they have been delivered.
+    setTimeout(() => { state.suppress -= 1; }, 0);
+  }
+}
+
+function loadActions(actions, provenance) {
+  quietly(() => {
+    const ws = state.workspace;
+    ws.clear();
+    const hat = ws.newBlock(HAT);
+    hat.initSvg();
+    hat.render();
+    hat.moveBy(24, 24);
+    let prev = hat;
+    actions.forEach((action, i) => {
+      const block = newBlock(action, (provenance || [])[i]);
+      if (!block) return;
+      prev.nextConnection.connect(block.previousConnection);
+      prev = block;
+    });
+  });
+  state.workspace.clearUndo();
+  state.lastSnapshot = JSON.stringify(actions);
+  scheduleCheck(0);
+}
+
+function insertBefore(index, actions, kind) {
+  const blocks = programBlocks();
+  state.pendingKind = kind;
+  let prev = index > 0 ? blocks[index - 1] : hatBlock();
+  for (const action of actions) {
+    const block = newBlock(action, []);
+    if (!block) continue;
+    prev.nextConnection.connect(block.previousConnection);  // the rest of the stack re-attaches below
+    prev = block;
+  }
+}
+
+function appendAction(action, kind) {
+  const blocks = programBlocks();
+  insertBefore(blocks.length, [action], kind);
+}
+
+// ---- edit history and checking --------------------------------------------------------------------
+
+const KIND_OF_EVENT = { create: "add", delete: "delete", change: "change", move: "move" };
+
+function onWorkspaceChange(event) {
+  if (event.isUiEvent || state.suppress > 0) return;
+  const kind = KIND_OF_EVENT[event.type];
+  if (!kind) return;
+  if (event.type === "change" && event.name === "STATUS") return;
+  state.eventKinds.add(kind);
+  scheduleCheck(250);
+}
+
+function recordEdit() {
+  const actions = currentActions();
+  const snapshot = JSON.stringify(actions);
+  if (snapshot === state.lastSnapshot) {
+    state.eventKinds.clear();
+    return actions;
+  }
+  let kind = state.pendingKind;
+  if (!kind) {
+    for (const k of ["delete", "add", "change", "move"]) if (state.eventKinds.has(k)) { kind = k; break; }
+  }
+  state.edits.push({ kind: kind || "edit", actions });
+  state.pendingKind = null;
+  state.eventKinds.clear();
+  state.lastSnapshot = snapshot;
+  $("saved-note").textContent = "unsaved changes";
+  return actions;
+}
+
+function scheduleCheck(delay) {
+  clearTimeout(state.checkTimer);
+  state.checkTimer = setTimeout(runCheck, delay);
+}
+
+async function runCheck() {
+  const actions = state.suppress > 0 ? JSON.parse(state.lastSnapshot) : recordEdit();
+  const revision = ++state.checkRevision;
+  try {
+    const result = await api("POST", "/api/check", { actions });
+    if (revision !== state.checkRevision) return;  // a newer edit is being checked
+    showChecks(result, revision);
+  } catch (err) {
+    showError(`check failed: ${err.message}`);
+  }
+}
+
+const STATUS_TEXT = { ok: "fine", needs_steps: "needs steps", impossible: "impossible" };
+const STATUS_MARK = { ok: "\u2713", needs_steps: "\u26a0", impossible: "\u2717" };
+
+function showChecks(result, revision) {
+  const list = $("checks");
+  list.replaceChildren();
+  $("check-engine").textContent = result.engine === "pddl" ? "(PDDL semantics)" : "(admissibility)";
+  $("check-note").textContent = result.note || "";
+  const blocks = programBlocks();
+  Blockly.Events.disable();
+  try {
+    result.steps.forEach((step) => {
+      const block = blocks[step.index];
+      let from = [];
+      if (block) {
+        try { from = JSON.parse(block.data || "{}").from || []; } catch (e) { from = []; }
+        block.getField("STATUS").setValue(STATUS_MARK[step.status] || "?");
+        block.setWarningText(step.status === "ok" ? null : (step.reason || STATUS_TEXT[step.status]));
+      }
+      const item = el("li", { "data-status": step.status, "data-index": String(step.index) },
+        el("span", { class: "action" }, actionText(step.action)), " ",
+        el("span", { class: "status" }, STATUS_TEXT[step.status] || step.status));
+      if (from.length) item.append(el("span", { class: "from" }, `from: ${from.map((w) => `"${w}"`).join(", ")}`));
+      if (step.reason) item.append(el("span", { class: "reason" }, step.reason));
+      if (step.implied && step.implied.length) {
+        item.append(el("span", { class: "implied" }, `implied: ${step.implied.map(actionText).join(" ")}`));
+        const button = el("button", { type: "button", class: "insert-implied" }, "Insert steps");
+        button.addEventListener("click", () => insertBefore(step.index, step.implied, "insert_implied"));
+        item.append(button);
+      }
+      list.append(item);
+    });
+  } finally {
+    Blockly.Events.enable();
+  }
+  if (!result.steps.length) list.append(el("li", { class: "muted" }, "no steps yet: drag actions from the palette"));
+  const loose = state.workspace.getAllBlocks(false).filter((b) => b.type !== HAT && b.getRootBlock().type !== HAT).length;
+  if (loose) list.append(el("li", { class: "muted loose" }, `${loose} block(s) not attached under "program" are left out`));
+  list.dataset.revision = String(revision);
+}
+
+// ---- pipeline result, removed actions ------------------------------------------------------------------
+
+function showRemoved(removed) {
+  const list = $("removed");
+  list.replaceChildren();
+  if (!removed.length) list.append(el("li", { class: "muted" }, "none"));
+  removed.forEach((r) => {
+    const item = el("li", {}, el("code", {}, r.text), " ", el("span", { class: "reason" }, r.reason));
+    if (r.action) {
+      const button = el("button", { type: "button", class: "restore" }, "Restore");
+      button.addEventListener("click", () => {
+        appendAction(r.action, "restore");
+        button.disabled = true;
+      });
+      item.append(button);
+    }
+    list.append(item);
+  });
+}
+
+function showProgram(p) {
+  state.programId = p.id || null;
+  state.command = p.command || "";
+  state.model = p.model || "";
+  state.proposed = p.proposed || p.actions || [];
+  state.removed = p.removed || [];
+  state.provenance = p.provenance || [];
+  state.edits = [];
+  $("command-shown").textContent = state.command || "(no command yet)";
+  $("program-name").value = p.name || state.command;
+  $("saved-note").textContent = p.id ? `saved as #${p.id}` : "not saved";
+  showRemoved(state.removed);
+  const sameAsProposed = JSON.stringify(p.actions) === JSON.stringify(state.proposed);
+  loadActions(p.actions || [], sameAsProposed ? state.provenance : []);
+}
+
+async function onTranslate(event) {
+  event.preventDefault();
+  const command = $("command").value;
+  showError("");
+  $("busy").hidden = false;
+  $("translate").disabled = true;
+  document.body.setAttribute("aria-busy", "true");
+  try {
+    const result = await api("POST", "/api/translate", { command });
+    showProgram({ ...result, proposed: result.actions, name: result.command });
+    $("raw").textContent = `entities: ${result.raw.entities || ""}\n\ntranslation:\n${result.raw.translation || ""}`;
+  } catch (err) {
+    showError(err.message);
+  } finally {
+    $("busy").hidden = true;
+    $("translate").disabled = false;
+    document.body.removeAttribute("aria-busy");
+  }
+}
+
+// ---- saving, opening, export --------------------------------------------------------------------
+
+async function onSave() {
+  showError("");
+  clearTimeout(state.checkTimer);
+  const actions = recordEdit();
+  const name = $("program-name").value || state.command || "untitled";
+  try {
+    let saved;
+    if (state.programId) {
+      saved = await api("PUT", `/api/programs/${state.programId}`, { name, actions, edits: state.edits });
+    } else {
+      saved = await api("POST", "/api/programs", {
+        name, command: state.command || name, proposed: state.proposed, actions, removed: state.removed,
+        provenance: state.provenance, model: state.model, edits: state.edits,
+      });
+    }
+    state.programId = saved.id;
+    state.edits = [];
+    $("saved-note").textContent = `saved as #${saved.id}`;
+    await refreshPrograms();
+  } catch (err) {
+    showError(`save failed: ${err.message}`);
+  }
+}
+
+async function refreshPrograms() {
+  const list = $("programs");
+  let programs;
+  try {
+    programs = await api("GET", "/api/programs");
+  } catch (err) {
+    showError(`cannot list programs: ${err.message}`);
+    return;
+  }
+  list.replaceChildren();
+  if (!programs.length) list.append(el("li", { class: "muted" }, "none yet"));
+  programs.forEach((p) => {
+    const open = el("button", { type: "button", class: "open", "data-id": String(p.id) }, p.name);
+    open.addEventListener("click", () => openProgram(p.id));
+    const del = el("button", { type: "button", class: "delete", title: "delete" }, "\u00d7");
+    del.addEventListener("click", () => deleteProgram(p.id));
+    list.append(el("li", { "data-id": String(p.id) }, open, " ",
+      el("small", { class: "muted" }, `#${p.id} \u00b7 ${p.steps} steps \u00b7 ${p.domain}`), " ", del));
+  });
+}
+
+async function openProgram(id) {
+  showError("");
+  try {
+    const p = await api("GET", `/api/programs/${id}`);
+    showProgram(p);
+    $("raw").textContent = "";
+  } catch (err) {
+    showError(err.message);
+  }
+}
+
+async function deleteProgram(id) {
+  try {
+    await api("DELETE", `/api/programs/${id}`);
+    if (state.programId === id) state.programId = null;
+    await refreshPrograms();
+  } catch (err) {
+    showError(err.message);
+  }
+}
+
+async function onExport(event) {
+  const format = event.currentTarget.dataset.format;
+  showError("");
+  try {
+    const text = await api("POST", "/api/export", {
+      format, actions: currentActions(), command: state.command, name: $("program-name").value,
+    });
+    const body = typeof text === "string" ? text : JSON.stringify(text, null, 2);
+    $("export-out").textContent = body;
+    const link = $("export-download");
+    if (link.href) URL.revokeObjectURL(link.href);
+    link.href = URL.createObjectURL(new Blob([body], { type: "text/plain" }));
+    link.download = `program.${format}`;
+    $("export-box").hidden = false;
+    $("export-box").open = true;
+  } catch (err) {
+    showError(`export failed: ${err.message}`);
+  }
+}
+
+function onNew() {
+  showProgram({ actions: [], proposed: [], command: "", name: "" });
+  $("raw").textContent = "";
+}
+
+// ---- start --------------------------------------------------------------------------------------
+
+async function start() {
+  if (typeof Blockly === "undefined") {
+    showError("the block library did not load: run bin/setup (npm ci in src/cas/web) and restart cas serve");
+    return;
+  }
+  try {
+    state.domain = await api("GET", "/api/domain");
+  } catch (err) {
+    showError(`cannot load the domain: ${err.message}`);
+    return;
+  }
+  $("domain-name").textContent = `domain: ${state.domain.name} \u00b7 model: ${state.domain.model}`;
+  defineBlocks(state.domain);
+  state.workspace = Blockly.inject("workspace", {
+    toolbox: { kind: "flyoutToolbox", contents: state.domain.actions.map((a) => ({ kind: "block", type: `cas_${a.name}` })) },
+    media: "/vendor/blockly/media/",
+    trashcan: true,
+    scrollbars: true,
+    sounds: false,
+    zoom: { controls: true, startScale: 0.9 },
+    move: { scrollbars: true, drag: true, wheel: true },
+  });
+  state.workspace.addChangeListener(onWorkspaceChange);
+  onNew();
+  $("command-form").addEventListener("submit", onTranslate);
+  $("save").addEventListener("click", onSave);
+  $("new").addEventListener("click", onNew);
+  document.querySelectorAll("button.export").forEach((b) => b.addEventListener("click", onExport));
+  await refreshPrograms();
+  document.body.dataset.ready = "true";
+}
+
+// Read-only hooks for the end-to-end test (block positions, the program as the page reads it).
+window.casEditor = {
+  get workspace() { return state.workspace; },
+  actions: () => currentActions(),
+  blockIds: () => programBlocks().map((b) => b.id),
+  state: () => ({ programId: state.programId, edits: state.edits.length, command: state.command }),
+};
+
+start();
