@@ -1,0 +1,183 @@
+"""A domain's PDDL semantics: the domain file (hand-written, data/<name>.pddl) plus a problem generated
+from the domain (objects = entities, init = `pddl.init` of the domain file plus a program's own facts),
+parsed with unified-planning.
+
+Why generated objects: the entity list lives in one place (the YAML domain); the PDDL file only says
+what actions do. `semantics(domain)` checks that the two agree (every PDDL action is a domain action with
+the same entity parameters; every entity type is a PDDL type) and raises DomainError where they do not.
+
+Facts are written `(pred a b)` or `pred a b` or as tuples `("pred", "a", "b")`; VirtualHome initial-state
+records (`{"is_off": ["computer", "1"]}`) are read through the `pddl.fact_map` of the domain (see
+`normalize_fact`).
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable
+
+from cas.domain.model import Domain
+from cas.errors import DomainError
+
+Fact = tuple[str, ...]  # ("item_at", "phone", "coffee_table")
+
+
+@dataclass
+class PddlSemantics:
+    """The parsed PDDL of one domain: the unified-planning problem and what maps it to the domain."""
+
+    domain: Domain
+    problem: Any  # unified_planning.model.Problem (initial state = the domain's default init)
+    init: frozenset[Fact]  # the domain's default initial facts (true atoms)
+    pddl_text: str
+    param_map: dict[str, list[int]] = field(default_factory=dict)  # action -> indices of entity args
+    predicates: dict[str, int] = field(default_factory=dict)  # predicate -> arity
+    fact_map: dict = field(default_factory=dict)
+
+    def has_action(self, name: str) -> bool:
+        return name in self.param_map
+
+
+_FACT_TOKEN = re.compile(r"[A-Za-z0-9_\-]+")
+
+
+def parse_fact(raw: Any) -> Fact:
+    """`(pred a b)`, `pred a b`, `pred(a, b)` or a sequence -> ("pred", "a", "b"), lower-cased."""
+    if isinstance(raw, str):
+        tokens = _FACT_TOKEN.findall(raw)
+    elif isinstance(raw, (list, tuple)):
+        tokens = [str(t) for t in raw]
+    else:
+        raise DomainError(f"cannot read a fact from {raw!r}")
+    if not tokens:
+        raise DomainError(f"empty fact {raw!r}")
+    return tuple(t.strip().lower().replace("-", "_").replace(" ", "_") for t in tokens)
+
+
+def _snake(name: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "_", str(name).strip().lower()).strip("_")
+
+
+def normalize_fact(raw: Any, fact_map: dict | None = None) -> list[Fact]:
+    """Facts one initial-state record stands for (none when the domain gives the record no meaning).
+
+    A VirtualHome record `{"is_off": ["COMPUTER", "1"]}` or `{"inside": [["x","1"],["y","1"]]}` becomes
+    `("is_off", "computer")` / `("inside", "x", "y")` (instance numbers dropped), then goes through
+    `fact_map` (`{is_off: null}` drops it, `{closed: "not is_open"}` negates... see docs/evaluation.md):
+    a value `pred` renames, a value null drops the record.
+    """
+    if isinstance(raw, dict) and len(raw) == 1:
+        (pred, value), = raw.items()
+        args: list[str] = []
+        if isinstance(value, (list, tuple)) and value and all(isinstance(v, (list, tuple)) for v in value):
+            args = [_snake(v[0]) for v in value if v]
+        elif isinstance(value, (list, tuple)) and value:
+            args = [_snake(value[0])]
+        elif isinstance(value, str):
+            args = [_snake(value)]
+        fact: Fact = (_snake(pred), *args)
+    else:
+        fact = parse_fact(raw)
+    if fact_map and fact[0] in fact_map:
+        target = fact_map[fact[0]]
+        if target is None:
+            return []
+        fact = (str(target), *fact[1:])
+    return [fact]
+
+
+def _problem_text(domain: Domain, init: Iterable[Fact], pddl_domain_name: str) -> str:
+    by_type: dict[str, list[str]] = {}
+    for ent in domain.entities.values():
+        by_type.setdefault(ent.type, []).append(ent.name)
+    objects = "\n    ".join(f"{' '.join(names)} - {t}" for t, names in by_type.items())
+    facts = "\n    ".join(f"({' '.join(f)})" for f in sorted(set(init)))
+    return (f"(define (problem {domain.name}-init) (:domain {pddl_domain_name})\n"
+            f"  (:objects\n    {objects})\n  (:init\n    {facts})\n  (:goal (and)))\n")
+
+
+def _domain_text(domain: Domain) -> tuple[str, Path | None]:
+    spec = domain.pddl or {}
+    if "text" in spec:
+        return str(spec["text"]), None
+    path = spec.get("domain_path")
+    if path is None and "domain" in spec:
+        path = Path(spec["domain"])
+        if domain.source is not None and not path.is_absolute():
+            path = domain.source.parent / path
+    if path is None:
+        raise DomainError(f"domain '{domain.name}' has no PDDL semantics: add `pddl: FILE.pddl` to its domain file")
+    path = Path(path)
+    if not path.exists():
+        raise DomainError(f"domain '{domain.name}': PDDL file {path} not found")
+    return path.read_text(encoding="utf-8"), path
+
+
+def semantics(domain: Domain) -> PddlSemantics:
+    """The parsed PDDL semantics of a domain (parsed once per Domain object)."""
+    cached = _CACHE.get(id(domain))
+    if cached is not None and cached.domain is domain:
+        return cached
+    sem = _build(domain)
+    _CACHE[id(domain)] = sem
+    return sem
+
+
+_CACHE: dict[int, PddlSemantics] = {}
+
+
+def _build(domain: Domain) -> PddlSemantics:
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import get_environment
+
+    # Entity and action names may coincide (`vacuum`), which UP forbids by default. The global
+    # environment it is: UP 1.3's reader builds forall-effect variables in the global one regardless.
+    env = get_environment()
+    env.error_used_name = False
+    env.credits_stream = None
+    text, path = _domain_text(domain)
+    spec = domain.pddl or {}
+    fact_map = dict(spec.get("fact_map") or {})
+    init: set[Fact] = set()
+    for raw in spec.get("init") or []:
+        init.update(normalize_fact(raw, None))
+    m = re.search(r"\(\s*domain\s+([A-Za-z0-9_\-]+)\s*\)", text)
+    if not m:
+        raise DomainError(f"{path or domain.name}: not a PDDL domain (no `(domain NAME)`)")
+    problem_text = _problem_text(domain, init, m.group(1))
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # "Name vacuum already defined": allowed above, on purpose
+            problem = PDDLReader(environment=env).parse_problem_string(text, problem_text)
+    except Exception as exc:  # unified-planning raises many kinds; all mean "this PDDL is wrong"
+        raise DomainError(f"{path or domain.name}: PDDL does not parse with the domain's entities: "
+                          f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from None
+    sem = PddlSemantics(domain=domain, problem=problem, init=frozenset(init), pddl_text=text, fact_map=fact_map)
+    for fluent in problem.fluents:
+        sem.predicates[fluent.name] = fluent.arity
+    for fact in init:
+        if fact[0] not in sem.predicates:
+            raise DomainError(f"{domain.name}: initial fact ({' '.join(fact)}) uses unknown predicate '{fact[0]}'")
+    for action in problem.actions:
+        schema = domain.actions.get(action.name)
+        if schema is None:
+            raise DomainError(f"{path}: PDDL action '{action.name}' is not an action of domain '{domain.name}'")
+        entity_idx = [i for i, p in enumerate(schema.params) if not p.is_text]
+        if len(action.parameters) > len(entity_idx):
+            raise DomainError(f"{path}: PDDL action '{action.name}' has {len(action.parameters)} parameters; "
+                              f"the domain action has {len(entity_idx)} entity parameter(s)")
+        sem.param_map[action.name] = entity_idx[: len(action.parameters)]
+    return sem
+
+
+def pddl_args(sem: PddlSemantics, action) -> tuple[str, ...] | None:
+    """The PDDL arguments of a domain action (text args dropped), or None when too few are given."""
+    idx = sem.param_map.get(action.name)
+    if idx is None:
+        return None
+    if any(i >= len(action.args) for i in idx):
+        return None
+    return tuple(action.args[i] for i in idx)

@@ -1,0 +1,93 @@
+"""The paper's human-likeness measures (section IV-B) for one (reference, candidate) pair.
+
+- plan difference `|A-B| + |B-A|` over the actions as sets (the paper, after Fox et al. 2006); the
+  multiset variant counts repeats (`[a, a]` vs `[a]` differ by 1 instead of 0);
+- Levenshtein distance over action sequences (an action = name plus arguments), via rapidfuzz;
+- length discrepancy `abs(len(A) - len(B))`;
+- final-state similarity `1 - |F_h - F_l| / |F_h - I|` with the states each program reaches when
+  simulated (cas.evaluate.state). `-` is read as plain set difference over the facts true in a state
+  (the paper's formula as written: facts the candidate adds beyond the reference are not penalised);
+  the symmetric variant reads both differences as symmetric differences, `1 - |F_h ^ F_l| / |F_h ^ I|`,
+  which penalises wrong additions too. Both are 0 for an empty candidate, 1 for one that reaches the
+  reference's state, and can go below 0. When the reference changes nothing (`|F_h - I| = 0`) the
+  similarity is 1 if the numerator is 0 as well, else 0. See docs/evaluation.md.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Sequence
+
+from rapidfuzz.distance import Levenshtein
+
+from cas.actions import Action
+from cas.domain.model import Domain
+
+
+def _key(action: Action) -> tuple:
+    return (action.name, *action.args)
+
+
+def plan_difference(a: Sequence[Action], b: Sequence[Action], multiset: bool = False) -> int:
+    """|A-B| + |B-A|: actions in one program but not the other, order ignored."""
+    if multiset:
+        ca, cb = Counter(map(_key, a)), Counter(map(_key, b))
+        return sum((ca - cb).values()) + sum((cb - ca).values())
+    sa, sb = set(map(_key, a)), set(map(_key, b))
+    return len(sa - sb) + len(sb - sa)
+
+
+def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
+    """Insertions, deletions and substitutions (of whole actions) turning one program into the other."""
+    return int(Levenshtein.distance([_key(x) for x in a], [_key(x) for x in b]))
+
+
+def length_discrepancy(a: Sequence[Action], b: Sequence[Action]) -> int:
+    return abs(len(a) - len(b))
+
+
+def state_similarity(initial: frozenset, reference: frozenset, candidate: frozenset,
+                     symmetric: bool = False) -> float:
+    """`1 - |F_h - F_l| / |F_h - I|` (or with symmetric differences)."""
+    if symmetric:
+        num, den = len(reference ^ candidate), len(reference ^ initial)
+    else:
+        num, den = len(reference - candidate), len(reference - initial)
+    if den == 0:
+        return 1.0 if num == 0 else 0.0
+    return 1.0 - num / den
+
+
+def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[Action], initial_state=()) -> dict:
+    """Every measure for one pair, with what the simulation filled in and skipped in each program."""
+    from cas.evaluate.state import simulate
+
+    reference, candidate = list(reference), list(candidate)
+    ref = simulate(domain, reference, initial_state)
+    cand = simulate(domain, candidate, initial_state)
+    initial = ref.initial
+    tag = lambda items, which: [{**item, "program": which} for item in items]  # noqa: E731
+    return {
+        "plan_difference": plan_difference(reference, candidate),
+        "plan_difference_multiset": plan_difference(reference, candidate, multiset=True),
+        "levenshtein": levenshtein(reference, candidate),
+        "length_discrepancy": length_discrepancy(reference, candidate),
+        "final_state_similarity": state_similarity(initial, ref.final, cand.final),
+        "final_state_similarity_symmetric": state_similarity(initial, ref.final, cand.final, symmetric=True),
+        "filled_in": tag(ref.filled_in, "reference") + tag(cand.filled_in, "candidate"),
+        "skipped": tag(ref.skipped, "reference") + tag(cand.skipped, "candidate"),
+        "reference_changes": _changes(initial, ref.final),
+        "candidate_changes": _changes(initial, cand.final),
+    }
+
+
+def _changes(initial: frozenset, final: frozenset) -> dict:
+    fmt = lambda facts: sorted(f"({' '.join(f)})" for f in facts)  # noqa: E731
+    return {"added": fmt(final - initial), "removed": fmt(initial - final)}
+
+
+MEASURES = ("plan_difference", "levenshtein", "length_discrepancy", "final_state_similarity",
+            "final_state_similarity_symmetric", "plan_difference_multiset")
+LOWER_IS_BETTER = {"plan_difference": True, "plan_difference_multiset": True, "levenshtein": True,
+                   "length_discrepancy": True, "final_state_similarity": False,
+                   "final_state_similarity_symmetric": False}

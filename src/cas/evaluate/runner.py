@@ -1,0 +1,283 @@
+"""Batch evaluation: every command of every item through every model, scored and stored as it finishes.
+
+A run is named; its rows live in SQLite (cas.evaluate.store). Starting a run that exists resumes it: the
+(item, model, command) triples already stored are skipped, so a run killed by SIGINT or SIGKILL finishes
+on restart with nothing lost or duplicated. A failure on one item (a malformed model answer, an unknown
+action, an empty reference, a planner that gives up, an unreachable server) becomes that row's recorded
+error; the run goes on. Rows that failed in the backend are retried on resume.
+
+Concurrency: up to `concurrency` jobs in threads. Local engines (llama.cpp, transformers) run one call at
+a time behind a per-model lock; HTTP backends (openai, anthropic) use the threads, which is how a vLLM
+cluster serves thousands of items.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import threading
+import time
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Callable
+
+from cas.actions import format_sequence
+from cas.errors import BackendError, BadInputError, CasError, DatasetError
+from cas.evaluate.anchors import is_anchor, make_anchor
+from cas.evaluate.store import MEASURE_COLUMNS, RunStore
+
+HTTP_BACKENDS = ("openai", "anthropic")
+
+
+@dataclass
+class EvalConfig:
+    dataset: str
+    models: list[str]
+    split: str | None = None
+    limit: int | None = None
+    run: str | None = None
+    concurrency: int = 1
+    mode: str = "pretrained"
+    db_path: str | None = None
+    command_line: str | None = None
+
+
+@dataclass
+class RunSummary:
+    run: str
+    total: int
+    done_before: int
+    added: int
+    errors: int
+    seconds: float
+    per_model: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return self.__dict__.copy()
+
+
+def code_version() -> str:
+    """`git describe` of the source tree, else the package version."""
+    import cas
+
+    here = Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(["git", "describe", "--always", "--dirty", "--tags"], cwd=here, capture_output=True,
+                             text=True, timeout=5)
+        if out.returncode == 0 and out.stdout.strip():
+            return out.stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return f"cas {getattr(cas, '__version__', 'unknown')}"
+
+
+def load_items(dataset: str, split: str | None = None, limit: int | None = None) -> list:
+    """Items of a registered dataset, or of a JSONL file of `DatasetItem.to_dict` records."""
+    from cas.datasets.base import DatasetItem
+
+    path = Path(dataset)
+    if dataset.endswith(".jsonl") and path.exists():
+        if split:
+            raise DatasetError("a JSONL dataset file has no splits")
+        items = []
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            if line.strip():
+                try:
+                    items.append(DatasetItem.from_dict(json.loads(line)))
+                except json.JSONDecodeError as exc:
+                    raise DatasetError(f"{path}:{n}: not JSON: {exc}") from None
+        return items[:limit] if limit is not None else items
+    from cas.datasets.registry import load_dataset
+
+    return load_dataset(dataset, split=split, limit=limit)
+
+
+def default_run_name(cfg: EvalConfig) -> str:
+    models = "+".join(m.replace(":", "-").replace("/", "_") for m in cfg.models)
+    parts = [cfg.dataset.replace("/", "_").replace(":", "-"), cfg.split or "all", f"n{cfg.limit}" if cfg.limit else "", models]
+    return "_".join(p for p in parts if p)[:180]
+
+
+class _Model:
+    """One model spec, ready to answer (a pipeline per domain, or an anchor)."""
+
+    def __init__(self, spec: str, cfg: EvalConfig, items: list):
+        self.spec = spec
+        self.cfg = cfg
+        self.anchor = make_anchor(spec, cfg.dataset, cfg.split, items) if is_anchor(spec) else None
+        self.llm = None
+        self.lock: threading.Lock | None = None
+        self._pipelines: dict[str, object] = {}
+        if self.anchor is None:
+            from cas.llm.registry import get_llm
+
+            self.llm = get_llm(spec, db_path=cfg.db_path)
+            if self.llm.backend not in HTTP_BACKENDS:
+                self.lock = threading.Lock()
+
+    def describe(self) -> dict:
+        if self.anchor is not None:
+            return {"spec": self.spec, "backend": "anchor"}
+        try:
+            return self.llm.describe()
+        except CasError as exc:
+            return {"spec": self.spec, "error": str(exc)}
+
+    def pipeline(self, domain):
+        from cas.pipeline.pipeline import Pipeline, PipelineConfig
+
+        p = self._pipelines.get(domain.name)
+        if p is None:
+            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, PipelineConfig(mode=self.cfg.mode))
+        return p
+
+    def answer(self, item, command: str, domain) -> tuple[list, dict, dict]:
+        """(actions, raw responses, details) for one command."""
+        if self.anchor is not None:
+            res = self.anchor.predict(item, command)
+            if res.error:
+                raise _ItemError(res.error, "anchor")
+            return res.actions, res.raw, {}
+        if self.lock is not None:
+            with self.lock:
+                result = self.pipeline(domain).translate(command)
+        else:
+            result = self.pipeline(domain).translate(command)
+        details = {"removed": [r.to_dict() for r in result.removed], "entities": result.entities,
+                   "timings": result.timings, "cached": result.cached}
+        return result.actions, result.raw, details
+
+
+class _ItemError(Exception):
+    def __init__(self, message: str, kind: str):
+        super().__init__(message)
+        self.kind = kind
+
+
+def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
+    """One stored row: the model's answer, scored against the reference, or the recorded reason why not."""
+    from cas.domain.load import load_domain
+    from cas.evaluate.metrics import score_pair
+
+    start = time.perf_counter()
+    row = {"item_id": item.id, "title": item.title, "model": model.spec, "command_index": index,
+           "command": command, "domain": item.domain, "reference": format_sequence(list(item.reference)),
+           "actions": "", "raw": {}, "details": {}, "error": None, "error_kind": None}
+    try:
+        domain = load_domain(item.domain)
+        actions, raw, details = model.answer(item, command, domain)
+        row.update(actions=format_sequence(actions), raw=raw, details=details)
+        if not item.reference:
+            raise _ItemError("empty reference: no measure is defined", "data")
+        scores = score_pair(domain, item.reference, actions, item.initial_state)
+        row.update({m: scores[m] for m in MEASURE_COLUMNS})
+        details.update(filled_in=scores["filled_in"], skipped=scores["skipped"],
+                       reference_changes=scores["reference_changes"], candidate_changes=scores["candidate_changes"])
+    except _ItemError as exc:
+        row.update(error=str(exc), error_kind=exc.kind)
+    except BackendError as exc:
+        row.update(error=str(exc), error_kind="backend")
+    except CasError as exc:
+        row.update(error=str(exc), error_kind="input")
+    except Exception as exc:  # noqa: BLE001 - one bad item must be a recorded row, never a crashed run
+        row.update(error=f"{type(exc).__name__}: {exc}", error_kind="internal")
+    row["seconds"] = time.perf_counter() - start
+    return row
+
+
+def run_evaluation(cfg: EvalConfig, progress: bool = True,
+                   on_row: Callable[[dict], None] | None = None) -> RunSummary:
+    """Run (or resume) an evaluation; every finished row is committed before the next is counted."""
+    if not cfg.models:
+        raise BadInputError("give at least one --model")
+    if cfg.concurrency < 1:
+        raise BadInputError("--concurrency must be 1 or more")
+    store = RunStore(cfg.db_path)
+    name = cfg.run or default_run_name(cfg)
+    run = store.get_run(name)
+    if run is not None:
+        stored = (run.dataset, run.split, run.limit, run.mode, json.loads(run.models))
+        if stored != (cfg.dataset, cfg.split, cfg.limit, cfg.mode, list(cfg.models)):
+            raise BadInputError(f"run '{name}' exists with other settings (dataset {run.dataset}, split {run.split}, "
+                                f"limit {run.limit}, mode {run.mode}, models {', '.join(json.loads(run.models))}); "
+                                "give another --run name")
+    items = load_items(cfg.dataset, cfg.split, cfg.limit)
+    models = [_Model(spec, cfg, items) for spec in cfg.models]
+    info = {"command": cfg.command_line, "code_version": code_version(), "models": [m.describe() for m in models],
+            "dataset": cfg.dataset, "split": cfg.split, "limit": cfg.limit, "items": len(items), "mode": cfg.mode,
+            "started": datetime.now(timezone.utc).isoformat()}
+    if run is None:
+        run = store.create_run(name, cfg.dataset, cfg.split, cfg.limit, cfg.mode, list(cfg.models), info)
+    else:
+        previous = json.loads(run.info or "{}")
+        info["resumed_from"] = previous.get("resumed_from", []) + [previous.get("started")]
+        store.update_info(run.id, {**previous, **info, "command": previous.get("command") or cfg.command_line})
+    store.drop_retryable(run.id)
+    done = store.done_keys(run.id)
+    jobs = [(m, item, i, cmd) for item in items for m in models for i, cmd in enumerate(item.commands)]
+    total = len(jobs)
+    todo = [j for j in jobs if (j[1].id, j[0].spec, j[2]) not in done]
+    start = time.perf_counter()
+    added = errors = 0
+    bar = _progress(progress, total, total - len(todo))
+    try:
+        with ThreadPoolExecutor(max_workers=cfg.concurrency) as pool:
+            pending = set()
+            queue = iter(todo)
+            for job in queue:
+                pending.add(pool.submit(evaluate_one, *job))
+                if len(pending) >= cfg.concurrency * 2:
+                    break
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    row = fut.result()
+                    if store.add_result(run.id, row):
+                        added += 1
+                        errors += row["error"] is not None
+                    if on_row:
+                        on_row(row)
+                    bar.advance()
+                    nxt = next(queue, None)
+                    if nxt is not None:
+                        pending.add(pool.submit(evaluate_one, *nxt))
+    finally:
+        bar.close()
+    summary = RunSummary(run=name, total=total, done_before=total - len(todo), added=added, errors=errors,
+                         seconds=round(time.perf_counter() - start, 2))
+    from cas.evaluate.stats import model_means
+
+    summary.per_model = model_means(store.results(run.id))
+    return summary
+
+
+class _progress:
+    """A rich progress bar with rate and ETA (a no-op when disabled)."""
+
+    def __init__(self, enabled: bool, total: int, completed: int):
+        self.p = None
+        if not enabled:
+            return
+        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
+                                   TimeRemainingColumn)
+
+        self.p = Progress(TextColumn("evaluate"), BarColumn(), MofNCompleteColumn(),
+                          TextColumn("{task.fields[rate]}"), TimeElapsedColumn(), TextColumn("ETA"),
+                          TimeRemainingColumn(), transient=False)
+        self.p.start()
+        self.task = self.p.add_task("evaluate", total=total, completed=completed, rate="")
+        self.t0 = time.perf_counter()
+        self.n = 0
+
+    def advance(self) -> None:
+        if self.p is None:
+            return
+        self.n += 1
+        rate = self.n / max(time.perf_counter() - self.t0, 1e-9)
+        self.p.update(self.task, advance=1, rate=f"{rate:.2f}/s")
+
+    def close(self) -> None:
+        if self.p is not None:
+            self.p.stop()

@@ -1,0 +1,273 @@
+"""The state a program reaches: simulate it from the initial state, filling in and skipping.
+
+For each action in turn: if it is applicable, apply it; if not, plan to its precondition and insert that
+plan before it ("filled in", the implied steps an end-user program leaves out); if it cannot happen at
+all (unknown action or entity, types that do not fit, a precondition no plan reaches: `grab(car)`),
+skip it and record why. The editor calls `check_program` after every edit; the evaluation calls
+`simulate` for both programs of every pair. Both reuse one grounded problem per domain and a plan cache
+keyed by (state, action), so the planner runs once per distinct situation.
+
+Planner: in-process A* over the grounded problem (default, `planner="search"`), or Fast Downward through
+up-fast-downward (`planner="fast-downward"`, a process per plan; bench/bench_state.py compares both).
+"""
+
+from __future__ import annotations
+
+import threading
+import warnings
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Sequence
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.domain.pddl import Fact, PddlSemantics, normalize_fact, pddl_args, semantics
+from cas.errors import BadInputError, DomainError
+from cas.evaluate.grounding import GroundedProblem, PlanCache, SearchResult
+
+PLANNERS = ("search", "fast-downward")
+
+
+@dataclass
+class StepCheck:
+    """The verdict on one action of a program."""
+
+    index: int
+    action: Action
+    status: str  # "ok" | "needs_steps" | "impossible"
+    implied: list[Action] = field(default_factory=list)  # steps a planner inserts before it (needs_steps)
+    reason: str | None = None
+
+    def to_dict(self) -> dict:
+        return {"index": self.index, "action": str(self.action), "status": self.status,
+                "implied": [str(a) for a in self.implied], "reason": self.reason}
+
+
+@dataclass
+class SimulationResult:
+    initial: frozenset[Fact]  # dynamic facts true at the start
+    final: frozenset[Fact]  # dynamic facts true at the end
+    steps: list[StepCheck]
+    executed: list[Action]  # the program as run: filled-in steps included, skipped ones left out
+    ignored_facts: list[str] = field(default_factory=list)  # initial-state records the domain cannot read
+
+    @property
+    def filled_in(self) -> list[dict]:
+        return [{"index": s.index, "before": str(s.action), "actions": [str(a) for a in s.implied],
+                 "reason": s.reason} for s in self.steps if s.status == "needs_steps"]
+
+    @property
+    def skipped(self) -> list[dict]:
+        return [{"index": s.index, "action": str(s.action), "reason": s.reason}
+                for s in self.steps if s.status == "impossible"]
+
+
+class Simulator:
+    """One domain's grounded problem(s) and plan cache; build once, use for many programs."""
+
+    def __init__(self, domain: Domain, planner: str = "search", cache: bool = True, max_expansions: int = 5000):
+        if planner not in PLANNERS:
+            raise BadInputError(f"unknown planner '{planner}': use {' or '.join(PLANNERS)}")
+        self.domain = domain
+        self.sem: PddlSemantics = semantics(domain)
+        self.planner = planner
+        self.use_cache = cache
+        self.max_expansions = max_expansions
+        self._grounded: dict[frozenset, GroundedProblem] = {}
+        self._caches: dict[frozenset, PlanCache] = {}
+        self._lock = threading.RLock()
+        self.dynamic = {eff.fluent.fluent().name for a in self.sem.problem.actions for eff in a.effects}
+
+    # --- initial state -------------------------------------------------------------------
+    def initial_facts(self, initial_state: Iterable[Any] = ()) -> tuple[frozenset[Fact], list[str]]:
+        """The domain's default facts plus a program's own, and the records that could not be used."""
+        facts = set(self.sem.init)
+        ignored: list[str] = []
+        for raw in initial_state or ():
+            try:
+                found = normalize_fact(raw, self.sem.fact_map)
+            except DomainError as exc:
+                ignored.append(str(exc))
+                continue
+            for fact in found:
+                why = self._fact_problem(fact)
+                if why:
+                    ignored.append(f"({' '.join(fact)}): {why}")
+                else:
+                    facts.add(fact)
+        return frozenset(facts), ignored
+
+    def _fact_problem(self, fact: Fact) -> str | None:
+        arity = self.sem.predicates.get(fact[0])
+        if arity is None:
+            return f"no predicate '{fact[0]}' in the domain's PDDL"
+        if arity != len(fact) - 1:
+            return f"'{fact[0]}' takes {arity} argument(s)"
+        for arg in fact[1:]:
+            if arg not in self.domain.entities:
+                return f"unknown entity '{arg}'"
+        return None
+
+    def grounded(self, facts: frozenset[Fact]) -> GroundedProblem:
+        """The grounded problem for these static facts (grounded once, then reused)."""
+        key = frozenset(f for f in facts if f[0] not in self.dynamic)
+        with self._lock:
+            g = self._grounded.get(key)
+            if g is None:
+                g = self._grounded[key] = GroundedProblem(self.sem, key)
+                self._caches[key] = PlanCache()
+            return g
+
+    # --- one program ---------------------------------------------------------------------
+    def simulate(self, actions: Sequence[Action], initial_state: Iterable[Any] = ()) -> SimulationResult:
+        facts, ignored = self.initial_facts(initial_state)
+        g = self.grounded(facts)
+        cache = self._caches[frozenset(f for f in facts if f[0] not in self.dynamic)]
+        s = g.state_of(facts)
+        s_init = s
+        steps: list[StepCheck] = []
+        executed: list[Action] = []
+        for index, action in enumerate(actions):
+            check, s, run = self._step(g, cache, index, action, s)
+            steps.append(check)
+            executed.extend(run)
+        return SimulationResult(initial=g.facts_of(s_init), final=g.facts_of(s), steps=steps,
+                                executed=executed, ignored_facts=ignored)
+
+    def _step(self, g: GroundedProblem, cache: PlanCache, index: int, action: Action, s: int):
+        problem = self.domain.check(action)
+        if problem:
+            return StepCheck(index, action, "impossible", reason=problem), s, []
+        if not self.sem.has_action(action.name):
+            return StepCheck(index, action, "ok", reason="no PDDL semantics: changes nothing"), s, [action]
+        args = pddl_args(self.sem, action)
+        if args is None:
+            return StepCheck(index, action, "impossible", reason=f"{action.name} needs more arguments"), s, []
+        i = g.index.get((action.name, args))
+        if i is None:
+            return (StepCheck(index, action, "impossible",
+                              reason=f"the arguments do not fit {action.name}'s PDDL parameters"), s, [])
+        ga = g.actions[i]
+        if not ga.pre:
+            missing = g.static_failures(i)
+            why = f"can never happen: {', '.join(missing)} is false" if missing else "its precondition can never hold"
+            return StepCheck(index, action, "impossible", reason=why), s, []
+        if g.applicable(i, s):
+            return StepCheck(index, action, "ok"), g.apply(i, s), [action]
+        result = self._plan(g, cache, i, s)
+        if result.plan is None:
+            needs = ", ".join(g.unmet(ga.pre, s))
+            return StepCheck(index, action, "impossible", reason=f"{result.reason} (needs {needs})"), s, []
+        t = s
+        for j in result.plan:
+            t = g.apply(j, t)
+        needed = _achieved(g, ga.pre, s, t)
+        implied = [self._to_action(g, j) for j in result.plan]
+        check = StepCheck(index, action, "needs_steps", implied, reason=f"needs {', '.join(needed)}")
+        return check, g.apply(i, t), implied + [action]
+
+    def _plan(self, g: GroundedProblem, cache: PlanCache, i: int, s: int) -> SearchResult:
+        key = (s, i)
+        if self.use_cache:
+            with self._lock:
+                hit = cache.get(key)
+            if hit is not None:
+                return hit
+        goal = g.actions[i].pre
+        if self.planner == "search":
+            result = g.search(goal, s, self.max_expansions)
+        else:
+            result = fast_downward_plan(self.sem, g, goal, s)
+        if self.use_cache:
+            with self._lock:
+                cache.plans[key] = result
+        return result
+
+    def _to_action(self, g: GroundedProblem, j: int) -> Action:
+        """A ground PDDL action as a domain action (free-text parameters get a placeholder)."""
+        ga = g.actions[j]
+        schema = self.domain.actions[ga.name]
+        idx = self.sem.param_map[ga.name]
+        args: list[str] = []
+        pddl_values = dict(zip(idx, ga.args))
+        for k, param in enumerate(schema.params):
+            if k in pddl_values:
+                args.append(pddl_values[k])
+            elif param.is_text:
+                args.append("...")
+            elif not param.optional:
+                args.append("?")
+        return Action(ga.name, tuple(args))
+
+    def cache_stats(self) -> dict:
+        hits = sum(c.hits for c in self._caches.values())
+        misses = sum(c.misses for c in self._caches.values())
+        return {"hits": hits, "misses": misses, "plans": sum(len(c.plans) for c in self._caches.values())}
+
+
+def _achieved(g: GroundedProblem, pre, s: int, t: int) -> list[str]:
+    """The literals of the clause the plan satisfied that were not true before it."""
+    for pos, neg in pre:
+        if t & pos == pos and not t & neg:
+            return g.describe(pos & ~s, neg & s)
+    return g.unmet(pre, s)
+
+
+def fast_downward_plan(sem: PddlSemantics, g: GroundedProblem, goal, s: int) -> SearchResult:
+    """Plan with Fast Downward (optimal configuration) on the problem with `s` as its initial state."""
+    from unified_planning.engines import PlanGenerationResultStatus
+    from unified_planning.shortcuts import OneshotPlanner
+
+    problem = sem.problem.clone()
+    em = problem.environment.expression_manager
+    acting = [a for a in problem.actions if a.effects]  # FD's parser rejects an action without effects
+    problem.clear_actions()
+    problem.add_actions(acting)
+
+    def atom(i):
+        fact = g.atoms[i]
+        return problem.fluent(fact[0])(*[problem.object(a) for a in fact[1:]])
+
+    for i in range(len(g.atoms)):
+        problem.set_initial_value(atom(i), bool(s >> i & 1))
+    clauses = []
+    for pos, neg in goal:
+        lits = [atom(i) for i in range(len(g.atoms)) if pos >> i & 1]
+        lits += [em.Not(atom(i)) for i in range(len(g.atoms)) if neg >> i & 1]
+        clauses.append(em.And(*lits) if lits else em.TRUE())
+    problem.clear_goals()
+    problem.add_goal(em.Or(*clauses) if clauses else em.FALSE())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with OneshotPlanner(name="fast-downward-opt") as planner:
+            result = planner.solve(problem, output_stream=None)
+    if result.status not in (PlanGenerationResultStatus.SOLVED_SATISFICING, PlanGenerationResultStatus.SOLVED_OPTIMALLY):
+        return SearchResult(None, f"Fast Downward: {result.status.name.lower()}")
+    plan = []
+    for ai in result.plan.actions:
+        key = (ai.action.name, tuple(p.object().name for p in ai.actual_parameters))
+        plan.append(g.index[key])
+    return SearchResult(tuple(plan))
+
+
+# --- the library entry points ----------------------------------------------------------------
+_simulators: dict[tuple[int, str], Simulator] = {}
+_sim_lock = threading.Lock()
+
+
+def simulator_for(domain: Domain, planner: str = "search") -> Simulator:
+    """The process-wide simulator of a domain (grounded once, cache shared by every caller)."""
+    with _sim_lock:
+        sim = _simulators.get((id(domain), planner))
+        if sim is None or sim.domain is not domain:
+            sim = _simulators[(id(domain), planner)] = Simulator(domain, planner)
+        return sim
+
+
+def simulate(domain: Domain, actions: Sequence[Action], initial_state=()) -> SimulationResult:
+    """Run a program from the initial state, filling in implied steps and skipping impossible ones."""
+    return simulator_for(domain).simulate(list(actions), initial_state)
+
+
+def check_program(domain: Domain, actions: Sequence[Action], initial_state=()) -> list[StepCheck]:
+    """One verdict per action: ok, needs_steps (with the implied steps) or impossible (with why)."""
+    return simulate(domain, actions, initial_state).steps

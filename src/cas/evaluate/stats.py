@@ -1,0 +1,147 @@
+"""The paper's statistics (section V) over per-item scores.
+
+Per item, a measure is the mean over its commands (the paper averages its three summaries). Across
+models: a Friedman test per measure (items every model has a score for), then pairwise Wilcoxon
+signed-rank tests with the Bonferroni correction (p times the number of pairs, capped at 1, as the paper's
+footnote says); final-state similarity also gets a one-sample Wilcoxon test against 0 per model.
+Wilcoxon uses `zero_method="wilcox"` (zero differences dropped), scikit-posthocs' default; the tests
+check these numbers against scikit-posthocs.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from itertools import combinations
+
+import numpy as np
+from scipy import stats as sps
+
+from cas.evaluate.metrics import LOWER_IS_BETTER
+from cas.evaluate.store import MEASURE_COLUMNS
+
+REPORTED = ("plan_difference", "levenshtein", "final_state_similarity", "length_discrepancy")
+
+
+def marker(p: float | None) -> str:
+    """The paper's significance marks: ** p<0.01, * p<0.05, † p<0.1."""
+    if p is None or (isinstance(p, float) and math.isnan(p)):
+        return ""
+    return "**" if p < 0.01 else "*" if p < 0.05 else "†" if p < 0.1 else ""
+
+
+def per_item(rows: list[dict]) -> dict[str, dict[str, dict[str, float]]]:
+    """model -> item -> measure -> mean over the item's commands (rows with errors count only where scored)."""
+    acc: dict[str, dict[str, dict[str, list[float]]]] = {}
+    for row in rows:
+        for m in MEASURE_COLUMNS:
+            v = row.get(m)
+            if v is None:
+                continue
+            acc.setdefault(row["model"], {}).setdefault(row["item_id"], {}).setdefault(m, []).append(float(v))
+    return {model: {item: {m: float(np.mean(vs)) for m, vs in ms.items()} for item, ms in items.items()}
+            for model, items in acc.items()}
+
+
+def model_means(rows: list[dict]) -> dict[str, dict]:
+    """Per model: items scored, rows with errors, and the mean of each measure over items."""
+    table = per_item(rows)
+    errors: dict[str, int] = {}
+    for row in rows:
+        if row.get("error"):
+            errors[row["model"]] = errors.get(row["model"], 0) + 1
+    out = {}
+    for model in dict.fromkeys([r["model"] for r in rows]):
+        items = table.get(model, {})
+        entry = {"items": len(items), "errors": errors.get(model, 0)}
+        for m in MEASURE_COLUMNS:
+            vals = [v[m] for v in items.values() if m in v]
+            entry[m] = round(float(np.mean(vals)), 4) if vals else None
+        out[model] = entry
+    return out
+
+
+def describe(values: list[float]) -> dict:
+    if not values:
+        return {"n": 0, "mean": None, "median": None, "q1": None, "q3": None}
+    a = np.asarray(values, dtype=float)
+    q1, med, q3 = np.percentile(a, [25, 50, 75])
+    return {"n": int(a.size), "mean": float(a.mean()), "median": float(med), "q1": float(q1), "q3": float(q3)}
+
+
+def summary_table(table: dict, models: list[str], measures=REPORTED) -> dict[str, dict[str, dict]]:
+    """measure -> model -> {n, mean, median, q1, q3}."""
+    return {m: {model: describe([v[m] for v in table.get(model, {}).values() if m in v]) for model in models}
+            for m in measures}
+
+
+def paired(table: dict, models: list[str], measure: str) -> tuple[list[str], np.ndarray]:
+    """Items every model has a score for, and the (items x models) matrix of scores."""
+    common = None
+    for model in models:
+        keys = {k for k, v in table.get(model, {}).items() if measure in v}
+        common = keys if common is None else common & keys
+    items = sorted(common or ())
+    data = np.array([[table[model][i][measure] for model in models] for i in items], dtype=float)
+    return items, data.reshape(len(items), len(models))
+
+
+def _wilcoxon(x: np.ndarray, y: np.ndarray | None = None) -> tuple[float | None, float]:
+    d = x if y is None else x - y
+    if d.size == 0:
+        return None, float("nan")
+    if np.all(d == 0):
+        return 0.0, 1.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = sps.wilcoxon(d, zero_method="wilcox")
+    return float(res.statistic), float(res.pvalue)
+
+
+def friedman(data: np.ndarray) -> dict:
+    """Friedman chi-square across the model columns (needs 3+ models and 2+ items)."""
+    n, k = data.shape
+    if k < 3 or n < 2:
+        return {"chi2": None, "df": k - 1, "p": None, "n": n, "note": "needs 3+ models and 2+ items"}
+    if np.all(data == data[:, :1]):
+        return {"chi2": 0.0, "df": k - 1, "p": 1.0, "n": n, "note": "all models tie on every item"}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = sps.friedmanchisquare(*[data[:, j] for j in range(k)])
+    return {"chi2": float(res.statistic), "df": k - 1, "p": float(res.pvalue), "n": n}
+
+
+def pairwise(data: np.ndarray, models: list[str]) -> list[dict]:
+    """Wilcoxon signed-rank per pair of models, Bonferroni-corrected (p x pairs, capped at 1)."""
+    pairs = list(combinations(range(len(models)), 2))
+    out = []
+    for a, b in pairs:
+        stat, p = _wilcoxon(data[:, a], data[:, b])
+        p_adj = None if math.isnan(p) else min(1.0, p * len(pairs))
+        out.append({"a": models[a], "b": models[b], "n": int(data.shape[0]), "statistic": stat, "p": p,
+                    "p_bonferroni": p_adj, "marker": marker(p_adj),
+                    "mean_difference": float(np.mean(data[:, a] - data[:, b])) if data.size else None})
+    return out
+
+
+def one_sample(values: list[float]) -> dict:
+    """One-sample Wilcoxon against 0 (does the program make any progress towards the reference state?)."""
+    stat, p = _wilcoxon(np.asarray(values, dtype=float))
+    return {"n": len(values), "statistic": stat, "p": None if math.isnan(p) else p,
+            "marker": marker(None if math.isnan(p) else p)}
+
+
+def analyse(rows: list[dict], models: list[str] | None = None, measures=REPORTED) -> dict:
+    """Everything the report shows: descriptive tables, Friedman, post-hoc pairs, one-sample tests."""
+    table = per_item(rows)
+    models = models or list(dict.fromkeys(r["model"] for r in rows))
+    result = {"models": models, "summary": summary_table(table, models, measures), "tests": {}, "one_sample": {}}
+    for m in measures:
+        items, data = paired(table, models, m)
+        result["tests"][m] = {"items": len(items), "friedman": friedman(data),
+                              "pairwise": pairwise(data, models) if len(models) > 1 and len(items) else [],
+                              "lower_is_better": LOWER_IS_BETTER.get(m, True)}
+    for fss in ("final_state_similarity", "final_state_similarity_symmetric"):
+        result["one_sample"][fss] = {
+            model: one_sample([v[fss] for v in table.get(model, {}).values() if fss in v]) for model in models}
+    return result
