@@ -117,8 +117,10 @@ def _effect_ir(eff) -> tuple:
 class GroundedProblem:
     """All ground actions of a domain for one set of static facts; reused across programs."""
 
-    def __init__(self, sem: PddlSemantics, static_facts: frozenset[Fact] | None = None):
+    def __init__(self, sem: PddlSemantics, static_facts: frozenset[Fact] | None = None,
+                 scope: frozenset[str] | None = None):
         self.sem = sem
+        self.scope = scope  # ground over these objects only (large domains: what a program mentions)
         problem = sem.problem
         self.dynamic: set[str] = set()
         for action in problem.actions:
@@ -176,7 +178,8 @@ class GroundedProblem:
     def objects(self, type_) -> list[str]:
         key = type_.name
         if key not in self._objects:
-            self._objects[key] = [o.name for o in self.sem.problem.objects(type_)]
+            self._objects[key] = [o.name for o in self.sem.problem.objects(type_)
+                                  if self.scope is None or o.name in self.scope]
         return self._objects[key]
 
     def _ground(self, problem) -> None:

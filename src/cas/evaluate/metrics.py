@@ -10,7 +10,7 @@
   the symmetric variant reads both differences as symmetric differences, `1 - |F_h ^ F_l| / |F_h ^ I|`,
   which penalises wrong additions too. Both are 0 for an empty candidate, 1 for one that reaches the
   reference's state, and can go below 0. When the reference changes nothing (`|F_h - I| = 0`) the
-  similarity is 1 if the numerator is 0 as well, else 0. See docs/evaluation.md.
+  similarity is undefined: None, and the statistics leave that item out. See docs/evaluation.md.
 """
 
 from __future__ import annotations
@@ -47,14 +47,14 @@ def length_discrepancy(a: Sequence[Action], b: Sequence[Action]) -> int:
 
 
 def state_similarity(initial: frozenset, reference: frozenset, candidate: frozenset,
-                     symmetric: bool = False) -> float:
+                     symmetric: bool = False) -> float | None:
     """`1 - |F_h - F_l| / |F_h - I|` (or with symmetric differences)."""
     if symmetric:
         num, den = len(reference ^ candidate), len(reference ^ initial)
     else:
         num, den = len(reference - candidate), len(reference - initial)
     if den == 0:
-        return 1.0 if num == 0 else 0.0
+        return None
     return 1.0 - num / den
 
 
@@ -63,8 +63,9 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     from cas.evaluate.state import simulate
 
     reference, candidate = list(reference), list(candidate)
-    ref = simulate(domain, reference, initial_state)
-    cand = simulate(domain, candidate, initial_state)
+    mentioned = {a for act in reference + candidate for a in act.args}
+    ref = simulate(domain, reference, initial_state, mentioned)
+    cand = simulate(domain, candidate, initial_state, mentioned)
     initial = ref.initial
     tag = lambda items, which: [{**item, "program": which} for item in items]  # noqa: E731
     return {

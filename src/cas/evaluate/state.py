@@ -72,8 +72,9 @@ class Simulator:
         self.planner = planner
         self.use_cache = cache
         self.max_expansions = max_expansions
-        self._grounded: dict[frozenset, GroundedProblem] = {}
-        self._caches: dict[frozenset, PlanCache] = {}
+        self._grounded: dict[tuple, GroundedProblem] = {}
+        self._caches: dict[tuple, PlanCache] = {}
+        self.max_grounded = 256
         self._lock = threading.RLock()
         self.dynamic = {eff.fluent.fluent().name for a in self.sem.problem.actions for eff in a.effects}
 
@@ -82,6 +83,8 @@ class Simulator:
         """The domain's default facts plus a program's own, and the records that could not be used."""
         facts = set(self.sem.init)
         ignored: list[str] = []
+        if isinstance(initial_state, (str, dict)):
+            initial_state = [initial_state]
         for raw in initial_state or ():
             try:
                 found = normalize_fact(raw, self.sem.fact_map)
@@ -107,21 +110,39 @@ class Simulator:
                 return f"unknown entity '{arg}'"
         return None
 
-    def grounded(self, facts: frozenset[Fact]) -> GroundedProblem:
-        """The grounded problem for these static facts (grounded once, then reused)."""
-        key = frozenset(f for f in facts if f[0] not in self.dynamic)
+    def scope_for(self, actions: Sequence[Action], facts: Iterable[Fact], extra: Iterable[str] = ()) -> frozenset | None:
+        """Objects to ground over: all (default), or for `scope: mentioned` domains (VirtualHome: 310
+        objects) those the programs and facts name plus every entity of the `always` types (rooms)."""
+        if (self.sem.domain.pddl or {}).get("scope") != "mentioned":
+            return None
+        always = set((self.sem.domain.pddl or {}).get("always", ["room"]))
+        names = {e.name for e in self.domain.entities.values() if self.domain.ancestors(e.type)[0] in always
+                 or e.type in always}
+        names.update(a for act in actions for a in act.args if a in self.domain.entities)
+        names.update(a for f in facts for a in f[1:])
+        names.update(a for a in extra if a in self.domain.entities)
+        return frozenset(names)
+
+    def grounded(self, facts: frozenset[Fact], scope: frozenset | None = None) -> tuple[GroundedProblem, PlanCache]:
+        """The grounded problem for these static facts and objects (grounded once, then reused)."""
+        key = (frozenset(f for f in facts if f[0] not in self.dynamic), scope)
         with self._lock:
             g = self._grounded.get(key)
             if g is None:
-                g = self._grounded[key] = GroundedProblem(self.sem, key)
+                if len(self._grounded) >= self.max_grounded:
+                    oldest = next(iter(self._grounded))
+                    del self._grounded[oldest], self._caches[oldest]
+                g = self._grounded[key] = GroundedProblem(self.sem, key[0], scope)
                 self._caches[key] = PlanCache()
-            return g
+            return g, self._caches[key]
 
     # --- one program ---------------------------------------------------------------------
-    def simulate(self, actions: Sequence[Action], initial_state: Iterable[Any] = ()) -> SimulationResult:
+    def simulate(self, actions: Sequence[Action], initial_state: Iterable[Any] = (),
+                 scope_objects: Iterable[str] = ()) -> SimulationResult:
+        """Run a program; `scope_objects` widens a mentioned-objects grounding (both programs of a pair)."""
+        actions = list(actions)
         facts, ignored = self.initial_facts(initial_state)
-        g = self.grounded(facts)
-        cache = self._caches[frozenset(f for f in facts if f[0] not in self.dynamic)]
+        g, cache = self.grounded(facts, self.scope_for(actions, facts, scope_objects))
         s = g.state_of(facts)
         s_init = s
         steps: list[StepCheck] = []
@@ -141,7 +162,7 @@ class Simulator:
             return StepCheck(index, action, "ok", reason="no PDDL semantics: changes nothing"), s, [action]
         args = pddl_args(self.sem, action)
         if args is None:
-            return StepCheck(index, action, "impossible", reason=f"{action.name} needs more arguments"), s, []
+            return StepCheck(index, action, "ok", reason="without its optional arguments: changes nothing"), s, [action]
         i = g.index.get((action.name, args))
         if i is None:
             return (StepCheck(index, action, "impossible",
@@ -263,9 +284,9 @@ def simulator_for(domain: Domain, planner: str = "search") -> Simulator:
         return sim
 
 
-def simulate(domain: Domain, actions: Sequence[Action], initial_state=()) -> SimulationResult:
+def simulate(domain: Domain, actions: Sequence[Action], initial_state=(), scope_objects=()) -> SimulationResult:
     """Run a program from the initial state, filling in implied steps and skipping impossible ones."""
-    return simulator_for(domain).simulate(list(actions), initial_state)
+    return simulator_for(domain).simulate(list(actions), initial_state, scope_objects)
 
 
 def check_program(domain: Domain, actions: Sequence[Action], initial_state=()) -> list[StepCheck]:

@@ -20,6 +20,7 @@
     (is_on ?x - object)
     (found ?x - object)                    ; the robot searched for and found ?x
     (informed ?p - person)                 ; the robot said something to ?p
+    (announced ?r - room)                  ; the robot said something aloud in room ?r
     (asked ?p - person)                    ; the robot asked ?p something
     (told ?p - person ?s - story)          ; the robot told ?p the story ?s
     (story_told ?s - story)
@@ -101,7 +102,8 @@
   (:action say
     :parameters ()
     :precondition (and)
-    :effect (forall (?p - person) (when (robot_at ?p) (informed ?p))))
+    :effect (and (forall (?p - person) (when (robot_at ?p) (informed ?p)))
+                 (forall (?r - room) (when (robot_at ?r) (announced ?r)))))
 
   (:action ask
     :parameters ()

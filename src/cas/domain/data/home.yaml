@@ -207,7 +207,7 @@ examples:
 pddl:
   domain: home.pddl
   init:
-    - robot_at living_room
+    - robot_at hallway
     # furniture and appliances by room (static)
     - in_room master_bedroom_lamp master_bedroom
     - in_room bedside_table master_bedroom

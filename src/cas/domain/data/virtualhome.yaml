@@ -790,3 +790,10 @@ actions:
       - {name: object, types: [object], optional: true}
     keywords: [Write]
     # uses: 214; objects per step: {0: 2, 1: 212}
+
+# PDDL semantics for the final-state measure (cas.evaluate): virtualhome.pddl says what actions need and
+# do; a program's initstate records become facts through fact_map (null: a default, not stored).
+pddl:
+  domain: virtualhome.pddl
+  scope: mentioned
+  fact_map: {is_off: null, closed: null, unplugged: null, free: null, atreach: null, facing: null, sitting: null, in: inside}

@@ -1,0 +1,372 @@
+; PDDL semantics of the `virtualhome` domain (virtualhome.yaml, generated from the VirtualHome
+; ActivityPrograms vocabulary). Same action names and entity parameters as the domain; an action whose
+; optional parameters are left out in a program changes nothing. Objects and the initial state come from
+; the domain's entities and each program's `initstate` (through `pddl.fact_map` in virtualhome.yaml).
+; Written for the CAS project, MIT licence. The semantics are deliberately coarse: where VirtualHome's own
+; simulator tracks detailed physics, this tracks where the agent is, what it holds, what is open, on,
+; plugged in, where things are put, what was cleaned or consumed, and which objects were used.
+;
+; "reach ?x": the agent is at ?x, at something ?x is inside or on, or in the room ?x is located in.
+(define (domain virtualhome)
+  (:requirements :strips :typing :equality :negative-preconditions :disjunctive-preconditions
+                 :quantified-preconditions :conditional-effects)
+  (:types room - object)
+  (:predicates
+    (robot_at ?x - object) (facing ?x - object) (holding ?x - object)
+    (inside ?x - object ?y - object) (on ?x - object ?y - object) (location ?x - object ?r - room)
+    (is_open ?x - object) (is_on ?x - object) (plugged ?x - object)
+    (sitting_on ?x - object) (lying_on ?x - object) (asleep)
+    (wearing ?x - object) (returned ?x - object) (dropped ?x - object)
+    (cleaned ?x - object) (consumed ?x - object) (used ?x - object)
+    (folded ?x - object) (covered ?x - object) (wrapped ?x - object) (cut_up ?x - object) (broken ?x - object))
+
+  (:action walk
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action run
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action enter
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action crawl
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action find
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action climb
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (robot_at ?y)))) (robot_at ?x) (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action leave
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (robot_at ?x)))
+
+  (:action turn_to
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (facing ?y)))) (facing ?x)))
+
+  (:action look_at
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (facing ?y)))) (facing ?x)))
+
+  (:action point_at
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (forall (?y - object) (when (not (= ?y ?x)) (not (facing ?y)))) (facing ?x)))
+
+  (:action grab
+    :parameters (?x - object)
+    :precondition (and (not (holding ?x)) (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r)))))
+    :effect (and (holding ?x) (forall (?y - object) (not (inside ?x ?y))) (forall (?y - object) (not (on ?x ?y)))))
+
+  (:action put_back
+    :parameters (?x - object ?t - object)
+    :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (on ?x ?t)))
+
+  (:action put_obj_back
+    :parameters (?x - object)
+    :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (returned ?x)))
+
+  (:action drop
+    :parameters (?x - object)
+    :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (dropped ?x)))
+
+  (:action throw
+    :parameters (?x - object)
+    :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (dropped ?x)))
+
+  (:action put_on
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (and (not (holding ?x)) (wearing ?x)))
+
+  (:action put_off
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (wearing ?x)))
+
+  (:action open
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (is_open ?x))
+
+  (:action close
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (not (is_open ?x)))
+
+  (:action switch_on
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (is_on ?x))
+
+  (:action switch_off
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (not (is_on ?x)))
+
+  (:action plug_in
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (plugged ?x))
+
+  (:action plug_out
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (plugged ?x)))
+
+  (:action sit
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (and (sitting_on ?x) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action lie
+    :parameters (?x - object)
+    :precondition (or (robot_at ?x) (exists (?y - object) (and (robot_at ?y) (or (inside ?x ?y) (on ?x ?y)))) (exists (?r - room) (and (robot_at ?r) (location ?x ?r))))
+    :effect (and (lying_on ?x) (forall (?y - object) (not (sitting_on ?y)))))
+
+  (:action stand_up
+    :parameters ()
+    :precondition (and)
+    :effect (and (forall (?y - object) (not (sitting_on ?y))) (forall (?y - object) (not (lying_on ?y)))))
+
+  (:action sleep
+    :parameters ()
+    :precondition (and)
+    :effect (asleep))
+
+  (:action wake_up
+    :parameters ()
+    :precondition (and)
+    :effect (not (asleep)))
+
+  (:action wash
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action rinse
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action scrub
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action wipe
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action brush
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action vacuum
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action sweep
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action soak
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action flush
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action shave
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cleaned ?x))
+
+  (:action eat
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (consumed ?x))
+
+  (:action drink
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (consumed ?x))
+
+  (:action pour
+    :parameters (?x - object ?t - object)
+    :precondition (and)
+    :effect (inside ?x ?t))
+
+  (:action fold
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (folded ?x))
+
+  (:action unfold
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (folded ?x)))
+
+  (:action cover
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (covered ?x))
+
+  (:action uncover
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (covered ?x)))
+
+  (:action wrap
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (wrapped ?x))
+
+  (:action unwrap
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (not (wrapped ?x)))
+
+  (:action cut
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (cut_up ?x))
+
+  (:action break
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (broken ?x))
+
+  (:action stir
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action shake
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action squeeze
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action spread
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action sew
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action push
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action pull
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action touch
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action type
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action dial
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action call
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action text
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action knock
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action play
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action read
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action write
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action watch
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action greet
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action talk
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action spit
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+
+  (:action stretch
+    :parameters (?x - object)
+    :precondition (and)
+    :effect (used ?x))
+)
