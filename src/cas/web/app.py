@@ -48,6 +48,7 @@ BLOCKLY_DIR = Path(__file__).parent / "node_modules" / "blockly"
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")]
 Arg = Annotated[str, StringConstraints(max_length=300)]
 Short = Annotated[str, StringConstraints(max_length=500)]
+ProgramId = Annotated[int, PathParam(ge=1, le=2**62)]
 
 
 class _Body(BaseModel):
@@ -152,6 +153,7 @@ class Editor:
         self._llm = llm
         self._pipeline = None
         self._lock = threading.Lock()  # one translation at a time: the embedded model is one llama.cpp context
+        self._check_lock = threading.Lock()  # one check at a time: a planner search is CPU-bound
 
     def pipeline(self):
         from cas.pipeline.pipeline import Pipeline
@@ -168,8 +170,12 @@ class Editor:
         with self._lock:
             result = self.pipeline().translate(command)
         out = result.to_dict()
-        out["check"] = check_actions(self.domain, result.actions)
+        out["check"] = self.check(result.actions)
         return out
+
+    def check(self, actions: list[Action]) -> dict:
+        with self._check_lock:
+            return check_actions(self.domain, actions)
 
 
 def domain_view(domain: Domain) -> dict:
@@ -252,7 +258,7 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
     @app.post("/api/check")
     def check(body: ProgramIn) -> dict:
         """Check each step: ok, needs_steps (with the implied steps) or impossible (with the reason)."""
-        return check_actions(editor.domain, [a.to_action() for a in body.actions])
+        return editor.check([a.to_action() for a in body.actions])
 
     @app.post("/api/export")
     def export(body: ExportIn) -> Response:
@@ -274,8 +280,6 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
             proposed=[a.to_action() for a in body.proposed], actions=[a.to_action() for a in body.actions],
             name=body.name, model=body.model, removed=[r.model_dump(exclude_none=True) for r in body.removed],
             provenance=body.provenance, edits=[e.model_dump() for e in body.edits], db_path=editor.db_path)
-
-    ProgramId = Annotated[int, PathParam(ge=1, le=2**62)]
 
     @app.get("/api/programs/{program_id}")
     def program(program_id: ProgramId, history: bool = False) -> dict:

@@ -25,6 +25,8 @@ const state = {
   suppress: 0,          // > 0 while the page itself builds blocks (not a user edit)
   checkRevision: 0,
   checkTimer: null,
+  checkInFlight: false,
+  checkAgain: false,
 };
 
 // ---- helpers -----------------------------------------------------------------------------------
@@ -265,15 +267,29 @@ function scheduleCheck(delay) {
   state.checkTimer = setTimeout(runCheck, delay);
 }
 
+// One check in flight at a time: edits made meanwhile are checked together when it returns, so a
+// slow check (a planner search) never piles up requests.
 async function runCheck() {
   const actions = state.suppress > 0 ? JSON.parse(state.lastSnapshot) : recordEdit();
+  if (state.checkInFlight) {
+    state.checkAgain = true;
+    return;
+  }
   const revision = ++state.checkRevision;
+  state.checkInFlight = true;
+  $("checking").hidden = false;
   try {
     const result = await api("POST", "/api/check", { actions });
-    if (revision !== state.checkRevision) return;  // a newer edit is being checked
-    showChecks(result, revision);
+    if (!state.checkAgain) showChecks(result, revision);
   } catch (err) {
     showError(`check failed: ${err.message}`);
+  } finally {
+    state.checkInFlight = false;
+    $("checking").hidden = true;
+    if (state.checkAgain) {
+      state.checkAgain = false;
+      scheduleCheck(0);
+    }
   }
 }
 

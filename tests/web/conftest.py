@@ -1,0 +1,29 @@
+"""Fixtures of the editor's API tests: the real app on a fresh SQLite file, a scripted model."""
+
+import pytest
+
+pytest.importorskip("fastapi", reason="the editor needs the 'web' extra: pip install -e '.[web]'")
+
+from fastapi.testclient import TestClient  # noqa: E402
+
+from cas.llm.scripted import ScriptedLLM  # noqa: E402
+from cas.web.app import create_app  # noqa: E402
+
+ENTITY_ANSWER = "soda, kitchen"
+TRANSLATION = "move_to(kitchen)\ngrab(soda)\ndeliver(soda, user)\nwait()\ngrab(kitchen)"
+
+
+def scripted_llm(translation: str = TRANSLATION) -> ScriptedLLM:
+    return ScriptedLLM(lambda p: ENTITY_ANSWER if p.startswith("The set of entities") else translation)
+
+
+@pytest.fixture
+def db_path(tmp_path):
+    return tmp_path / "editor.db"
+
+
+@pytest.fixture
+def client(db_path):
+    app = create_app("home", llm=scripted_llm(), db_path=db_path)
+    with TestClient(app, raise_server_exceptions=False) as c:
+        yield c
