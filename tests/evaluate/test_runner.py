@@ -1,0 +1,118 @@
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from cas.datasets.registry import load_dataset
+from cas.evaluate.runner import EvalConfig, run_evaluation
+from cas.evaluate.store import RunStore
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _jsonl(tmp_path, n=None, extra=()):
+    path = tmp_path / "items.jsonl"
+    items = load_dataset("home-reference", limit=n)
+    lines = [json.dumps(i.to_dict()) for i in items] + [json.dumps(e) for e in extra]
+    path.write_text("\n".join(lines) + "\n")
+    return path, items
+
+
+def test_bad_items_are_recorded_not_fatal(tmp_path):
+    bad = {"id": "bad-1", "title": "Nothing", "domain": "home", "commands": ["do nothing"], "reference": []}
+    path, items = _jsonl(tmp_path, 3, [bad])
+    db = tmp_path / "e.db"
+    cfg = EvalConfig(dataset=str(path), models=["anchor:retrieval", "anchor:human", "anchor:empty"], run="r", db_path=str(db))
+    summary = run_evaluation(cfg, progress=False)
+    rows = RunStore(db).results(RunStore(db).require_run("r").id)
+    n_cmds = sum(len(i.commands) for i in items) + 1
+    assert summary.total == len(rows) == 3 * n_cmds
+    bad_rows = [r for r in rows if r["item_id"] == "bad-1"]
+    assert all(r["error"] for r in bad_rows)
+    assert any("empty reference" in r["error"] for r in bad_rows)
+    ok = [r for r in rows if r["model"] == "anchor:empty" and not r["error"]]
+    assert ok and all(r["levenshtein"] is not None for r in ok)
+    # a second call resumes: nothing new, nothing duplicated
+    again = run_evaluation(cfg, progress=False)
+    assert again.added == 0 and again.done_before == again.total
+
+
+def _count(db):
+    try:
+        with sqlite3.connect(db, timeout=5) as con:
+            return con.execute("select count(*), count(distinct item_id||model||command_index) from eval_results").fetchone()
+    except sqlite3.OperationalError:
+        return (0, 0)
+
+
+def test_resume_after_sigint_and_sigkill(tmp_path):
+    path, items = _jsonl(tmp_path)
+    db = tmp_path / "kill.db"
+    models = ["anchor:retrieval", "anchor:human", "anchor:empty"]
+    total = len(models) * sum(len(i.commands) for i in items)
+    cmd = [sys.executable, "-c", "from cas.cli import main; main()", "evaluate", "--dataset", str(path), "--run", "k", "--db", str(db), "--no-progress"]
+    for m in models:
+        cmd += ["--model", m]
+    env = {**os.environ, "CAS_HOME": str(tmp_path / "home"), "PYTHONWARNINGS": "ignore"}
+    for sig, threshold in ((signal.SIGINT, 5), (signal.SIGKILL, 40)):
+        proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        deadline = time.time() + 120
+        while _count(db)[0] < threshold and time.time() < deadline and proc.poll() is None:
+            time.sleep(0.02)
+        before = _count(db)[0]
+        proc.send_signal(sig)
+        proc.wait(timeout=60)
+        assert before < total, "the run finished before it could be killed"
+        assert proc.returncode != 0
+    stopped = _count(db)
+    assert 0 < stopped[0] < total
+    done = subprocess.run(cmd + ["--json"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout.strip().splitlines()[-1])
+    final = _count(db)
+    assert final == (total, total)
+    assert summary["done_before"] + summary["added"] == total
+    assert summary["done_before"] >= stopped[0] - 0  # everything stored before the kill was kept
+
+
+def test_existing_run_with_other_settings_is_refused(tmp_path):
+    from cas.errors import BadInputError
+
+    path, _ = _jsonl(tmp_path, 1)
+    db = str(tmp_path / "s.db")
+    run_evaluation(EvalConfig(dataset=str(path), models=["anchor:empty"], run="x", db_path=db), progress=False)
+    with pytest.raises(BadInputError):
+        run_evaluation(EvalConfig(dataset=str(path), models=["anchor:human"], run="x", db_path=db), progress=False)
+
+
+@pytest.mark.model
+def test_report_end_to_end_with_the_embedded_model(tmp_path):
+    from cas.evaluate.report import write_report
+
+    path, items = _jsonl(tmp_path, 2)
+    db = str(tmp_path / "m.db")
+    cfg = EvalConfig(dataset=str(path), models=["default", "anchor:retrieval", "anchor:empty"], run="m", db_path=db,
+                     command_line="cas evaluate (test)")
+    summary = run_evaluation(cfg, progress=False)
+    assert summary.errors == 0
+    rows = RunStore(db).results(RunStore(db).require_run("m").id)
+    model_rows = [r for r in rows if r["model"] == "default"]
+    assert len(model_rows) == sum(len(i.commands) for i in items)
+    assert all(r["raw"].get("translation") is not None for r in model_rows)
+    paths = write_report("m", tmp_path / "rep", db)
+    md = paths["md"].read_text()
+    for want in ("cas evaluate (test)", "code version", "sha256", "Friedman", "Levenshtein", "anchor:retrieval"):
+        assert want in md
+    info = json.loads(paths["json"].read_text())["info"]
+    sha = info["models"][0]["sha256"]  # the embedded default model
+    assert sha and sha in md
+    assert paths["figure"].stat().st_size > 10_000 and paths["figure"].read_bytes()[:4] == b"\x89PNG"
+    assert "<table>" in paths["html"].read_text()
+    lines = paths["csv"].read_text().splitlines()
+    assert len(lines) == 1 + len(rows)

@@ -1,0 +1,76 @@
+import pytest
+
+from cas.actions import parse_sequence
+from cas.evaluate.state import Simulator, check_program, simulate
+
+P = parse_sequence
+
+
+def test_tiny_fill_in_and_skip(tiny):
+    # grab(cookie) is not applicable in the hall: the planner inserts go(pantry), open(pantry);
+    # grab(ghost) can never happen (the ghost is nowhere): skipped; grab(hall) has the wrong type.
+    result = simulate(tiny, P("grab(cookie) grab(ghost) grab(hall) drop(cookie, attic)"))
+    status = [s.status for s in result.steps]
+    assert status == ["needs_steps", "impossible", "impossible", "needs_steps"]
+    assert [str(a) for a in result.steps[0].implied] == ["go(pantry)", "open(pantry)"]
+    assert [str(a) for a in result.steps[3].implied] == ["go(attic)"]
+    assert "is not a item" in result.steps[2].reason
+    assert result.steps[1].reason.startswith("no plan")
+    assert [str(a) for a in result.executed] == ["go(pantry)", "open(pantry)", "grab(cookie)", "go(attic)",
+                                                  "drop(cookie, attic)"]
+    assert ("item_at", "cookie", "attic") in result.final
+    assert ("item_at", "cookie", "pantry") in result.initial
+    assert result.skipped[0]["action"] == "grab(ghost)"
+    assert result.filled_in[0]["actions"] == ["go(pantry)", "open(pantry)"]
+
+
+def test_text_parameters_and_unknowns(tiny):
+    steps = check_program(tiny, P('say("hello") fly(hall) go(moon)'))
+    assert steps[0].status == "ok" and "no PDDL semantics" in steps[0].reason
+    assert steps[1].status == "impossible" and "unknown action" in steps[1].reason
+    assert steps[2].status == "impossible" and "unknown entity" in steps[2].reason
+
+
+def test_initial_state_from_the_program(tiny):
+    # the program's own facts are added to the domain's: the ghost is in the attic now
+    result = simulate(tiny, P("grab(ghost)"), initial_state=[("item_at", "ghost", "attic"), ("bogus", "x")])
+    assert result.steps[0].status == "needs_steps"
+    assert result.ignored_facts and "bogus" in result.ignored_facts[0]
+
+
+def test_home_check_program(home):
+    prog = P('move_to(entrance) grab(mail) place(mail, table) open(kitchen) approach(guest_1) say("Welcome!")')
+    steps = check_program(home, prog)
+    assert [s.status for s in steps] == ["ok", "ok", "needs_steps", "impossible", "ok", "ok"]
+    assert [str(a) for a in steps[2].implied] == ["move_to(kitchen)"]
+    assert "openable kitchen" in steps[3].reason
+    final = simulate(home, prog).final
+    assert ("informed", "guest_1") in final and ("item_at", "mail", "table") in final
+
+
+def test_plan_cache_is_used(home):
+    sim = Simulator(home)
+    prog = P("grab(soda) deliver(soda, user)")
+    sim.simulate(prog)
+    before = sim.cache_stats()
+    sim.simulate(prog)
+    after = sim.cache_stats()
+    assert after["hits"] == before["hits"] + 1 and after["plans"] == before["plans"]
+
+
+def test_fast_downward_agrees_with_search(tiny):
+    prog = P("grab(cookie) drop(cookie, attic)")
+    fd = Simulator(tiny, planner="fast-downward", cache=False).simulate(prog)
+    own = Simulator(tiny).simulate(prog)
+    assert [len(s.implied) for s in fd.steps] == [len(s.implied) for s in own.steps] == [2, 1]
+    assert fd.final == own.final
+
+
+def test_virtualhome_semantics():
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    result = simulate(vh, P("open(cupboard) grab(cup) drink(cup)"),
+                      initial_state=[("inside", "cup", "cupboard"), ("location", "cupboard", "kitchen"), ("is_off", "tv")])
+    assert [s.status for s in result.steps] == ["needs_steps", "needs_steps", "ok"]
+    assert ("consumed", "cup") in result.final and ("holding", "cup") in result.final
