@@ -110,7 +110,8 @@ def test_bad_domain_fails_at_creation():
 
 # --- translate ----------------------------------------------------------------------------------------
 
-def test_translate_returns_blocks_removed_provenance_and_check(client):
+def test_translate_returns_blocks_removed_provenance_and_check(client, monkeypatch):
+    monkeypatch.setattr(checks, "_pddl_checker", lambda: None)
     r = client.post("/api/translate", json={"command": "Bring me a soda from the kitchen"})
     assert r.status_code == 200, r.text
     data = r.json()
@@ -118,8 +119,8 @@ def test_translate_returns_blocks_removed_provenance_and_check(client):
     assert data["provenance"][1] == ["soda"]
     assert [x["text"] for x in data["removed"]] == ["wait()", "grab(kitchen)"]
     assert data["removed"][0]["action"] == {"name": "wait", "args": []}
-    assert [s["status"] for s in data["check"]["steps"]] == ["ok", "ok", "ok"] or data["check"]["engine"] == "pddl"
-    assert len(data["check"]["steps"]) == 3
+    assert data["check"]["engine"] == "domain"
+    assert [s["status"] for s in data["check"]["steps"]] == ["ok", "ok", "ok"]
 
 
 def test_translate_loads_the_model_once_and_reuses_it(monkeypatch, db_path):
@@ -182,7 +183,7 @@ def test_translate_with_the_real_embedded_model(db_path, home_domain):
         r = c.post("/api/translate", json={"command": "Bring me a soda from the kitchen"})
     assert r.status_code == 200, r.text
     data = r.json()
-    assert data["model"].startswith("smollm2@sha256:") or data["model"]
+    assert "@sha256:" in data["model"]  # the embedded GGUF, identified by its content
     from cas.actions import Action
 
     for a in data["actions"]:
