@@ -16,6 +16,8 @@ What it derives:
 - entities: every object in the programs and initial states, lower_snake (`HOME OFFICE` -> `home_office`).
   Objects that appear as the place of a `location` fact in an initial state are typed `room`; all others
   `object` (the root type; `room` is a subtype so that every parameter accepts every entity).
+- hand-kept sections: top-level keys after `actions:` in the existing file (the evaluation layer's
+  `pddl:`) are carried over verbatim, so regeneration never drops another part's additions.
 - roles: navigation-type actions (`role: navigation`) for the critical-action reduction in
   `cas.datasets.eup`: moving to, finding, turning to or looking at something that a later action uses.
 """
@@ -123,6 +125,26 @@ def render() -> str:
     return out.getvalue()
 
 
+def kept_tail(existing: str) -> str:
+    """Hand-kept top-level sections after `actions:` (e.g. the evaluation layer's `pddl:`), kept verbatim.
+
+    Everything from the first top-level key after the generated `actions:` block (with the comment lines
+    right above it) to the end of the file survives regeneration.
+    """
+    lines = existing.splitlines(keepends=True)
+    try:
+        start = next(i for i, line in enumerate(lines) if line.startswith("actions:"))
+    except StopIteration:
+        return ""
+    for i in range(start + 1, len(lines)):
+        if re.match(r"^[A-Za-z_][\w-]*\s*:", lines[i]):
+            j = i
+            while j > start + 1 and (lines[j - 1].startswith("#") or not lines[j - 1].strip()):
+                j -= 1
+            return "".join(lines[j:])
+    return ""
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="exit 1 if the committed file differs")
@@ -131,6 +153,10 @@ def main() -> int:
         print("no archives under src/cas/datasets/data/virtualhome/", file=sys.stderr)
         return 2
     text = render()
+    if OUT.exists():
+        tail = kept_tail(OUT.read_text(encoding="utf-8"))
+        if tail:
+            text += tail if tail.startswith("\n") else "\n" + tail
     if args.check:
         same = OUT.exists() and OUT.read_text(encoding="utf-8") == text
         print("up to date" if same else f"{OUT} is out of date: run tools/gen_virtualhome_domain.py")
