@@ -60,3 +60,22 @@ def test_the_reduction_never_lengthens_and_keeps_order():
         positions = iter(range(len(ref)))
         assert all(any(ref[p] == a for p in positions) for a in item.reference)  # a subsequence
         assert item.reference, item.id
+
+
+def test_planner_based_reduction_through_the_real_state_check(home_domain):
+    # the planner fills move_to back in before grab(broom), so the move is implied
+    assert eup.critical_actions(seq("move_to(broom) grab(broom)"), home_domain, method="planner") == seq("grab(broom)")
+    # nothing later needs the approach (say has no precondition on it): both stay
+    both = seq('approach(roommate) say("You have a phone call.")')
+    assert eup.critical_actions(both, home_domain, method="planner") == both
+    judged = eup.judge(seq("move_to(broom) grab(broom)"), home_domain, method="planner")
+    assert (judged[0].rule, judged[0].implied_by) == ("planner", 1)
+
+
+def test_unknown_method_is_a_dataset_error(home_domain):
+    import pytest
+
+    from cas.errors import DatasetError
+
+    with pytest.raises(DatasetError):
+        eup.judge(seq("grab(broom)"), home_domain, method="guess")

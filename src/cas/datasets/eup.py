@@ -15,8 +15,14 @@ critical actions with a documented rule set derived from domain data:
 - Everything else is critical, including a final navigation nothing later uses (`walk(bedroom)` alone).
 
 The rules look at the whole rest of the sequence (implied by *a* future action, as in the paper), not
-only at the next step. When a planner-based state check exists (`cas.evaluate.state`), the reduction can
-be based on it instead; the rule set is the default because it needs no PDDL semantics.
+only at the next step.
+
+`method="planner"` bases "implied" on the domain's PDDL semantics instead (`cas.evaluate.state
+.check_program`): action i is not critical when, with i removed, a later step that was applicable becomes
+one the planner must fill in (`needs_steps`) and none becomes impossible; i.e. a planner would restore
+what i did because a later action needs it. `method="both"` drops an action either way. The rules stay
+the default: they need no PDDL, are instant on 2821 programs, and the planner's verdict depends on how
+much the PDDL models (an action whose effect no later precondition mentions stays critical).
 """
 
 from __future__ import annotations
@@ -78,9 +84,50 @@ def locations(initial_state) -> dict[str, set[str]]:
     return places
 
 
-def judge(actions, domain: Domain, initial_state=()) -> list[Judgement]:
-    """One judgement per action, in order (see the module docstring for the rules)."""
+METHODS = ("rules", "planner", "both")
+
+
+def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Judgement]:
+    """One judgement per action, in order (see the module docstring for the rules and methods)."""
+    from cas.errors import DatasetError
+
+    if method not in METHODS:
+        raise DatasetError(f"unknown reduction method '{method}': use {', '.join(METHODS)}")
     actions = list(actions)
+    if method == "rules":
+        return _judge_rules(actions, domain, initial_state)
+    planned = _judge_planner(actions, domain, initial_state)
+    if method == "planner":
+        return planned
+    return [r if not r.critical else p for r, p in zip(_judge_rules(actions, domain, initial_state), planned)]
+
+
+def _judge_planner(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
+    from cas.errors import CasError, DatasetError
+
+    try:
+        from cas.evaluate.state import check_program
+    except ImportError:
+        raise DatasetError("the planner-based reduction needs cas.evaluate.state") from None
+    try:
+        base = check_program(domain, actions, initial_state)
+        out = []
+        for i, action in enumerate(actions):
+            without = check_program(domain, actions[:i] + actions[i + 1:], initial_state)
+            verdict = Judgement(i, action, True)
+            later = list(zip(base[i + 1:], without[i:]))
+            if not any(w.status == "impossible" and b.status != "impossible" for b, w in later):
+                for b, w in later:
+                    if b.status == "ok" and w.status == "needs_steps":
+                        verdict = Judgement(i, action, False, "planner", b.index)
+                        break
+            out.append(verdict)
+        return out
+    except CasError as exc:
+        raise DatasetError(f"planner-based reduction in domain '{domain.name}': {exc}") from None
+
+
+def _judge_rules(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
     roles = action_roles(domain)
     places = locations(initial_state)
     out = []
@@ -101,18 +148,19 @@ def judge(actions, domain: Domain, initial_state=()) -> list[Judgement]:
     return out
 
 
-def critical_actions(actions, domain: Domain, initial_state=()) -> list[Action]:
+def critical_actions(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Action]:
     """The critical actions of a sequence, in order."""
-    return [j.action for j in judge(actions, domain, initial_state) if j.critical]
+    return [j.action for j in judge(actions, domain, initial_state, method) if j.critical]
 
 
-def reduce_item(item, domain: Domain):
+def reduce_item(item, domain: Domain, method: str = "rules"):
     """A dataset item with its reference reduced to critical actions (meta records what was dropped)."""
     from dataclasses import replace
 
-    judgements = judge(item.reference, domain, item.initial_state)
+    judgements = judge(item.reference, domain, item.initial_state, method)
     kept = tuple(j.action for j in judgements if j.critical)
     meta = dict(item.meta)
     meta["full_length"] = len(item.reference)
+    meta["reduction"] = method
     meta["implied"] = [j.to_dict() for j in judgements if not j.critical]
     return replace(item, reference=kept, meta=meta)
