@@ -106,12 +106,17 @@ def tasktraces_filter(
     exclude: Optional[Path] = typer.Option(None, "--exclude", help="Hand-kept exclusion list: one sequence id a line, '# reason' allowed."),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Write the kept sequences as JSON Lines here."),
     as_json: bool = typer.Option(False, "--json", help="Counts and drop reasons as one JSON object."),
+    summarize: Optional[str] = typer.Option(None, "--summarize", help="Model spec: add the summarization step's command (temperature 0) to each kept sequence."),
 ) -> None:
     """Apply the paper's filters to Task Traces, with the count left after each stage."""
     from cas.datasets.export import write_jsonl
-    from cas.datasets.task_traces import filter_file
+    from cas.datasets.task_traces import filter_file, summarize_items
 
     report = filter_file(path, exclude)
+    if summarize:
+        from cas.llm.registry import get_llm
+
+        report.items = summarize_items(report.items, get_llm(summarize))
     if out is not None:
         try:
             with out.open("w", encoding="utf-8") as fh:

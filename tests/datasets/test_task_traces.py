@@ -82,3 +82,18 @@ def test_fixture_follows_the_vendored_record_format():
             for step in (s for seq in sequences for s in seq):
                 assert set(step) <= {"name", "description", "args"}
                 assert all(set(a) == {"argname", "argval"} for a in step["args"])
+
+
+def test_summarize_adds_the_generated_command_with_the_papers_prompt():
+    from cas.datasets.task_traces import summarize_items
+    from cas.llm.scripted import ScriptedLLM
+
+    llm = ScriptedLLM(["Find your roommate and tell them they have a phone call.\nextra line"])
+    items = [i for i in filter_file(SAMPLE, EXCLUDE).items if i.id == "worker_a/Phone/0"]
+    (item,) = summarize_items(items, llm)
+    assert item.commands == ("Find your roommate and tell them they have a phone call.",)
+    assert item.meta["generated"]["model"] == "scripted" and item.meta["generated"]["temperature"] == 0.0
+    assert llm.params[0].temperature == 0.0
+    assert llm.prompts[0].endswith("1. look for him\n2. inform him about the call\n"
+                                   "3. place the phone on the table and ask him to talk\n")
+    assert llm.prompts[0].startswith(task_for("Phone") + " Please summarize the following steps")

@@ -210,3 +210,23 @@ def load_task_traces_dataset(spec: str) -> tuple[list[DatasetItem], dict]:
         exclude = value
     report = filter_file(path, exclude)
     return report.items, {"filter_stages": dict(report.stages), "dropped": len(report.dropped)}
+
+
+def summarize_items(items: list[DatasetItem], llm) -> list[DatasetItem]:
+    """Add the summarization step's command to each kept sequence (the paper's third summary).
+
+    The prompt is the category's task description and the sequence's step descriptions, in order; the
+    generated command is appended to `commands` and its provenance recorded in `meta["generated"]`.
+    """
+    from dataclasses import replace
+
+    from cas.datasets.summarize import summarize, task_for
+
+    out = []
+    for item in items:
+        text, provenance = summarize(task_for(item.meta["category"]), item.meta["step_descriptions"], llm)
+        meta = dict(item.meta)
+        meta["generated"] = {k: v for k, v in provenance.items() if k != "raw"}
+        commands = item.commands + ((text,) if text else ())
+        out.append(replace(item, commands=commands, meta=meta))
+    return out
