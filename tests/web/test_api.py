@@ -163,6 +163,9 @@ def test_translate_not_json(client):
     assert r.status_code == 422 and _detail(r)
     r = client.post("/api/translate", content=b"{not json", headers={"content-type": "application/json"})
     assert r.status_code == 422 and _detail(r)
+    # a cross-site "simple" request (text/plain) cannot save anything
+    r = client.post("/api/programs", content=b'{"command": "x", "actions": []}', headers={"content-type": "text/plain"})
+    assert r.status_code == 422 and client.get("/api/programs").json() == []
 
 
 def test_backend_errors_are_503_json(db_path):
@@ -407,3 +410,14 @@ def test_localhost_app_refuses_other_host_headers(db_path):
 
 def test_domain_view_is_json_serialisable(home_domain):
     assert json.loads(json.dumps(web_app.domain_view(load_domain("home"))))["name"] == "home"
+
+
+def test_unexpected_failures_are_json_without_internals(client, monkeypatch):
+    from cas.web import store
+
+    def boom(*a, **k):
+        raise RuntimeError("secret /home/user/path")
+
+    monkeypatch.setattr(store, "list_programs", boom)
+    r = client.get("/api/programs")
+    assert r.status_code == 500 and _detail(r) == "internal error: RuntimeError"
