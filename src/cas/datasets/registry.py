@@ -15,7 +15,7 @@ VARIANT is `withdoor` (2821 programs, default) or `morepreconds` (2807). Splits 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 from cas.datasets.base import DatasetItem
@@ -123,4 +123,4 @@ def get_item(name: str, item_id: str) -> DatasetItem:
     raise DatasetError(f"no item '{item_id}' in dataset '{name}' ({len(items)} items; ids look like '{items[0].id if items else '-'}')")
 
 
-__all__ = ["DatasetItem", "Loaded", "dataset_names", "get_item", "load", "load_dataset", "parse_name", "replace"]
+__all__ = ["DatasetItem", "Loaded", "dataset_names", "get_item", "load", "load_dataset", "parse_name"]
