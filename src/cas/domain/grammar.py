@@ -24,36 +24,73 @@ def _rule_name(raw: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", raw.lower()).strip("-") or "x"
 
 
-def sequence_grammar(domain: Domain, entities: list[str] | None = None, max_steps: int = 8) -> str:
-    """GBNF for an action sequence. With `entities`, each argument is limited to those of them that
-    fit; a parameter that none of them fits falls back to every fitting entity of the domain, so no
-    action becomes unwritable."""
+def sequence_grammar(domain: Domain, entities: list[str] | None = None, max_steps: int = 8,
+                     strict: bool = False, text_words: list[str] | None = None) -> str:
+    """GBNF for an action sequence.
+
+    With `entities`, each argument is limited to those of them that fit. A parameter that none of
+    them fits falls back to every fitting entity of the domain, unless `strict`: then the actions
+    that cannot be written with these entities are left out (a tiny model otherwise fills the gap
+    with whatever entity comes first). With `text_words`, free text (what `say` says) is made of
+    those words only, normally the command's own: people write `say("phone call")`, and a small model
+    otherwise copies the speech of the examples.
+    """
     rules: dict[str, str] = {}
     alternatives = []
     preferred = set(entities or [])
-    for schema in domain.actions.values():
-        parts = []
-        for i, param in enumerate(schema.params):
-            ref = _param_rule(domain, param, preferred, rules)
-            piece = f"{_literal(', ')} {ref}" if i else ref
-            parts.append(f"({piece})?" if param.optional else piece)
-        body = " ".join([_literal(schema.name + "(")] + parts + [_literal(")")])
-        name = f"act-{_rule_name(schema.name)}"
-        rules[name] = body
-        alternatives.append(name)
+    for attempt_strict in ([True, False] if strict and preferred else [False]):
+        rules, alternatives = {}, []
+        for schema in domain.actions.values():
+            if schema.extraneous:  # post-processing would remove it anyway
+                continue
+            parts = []
+            writable = True
+            for i, param in enumerate(schema.params):
+                ref = _param_rule(domain, param, preferred, rules, attempt_strict)
+                if ref is None:
+                    writable = param.optional
+                    break
+                piece = f"{_literal(', ')} {ref}" if i else ref
+                parts.append(f"({piece})?" if param.optional else piece)
+            if not writable:
+                continue
+            body = " ".join([_literal(schema.name + "(")] + parts + [_literal(")")])
+            name = f"act-{_rule_name(schema.name)}"
+            rules[name] = body
+            alternatives.append(name)
+        if alternatives:
+            break
     head = [
         f'root ::= (step "\\n"){{1,{max_steps}}} "\\n"',
         "step ::= " + " | ".join(alternatives),
-        TEXT_RULE,
+        _text_rule(text_words),
     ]
     return "\n".join(head + [f"{k} ::= {v}" for k, v in rules.items()]) + "\n"
 
 
-def _param_rule(domain: Domain, param: Parameter, preferred: set[str], rules: dict[str, str]) -> str:
+def _text_rule(words: list[str] | None) -> str:
+    if not words:
+        return TEXT_RULE
+    unique = list(dict.fromkeys(w for w in words if w and '"' not in w and "\\" not in w))[:200]
+    if not unique:
+        return TEXT_RULE
+    return ('text ::= "\\"" word (" " word){0,11} [.!?]? "\\""\n'
+            f"word ::= {' | '.join(_literal(w) for w in unique)}")
+
+
+def command_words(command: str) -> list[str]:
+    """The words a `say` may use when speech is drawn from the command: its own words, as written."""
+    return re.findall(r"[\w']+", command)
+
+
+def _param_rule(domain: Domain, param: Parameter, preferred: set[str], rules: dict[str, str],
+                strict: bool = False) -> str | None:
     if param.is_text:
         return "text"
     names = domain.candidates(param)
     narrowed = [n for n in names if n in preferred]
+    if strict and not narrowed:
+        return None
     names = narrowed or names
     key = f"ent-{_rule_name('-'.join(param.types))}-{'p' if narrowed else 'all'}"
     if key not in rules:

@@ -30,6 +30,8 @@ class PipelineConfig:
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/results.md)
     shots: int = 3  # worked examples in the pretrained prompt: the domain's nearest to the command
     max_steps: int = 8
+    strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
+    speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
     entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py)
 
     def __post_init__(self):
@@ -104,7 +106,8 @@ class Pipeline:
         t1 = time.perf_counter()
         examples = select_examples(self.domain, command, cfg.shots) if cfg.mode == "pretrained" else []
         _, completion = generate(self.domain, self.llm, command, inference.entities, cfg.mode, cfg.constrained,
-                                 examples, cfg.max_steps)
+                                 examples, cfg.max_steps, strict_entities=cfg.strict_entities,
+                                 speech_from_command=cfg.speech_from_command)
         t2 = time.perf_counter()
         parsed = parse_output(completion.text)
         actions, removed = ground(self.domain, parsed)

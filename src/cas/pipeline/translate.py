@@ -5,7 +5,7 @@ from the domain so that the raw output is admissible by construction."""
 from __future__ import annotations
 
 from cas.actions import format_sequence
-from cas.domain.grammar import sequence_grammar
+from cas.domain.grammar import command_words, sequence_grammar
 from cas.domain.model import Domain, Example
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
@@ -25,8 +25,12 @@ def translation_prompt(domain: Domain, command: str, entities: list[str], mode: 
 
 
 def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: str = "pretrained",
-             constrained: bool = True, examples=(), max_steps: int = 8, max_tokens: int = 160) -> tuple[str, Completion]:
+             constrained: bool = True, examples=(), max_steps: int = 8, max_tokens: int = 160,
+             strict_entities: bool = True, speech_from_command: bool = True) -> tuple[str, Completion]:
     prompt = translation_prompt(domain, command, entities, mode, examples)
-    grammar = sequence_grammar(domain, entities, max_steps) if constrained else None
+    grammar = None
+    if constrained:
+        grammar = sequence_grammar(domain, entities, max_steps, strict=strict_entities,
+                                   text_words=command_words(command) if speech_from_command else None)
     completion = llm.complete(prompt, GenerationParams(max_tokens=max_tokens, stop=("\n\n",), grammar=grammar))
     return prompt, completion
