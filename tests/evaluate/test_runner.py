@@ -16,9 +16,13 @@ from cas.evaluate.store import RunStore
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _jsonl(tmp_path, n=None, extra=()):
+def _jsonl(tmp_path, n=None, extra=(), commands=None):
+    from dataclasses import replace
+
     path = tmp_path / "items.jsonl"
     items = load_dataset("home-reference", limit=n)
+    if commands is not None:
+        items = [replace(i, commands=i.commands[:commands]) for i in items]
     lines = [json.dumps(i.to_dict()) for i in items] + [json.dumps(e) for e in extra]
     path.write_text("\n".join(lines) + "\n")
     return path, items
@@ -95,7 +99,7 @@ def test_existing_run_with_other_settings_is_refused(tmp_path):
 def test_report_end_to_end_with_the_embedded_model(tmp_path):
     from cas.evaluate.report import write_report
 
-    path, items = _jsonl(tmp_path, 2)
+    path, items = _jsonl(tmp_path, 2, commands=1)  # two model calls each: kept short on purpose
     db = str(tmp_path / "m.db")
     cfg = EvalConfig(dataset=str(path), models=["default", "anchor:retrieval", "anchor:empty"], run="m", db_path=db,
                      command_line="cas evaluate (test)")
