@@ -30,6 +30,13 @@ def chromium_missing_reason() -> str | None:
         import playwright.sync_api  # noqa: F401
     except ImportError:
         return "the playwright package is absent: pip install -e '.[web]'"
+    try:
+        from cas.web.app import BLOCKLY_DIR
+    except ImportError as exc:
+        return f"the editor's web extra is absent ({exc.name}): pip install -e '.[web]'"
+
+    if not (BLOCKLY_DIR / "blockly.min.js").exists():
+        return f"Blockly is not installed in {BLOCKLY_DIR.parent}: run bin/setup (npm ci in src/cas/web)"
     return None
 
 
