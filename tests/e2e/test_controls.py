@@ -63,6 +63,15 @@ def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
         page.wait_for_function("() => window.casEditor.actions().length === 4")
         assert page.evaluate("window.casEditor.actions()")[-1] == {"name": "wait", "args": []}
 
+        # a selected block goes with the Delete key
+        wait_id = page.evaluate("window.casEditor.blockIds()[3]")
+        box = page.evaluate("""(id) => { const r = window.casEditor.workspace.getBlockById(id).pathObject.svgPath
+            .getBoundingClientRect(); return {x: r.x + 8, y: r.y + r.height / 2}; }""", wait_id)
+        page.mouse.click(box["x"], box["y"])
+        page.keyboard.press("Delete")
+        page.wait_for_function("() => window.casEditor.actions().length === 3")
+        assert page.evaluate("window.casEditor.actions()")[-1]["name"] == "say"
+
         # export shows the program as text
         page.click("button.export[data-format=pddl]")
         page.wait_for_selector("#export-out:has-text('(deliver soda user)')")
