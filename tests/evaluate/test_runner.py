@@ -120,3 +120,34 @@ def test_report_end_to_end_with_the_embedded_model(tmp_path):
     assert "<table>" in paths["html"].read_text()
     lines = paths["csv"].read_text().splitlines()
     assert len(lines) == 1 + len(rows)
+
+
+def test_concurrency_with_a_scripted_http_like_backend(tmp_path):
+    import threading
+
+    from cas.llm.scripted import ScriptedLLM
+
+    state = {"now": 0, "max": 0}
+    lock = threading.Lock()
+
+    def answer(prompt):
+        with lock:
+            state["now"] += 1
+            state["max"] = max(state["max"], state["now"])
+        time.sleep(0.2)
+        with lock:
+            state["now"] -= 1
+        return "move_to(kitchen)\ngrab(soda)\ndeliver(soda, user)\n"
+
+    llm = ScriptedLLM(answer)
+    llm.concurrent = True  # as an HTTP backend is
+    path, items = _jsonl(tmp_path, 4)
+    db = str(tmp_path / "c.db")
+    cfg = EvalConfig(dataset=str(path), models=["scripted"], run="c", concurrency=4, db_path=db)
+    summary = run_evaluation(cfg, progress=False, llms={"scripted": llm})
+    rows = RunStore(db).results(RunStore(db).require_run("c").id)
+    assert summary.added == len(rows) == sum(len(i.commands) for i in items)
+    assert state["max"] >= 2  # calls overlapped
+    assert all(not r["error"] for r in rows)
+    assert all("translation" in r["raw"] for r in rows)
+    assert all(r["levenshtein"] is not None for r in rows)

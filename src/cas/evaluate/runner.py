@@ -103,7 +103,7 @@ def default_run_name(cfg: EvalConfig) -> str:
 class _Model:
     """One model spec, ready to answer (a pipeline per domain, or an anchor)."""
 
-    def __init__(self, spec: str, cfg: EvalConfig, items: list):
+    def __init__(self, spec: str, cfg: EvalConfig, items: list, llm=None):
         self.spec = spec
         self.cfg = cfg
         self.anchor = make_anchor(spec, cfg.dataset, cfg.split, items) if is_anchor(spec) else None
@@ -113,8 +113,8 @@ class _Model:
         if self.anchor is None:
             from cas.llm.registry import get_llm
 
-            self.llm = get_llm(spec, db_path=cfg.db_path)
-            if self.llm.backend not in HTTP_BACKENDS:
+            self.llm = llm if llm is not None else get_llm(spec, db_path=cfg.db_path)
+            if not getattr(self.llm, "concurrent", self.llm.backend in HTTP_BACKENDS):
                 self.lock = threading.Lock()
 
     def describe(self) -> dict:
@@ -187,9 +187,14 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
     return row
 
 
-def run_evaluation(cfg: EvalConfig, progress: bool = True,
-                   on_row: Callable[[dict], None] | None = None) -> RunSummary:
-    """Run (or resume) an evaluation; every finished row is committed before the next is counted."""
+def run_evaluation(cfg: EvalConfig, progress: bool = True, on_row: Callable[[dict], None] | None = None,
+                   llms: dict | None = None) -> RunSummary:
+    """Run (or resume) an evaluation; every finished row is committed before the next is counted.
+
+    `llms` maps a model spec to an LLM object already built (a library caller's own backend, or a
+    ScriptedLLM in tests); other specs go through `cas.llm.registry.get_llm`. An LLM with a true
+    `concurrent` attribute (HTTP backends by default) is called from several threads at once.
+    """
     if not cfg.models:
         raise BadInputError("give at least one --model")
     if cfg.concurrency < 1:
@@ -204,7 +209,7 @@ def run_evaluation(cfg: EvalConfig, progress: bool = True,
                                 f"limit {run.limit}, mode {run.mode}, models {', '.join(json.loads(run.models))}); "
                                 "give another --run name")
     items = load_items(cfg.dataset, cfg.split, cfg.limit)
-    models = [_Model(spec, cfg, items) for spec in cfg.models]
+    models = [_Model(spec, cfg, items, (llms or {}).get(spec)) for spec in cfg.models]
     info = {"command": cfg.command_line, "code_version": code_version(), "models": [m.describe() for m in models],
             "dataset": cfg.dataset, "split": cfg.split, "limit": cfg.limit, "items": len(items), "mode": cfg.mode,
             "started": datetime.now(timezone.utc).isoformat()}

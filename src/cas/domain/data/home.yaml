@@ -208,6 +208,7 @@ pddl:
   domain: home.pddl
   init:
     - robot_at hallway
+    - is_on clock            # the alarm is ringing (Task Traces' alarm scenario)
     # furniture and appliances by room (static)
     - in_room master_bedroom_lamp master_bedroom
     - in_room bedside_table master_bedroom
