@@ -35,7 +35,11 @@ def register(app: typer.Typer) -> None:
         for key in ("plan_difference", "plan_difference_multiset", "levenshtein", "length_discrepancy",
                     "final_state_similarity", "final_state_similarity_symmetric"):
             value = result[key]
-            typer.echo(f"{key:34s} {value:.3f}" if isinstance(value, float) else f"{key:34s} {value}")
+            text = f"{value:.3f}" if isinstance(value, float) else "undefined (the reference changes nothing)" \
+                if value is None and "final_state_error" not in result else str(value)
+            typer.echo(f"{key:34s} {text}")
+        if "final_state_error" in result:
+            typer.echo(f"final state: {result['final_state_error']}")
         for f in result["filled_in"]:
             typer.echo(f"filled in ({f['program']}): {' '.join(f['actions'])} before {f['before']}  [{f['reason']}]")
         for s in result["skipped"]:

@@ -73,3 +73,12 @@ def test_score_pair_records_impossible_actions(home):
     assert [s["action"] for s in out["skipped"]] == ["grab(car)"]
     assert out["final_state_similarity"] == 1.0
     assert Action("grab", ("car",)) not in []  # Actions hash and compare by value
+
+
+def test_domain_without_pddl_still_gets_the_other_measures():
+    from cas.domain.load import parse_domain
+
+    bare = parse_domain("name: bare\nentities: {thing: [box]}\nactions: {poke: {params: [{name: x, types: [thing]}]}}\n")
+    out = score_pair(bare, P("poke(box)"), P(""))
+    assert out["levenshtein"] == 1 and out["final_state_similarity"] is None
+    assert "no PDDL semantics" in out["final_state_error"]

@@ -22,6 +22,7 @@ from rapidfuzz.distance import Levenshtein
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.errors import DomainError
 
 
 def _key(action: Action) -> tuple:
@@ -63,23 +64,34 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     from cas.evaluate.state import simulate
 
     reference, candidate = list(reference), list(candidate)
-    mentioned = {a for act in reference + candidate for a in act.args}
-    ref = simulate(domain, reference, initial_state, mentioned)
-    cand = simulate(domain, candidate, initial_state, mentioned)
-    initial = ref.initial
-    tag = lambda items, which: [{**item, "program": which} for item in items]  # noqa: E731
-    return {
+    out = {
         "plan_difference": plan_difference(reference, candidate),
         "plan_difference_multiset": plan_difference(reference, candidate, multiset=True),
         "levenshtein": levenshtein(reference, candidate),
         "length_discrepancy": length_discrepancy(reference, candidate),
+        "final_state_similarity": None,
+        "final_state_similarity_symmetric": None,
+        "filled_in": [],
+        "skipped": [],
+    }
+    try:
+        mentioned = {a for act in reference + candidate for a in act.args}
+        ref = simulate(domain, reference, initial_state, mentioned)
+        cand = simulate(domain, candidate, initial_state, mentioned)
+    except DomainError as exc:  # a domain without PDDL semantics: the other measures still hold
+        out["final_state_error"] = str(exc)
+        return out
+    initial = ref.initial
+    tag = lambda items, which: [{**item, "program": which} for item in items]  # noqa: E731
+    out.update({
         "final_state_similarity": state_similarity(initial, ref.final, cand.final),
         "final_state_similarity_symmetric": state_similarity(initial, ref.final, cand.final, symmetric=True),
         "filled_in": tag(ref.filled_in, "reference") + tag(cand.filled_in, "candidate"),
         "skipped": tag(ref.skipped, "reference") + tag(cand.skipped, "candidate"),
         "reference_changes": _changes(initial, ref.final),
         "candidate_changes": _changes(initial, cand.final),
-    }
+    })
+    return out
 
 
 def _changes(initial: frozenset, final: frozenset) -> dict:

@@ -173,8 +173,8 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
             raise _ItemError("empty reference: no measure is defined", "data")
         scores = score_pair(domain, item.reference, actions, item.initial_state)
         row.update({m: scores[m] for m in MEASURE_COLUMNS})
-        details.update(filled_in=scores["filled_in"], skipped=scores["skipped"],
-                       reference_changes=scores["reference_changes"], candidate_changes=scores["candidate_changes"])
+        details.update({k: scores[k] for k in ("filled_in", "skipped", "reference_changes", "candidate_changes",
+                                               "final_state_error") if k in scores})
     except _ItemError as exc:
         row.update(error=str(exc), error_kind=exc.kind)
     except BackendError as exc:
