@@ -59,3 +59,18 @@ def test_translate_file_jsonl_with_a_bad_line(tmp_path):
     records = [json.loads(line) for line in out.output.strip().splitlines()]
     assert len(records) == 3
     assert "error" in records[1] and records[2]["actions"]
+
+
+def test_data_export_edits_reads_the_editor_history(tmp_path, monkeypatch):
+    from cas.actions import Action
+    from cas.web.store import create_program
+
+    db = tmp_path / "edits.db"
+    monkeypatch.setenv("CAS_DB", str(db))
+    create_program("Bring me a soda", "home", [Action("grab", ("soda",))],
+                   [Action("grab", ("soda",)), Action("deliver", ("soda", "user"))], db_path=db)
+    out = runner.invoke(app, ["data", "export", "edits", "--format", "jsonl"])
+    assert out.exit_code == 0, out.output
+    [record] = [json.loads(line) for line in out.output.strip().splitlines()]
+    assert record["command"] == "Bring me a soda"
+    assert record["proposed"] == ["grab(soda)"] and record["final"] == ["grab(soda)", "deliver(soda, user)"]

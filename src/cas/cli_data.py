@@ -81,12 +81,18 @@ def export(
     limit: Optional[int] = typer.Option(None, "--limit", help="At most this many items."),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Write here instead of stdout."),
 ) -> None:
-    """Export a dataset: id, title, commands, reference actions as {"name", "args"}."""
+    """Export a dataset: id, title, commands, reference actions as {"name", "args"}.
+
+    `edits` exports the editor's saved corrections as (command, proposed, final) records, the training
+    signal for later fine-tuning."""
     from cas.datasets.export import FORMATS, write_jsonl
     from cas.datasets.registry import load_dataset
 
     if fmt not in FORMATS:
         raise BadInputError(f"unknown format '{fmt}': use {', '.join(FORMATS)}")
+    if name == "edits":
+        _export_edits(out, limit)
+        return
     items = load_dataset(name, split=split, limit=limit)
     if out is None:
         write_jsonl(items, sys.stdout)
@@ -97,6 +103,30 @@ def export(
     except OSError as exc:
         raise BadInputError(f"cannot write {out}: {exc.strerror}") from None
     typer.echo(f"wrote {n} items to {out}", err=True)
+
+
+def _export_edits(out: Optional[Path], limit: Optional[int]) -> None:
+    import itertools
+    import json
+
+    from cas.web.store import export_edits
+
+    def write(fh) -> int:
+        n = 0
+        for record in itertools.islice(export_edits(), limit):
+            fh.write(json.dumps(record, ensure_ascii=False) + "\n")
+            n += 1
+        return n
+
+    if out is None:
+        write(sys.stdout)
+        return
+    try:
+        with out.open("w", encoding="utf-8") as fh:
+            n = write(fh)
+    except OSError as exc:
+        raise BadInputError(f"cannot write {out}: {exc.strerror}") from None
+    typer.echo(f"wrote {n} programs to {out}", err=True)
 
 
 @data_app.command("tasktraces-filter")
