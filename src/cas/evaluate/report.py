@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 from pathlib import Path
 
 from cas.evaluate.stats import REPORTED, analyse, marker, per_item
@@ -90,11 +91,11 @@ def _markdown(run, info: dict, models: list[str], rows: list[dict], analysis: di
         fills = sum(1 for r in mine if any(f.get("program") == "candidate" for f in (r["details"] or {}).get("filled_in", [])))
         skips = sum(1 for r in mine if any(f.get("program") == "candidate" for f in (r["details"] or {}).get("skipped", [])))
         L.append(f"| {m} | {len(mine)} | {len(table.get(m, {}))} | {sum(1 for r in mine if r.get('error'))} | {fills} | {skips} |")
-    errors = {}
+    errors: dict[tuple[str, str], int] = {}
     for r in rows:
         if r.get("error"):
-            errors.setdefault((r["model"], r["error"][:120]), 0)
-            errors[(r["model"], r["error"][:120])] += 1
+            key = (r["model"], re.sub(r"'[^']*'", "'…'", r["error"])[:120])  # group by kind, not by title
+            errors[key] = errors.get(key, 0) + 1
     if errors:
         L += ["", "Recorded errors (most frequent first):", ""]
         for (m, e), n in sorted(errors.items(), key=lambda kv: -kv[1])[:10]:
@@ -169,7 +170,7 @@ def _figure(rows: list[dict], models: list[str], analysis: dict, path: Path) -> 
             a, b = models.index(p["a"]) + 1, models.index(p["b"]) + 1
             ax.plot([a, a, b, b], [level, level + step * 0.3, level + step * 0.3, level], color="black", lw=0.8)
             ax.text((a + b) / 2, level + step * 0.35, p["marker"], ha="center", va="bottom")
-            level += step
+            level += step * 1.7
         ax.set_ylim(bottom - step, max(level + step, top + step))
     fig.tight_layout()
     fig.savefig(path, dpi=110)

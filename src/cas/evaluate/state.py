@@ -142,6 +142,10 @@ class Simulator:
         """Run a program; `scope_objects` widens a mentioned-objects grounding (both programs of a pair)."""
         actions = list(actions)
         facts, ignored = self.initial_facts(initial_state)
+        with self._lock:  # one program at a time: the grounded problem learns new atoms as it meets them
+            return self._simulate(actions, facts, ignored, scope_objects)
+
+    def _simulate(self, actions, facts, ignored, scope_objects) -> SimulationResult:
         g, cache = self.grounded(facts, self.scope_for(actions, facts, scope_objects))
         s = g.state_of(facts)
         s_init = s
