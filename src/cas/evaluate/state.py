@@ -296,3 +296,11 @@ def simulate(domain: Domain, actions: Sequence[Action], initial_state=(), scope_
 def check_program(domain: Domain, actions: Sequence[Action], initial_state=()) -> list[StepCheck]:
     """One verdict per action: ok, needs_steps (with the implied steps) or impossible (with why)."""
     return simulate(domain, actions, initial_state).steps
+
+
+def prepare(domain: Domain) -> Simulator:
+    """Parse and ground a domain now (a server's start-up), so the first check is as fast as the rest."""
+    sim = simulator_for(domain)
+    facts, _ = sim.initial_facts()
+    sim.grounded(facts, sim.scope_for([], facts))
+    return sim
