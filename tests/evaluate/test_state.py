@@ -74,3 +74,10 @@ def test_virtualhome_semantics():
                       initial_state=[("inside", "cup", "cupboard"), ("location", "cupboard", "kitchen"), ("is_off", "tv")])
     assert [s.status for s in result.steps] == ["needs_steps", "needs_steps", "ok"]
     assert ("consumed", "cup") in result.final and ("holding", "cup") in result.final
+
+
+def test_planner_giving_up_is_a_recorded_skip(home):
+    sim = Simulator(home, max_expansions=1)
+    steps = sim.simulate(P("place(soda, table)")).steps  # needs move, open, grab: more than one state
+    assert steps[0].status == "impossible" and "gave up" in steps[0].reason
+    assert Simulator(home).simulate(P("place(soda, table)")).steps[0].status == "needs_steps"
