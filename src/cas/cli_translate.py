@@ -29,6 +29,8 @@ def translate(
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
     shots: int = typer.Option(3, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
     entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
+    examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the domain's own."),
+    examples_split: str = typer.Option("train", "--examples-split", help="The split of --examples to use."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object (with entities, raw output, removals)."),
     no_cache: bool = typer.Option(False, "--no-cache", help="Do not read or write the response cache."),
 ) -> None:
@@ -39,8 +41,15 @@ def translate(
 
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
+    pool = None
+    if examples:
+        from cas.datasets.registry import load_dataset
+        from cas.pipeline.examples import examples_from_items
+
+        pool = examples_from_items(load_dataset(examples, split=examples_split))
     pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache),
-                        PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities))
+                        PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities),
+                        examples=pool)
     if command is not None:
         result = pipeline.translate(command)
         if as_json:

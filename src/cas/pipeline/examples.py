@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import re
 from collections import Counter
+from collections.abc import Sequence
 
 from cas.domain.model import Domain, Example
 from cas.pipeline.resolve import resolver_for
@@ -33,11 +34,13 @@ def features(domain: Domain, text: str) -> Counter:
 
 
 class ExampleIndex:
-    """TF-IDF vectors of a domain's example commands, built once per domain."""
+    """TF-IDF vectors of the example commands (the domain's own, or a pool such as a training
+    split), built once per pool."""
 
-    def __init__(self, domain: Domain):
+    def __init__(self, domain: Domain, pool: Sequence[Example] | None = None):
         self.domain = domain
-        self.examples = list(domain.examples)
+        self.pool = pool
+        self.examples = list(domain.examples if pool is None else pool)
         docs = [features(domain, ex.command) for ex in self.examples]
         df = Counter(term for doc in docs for term in doc)
         n = len(docs)
@@ -58,11 +61,19 @@ class ExampleIndex:
         return [self.examples[-i] for _, i in reversed(best)]
 
 
-_indexes: dict[int, ExampleIndex] = {}
+_indexes: dict[tuple[int, int], ExampleIndex] = {}
 
 
-def select_examples(domain: Domain, command: str, k: int) -> list[Example]:
-    index = _indexes.get(id(domain))
-    if index is None or index.domain is not domain:
-        index = _indexes[id(domain)] = ExampleIndex(domain)
+def select_examples(domain: Domain, command: str, k: int, pool: Sequence[Example] | None = None) -> list[Example]:
+    """The k examples nearest the command, from `pool` (default: the domain's own examples)."""
+    key = (id(domain), id(pool))
+    index = _indexes.get(key)
+    if index is None or index.domain is not domain or index.pool is not pool:
+        index = _indexes[key] = ExampleIndex(domain, pool)
     return index.nearest(command, k)
+
+
+def examples_from_items(items) -> list[Example]:
+    """Dataset items (e.g. a training split) as worked examples: first command, reference actions."""
+    return [Example(command=item.commands[0], actions=tuple(item.reference)) for item in items
+            if item.commands and item.reference]

@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import time
 import unicodedata
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal
-from cas.domain.model import Domain
+from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM
 from cas.pipeline.entities import SOURCES, infer_entities
@@ -91,8 +92,11 @@ def clean_command(command: str, limit: int = MAX_COMMAND_CHARS) -> str:
 
 class Pipeline:
     def __init__(self, domain: Domain, llm: LLM, config: PipelineConfig | None = None,
-                 entity_llm: LLM | None = None):
+                 entity_llm: LLM | None = None, examples: Sequence[Example] | None = None):
+        """`examples`: a pool of worked examples to retrieve from instead of the domain's own (for
+        instance a dataset's training split, `cas translate --examples virtualhome:train`)."""
         self.domain = domain
+        self.examples = examples
         self.llm = llm
         self.entity_llm = entity_llm or llm
         self.config = config or PipelineConfig()
@@ -104,7 +108,7 @@ class Pipeline:
         inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained,
                                    source=cfg.entities)
         t1 = time.perf_counter()
-        examples = select_examples(self.domain, command, cfg.shots) if cfg.mode == "pretrained" else []
+        examples = select_examples(self.domain, command, cfg.shots, self.examples) if cfg.mode == "pretrained" else []
         _, completion = generate(self.domain, self.llm, command, inference.entities, cfg.mode, cfg.constrained,
                                  examples, cfg.max_steps, strict_entities=cfg.strict_entities,
                                  speech_from_command=cfg.speech_from_command)
