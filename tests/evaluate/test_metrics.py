@@ -82,3 +82,18 @@ def test_domain_without_pddl_still_gets_the_other_measures():
     out = score_pair(bare, P("poke(box)"), P(""))
     assert out["levenshtein"] == 1 and out["final_state_similarity"] is None
     assert "no PDDL semantics" in out["final_state_error"]
+
+
+def test_paper_phone_example(home):
+    # Figure 2 of the paper: "look for him / inform him about the call / place the phone on the table";
+    # the LLM summary "Find your roommate and tell them they have a phone call" leads to the first two.
+    human = P('find(roommate) say("There is a phone call for you") place(phone, table)')
+    llm = P('find(roommate) say("You have a phone call")')
+    out = score_pair(home, human, llm)
+    # the speech differs word for word but is the same action for the measures
+    assert out["plan_difference"] == 1 and out["levenshtein"] == 1 and out["length_discrepancy"] == 1
+    assert plan_difference(human, llm) == 3  # verbatim comparison, called directly
+    # human: found+informed roommate, phone on the table, the robot ends in the kitchen (where the table is)
+    # after grabbing the phone (filled in); the LLM program misses the phone's new place and the robot's
+    assert 0 < out["final_state_similarity"] < 1
+    assert any(f["program"] == "reference" and "grab(phone)" in f["actions"] for f in out["filled_in"])

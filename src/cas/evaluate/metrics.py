@@ -4,6 +4,7 @@
   multiset variant counts repeats (`[a, a]` vs `[a]` differ by 1 instead of 0);
 - Levenshtein distance over action sequences (an action = name plus arguments), via rapidfuzz;
 - length discrepancy `abs(len(A) - len(B))`;
+- in `score_pair`, free-text arguments (what `say` says) do not count: `say("hi")` = `say("hello")`;
 - final-state similarity `1 - |F_h - F_l| / |F_h - I|` with the states each program reaches when
   simulated (cas.evaluate.state). `-` is read as plain set difference over the facts true in a state
   (the paper's formula as written: facts the candidate adds beyond the reference are not penalised);
@@ -59,16 +60,36 @@ def state_similarity(initial: frozenset, reference: frozenset, candidate: frozen
     return 1.0 - num / den
 
 
+TEXT_PLACEHOLDER = "…"
+
+
+def erase_text(domain: Domain, action: Action) -> Action:
+    """The action with its free-text arguments replaced by one placeholder: `say("hi")` and
+    `say("hello")` are the same action for the measures (two people never say the same words)."""
+    schema = domain.actions.get(action.name)
+    if schema is None or not any(p.is_text for p in schema.params):
+        return action
+    args = tuple(TEXT_PLACEHOLDER if i < len(schema.params) and schema.params[i].is_text else a
+                 for i, a in enumerate(action.args))
+    return Action(action.name, args)
+
+
 def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[Action], initial_state=()) -> dict:
-    """Every measure for one pair, with what the simulation filled in and skipped in each program."""
+    """Every measure for one pair, with what the simulation filled in and skipped in each program.
+
+    Free-text arguments are compared as equal (`erase_text`); the sequence functions above, called
+    directly, compare arguments verbatim.
+    """
     from cas.evaluate.state import simulate
 
     reference, candidate = list(reference), list(candidate)
+    ref_n = [erase_text(domain, a) for a in reference]
+    cand_n = [erase_text(domain, a) for a in candidate]
     out = {
-        "plan_difference": plan_difference(reference, candidate),
-        "plan_difference_multiset": plan_difference(reference, candidate, multiset=True),
-        "levenshtein": levenshtein(reference, candidate),
-        "length_discrepancy": length_discrepancy(reference, candidate),
+        "plan_difference": plan_difference(ref_n, cand_n),
+        "plan_difference_multiset": plan_difference(ref_n, cand_n, multiset=True),
+        "levenshtein": levenshtein(ref_n, cand_n),
+        "length_discrepancy": length_discrepancy(ref_n, cand_n),
         "final_state_similarity": None,
         "final_state_similarity_symmetric": None,
         "filled_in": [],

@@ -72,7 +72,13 @@
 
   (:action receive
     :parameters (?i - item)
-    :precondition (and (not (holding ?i)) (exists (?p - person) (robot_at ?p)))
+    :precondition (and (not (holding ?i))
+                       (or (exists (?p - person) (and (robot_at ?p) (has ?p ?i)))   ; handed over by its holder
+                           (exists (?l - location)                               ; or handed where it lies
+                             (and (item_at ?i ?l)
+                                  (or (not (openable ?l)) (is_open ?l))
+                                  (or (robot_at ?i) (robot_at ?l)
+                                      (exists (?r - room) (and (in_room ?l ?r) (robot_at ?r))))))))
     :effect (and (holding ?i)
                  (forall (?l - location) (not (item_at ?i ?l)))
                  (forall (?p - person) (not (has ?p ?i)))))
