@@ -6,8 +6,7 @@ steps to a planner; VirtualHome programs spell them out. This module turns a ful
 critical actions with a documented rule set derived from domain data:
 
 - Roles come from the domain: an action with `role: navigation` in its domain file (VirtualHome: walk,
-  run, find, turn_to, look_at; generated into virtualhome.yaml) or, for domains that carry no roles, in
-  `cas/datasets/data/eup_roles.yaml` (home: move_to, approach, find).
+  run, find, turn_to, look_at, generated into virtualhome.yaml; home: move_to, approach, find).
 - Rule `same-target`: a navigation action on X is implied when a later action (of any kind) has X among
   its arguments (`walk(broom) find(broom) grab(broom)` -> `grab(broom)`).
 - Rule `place`: a navigation action on a place P is implied when a later action has an argument located
@@ -28,11 +27,6 @@ much the PDDL models (an action whose effect no later precondition mentions stay
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-from importlib import resources
-from pathlib import Path
-
-import yaml
 
 from cas.actions import Action
 from cas.domain.model import Domain
@@ -40,24 +34,9 @@ from cas.domain.model import Domain
 NAVIGATION = "navigation"
 
 
-@lru_cache(maxsize=8)
-def _roles_from_file(source: str | None, name: str) -> tuple[tuple[str, str], ...]:
-    roles: dict[str, str] = {}
-    fallback = Path(str(resources.files("cas.datasets") / "data" / "eup_roles.yaml"))
-    table = yaml.safe_load(fallback.read_text(encoding="utf-8")) or {}
-    roles.update({str(k): str(v) for k, v in (table.get(name) or {}).items()})
-    if source and Path(source).exists():
-        data = yaml.safe_load(Path(source).read_text(encoding="utf-8")) or {}
-        for action, spec in (data.get("actions") or {}).items():
-            if isinstance(spec, dict) and spec.get("role"):
-                roles[str(action)] = str(spec["role"])
-    return tuple(sorted(roles.items()))
-
-
 def action_roles(domain: Domain) -> dict[str, str]:
-    """Action name -> role, from the domain file's `role:` keys, then the fallback table."""
-    roles = dict(_roles_from_file(str(domain.source) if domain.source else None, domain.name))
-    return {a: r for a, r in roles.items() if a in domain.actions}
+    """Action name -> role, from the `role:` keys of the domain file."""
+    return {name: schema.role for name, schema in domain.actions.items() if schema.role}
 
 
 @dataclass(frozen=True)

@@ -160,6 +160,7 @@ def _parse_actions(raw: Any, types: dict, where: str) -> dict[str, ActionSchema]
             params=tuple(params),
             keywords=keywords,
             extraneous=bool(spec.get("extraneous", False)),
+            role=str(spec["role"]) if spec.get("role") else None,
         )
     return actions
 

@@ -39,6 +39,7 @@ class ActionSchema:
     params: tuple[Parameter, ...] = ()
     keywords: tuple[str, ...] = ()
     extraneous: bool = False
+    role: str | None = None  # e.g. "navigation": brings the robot to its first argument (EUP reduction)
 
     @property
     def min_arity(self) -> int:

@@ -97,14 +97,17 @@ entities:
 actions:
   move_to:
     description: move to a location
+    role: navigation
     params: [{name: destination, types: [any]}]
     keywords: [walk, go, move, run, enter, head, travel, navigate, return, come, leave, crawl, walk to, go to]
   approach:
     description: approach a person
+    role: navigation
     params: [{name: person, types: [person]}]
     keywords: [approach, walk, go, move, come, meet, visit, run, walk to, go to]
   find:
     description: search for an object, place or person
+    role: navigation
     params: [{name: object, types: [any]}]
     keywords: [find, search, look for, locate, seek, check, find out, identify]
   grab:
