@@ -1,0 +1,124 @@
+"""Training configurations: one dataclass holds every hyper-parameter, and presets name the runs that matter.
+
+Why presets: the paper's two runs (QLoRA on Mistral 7B for 1000 steps, on Phi-4 for 2000 steps) need a
+GPU; the embedded SmolLM2 run is sized to finish in under 30 minutes on a 2-core laptop CPU (bf16, padding
+to the batch's longest example; FACTS.md). A preset is a starting point: command-line options override it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields, replace
+
+from cas.errors import BadInputError
+
+# The linear projections of a Llama/Mistral-style decoder block; Phi-4 fuses q/k/v and gate/up.
+LLAMA_TARGETS = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
+PHI3_TARGETS = ("qkv_proj", "o_proj", "gate_up_proj", "down_proj")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything that determines a training run (recorded in the manifest)."""
+
+    base: str = "smollm2"  # embedded name, gguf:PATH, local directory or (locally cached) Hugging Face id
+    dataset: str = "virtualhome"  # a registered dataset, or a JSONL file (see cas.finetune.data)
+    train_split: str = "train"
+    validation_split: str = "validation"
+    steps: int = 600
+    batch_size: int = 4
+    grad_accum: int = 1
+    learning_rate: float = 3e-4
+    warmup_steps: int = 20
+    weight_decay: float = 0.0
+    max_grad_norm: float = 1.0
+    lora_r: int = 16
+    lora_alpha: int = 32
+    lora_dropout: float = 0.05
+    target_modules: tuple[str, ...] = LLAMA_TARGETS
+    lora_layers: int | None = None  # adapt only the top N decoder layers (None: all); backward stops below them
+    qlora: bool = False  # 4-bit NF4 base weights (bitsandbytes); the paper's method on a GPU
+    dtype: str = "auto"  # base weights: auto (bf16 where the chip computes it natively, else fp32) | bfloat16 | float32 | float16
+    max_length: int = 384  # tokens of prompt + target; longer examples are dropped, not cut
+    max_train_examples: int | None = None  # None: the whole split
+    max_validation_examples: int | None = None
+    eval_batch_size: int = 8
+    checkpoint_every: int = 100
+    keep_checkpoints: int = 2
+    log_every: int = 10
+    seed: int = 0
+    chat: bool = True  # wrap the prompt in the model's chat template when it has one
+    device: str = "auto"  # auto | cpu | cuda
+    requires_gpu: bool = False
+
+    def __post_init__(self):
+        if self.steps < 1 or self.batch_size < 1 or self.grad_accum < 1:
+            raise BadInputError("steps, batch size and gradient accumulation must be >= 1")
+        if self.lora_r < 1 or self.learning_rate <= 0:
+            raise BadInputError("the LoRA rank must be >= 1 and the learning rate > 0")
+        if self.dtype not in ("auto", "bfloat16", "float32", "float16"):
+            raise BadInputError(f"unknown dtype '{self.dtype}': use auto, bfloat16, float32 or float16")
+        if self.lora_layers is not None and self.lora_layers < 1:
+            raise BadInputError("lora_layers must be >= 1 (or unset for all layers)")
+        if self.device not in ("auto", "cpu", "cuda"):
+            raise BadInputError(f"unknown device '{self.device}': use auto, cpu or cuda")
+
+    def to_dict(self) -> dict:
+        out = asdict(self)
+        out["target_modules"] = list(self.target_modules)
+        return out
+
+    def override(self, **changes) -> "TrainConfig":
+        """A copy with the given fields changed; `None` values mean "keep the preset's"."""
+        known = {f.name for f in fields(self)}
+        unknown = set(changes) - known
+        if unknown:
+            raise BadInputError(f"unknown training option(s): {', '.join(sorted(unknown))}")
+        return replace(self, **{k: v for k, v in changes.items() if v is not None})
+
+
+@dataclass(frozen=True)
+class Preset:
+    name: str
+    description: str
+    config: TrainConfig = field(default_factory=TrainConfig)
+
+
+PRESETS: dict[str, Preset] = {
+    p.name: p
+    for p in (
+        Preset(
+            "smollm2-cpu",
+            "The embedded SmolLM2-135M-Instruct (dequantized from its GGUF): LoRA on every linear projection "
+            "of the top 10 of 30 layers, bf16 where the CPU has native bf16 and fp32 otherwise; sized for "
+            "< 30 min on 2 CPU cores (docs/finetuning.md).",
+            TrainConfig(base="smollm2", steps=300, batch_size=4, learning_rate=4e-4, warmup_steps=15, lora_r=16,
+                        lora_alpha=32, lora_layers=10, dtype="auto", max_length=256, max_validation_examples=120,
+                        checkpoint_every=25, log_every=5, device="cpu"),
+        ),
+        Preset(
+            "mistral-7b-qlora",
+            "The paper's M_t: QLoRA (4-bit NF4) on Mistral 7B, 1000 steps. GPU only.",
+            TrainConfig(base="mistralai/Mistral-7B-v0.3", steps=1000, batch_size=4, grad_accum=4,
+                        learning_rate=2e-4, warmup_steps=50, lora_r=16, lora_alpha=32, qlora=True,
+                        dtype="bfloat16", max_length=512, eval_batch_size=16, checkpoint_every=100,
+                        device="cuda", requires_gpu=True),
+        ),
+        Preset(
+            "phi-4-qlora",
+            "The paper's Phi-4_t: QLoRA (4-bit NF4) on Phi-4 (14B), 2000 steps. GPU only.",
+            TrainConfig(base="microsoft/phi-4", steps=2000, batch_size=4, grad_accum=4, learning_rate=2e-4,
+                        warmup_steps=100, lora_r=16, lora_alpha=32, target_modules=PHI3_TARGETS, qlora=True,
+                        dtype="bfloat16", max_length=512, eval_batch_size=16, checkpoint_every=200,
+                        device="cuda", requires_gpu=True),
+        ),
+    )
+}
+
+DEFAULT_PRESET = "smollm2-cpu"
+
+
+def get_preset(name: str) -> Preset:
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise BadInputError(f"unknown preset '{name}': use one of {', '.join(PRESETS)}") from None
