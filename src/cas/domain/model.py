@@ -68,6 +68,13 @@ class Domain:
     examples: tuple[Example, ...] = ()
     pddl: dict = field(default_factory=dict)  # PDDL semantics, filled by the evaluation layer
     source: Path | None = None
+    _derived: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def derived(self, key, build):
+        """What is built from this domain once and reused (resolver, keyword index, grammars...)."""
+        if key not in self._derived:
+            self._derived[key] = build()
+        return self._derived[key]
 
     # --- types ---------------------------------------------------------------------------
     def ancestors(self, type_name: str) -> list[str]:

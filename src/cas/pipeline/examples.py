@@ -61,15 +61,14 @@ class ExampleIndex:
         return [self.examples[-i] for _, i in reversed(best)]
 
 
-_indexes: dict[tuple[int, int], ExampleIndex] = {}
-
-
 def select_examples(domain: Domain, command: str, k: int, pool: Sequence[Example] | None = None) -> list[Example]:
     """The k examples nearest the command, from `pool` (default: the domain's own examples)."""
-    key = (id(domain), id(pool))
-    index = _indexes.get(key)
-    if index is None or index.domain is not domain or index.pool is not pool:
-        index = _indexes[key] = ExampleIndex(domain, pool)
+    if pool is None:
+        index = domain.derived("example-index", lambda: ExampleIndex(domain))
+    else:
+        index = domain.derived(("example-index", id(pool)), lambda: ExampleIndex(domain, pool))
+        if index.pool is not pool:  # an id reused after the old pool was freed
+            index = domain._derived[("example-index", id(pool))] = ExampleIndex(domain, pool)
     return index.nearest(command, k)
 
 

@@ -145,14 +145,8 @@ class PostProcessor:
         return kept, removed
 
 
-_processors: dict[int, PostProcessor] = {}
-
-
 def postprocessor_for(domain: Domain) -> PostProcessor:
-    proc = _processors.get(id(domain))
-    if proc is None or proc.domain is not domain:
-        proc = _processors[id(domain)] = PostProcessor(domain)
-    return proc
+    return domain.derived("postprocessor", lambda: PostProcessor(domain))
 
 
 def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Removal]]:

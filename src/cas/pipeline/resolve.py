@@ -89,11 +89,5 @@ class EntityResolver:
         return found
 
 
-_resolvers: dict[int, EntityResolver] = {}
-
-
 def resolver_for(domain: Domain) -> EntityResolver:
-    resolver = _resolvers.get(id(domain))
-    if resolver is None or resolver.domain is not domain:
-        resolver = _resolvers[id(domain)] = EntityResolver(domain)
-    return resolver
+    return domain.derived("resolver", lambda: EntityResolver(domain))
