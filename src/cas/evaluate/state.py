@@ -247,6 +247,12 @@ def fast_downward_plan(sem: PddlSemantics, g: GroundedProblem, goal, s: int) -> 
     acting = [a for a in problem.actions if a.effects]  # FD's parser rejects an action without effects
     problem.clear_actions()
     problem.add_actions(acting)
+    # Shortest first, and among plans of one length the earlier actions in domain order (move_to before
+    # find), which is how the in-process search breaks ties: cost 1000 + position.
+    from unified_planning.model.metrics import MinimizeActionCosts
+
+    order = {name: i for i, name in enumerate(sem.domain.actions)}
+    problem.add_quality_metric(MinimizeActionCosts({a: em.Int(1000 + order.get(a.name, 999)) for a in acting}))
 
     def atom(i):
         fact = g.atoms[i]
