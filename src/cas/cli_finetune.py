@@ -1,7 +1,109 @@
-"""Commands of this part of the project (filled in by its issue)."""
+"""`cas finetune`: LoRA / QLoRA on description -> program pairs (thin wrapper over `cas.finetune`)."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+from typing import Optional
 
 import typer
+
+from cas.cli_common import handle_errors, print_json
 
 
 def register(app: typer.Typer) -> None:
     """Add this module's commands to the `cas` app."""
+    app.command("finetune")(finetune)
+    app.command("finetune-export")(finetune_export)
+
+
+def _default_out(preset: str, base: str, dataset: str, steps: int) -> Path:
+    from cas.paths import cas_home
+
+    slug = re.sub(r"[^A-Za-z0-9._-]+", "-", f"{base}-{Path(dataset).stem}-{steps}").strip("-")
+    return cas_home() / "finetune" / slug
+
+
+@handle_errors
+def finetune(
+    base: Optional[str] = typer.Option(None, "--base", help="Base model: smollm2 (embedded GGUF, dequantized once), "
+                                       "gguf:PATH, a local transformers directory or a locally cached Hugging Face id. "
+                                       "Default: the preset's."),
+    dataset: Optional[str] = typer.Option(None, "--dataset", help="A registered dataset (virtualhome) or a JSONL file of "
+                                          "{id, command, program, split}. Default: the preset's."),
+    steps: Optional[int] = typer.Option(None, "--steps", help="Optimizer steps (default: the preset's)."),
+    qlora: bool = typer.Option(False, "--qlora", help="4-bit NF4 base weights (bitsandbytes): the paper's QLoRA; meant for a GPU."),
+    preset: str = typer.Option("smollm2-cpu", "--preset", help="smollm2-cpu, mistral-7b-qlora or phi-4-qlora."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Output directory (default: $CAS_HOME/finetune/<base>-<dataset>-<steps>)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the interrupted run in --out from its last checkpoint."),
+    learning_rate: Optional[float] = typer.Option(None, "--lr", help="Peak learning rate."),
+    batch_size: Optional[int] = typer.Option(None, "--batch-size", help="Examples per micro-batch."),
+    seed: Optional[int] = typer.Option(None, "--seed", help="Seed of the data order, LoRA init and dropout."),
+    max_train: Optional[int] = typer.Option(None, "--max-train", help="Use only the first N training pairs."),
+    max_validation: Optional[int] = typer.Option(None, "--max-validation", help="Validation loss over the first N pairs."),
+    dry_run: bool = typer.Option(False, "--dry-run", help="Print the configuration (LoRA, quantization) without loading anything."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+    as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
+) -> None:
+    """Fine-tune a model with LoRA on description -> program pairs; writes the peft adapter, its llama.cpp
+    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`)."""
+    from cas.finetune.presets import get_preset
+
+    config = get_preset(preset).config.override(
+        base=base, dataset=dataset, steps=steps, qlora=True if qlora else None, learning_rate=learning_rate,
+        batch_size=batch_size, seed=seed, max_train_examples=max_train, max_validation_examples=max_validation)
+    if dry_run:
+        from cas.finetune.train import plan
+
+        p = plan(config)
+        print_json({"config": p["config"], "lora": _jsonable(p["lora"]), "quantization": _jsonable(p["quantization"]),
+                    "effective_batch": p["effective_batch"], "requires_gpu": p["requires_gpu"]})
+        return
+    from cas.finetune.train import train
+
+    out_dir = out or _default_out(preset, config.base, config.dataset, config.steps)
+    result = train(config, out_dir, resume=resume, progress=not no_progress)
+    summary = {
+        "out": str(result.out_dir), "steps": result.steps, "train_loss": result.train_loss,
+        "validation_loss_initial": result.validation_loss_initial, "validation_loss": result.validation_loss,
+        "gguf": str(result.gguf_path) if result.gguf_path else None, "manifest": str(result.manifest_path),
+        "seconds": round(result.seconds, 1),
+    }
+    if as_json:
+        print_json(summary)
+        return
+    typer.echo(f"trained {result.steps} steps in {result.seconds / 60:.1f} min: train loss {_fmt(result.train_loss)}, "
+               f"validation loss {_fmt(result.validation_loss_initial)} -> {_fmt(result.validation_loss)}")
+    typer.echo(f"adapter:  {result.out_dir}  (manifest.json beside it)")
+    if result.gguf_path:
+        typer.echo(f"use it:   cas translate --model {config.base} --adapter {result.gguf_path} --mode finetuned \"...\"")
+    typer.echo(f"      or: cas translate --model hf:{config.base} --adapter {result.out_dir} --mode finetuned \"...\"")
+
+
+@handle_errors
+def finetune_export(
+    adapter: Path = typer.Argument(..., help="A peft adapter directory (adapter_config.json, adapter_model.safetensors)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="The LoRA GGUF to write (default: ADAPTER/adapter.gguf)."),
+    base_dir: Optional[Path] = typer.Option(None, "--base-dir", help="The base model's transformers directory (for its config.json)."),
+    dtype: str = typer.Option("f16", "--dtype", help="f16 or f32."),
+) -> None:
+    """Convert a peft LoRA adapter into a llama.cpp LoRA GGUF (for `--model smollm2 --adapter FILE`)."""
+    from cas.errors import BadInputError
+    from cas.finetune.export import export_lora_gguf
+
+    if dtype not in ("f16", "f32"):
+        raise BadInputError("--dtype must be f16 or f32")
+    path = export_lora_gguf(adapter, out or adapter / "adapter.gguf", base_dir=base_dir, dtype=dtype)
+    typer.echo(str(path))
+
+
+def _fmt(value: float | None) -> str:
+    return "-" if value is None else f"{value:.3f}"
+
+
+def _jsonable(obj):
+    if obj is None:
+        return None
+    data = obj.to_dict() if hasattr(obj, "to_dict") else dict(vars(obj))
+    return json.loads(json.dumps(data, default=lambda v: sorted(v) if isinstance(v, (set, frozenset)) else str(v)))

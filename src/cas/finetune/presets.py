@@ -91,9 +91,9 @@ PRESETS: dict[str, Preset] = {
             "The embedded SmolLM2-135M-Instruct (dequantized from its GGUF): LoRA on every linear projection "
             "of the top 10 of 30 layers, bf16 where the CPU has native bf16 and fp32 otherwise; sized for "
             "< 30 min on 2 CPU cores (docs/finetuning.md).",
-            TrainConfig(base="smollm2", steps=300, batch_size=4, learning_rate=4e-4, warmup_steps=15, lora_r=16,
-                        lora_alpha=32, lora_layers=10, dtype="auto", max_length=256, max_validation_examples=120,
-                        checkpoint_every=25, log_every=5, device="cpu"),
+            TrainConfig(base="smollm2", steps=100, batch_size=4, learning_rate=5e-4, warmup_steps=8, lora_r=16,
+                        lora_alpha=32, lora_layers=10, dtype="auto", max_length=256, max_validation_examples=48,
+                        checkpoint_every=20, log_every=5, device="cpu"),
         ),
         Preset(
             "mistral-7b-qlora",

@@ -350,6 +350,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                          {"validation_loss_initial": val_initial,
                           "seconds": elapsed_before + time.perf_counter() - t0})
 
+    previous_term = _interrupt_on_sigterm()
     try:
         with _progress(config.steps, progress) as bar:
             task = bar.add_task("train", total=config.steps, completed=start_step, loss="-", rate="-")
@@ -370,13 +371,17 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                 if not math.isfinite(step_loss):
                     raise BadInputError(f"the training loss became {step_loss} at step {step}; lower the learning rate")
                 recent.append(step_loss)
+                rate = (step - start_step) / max(1e-9, time.perf_counter() - t0)
                 if step % config.log_every == 0 or step == last_end:
                     mean = sum(recent) / len(recent)
                     history.append((step, round(mean, 5)))
                     recent = []
                     if on_log:
                         on_log(step, mean)
-                rate = (step - start_step) / max(1e-9, time.perf_counter() - t0)
+                    if progress and not bar.console.is_terminal:  # a log file: one line per log interval
+                        eta = (config.steps - step) / max(rate, 1e-9)
+                        bar.console.print(f"step {step}/{config.steps} loss {mean:.4f} {rate:.3f} steps/s "
+                                          f"ETA {eta / 60:.1f} min", highlight=False)
                 bar.update(task, completed=step, loss=f"{history[-1][1]:.3f}" if history else f"{step_loss:.3f}",
                            rate=f"{rate:.2f}")
                 if config.checkpoint_every and step % config.checkpoint_every == 0 and step < config.steps:
@@ -385,6 +390,8 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
         checkpoint_now()
         raise TrainingInterrupted(f"interrupted at step {step}/{config.steps}; checkpoint saved in {out_dir}; "
                                   "run the same command with --resume to continue") from None
+    finally:
+        _restore_sigterm(previous_term)
     seconds = elapsed_before + time.perf_counter() - t0
     if step < config.steps:  # stop_after: leave a resume point and no final adapter
         checkpoint_now()
@@ -434,6 +441,28 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     manifest_path = write_manifest(out_dir, manifest)
     shutil.rmtree(out_dir / "checkpoints", ignore_errors=True)  # the run is complete: its resume points are not needed
     return TrainResult(out_dir, step, train_final, val_final, val_initial, manifest_path, gguf_path, seconds, history)
+
+
+def _interrupt_on_sigterm():
+    """Treat SIGTERM (a `kill`, a job scheduler's stop) like Ctrl-C, so it also leaves a checkpoint.
+    Background jobs ignore SIGINT, so SIGTERM is how one stops them."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    return signal.signal(signal.SIGTERM, handler)
+
+
+def _restore_sigterm(previous) -> None:
+    import signal
+
+    if previous is not None:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _is_gguf_base(base: str) -> bool:

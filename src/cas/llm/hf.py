@@ -56,7 +56,8 @@ def materialize_gguf(gguf_path: str | Path, label: str | None = None) -> Path:
     if not gguf_path.is_file():
         raise BackendError(f"GGUF model file not found: {gguf_path}")
     digest = hash_file(gguf_path)
-    target = cas_home() / "models" / f"{label or gguf_path.stem}-{digest[:16]}"
+    cache = Path(os.environ.get("CAS_MODEL_CACHE") or cas_home() / "models")
+    target = cache / f"{label or gguf_path.stem}-{digest[:16]}"
     if (target / "config.json").exists() and (target / "cas-source.json").exists():
         return target
     with _materialize_lock:

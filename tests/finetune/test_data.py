@@ -1,0 +1,101 @@
+"""Training examples: the fine-tuned-mode prompt, a target the post-processing reads back, the loss mask."""
+
+import json
+
+import pytest
+
+from cas.actions import Action
+from cas.errors import DatasetError
+from cas.finetune.data import (ProgramPair, Tokenized, build_examples, collate, load_pairs, program_entities,
+                               target_text, tokenize_examples)
+
+
+def test_pairs_from_jsonl_by_split(fixture_path):
+    train = load_pairs(fixture_path, "train")
+    val = load_pairs(fixture_path, "validation")
+    assert len(train) == 16 and len(val) == 8
+    assert not {p.id for p in train} & {p.id for p in val}
+    assert all(isinstance(a, Action) for a in train[0].actions)
+
+
+def test_bad_dataset_files(tmp_path):
+    with pytest.raises(DatasetError, match="not found"):
+        load_pairs(str(tmp_path / "missing.jsonl"), "train")
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps({"id": "x", "command": "go"}) + "\n")
+    with pytest.raises(DatasetError, match="bad.jsonl:1"):
+        load_pairs(str(bad), "train")
+    empty = tmp_path / "empty.jsonl"
+    empty.write_text(json.dumps({"id": "x", "command": "go", "program": ["walk(kitchen)"], "split": "validation"}) + "\n")
+    with pytest.raises(DatasetError, match="no description/program pairs"):
+        load_pairs(str(empty), "train")
+
+
+def test_prompt_is_the_finetuned_translation_prompt(fixture_path):
+    from cas.domain.load import load_domain
+    from cas.pipeline.translate import translation_prompt
+
+    pair = load_pairs(fixture_path, "train")[1]
+    ex = build_examples([pair])[0]
+    domain = load_domain("virtualhome")
+    assert ex.prompt == translation_prompt(domain, pair.command, program_entities(pair.actions), mode="finetuned")
+    assert pair.command in ex.prompt
+    assert "walk(" not in ex.prompt  # fine-tuned mode lists no actions
+    assert program_entities(pair.actions) == sorted(set(program_entities(pair.actions)))
+
+
+def test_target_round_trips_through_post_processing(fixture_path):
+    from cas.domain.load import load_domain
+    from cas.pipeline.parse import parse_output
+    from cas.pipeline.postprocess import ground
+
+    domain = load_domain("virtualhome")
+    for pair in load_pairs(fixture_path, "train"):
+        text = target_text(pair.actions)
+        assert text.endswith("\n\n")  # the pipeline's stop sequence, and the grammar's terminator
+        actions, removed = ground(domain, parse_output(text))
+        expected = [a for i, a in enumerate(pair.actions) if i == 0 or a != pair.actions[i - 1]]  # repeats are removed
+        assert actions == expected, removed
+
+
+def test_registered_virtualhome_pairs_when_available():
+    pytest.importorskip("cas.datasets.registry")
+    pairs = load_pairs("virtualhome", "validation")
+    assert len(pairs) > 100
+    assert all(p.command and p.actions and p.domain == "virtualhome" for p in pairs[:50])
+
+
+def test_collate_pads_left_and_counts_targets():
+    batch = [Tokenized("a", [1, 2, 3, 4], [-100, -100, 3, 4]), Tokenized("b", [5, 6], [-100, 6])]
+    out = collate(batch, pad_id=0)
+    assert out["input_ids"].tolist() == [[1, 2, 3, 4], [0, 0, 5, 6]]
+    assert out["attention_mask"].tolist() == [[1, 1, 1, 1], [0, 0, 1, 1]]
+    assert out["position_ids"].tolist()[1][2:] == [0, 1]
+    assert out["labels"].tolist()[1] == [-100, -100, -100, 6]
+    assert out["keep"] == 3  # logits for the longest target (2 tokens) plus the position before it
+
+
+class _Tok:
+    """A character-level stand-in for a tokenizer with a ChatML template (shape of SmolLM2's)."""
+
+    chat_template = "chatml"
+    eos_token = "<e>"
+
+    def apply_chat_template(self, messages, tokenize=False, add_generation_prompt=False):
+        text = "".join(f"<{m['role']}>{m['content']}<e>\n" for m in messages)
+        return text + ("<assistant>" if add_generation_prompt else "")
+
+    def __call__(self, text, add_special_tokens=False):
+        return {"input_ids": [ord(c) for c in text]}
+
+
+def test_loss_covers_the_reply_only():
+    ex = build_examples([ProgramPair("1", "go to the kitchen", (Action("walk", ("kitchen",)),))])[0]
+    (tok,), dropped = tokenize_examples(_Tok(), [ex], chat=True, max_length=10_000)
+    reply = "".join(chr(i) for i, label in zip(tok.input_ids, tok.labels) if label != -100)
+    assert reply == "walk(kitchen)\n\n<e>\n"
+    prompt = "".join(chr(i) for i, label in zip(tok.input_ids, tok.labels) if label == -100)
+    assert prompt.startswith("<user>") and prompt.endswith("<assistant>") and "go to the kitchen" in prompt
+    assert dropped == 0
+    kept, dropped = tokenize_examples(_Tok(), [ex], chat=True, max_length=20)
+    assert kept == [] and dropped == 1
