@@ -27,7 +27,7 @@ def translate(
     adapter: Optional[str] = typer.Option(None, "--adapter", help="LoRA adapter (GGUF for llama.cpp, peft dir for hf)."),
     mode: str = typer.Option("pretrained", "--mode", help="pretrained (actions listed in the prompt) or finetuned."),
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
-    shots: int = typer.Option(3, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
+    shots: int = typer.Option(1, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
     entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
     examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the domain's own."),
     examples_split: str = typer.Option("train", "--examples-split", help="The split of --examples to use."),

@@ -29,7 +29,7 @@ MAX_COMMAND_CHARS = 500
 class PipelineConfig:
     mode: str = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/results.md)
-    shots: int = 3  # worked examples in the pretrained prompt: the domain's nearest to the command
+    shots: int = 1  # worked examples in the pretrained prompt: the nearest to the command (measured: docs/pipeline-settings.md)
     max_steps: int = 8
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
