@@ -114,7 +114,7 @@ def test_report_end_to_end_with_the_embedded_model(tmp_path):
     for want in ("cas evaluate (test)", "code version", "sha256", "Friedman", "Levenshtein", "anchor:retrieval"):
         assert want in md
     info = json.loads(paths["json"].read_text())["info"]
-    sha = info["models"][0]["sha256"]  # the embedded default model
+    sha = [m for m in info["models"] if m["spec"] == "default"][0]["sha256"]
     assert sha and sha in md
     assert paths["figure"].stat().st_size > 10_000 and paths["figure"].read_bytes()[:4] == b"\x89PNG"
     assert "<table>" in paths["html"].read_text()

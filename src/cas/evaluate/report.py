@@ -81,7 +81,8 @@ def _markdown(run, info: dict, models: list[str], rows: list[dict], analysis: di
         L.append(f"| resumed | {len(info['resumed_from'])} time(s) |")
     L += ["", "## Models", "", "| model | backend | file | sha256 |", "|---|---|---|---|"]
     for d in info.get("models", []):
-        L.append(f"| {d.get('spec')} | {d.get('backend', '')} | {d.get('path', d.get('model', ''))} | "
+        name = d.get("spec") if not d.get("resolved") else f"{d['spec']} (= {d['resolved']})"
+        L.append(f"| {name} | {d.get('backend', '')} | {d.get('path', d.get('model', ''))} | "
                  f"{d.get('sha256', '')}{' + LoRA ' + d['lora_sha256'] if d.get('lora_sha256') else ''} |")
     table = per_item(rows)
     L += ["", "## Rows", "", "| model | rows | items scored | errors | programs with filled-in steps | with skipped steps |",

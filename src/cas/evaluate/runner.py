@@ -121,9 +121,10 @@ class _Model:
         if self.anchor is not None:
             return {"spec": self.spec, "backend": "anchor"}
         try:
-            return self.llm.describe()
+            out = self.llm.describe()
         except CasError as exc:
             return {"spec": self.spec, "error": str(exc)}
+        return {**out, "spec": self.spec, "resolved": out.get("spec")} if out.get("spec") != self.spec else out
 
     def pipeline(self, domain):
         from cas.pipeline.pipeline import Pipeline, PipelineConfig
