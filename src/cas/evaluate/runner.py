@@ -269,9 +269,11 @@ class _progress:
         from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
                                    TimeRemainingColumn)
 
+        from rich.console import Console
+
         self.p = Progress(TextColumn("evaluate"), BarColumn(), MofNCompleteColumn(),
                           TextColumn("{task.fields[rate]}"), TimeElapsedColumn(), TextColumn("ETA"),
-                          TimeRemainingColumn(), transient=False)
+                          TimeRemainingColumn(), transient=False, console=Console(stderr=True))  # stdout: --json
         self.p.start()
         self.task = self.p.add_task("evaluate", total=total, completed=completed, rate="")
         self.t0 = time.perf_counter()
