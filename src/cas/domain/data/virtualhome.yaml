@@ -797,3 +797,36 @@ pddl:
   domain: virtualhome.pddl
   scope: mentioned
   fact_map: {is_off: null, closed: null, unplugged: null, free: null, atreach: null, facing: null, sitting: null, in: inside}
+
+# Worked examples for the pretrained prompt (the pipeline shows the nearest): for each of 14 common
+# titles, the first training-split program of 2-5 critical actions (virtualhome-eup, train split), with
+# its author's description as the command. Kept by hand; the generator carries this section over.
+examples:
+  - command: 'Go to the living room, sit on the couch, find the remote, switch on the TV and watch'
+    actions: 'sit(couch) find(remote_control) switch_on(television) watch(television)'   # withdoor/results_intentions_march-13-18/file1057_1
+  - command: 'work on the computer using keyboard and mouse'
+    actions: 'sit(chair) switch_on(computer) grab(mouse) grab(keyboard)'   # withdoor/results_intentions_march-13-18/file1002_1
+  - command: 'go to the bathroom, take the teethbrush, put the paste, brush teeth'
+    actions: 'grab(tooth_paste) grab(toothbrush) spread(tooth_paste, toothbrush) put_back(toothbrush, sink)'   # withdoor/results_intentions_march-13-18/file163_2
+  - command: 'put dirty dishes in sink, put water and dish soap to dishes, rinse with enough water'
+    actions: 'grab(plate) put_back(plate, sink) pour(water, plate) pour(dish_soap, plate) rinse(plate)'   # withdoor/results_intentions_march-13-18/file147_1
+  - command: 'Reading book , Its free time hobby for relaxing'
+    actions: 'sit(chair) touch(book) grab(book) read(book)'   # withdoor/results_intentions_march-13-18/file104_1
+  - command: 'Walk to the bathroom. Pull down pants. Use the toilet.'
+    actions: 'pull(clothes_pants) sit(toilet)'   # withdoor/results_intentions_march-13-18/file1035_2
+  - command: 'walk to living room, look at the DVD player, switch on the dvd player, look at the sofa, sit on the sofa and listen the music'
+    actions: 'switch_on(dvd_player) sit(sofa)'   # withdoor/results_intentions_march-13-18/file1049_1
+  - command: 'go to a bathroom, open the shower, let water wash your body'
+    actions: 'walk(shower) scrub(soap) rinse(water)'   # withdoor/results_intentions_march-13-18/file153_1
+  - command: 'Find coffee pot, find coffee, add water to coffee pot, put coffee in filter in coffee pot, put filter back in coffee pot, turn on coffee pot'
+    actions: 'pour(water, coffee_pot) find(coffee_filter) pour(coffee, coffee_pot)'   # withdoor/results_intentions_march-13-18/file177_2
+  - command: 'open browser, type what you want search, click on link you want.'
+    actions: 'switch_on(computer) point_at(mouse) type(keyboard) point_at(mouse)'   # withdoor/results_intentions_march-13-18/file1032_2
+  - command: 'walk to kitchen, walk to fridge, look at bags, grab groceries, put groceries in fridge.'
+    actions: 'open(door) grab(groceries) open(fridge) put_back(groceries, fridge) close(door)'   # withdoor/results_intentions_march-13-18/file1004_2
+  - command: 'walk to kitchen, hold drinking glass, lift glass, pour water in drinking glass'
+    actions: 'find(table) grab(water_glass) pour(water, water_glass) drink(water)'   # withdoor/results_intentions_march-13-18/file1040_1
+  - command: 'Walk to the living room and look at the coffee table. Grab the remote control and turn to the television and point the remote control. Put back the remote control.'
+    actions: 'look_at(coffee_table) grab(remote_control) point_at(television) put_obj_back(remote_control)'   # withdoor/results_intentions_march-13-18/file1019_1
+  - command: 'walk to bathroom , find cleaning solution , squeeze cleaning solution , wash hands'
+    actions: 'squeeze(cleaning_solution) wash(hands_both)'   # withdoor/results_intentions_march-13-18/file1007_1
