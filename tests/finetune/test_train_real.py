@@ -75,7 +75,7 @@ def test_manifest_beside_the_adapter(run):
     assert m["base_model"]["spec"] == "smollm2" and m["base_model"]["sha256"] == hash_file(_smollm2_path())
     assert m["data"]["train_split"] == "train" and m["data"]["validation_split"] == "validation"
     assert m["data"]["train_examples"] == 16 and m["data"]["validation_examples"] == 4
-    assert m["steps"] == STEPS
+    assert m["steps"] == STEPS and m["resumed_at_steps"] == [STOP_AT]
     hp = m["hyperparameters"]
     assert hp["learning_rate"] == 5e-3 and hp["lora_r"] == 16 and hp["batch_size"] == 2 and hp["lora_layers"] == 4
     assert m["seeds"]["seed"] == 0

@@ -80,13 +80,14 @@ def library_versions() -> dict:
 
 
 def build_manifest(*, config: dict, base: dict, data: dict, steps: int, losses: dict, seeds: dict,
-                   device: str, seconds: float, files: dict[str, Path]) -> dict:
+                   device: str, seconds: float, files: dict[str, Path], resumed_at: list[int] = ()) -> dict:
     return {
         "format": FORMAT,
         "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
         "base_model": base,
         "data": data,
         "steps": steps,
+        "resumed_at_steps": list(resumed_at),
         "hyperparameters": config,
         "seeds": seeds,
         "losses": losses,

@@ -317,6 +317,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, _schedule(config))
     history: list[tuple[int, float]] = []
     start_step, val_initial, elapsed_before = 0, None, 0.0
+    resumed_at: list[int] = []
 
     if checkpoint is not None:
         from peft import set_peft_model_state_dict
@@ -333,6 +334,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
             torch.cuda.set_rng_state_all(state["rng"]["cuda"])
         history = [tuple(h) for h in state["history"]]
         start_step = int(state["step"])
+        resumed_at = list(state.get("resumed_at", [])) + [start_step]
         val_initial = state.get("validation_loss_initial")
         elapsed_before = float(state.get("seconds", 0.0))
     else:
@@ -347,7 +349,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
 
     def checkpoint_now() -> None:
         _save_checkpoint(out_dir, step, model, optimizer, scheduler, history, config,
-                         {"validation_loss_initial": val_initial,
+                         {"validation_loss_initial": val_initial, "resumed_at": resumed_at,
                           "seconds": elapsed_before + time.perf_counter() - t0})
 
     previous_term = _interrupt_on_sigterm()
@@ -401,7 +403,8 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     val_final = evaluate_loss(model, val_data, pad_id, config.eval_batch_size, device)
     model.save_pretrained(str(out_dir))
     (out_dir / "README.md").unlink(missing_ok=True)  # peft's empty model card; the manifest says it all
-    tail = [loss for _, loss in history[-max(1, 50 // config.log_every):]]
+    window = min(50, max(config.log_every, step // 4))  # the last quarter of the run, at most 50 steps
+    tail = [loss for s, loss in history if s > step - window]
     train_final = sum(tail) / len(tail) if tail else None
 
     if export_gguf is None:
@@ -428,7 +431,9 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
               "prompt": "translation_prompt(mode='finetuned') through the chat template" if config.chat else
                         "translation_prompt(mode='finetuned'), raw"},
         steps=step,
+        resumed_at=resumed_at,
         losses={"train_final": round(train_final, 5) if train_final is not None else None,
+                "train_final_window_steps": window,
                 "validation_initial": round(val_initial, 5) if val_initial is not None else None,
                 "validation_final": round(val_final, 5) if val_final is not None else None,
                 "history": [list(h) for h in history]},
