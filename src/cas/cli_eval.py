@@ -55,6 +55,7 @@ def register(app: typer.Typer) -> None:
         run: Optional[str] = typer.Option(None, "--run", help="run name (default: from the settings); an existing run resumes"),
         concurrency: int = typer.Option(1, "--concurrency", help="parallel jobs (HTTP backends; local models run one at a time)"),
         mode: str = typer.Option("pretrained", "--mode", help="pretrained or finetuned prompt"),
+        shots: Optional[int] = typer.Option(None, "--shots", help="worked examples in the pretrained prompt (default: the pipeline's)"),
         db: Optional[str] = typer.Option(None, "--db", help="SQLite file (default $CAS_HOME/cas.db)"),
         json_out: bool = typer.Option(False, "--json", help="print a JSON summary at the end"),
         no_progress: bool = typer.Option(False, "--no-progress", help="no progress bar"),
@@ -63,7 +64,7 @@ def register(app: typer.Typer) -> None:
         from cas.evaluate.runner import EvalConfig, run_evaluation
 
         cfg = EvalConfig(dataset=dataset, models=list(model), split=split, limit=limit, run=run,
-                         concurrency=concurrency, mode=mode, db_path=db,
+                         concurrency=concurrency, mode=mode, shots=shots, db_path=db,
                          command_line="cas " + " ".join(shlex.quote(a) for a in sys.argv[1:]))
         summary = run_evaluation(cfg, progress=not no_progress)
         if json_out:

@@ -76,6 +76,7 @@ def _markdown(run, info: dict, models: list[str], rows: list[dict], analysis: di
           f"| dataset | `{run.dataset}` |", f"| split | {run.split or 'all'} |",
           f"| limit | {run.limit if run.limit is not None else 'none'} |",
           f"| items | {info.get('items', '?')} |", f"| mode | {run.mode} |",
+          f"| pipeline | {', '.join(f'{k}={v}' for k, v in (info.get('pipeline') or {}).items()) or '?'} |",
           f"| started | {info.get('started', '?')} |"]
     if info.get("resumed_from"):
         L.append(f"| resumed | {len(info['resumed_from'])} time(s) |")

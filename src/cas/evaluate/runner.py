@@ -13,6 +13,7 @@ cluster serves thousands of items.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import subprocess
 import threading
@@ -40,6 +41,7 @@ class EvalConfig:
     run: str | None = None
     concurrency: int = 1
     mode: str = "pretrained"
+    shots: int | None = None  # worked examples in the pretrained prompt; None: the pipeline's default
     db_path: str | None = None
     command_line: str | None = None
 
@@ -100,6 +102,14 @@ def default_run_name(cfg: EvalConfig) -> str:
     return "_".join(p for p in parts if p)[:180]
 
 
+def pipeline_config(cfg: EvalConfig):
+    """The pipeline settings a run uses (recorded in the run's info)."""
+    from cas.pipeline.pipeline import PipelineConfig
+
+    extra = {"shots": cfg.shots} if cfg.shots is not None else {}
+    return PipelineConfig(mode=cfg.mode, **extra)
+
+
 class _Model:
     """One model spec, ready to answer (a pipeline per domain, or an anchor)."""
 
@@ -131,7 +141,7 @@ class _Model:
 
         p = self._pipelines.get(domain.name)
         if p is None:
-            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, PipelineConfig(mode=self.cfg.mode))
+            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg))
         return p
 
     def answer(self, item, command: str, domain) -> tuple[list, dict, dict]:
@@ -205,7 +215,8 @@ def run_evaluation(cfg: EvalConfig, progress: bool = True, on_row: Callable[[dic
     run = store.get_run(name)
     if run is not None:
         stored = (run.dataset, run.split, run.limit, run.mode, json.loads(run.models))
-        if stored != (cfg.dataset, cfg.split, cfg.limit, cfg.mode, list(cfg.models)):
+        stored_shots = json.loads(run.info or "{}").get("shots")
+        if stored != (cfg.dataset, cfg.split, cfg.limit, cfg.mode, list(cfg.models)) or stored_shots != cfg.shots:
             raise BadInputError(f"run '{name}' exists with other settings (dataset {run.dataset}, split {run.split}, "
                                 f"limit {run.limit}, mode {run.mode}, models {', '.join(json.loads(run.models))}); "
                                 "give another --run name")
@@ -213,6 +224,7 @@ def run_evaluation(cfg: EvalConfig, progress: bool = True, on_row: Callable[[dic
     models = [_Model(spec, cfg, items, (llms or {}).get(spec)) for spec in cfg.models]
     info = {"command": cfg.command_line, "code_version": code_version(), "models": [m.describe() for m in models],
             "dataset": cfg.dataset, "split": cfg.split, "limit": cfg.limit, "items": len(items), "mode": cfg.mode,
+            "shots": cfg.shots, "pipeline": dataclasses.asdict(pipeline_config(cfg)),
             "started": datetime.now(timezone.utc).isoformat()}
     if run is None:
         run = store.create_run(name, cfg.dataset, cfg.split, cfg.limit, cfg.mode, list(cfg.models), info)
