@@ -6,7 +6,7 @@ Specs:
     gguf:PATH               any local GGUF file (chat template by default; `gguf:PATH#completion` for base models)
     openai:MODEL            an OpenAI-compatible server (CAS_OPENAI_BASE_URL)
     anthropic:MODEL         Anthropic's API (ANTHROPIC_API_KEY)
-    hf:ID_OR_DIR            Hugging Face transformers (extra `cas[hf]`)
+    hf:ID_OR_DIR            Hugging Face transformers (extra `cas[train]`)
 An adapter (`adapter=`) applies a LoRA: a GGUF LoRA file for llama.cpp, a peft directory for hf.
 """
 
