@@ -121,7 +121,7 @@ def test_example_pool_from_a_dataset_split(home_domain):
 
     pool = examples_from_items(load_dataset("virtualhome-home", split="train"))
     llm = scripted("", "grab(apple)")
-    Pipeline(home_domain, llm, examples=pool).translate("Open the fridge")
+    Pipeline(home_domain, llm, PipelineConfig(shots=3), examples=pool).translate("Open the fridge")
     shown = [ex.command for ex in pool if f'Task: "{ex.command}"' in llm.prompts[-1]]
     assert len(shown) == 3  # drawn from the pool, not from the domain file
     assert not any(ex.command in llm.prompts[-1] for ex in home_domain.examples)

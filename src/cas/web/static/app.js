@@ -21,7 +21,6 @@ const state = {
   edits: [],           // edits since the last save: {kind, actions}
   lastSnapshot: "[]",
   pendingKind: null,    // what the next recorded edit was (set by buttons; else derived from events)
-  eventKinds: new Set(),
   suppress: 0,          // > 0 while the page itself builds blocks (not a user edit)
   checkRevision: 0,
   checkTimer: null,
@@ -232,34 +231,34 @@ function appendAction(action, kind) {
 
 // ---- edit history and checking --------------------------------------------------------------------
 
-const KIND_OF_EVENT = { create: "add", delete: "delete", change: "change", move: "move" };
+const EDIT_EVENTS = new Set(["create", "delete", "change", "move"]);
 
 function onWorkspaceChange(event) {
   if (event.isUiEvent || state.suppress > 0) return;
-  const kind = KIND_OF_EVENT[event.type];
-  if (!kind) return;
+  if (!EDIT_EVENTS.has(event.type)) return;
   if (event.type === "change" && event.name === "STATUS") return;
-  state.eventKinds.add(kind);
   scheduleCheck(250);
 }
 
 function recordEdit() {
   const actions = currentActions();
   const snapshot = JSON.stringify(actions);
-  if (snapshot === state.lastSnapshot) {
-    state.eventKinds.clear();
-    return actions;
-  }
-  let kind = state.pendingKind;
-  if (!kind) {
-    for (const k of ["delete", "add", "change", "move"]) if (state.eventKinds.has(k)) { kind = k; break; }
-  }
-  state.edits.push({ kind: kind || "edit", actions });
+  if (snapshot === state.lastSnapshot) return actions;
+  const kind = state.pendingKind || classifyEdit(JSON.parse(state.lastSnapshot || "[]"), actions);
+  state.edits.push({ kind, actions });
   state.pendingKind = null;
-  state.eventKinds.clear();
   state.lastSnapshot = snapshot;
   $("saved-note").textContent = "unsaved changes";
   return actions;
+}
+
+// What an edit did, from the programs before and after it (Blockly's events are no guide: a drag
+// from the palette fires a create in the flyout and a delete there as well).
+function classifyEdit(before, after) {
+  if (after.length > before.length) return "add";
+  if (after.length < before.length) return "delete";
+  const key = (list) => list.map((a) => JSON.stringify(a)).sort().join("\n");
+  return key(before) === key(after) ? "move" : "change";
 }
 
 function scheduleCheck(delay) {
