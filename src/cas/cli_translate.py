@@ -23,7 +23,7 @@ def translate(
     command: Optional[str] = typer.Argument(None, help="The command, e.g. \"Bring me a soda\". Omit with --file."),
     file: Optional[Path] = typer.Option(None, "--file", "-f", help="Commands one per line ('-' for stdin); JSON Lines out."),
     domain: str = typer.Option("home", "--domain", "-d", help="Built-in domain name or path to a domain YAML file."),
-    model: str = typer.Option("default", "--model", "-m", help="Model spec: default, smollm2, gemma3-270m, gguf:PATH, openai:M, anthropic:M, hf:ID."),
+    model: str = typer.Option("default", "--model", "-m", help="Model spec: default, smollm2, gemma3-270m, gguf:PATH, openai:M, anthropic:M, hf:ID; options +adapter=PATH_OR_NAME, +mode=finetuned."),
     adapter: Optional[str] = typer.Option(None, "--adapter", help="LoRA adapter (GGUF for llama.cpp, peft dir for hf)."),
     mode: str = typer.Option("pretrained", "--mode", help="pretrained (actions listed in the prompt) or finetuned."),
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
@@ -39,8 +39,11 @@ def translate(
     from cas.llm.registry import get_llm
     from cas.pipeline.pipeline import Pipeline, PipelineConfig
 
+    from cas.llm.registry import spec_options
+
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
+    mode = spec_options(model)[1].get("mode", mode)  # `--model smollm2+adapter=NAME+mode=finetuned`
     pool = None
     if examples:
         from cas.datasets.registry import load_dataset

@@ -151,3 +151,15 @@ def test_concurrency_with_a_scripted_http_like_backend(tmp_path):
     assert all(not r["error"] for r in rows)
     assert all("translation" in r["raw"] for r in rows)
     assert all(r["levenshtein"] is not None for r in rows)
+
+
+def test_one_run_compares_prompt_modes_per_model(tmp_path):
+    """`SPEC+mode=finetuned` gives that model the fine-tuned prompt while the others keep the run's mode."""
+    from cas.llm.scripted import ScriptedLLM
+
+    path, _ = _jsonl(tmp_path, 1, commands=1)
+    base, tuned = ScriptedLLM(["grab(apple)"]), ScriptedLLM(["grab(apple)"])
+    cfg = EvalConfig(dataset=str(path), models=["s1", "s2+mode=finetuned"], run="modes", db_path=str(tmp_path / "m.db"))
+    run_evaluation(cfg, progress=False, llms={"s1": base, "s2+mode=finetuned": tuned})
+    assert "The actions available to you are" in base.prompts[-1]
+    assert "The actions available to you are" not in tuned.prompts[-1]

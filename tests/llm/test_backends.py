@@ -114,3 +114,16 @@ def test_registry_errors():
         get_llm("nonsense")
     with pytest.raises(BackendError, match="not found"):
         get_llm("gguf:/nonexistent/model.gguf")
+
+
+def test_spec_options_adapter_by_name_and_mode():
+    from cas.finetune.adapters import adapter_path
+    from cas.llm.registry import spec_options
+
+    assert spec_options("smollm2+adapter=x.gguf+mode=finetuned") == ("smollm2", {"adapter": "x.gguf", "mode": "finetuned"})
+    with pytest.raises(BadInputError, match="bad model option"):
+        spec_options("smollm2+colour=blue")
+    llm = get_llm("smollm2+adapter=smollm2-virtualhome", use_cache=False)  # a shipped adapter, by name
+    assert str(llm.lora) == str(adapter_path("smollm2-virtualhome"))
+    with pytest.raises(BadInputError, match="no shipped adapter"):
+        get_llm("smollm2+adapter=no-such-adapter")

@@ -102,12 +102,14 @@ def default_run_name(cfg: EvalConfig) -> str:
     return "_".join(p for p in parts if p)[:180]
 
 
-def pipeline_config(cfg: EvalConfig):
-    """The pipeline settings a run uses (recorded in the run's info)."""
+def pipeline_config(cfg: EvalConfig, spec: str | None = None):
+    """The pipeline settings a run uses (recorded in the run's info); a model spec's `+mode=` wins."""
+    from cas.llm.registry import spec_options
     from cas.pipeline.pipeline import PipelineConfig
 
     extra = {"shots": cfg.shots} if cfg.shots is not None else {}
-    return PipelineConfig(mode=cfg.mode, **extra)
+    mode = spec_options(spec)[1].get("mode", cfg.mode) if spec else cfg.mode
+    return PipelineConfig(mode=mode, **extra)
 
 
 class _Model:
@@ -141,7 +143,7 @@ class _Model:
 
         p = self._pipelines.get(domain.name)
         if p is None:
-            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg))
+            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg, self.spec))
         return p
 
     def answer(self, item, command: str, domain) -> tuple[list, dict, dict]:

@@ -7,7 +7,12 @@ Specs:
     openai:MODEL            an OpenAI-compatible server (CAS_OPENAI_BASE_URL)
     anthropic:MODEL         Anthropic's API (ANTHROPIC_API_KEY)
     hf:ID_OR_DIR            Hugging Face transformers (extra `cas[train]`)
-An adapter (`adapter=`) applies a LoRA: a GGUF LoRA file for llama.cpp, a peft directory for hf.
+An adapter (`adapter=`) applies a LoRA: a GGUF LoRA file for llama.cpp, a peft directory for hf, or the
+name of an adapter shipped with CAS (`smollm2-virtualhome`).
+
+A spec may carry options after `+`, so that one evaluation run can compare a base model with its
+fine-tuned self: `smollm2+adapter=smollm2-virtualhome+mode=finetuned`. `adapter` is applied here;
+`mode` (the prompt mode) is read by whoever builds the pipeline (`spec_options`).
 """
 
 from __future__ import annotations
@@ -20,6 +25,30 @@ from cas.errors import BackendError, BadInputError
 from cas.llm.base import LLM
 
 DEFAULT_MODEL = "smollm2"
+SPEC_OPTIONS = ("adapter", "mode")
+
+
+def spec_options(spec: str) -> tuple[str, dict[str, str]]:
+    """`smollm2+adapter=X+mode=finetuned` -> ("smollm2", {"adapter": "X", "mode": "finetuned"})."""
+    base, *parts = spec.split("+")
+    options: dict[str, str] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or key not in SPEC_OPTIONS or not value:
+            raise BadInputError(f"bad model option '+{part}' in '{spec}': use +adapter=PATH_OR_NAME or +mode=pretrained|finetuned")
+        options[key] = value
+    return base, options
+
+
+def _resolve_adapter(adapter: str | None, backend_prefix: str) -> str | None:
+    """A path as given, or the file (llama.cpp) / folder (hf) of an adapter shipped under that name."""
+    if adapter is None or Path(os.path.expanduser(adapter)).exists():
+        return adapter
+    if "/" in adapter or adapter.endswith(".gguf"):
+        return adapter  # a path that does not exist: the backend says so
+    from cas.finetune.adapters import adapter_path
+
+    return str(adapter_path(adapter, kind="peft" if backend_prefix == "hf" else "gguf"))
 
 
 def _smollm2_path() -> Path:
@@ -84,12 +113,13 @@ _FACTORIES = {"gguf": _gguf, "openai": _openai, "anthropic": _anthropic, "hf": _
 
 def get_llm(spec: str = "default", adapter: str | None = None, use_cache: bool = True, db_path=None) -> LLM:
     """Build the backend a spec names. Cheap: models load lazily, once per process."""
-    spec = (spec or "default").strip()
+    spec, options = spec_options((spec or "default").strip())
     if spec == "default":
         spec = os.environ.get("CAS_DEFAULT_MODEL", DEFAULT_MODEL)
+    prefix, sep, rest = spec.partition(":")
+    adapter = _resolve_adapter(adapter or options.get("adapter"), prefix)
     if spec in EMBEDDED:
         return _embedded(spec, adapter, use_cache, db_path)
-    prefix, sep, rest = spec.partition(":")
     if sep and prefix in _FACTORIES and rest:
         return _FACTORIES[prefix](rest, adapter, use_cache, db_path)
     raise BadInputError(
