@@ -81,8 +81,9 @@ def write(path: Path, args, rows, n: int) -> None:
     ]
     for label, model, means, n_empty in rows:
         lines.append(f"| {label} | {model} | " + " | ".join(fmt(means[m]) for m in MEASURES) + f" | {n_empty}/{n} |")
-    lines += ["", "The defaults are the settings of the best row; the quality figures on held-out data are in "
-              "docs/results.md."]
+    lines += ["", "Read each row against the default row and the empty program's floor. With this few items a "
+              "difference of a few tenths is within noise; the defaults were chosen where the distances were "
+              "lowest. The quality figures on held-out data are in docs/results.md."]
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(f"wrote {path}", file=sys.stderr)
 
