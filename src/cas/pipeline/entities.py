@@ -52,7 +52,7 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
                    max_entities: int = 6, source: str = "auto") -> EntityInference:
     """`source`: "model" (the paper's step alone), "command" (only what the command names), "both",
     or "auto": what the command names when it names anything, else ask the model (measured best with
-    the embedded models, which list unrelated entities; docs/results.md)."""
+    the embedded models, which list unrelated entities; docs/pipeline-settings.md)."""
     resolver = resolver_for(domain)
     prompt = entity_prompt(domain, command)
     completion = None

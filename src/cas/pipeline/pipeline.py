@@ -28,7 +28,7 @@ MAX_COMMAND_CHARS = 500
 @dataclass(frozen=True)
 class PipelineConfig:
     mode: str = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
-    constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/results.md)
+    constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/pipeline-settings.md)
     shots: int = 1  # worked examples in the pretrained prompt: the nearest to the command (measured: docs/pipeline-settings.md)
     max_steps: int = 8
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
