@@ -7,7 +7,6 @@ type (free speech, as in `say("...")`). `any` accepts every entity.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
 
 TEXT = "text"
@@ -103,10 +102,6 @@ class Domain:
         return [name for name in self.entities if self.fits(name, param)]
 
     # --- lookups -------------------------------------------------------------------------
-    @cached_property
-    def entity_names(self) -> list[str]:
-        return list(self.entities)
-
     def action(self, name: str) -> ActionSchema | None:
         return self.actions.get(name)
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.parse import ParsedOutput, RawAction
-from cas.pipeline.resolve import EntityResolver, normalize, resolver_for
+from cas.pipeline.resolve import EntityResolver, resolver_for
 
 MAX_TEXT = 200
 _PREPOSITIONS = {"to", "into", "in", "on", "onto", "at", "from", "for", "with", "up", "back", "over", "the", "a", "an"}
@@ -154,4 +154,4 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
     return postprocessor_for(domain).process(parsed)
 
 
-__all__ = ["PostProcessor", "ground", "verb_forms", "normalize"]
+__all__ = ["PostProcessor", "ground", "postprocessor_for", "verb_forms"]
