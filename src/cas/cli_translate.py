@@ -36,10 +36,8 @@ def translate(
 ) -> None:
     """Translate a natural-language command into a human-like action sequence, one action a line."""
     from cas.domain.load import load_domain
-    from cas.llm.registry import get_llm
+    from cas.llm.registry import get_llm, spec_options
     from cas.pipeline.pipeline import Pipeline, PipelineConfig
-
-    from cas.llm.registry import spec_options
 
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")

@@ -35,37 +35,45 @@ def sequence_grammar(domain: Domain, entities: list[str] | None = None, max_step
     those words only, normally the command's own: people write `say("phone call")`, and a small model
     otherwise copies the speech of the examples.
     """
-    rules: dict[str, str] = {}
-    alternatives = []
     preferred = set(entities or [])
-    for attempt_strict in ([True, False] if strict and preferred else [False]):
-        rules, alternatives = {}, []
-        for schema in domain.actions.values():
-            if schema.extraneous:  # post-processing would remove it anyway
-                continue
-            parts = []
-            writable = True
-            for i, param in enumerate(schema.params):
-                ref = _param_rule(domain, param, preferred, rules, attempt_strict)
-                if ref is None:
-                    writable = param.optional
-                    break
-                piece = f"{_literal(', ')} {ref}" if i else ref
-                parts.append(f"({piece})?" if param.optional else piece)
-            if not writable:
-                continue
-            body = " ".join([_literal(schema.name + "(")] + parts + [_literal(")")])
-            name = f"act-{_rule_name(schema.name)}"
-            rules[name] = body
-            alternatives.append(name)
-        if alternatives:
-            break
+    rules, alternatives = _action_rules(domain, preferred, strict=strict and bool(preferred))
+    if not alternatives:  # nothing writable with these entities alone: fall back to the loose grammar
+        rules, alternatives = _action_rules(domain, preferred, strict=False)
     head = [
         f'root ::= (step "\\n"){{1,{max_steps}}} "\\n"',
         "step ::= " + " | ".join(alternatives),
         _text_rule(text_words),
     ]
     return "\n".join(head + [f"{k} ::= {v}" for k, v in rules.items()]) + "\n"
+
+
+def _action_rules(domain: Domain, preferred: set[str], strict: bool) -> tuple[dict[str, str], list[str]]:
+    """The rules of every writable, non-extraneous action and of the entity sets they use."""
+    rules: dict[str, str] = {}
+    alternatives: list[str] = []
+    for schema in domain.actions.values():
+        if schema.extraneous:  # post-processing would remove it anyway
+            continue
+        body = _action_body(domain, schema, preferred, rules, strict)
+        if body is not None:
+            name = f"act-{_rule_name(schema.name)}"
+            rules[name] = body
+            alternatives.append(name)
+    return rules, alternatives
+
+
+def _action_body(domain: Domain, schema, preferred: set[str], rules: dict[str, str], strict: bool) -> str | None:
+    """`"name(" arg ", " arg ")"`, or None when a required argument has no entity to take."""
+    parts = []
+    for i, param in enumerate(schema.params):
+        ref = _param_rule(domain, param, preferred, rules, strict)
+        if ref is None:
+            if param.optional:
+                break
+            return None
+        piece = f"{_literal(', ')} {ref}" if i else ref
+        parts.append(f"({piece})?" if param.optional else piece)
+    return " ".join([_literal(schema.name + "(")] + parts + [_literal(")")])
 
 
 def _text_rule(words: list[str] | None) -> str:

@@ -72,8 +72,9 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
             elif entity not in sources:
                 entities.append(entity)
                 sources[entity] = "model"
-    for mention in mentions if source != "model" else []:
-        if mention.entity not in sources:
-            entities.append(mention.entity)
-            sources[mention.entity] = "command"
+    if source != "model":
+        for mention in mentions:
+            if mention.entity not in sources:
+                entities.append(mention.entity)
+                sources[mention.entity] = "command"
     return EntityInference(entities, sources, unresolved, mentions, prompt, completion)

@@ -86,7 +86,7 @@ class PostProcessor:
         for n in range(min(self.max_keyword_words, len(words)), 0, -1):
             head = " ".join(words[:n])
             if self.candidates(head):
-                rest = [w for w in words[n:]]
+                rest = words[n:]
                 while rest and rest[0].lower() in _PREPOSITIONS:
                     rest = rest[1:]
                 tail = " ".join(rest)
