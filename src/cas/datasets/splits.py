@@ -3,6 +3,10 @@
 Two kinds, both 80/20 and seeded:
 - `train` / `validation`: programs ranked by sha256(seed + key), the first 20% to validation. A hash
   ranking (not `random.shuffle`) so that the split is the same on every machine and Python version.
+- `dev` / `train-fit`: the `train` split cut once more, 10% to `dev` by the same hash ranking with its own
+  seed. Settings (pipeline options, checkpoints) are chosen on `dev` by a model trained on `train-fit`,
+  so that nothing reported on `validation` was looked at while choosing. Derived from the `train` file,
+  not recorded separately.
 - `train-disjoint` / `validation-disjoint`: whole titles (normalised: lowercased, spaces collapsed) ranked
   the same way and given to validation until it holds 20% of the programs, so no title is in both parts;
   many titles repeat ("Watch TV": 128 programs) and a random split leaks them.
@@ -23,7 +27,9 @@ from cas.errors import DatasetError
 
 SEED = "cas-splits-v1"
 VALIDATION_FRACTION = 0.2
-SPLITS = ("train", "validation", "train-disjoint", "validation-disjoint")
+SPLITS = ("train", "validation", "train-disjoint", "validation-disjoint", "dev", "train-fit")
+DEV_SEED = "cas-dev-v1"
+DEV_FRACTION = 0.1
 
 
 def _rank(seed: str, key: str) -> str:
@@ -72,6 +78,9 @@ def split_keys(split: str, dataset: str = "virtualhome") -> frozenset[str]:
     """The recorded keys of a split."""
     if split not in SPLITS:
         raise DatasetError(f"unknown split '{split}': use {', '.join(SPLITS)}")
+    if split in ("dev", "train-fit"):
+        fit, dev = random_split(split_keys("train", dataset), DEV_FRACTION, DEV_SEED)
+        return frozenset(dev if split == "dev" else fit)
     path = split_file(split, dataset)
     if not path.exists():
         raise DatasetError(f"no recorded split {path.name}: run tools/make_splits.py")

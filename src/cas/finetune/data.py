@@ -102,12 +102,29 @@ def load_pairs(dataset: str, split: str) -> list[ProgramPair]:
     return pairs
 
 
-def build_examples(pairs: list[ProgramPair]) -> list[TrainingExample]:
-    """Prompts in fine-tuned mode for each pair (the domain file is only read for its name)."""
+PROMPTS = ("finetuned", "edit")
+
+
+def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
+                   pool: list[ProgramPair] | None = None, neighbours: int = 1) -> list[TrainingExample]:
+    """The training prompt of each pair, exactly as the pipeline builds it at inference.
+
+    - `finetuned` (the paper's): the task and the program's objects (sorted), no action list.
+    - `edit`: the `neighbours` pairs of `pool` (default: `pairs` itself) nearest to the command, by the
+      pipeline's own example retrieval, with the pair itself left out; and the entities the command
+      names, as the pipeline resolves them. The model learns to copy and edit the nearest program, and
+      sees at training what it will see at inference (no oracle entity list).
+    """
     from cas.domain.load import load_domain
+    from cas.domain.model import Example
+    from cas.pipeline.examples import ExampleIndex
     from cas.pipeline.translate import translation_prompt
 
+    if prompt not in PROMPTS:
+        raise BadInputError(f"unknown training prompt '{prompt}': use {' or '.join(PROMPTS)}")
     domains: dict[str, object] = {}
+    indexes: dict[str, tuple[ExampleIndex, dict[int, Example]]] = {}
+    source = pairs if pool is None else pool
     out = []
     for pair in pairs:
         if pair.domain not in domains:
@@ -115,9 +132,30 @@ def build_examples(pairs: list[ProgramPair]) -> list[TrainingExample]:
                 domains[pair.domain] = load_domain(pair.domain)
             except CasError:
                 domains[pair.domain] = load_domain("home")  # fine-tuned mode does not list actions
-        prompt = translation_prompt(domains[pair.domain], pair.command, program_entities(pair.actions), mode="finetuned")
-        out.append(TrainingExample(pair.id, prompt, target_text(pair.actions)))
+        domain = domains[pair.domain]
+        if prompt == "finetuned":
+            text = translation_prompt(domain, pair.command, program_entities(pair.actions), mode="finetuned")
+        else:
+            if pair.domain not in indexes:
+                own = [p for p in source if p.domain == pair.domain]
+                examples = {id(p): Example(p.command, p.actions) for p in own}
+                indexes[pair.domain] = (ExampleIndex(domain, list(examples.values())), examples)
+            index, by_pair = indexes[pair.domain]
+            shown = index.nearest(pair.command, neighbours, skip=by_pair.get(id(pair)))
+            text = translation_prompt(domain, pair.command, command_entities(domain, pair.command), mode="edit",
+                                      examples=shown)
+        out.append(TrainingExample(pair.id, text, target_text(pair.actions)))
     return out
+
+
+def command_entities(domain, command: str) -> list[str]:
+    """The entities a command names, first mention first, each once (what `entities="command"` gives)."""
+    from cas.pipeline.resolve import resolver_for
+
+    seen: dict[str, None] = {}
+    for mention in resolver_for(domain).mentions(command):
+        seen.setdefault(mention.entity, None)
+    return list(seen)
 
 
 @dataclass

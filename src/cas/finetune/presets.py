@@ -47,6 +47,9 @@ class TrainConfig:
     log_every: int = 10
     seed: int = 0
     chat: bool = True  # wrap the prompt in the model's chat template when it has one
+    prompt: str = "finetuned"  # finetuned (the paper's prompt) | edit (nearest training programs shown; cas.finetune.data)
+    neighbours: int = 1  # edit prompt: training programs shown, nearest to the command, the item itself left out
+    eval_every: int = 0  # validation loss every N steps (learning curve), with an adapter snapshot in OUT/curve/
     device: str = "auto"  # auto | cpu | cuda
     requires_gpu: bool = False
 
@@ -59,6 +62,10 @@ class TrainConfig:
             raise BadInputError(f"unknown dtype '{self.dtype}': use auto, bfloat16, float32 or float16")
         if self.lora_layers is not None and self.lora_layers < 1:
             raise BadInputError("lora_layers must be >= 1 (or unset for all layers)")
+        if self.prompt not in ("finetuned", "edit"):
+            raise BadInputError(f"unknown training prompt '{self.prompt}': use finetuned or edit")
+        if self.neighbours < 0 or self.eval_every < 0:
+            raise BadInputError("neighbours and eval_every must be >= 0")
         if self.device not in ("auto", "cpu", "cuda"):
             raise BadInputError(f"unknown device '{self.device}': use auto, cpu or cuda")
 
@@ -94,6 +101,18 @@ PRESETS: dict[str, Preset] = {
             TrainConfig(base="smollm2", steps=100, batch_size=4, learning_rate=5e-4, warmup_steps=8, lora_r=16,
                         lora_alpha=32, lora_layers=10, dtype="auto", max_length=256, max_validation_examples=48,
                         checkpoint_every=20, log_every=5, device="cpu"),
+        ),
+        Preset(
+            "smollm2-cpu-edit",
+            "The embedded SmolLM2-135M-Instruct trained at a real scale on this CPU to copy and edit the nearest "
+            "training program: the edit prompt (one retrieved neighbour, the command's entities), VirtualHome "
+            "EUP programs of the train-fit split (the dev split kept apart for choosing settings), 1000 steps of "
+            "batch 4 (about 2 epochs), a validation-loss curve on dev every 100 steps (docs/finetuning.md).",
+            TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
+                        steps=1000, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
+                        lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
+                        checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
+                        neighbours=1, eval_every=100),
         ),
         Preset(
             "mistral-7b-qlora",

@@ -32,7 +32,7 @@ GGUF_NAME = "adapter.gguf"
 STATE_NAME = "state.pt"
 # Fields that must not change between a run and its resumption (the rest, e.g. steps, may).
 _RESUME_FIXED = ("base", "dataset", "train_split", "batch_size", "grad_accum", "lora_r", "lora_alpha", "target_modules",
-                 "qlora", "seed", "max_length", "max_train_examples", "chat")
+                 "qlora", "seed", "max_length", "max_train_examples", "chat", "prompt", "neighbours")
 
 
 class TrainingInterrupted(CasError):
@@ -306,8 +306,11 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
         val_pairs = val_pairs[: config.max_validation_examples]
 
     model, tokenizer, source, dtype = _load_model(config, device)
-    train_data, dropped = tokenize_examples(tokenizer, build_examples(train_pairs), config.chat, config.max_length)
-    val_data, val_dropped = tokenize_examples(tokenizer, build_examples(val_pairs), config.chat, config.max_length)
+    # Validation prompts retrieve their neighbours from the training pairs, as inference does.
+    train_examples = build_examples(train_pairs, config.prompt, neighbours=config.neighbours)
+    val_examples = build_examples(val_pairs, config.prompt, pool=train_pairs, neighbours=config.neighbours)
+    train_data, dropped = tokenize_examples(tokenizer, train_examples, config.chat, config.max_length)
+    val_data, val_dropped = tokenize_examples(tokenizer, val_examples, config.chat, config.max_length)
     if not train_data:
         raise BadInputError(f"every training example is longer than max_length={config.max_length} tokens")
     pad_id = tokenizer.pad_token_id
@@ -316,6 +319,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     optimizer = torch.optim.AdamW(params, lr=config.learning_rate, weight_decay=config.weight_decay)
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, _schedule(config))
     history: list[tuple[int, float]] = []
+    curve: list[tuple[int, float]] = []  # (step, validation loss) every eval_every steps
     start_step, val_initial, elapsed_before = 0, None, 0.0
     resumed_at: list[int] = []
 
@@ -333,12 +337,15 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
         if state["rng"].get("cuda") is not None and torch.cuda.is_available():
             torch.cuda.set_rng_state_all(state["rng"]["cuda"])
         history = [tuple(h) for h in state["history"]]
+        curve = [tuple(c) for c in state.get("curve", [])]
         start_step = int(state["step"])
         resumed_at = list(state.get("resumed_at", [])) + [start_step]
         val_initial = state.get("validation_loss_initial")
         elapsed_before = float(state.get("seconds", 0.0))
     else:
         val_initial = evaluate_loss(model, val_data, pad_id, config.eval_batch_size, device)
+        if config.eval_every and val_initial is not None:
+            curve.append((0, round(val_initial, 5)))
 
     order = BatchOrder(len(train_data), config.batch_size, config.seed)
     model.train()
@@ -349,7 +356,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
 
     def checkpoint_now() -> None:
         _save_checkpoint(out_dir, step, model, optimizer, scheduler, history, config,
-                         {"validation_loss_initial": val_initial, "resumed_at": resumed_at,
+                         {"validation_loss_initial": val_initial, "resumed_at": resumed_at, "curve": curve,
                           "seconds": elapsed_before + time.perf_counter() - t0})
 
     previous_term = _interrupt_on_sigterm()
@@ -386,6 +393,10 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                                           f"ETA {eta / 60:.1f} min", highlight=False)
                 bar.update(task, completed=step, loss=f"{history[-1][1]:.3f}" if history else f"{step_loss:.3f}",
                            rate=f"{rate:.2f}")
+                if config.eval_every and step % config.eval_every == 0 and step < config.steps:
+                    curve.append((step, round(_curve_point(model, out_dir, step, val_data, pad_id, config, device), 5)))
+                    if progress and not bar.console.is_terminal:
+                        bar.console.print(f"step {step}: validation loss {curve[-1][1]:.4f}", highlight=False)
                 if config.checkpoint_every and step % config.checkpoint_every == 0 and step < config.steps:
                     checkpoint_now()
     except KeyboardInterrupt:
@@ -401,6 +412,8 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                            out_dir / "manifest.json", None, seconds, history)
 
     val_final = evaluate_loss(model, val_data, pad_id, config.eval_batch_size, device)
+    if config.eval_every and val_final is not None:
+        curve.append((step, round(val_final, 5)))
     model.save_pretrained(str(out_dir))
     (out_dir / "README.md").unlink(missing_ok=True)  # peft's empty model card; the manifest says it all
     window = min(50, max(config.log_every, step // 4))  # the last quarter of the run, at most 50 steps
@@ -428,15 +441,16 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
               "validation_split": config.validation_split, "train_examples": len(train_data),
               "validation_examples": len(val_data), "dropped_too_long": {"train": dropped, "validation": val_dropped},
               "target_format": "predicate lines name(args), one a line, ended by a blank line",
-              "prompt": "translation_prompt(mode='finetuned') through the chat template" if config.chat else
-                        "translation_prompt(mode='finetuned'), raw"},
+              "prompt": f"translation_prompt(mode='{config.prompt}')" + (f", {config.neighbours} retrieved neighbour(s)"
+                        if config.prompt == "edit" else "") + (" through the chat template" if config.chat else ", raw")},
         steps=step,
         resumed_at=resumed_at,
         losses={"train_final": round(train_final, 5) if train_final is not None else None,
                 "train_final_window_steps": window,
                 "validation_initial": round(val_initial, 5) if val_initial is not None else None,
                 "validation_final": round(val_final, 5) if val_final is not None else None,
-                "history": [list(h) for h in history]},
+                "history": [list(h) for h in history],
+                "validation_curve": [list(c) for c in curve]},
         seeds={"seed": config.seed, "data_order": "random.Random(seed * 1000003 + epoch).shuffle",
                "torch": config.seed},
         device=f"{device} ({str(dtype).replace('torch.', '')})",
@@ -446,6 +460,17 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     manifest_path = write_manifest(out_dir, manifest)
     shutil.rmtree(out_dir / "checkpoints", ignore_errors=True)  # the run is complete: its resume points are not needed
     return TrainResult(out_dir, step, train_final, val_final, val_initial, manifest_path, gguf_path, seconds, history)
+
+
+def _curve_point(model, out_dir: Path, step: int, val_data: list[Tokenized], pad_id: int, config: TrainConfig,
+                 device: str) -> float:
+    """One point of the learning curve: the validation loss now, and the adapter as it is now in
+    OUT/curve/step-NNNNNN (a peft directory, kept after the run), so that a quality measure can be
+    taken at every point afterwards (`cas evaluate --model hf:BASE+adapter=OUT/curve/step-...`)."""
+    loss = evaluate_loss(model, val_data, pad_id, config.eval_batch_size, device)
+    model.save_pretrained(str(Path(out_dir) / "curve" / f"step-{step:06d}"))
+    (Path(out_dir) / "curve" / f"step-{step:06d}" / "README.md").unlink(missing_ok=True)
+    return float("nan") if loss is None else loss
 
 
 def _interrupt_on_sigterm():

@@ -52,11 +52,14 @@ class ExampleIndex:
         norm = math.sqrt(sum(v * v for v in vec.values())) or 1.0
         return {t: v / norm for t, v in vec.items()}
 
-    def nearest(self, command: str, k: int) -> list[Example]:
+    def nearest(self, command: str, k: int, skip: Example | None = None) -> list[Example]:
+        """The k nearest examples, the nearest last; `skip` (compared by identity) is never returned:
+        a training item must not be shown itself as its neighbour."""
         if k <= 0 or not self.examples:
             return []
         query = self._weigh(features(self.domain, command))
-        scored = [(sum(w * vec.get(t, 0.0) for t, w in query.items()), -i) for i, vec in enumerate(self.vectors)]
+        scored = [(sum(w * vec.get(t, 0.0) for t, w in query.items()), -i) for i, vec in enumerate(self.vectors)
+                  if self.examples[i] is not skip]
         best = sorted(scored, reverse=True)[:k]
         return [self.examples[-i] for _, i in reversed(best)]
 

@@ -1,6 +1,12 @@
 """Step 2, command translation: the paper's prompt, with the domain's actions listed in predicate form
 (pretrained mode) or not (fine-tuned mode), optional worked examples, and an optional grammar built
-from the domain so that the raw output is admissible by construction."""
+from the domain so that the raw output is admissible by construction.
+
+Mode `edit` is for a model fine-tuned to copy and edit: the prompt is the nearest training program(s)
+and the command, nothing else (no instructions, no action list). A small model is good at editing a
+program it is shown and poor at writing one from an action list; the instructions and the action list
+would only make every training step and every call longer.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +16,7 @@ from cas.domain.model import Domain, Example
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
 
-MODES = ("pretrained", "finetuned")
+MODES = ("pretrained", "finetuned", "edit")
 
 
 def translation_prompt(domain: Domain, command: str, entities: list[str], mode: str = "pretrained",
@@ -20,14 +26,20 @@ def translation_prompt(domain: Domain, command: str, entities: list[str], mode: 
         return render("translate_finetuned", entities=entity_text, command=command)
     shots = "".join(render("example", command=ex.command, steps=format_sequence(list(ex.actions)))
                     for ex in examples)
+    if mode == "edit":
+        return render("translate_edit", examples=shots.lstrip("\n"), entities=entity_text, command=command)
     return render("translate_pretrained", actions=", ".join(a.signature() for a in domain.actions.values()),
                   examples=shots, entities=entity_text, command=command)
 
 
 def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: str = "pretrained",
              constrained: bool = True, examples=(), max_steps: int = 8, max_tokens: int = 160,
-             strict_entities: bool = True, speech_from_command: bool = True) -> tuple[str, Completion]:
-    prompt = translation_prompt(domain, command, entities, mode, examples)
+             strict_entities: bool = True, speech_from_command: bool = True,
+             prompt_entities: list[str] | None = None) -> tuple[str, Completion]:
+    """The translation call. `entities` fill the grammar's arguments; `prompt_entities` (default: the
+    same) are the ones the prompt lists, so edit mode can offer a neighbour's entities to the grammar
+    while its prompt lists only the command's, as at training."""
+    prompt = translation_prompt(domain, command, entities if prompt_entities is None else prompt_entities, mode, examples)
     grammar = None
     if constrained:
         grammar = sequence_grammar(domain, entities, max_steps, strict=strict_entities,
