@@ -107,9 +107,11 @@ def pipeline_config(cfg: EvalConfig, spec: str | None = None):
     from cas.llm.registry import spec_options
     from cas.pipeline.pipeline import PipelineConfig
 
+    from cas.pipeline.pipeline import config_from_options
+
     extra = {"shots": cfg.shots} if cfg.shots is not None else {}
-    mode = spec_options(spec)[1].get("mode", cfg.mode) if spec else cfg.mode
-    return PipelineConfig(mode=mode, **extra)
+    base = PipelineConfig(mode=cfg.mode, **extra)
+    return config_from_options(spec_options(spec)[1], base) if spec else base
 
 
 class _Model:
@@ -143,7 +145,13 @@ class _Model:
 
         p = self._pipelines.get(domain.name)
         if p is None:
-            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg, self.spec))
+            from cas.datasets.pools import example_pool
+            from cas.llm.registry import spec_options
+
+            pool_spec = spec_options(self.spec)[1].get("examples")
+            pool = example_pool(pool_spec) if pool_spec else None
+            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg, self.spec),
+                                                        examples=pool)
         return p
 
     def answer(self, item, command: str, domain) -> tuple[list, dict, dict]:
@@ -159,7 +167,8 @@ class _Model:
         else:
             result = self.pipeline(domain).translate(command)
         details = {"removed": [r.to_dict() for r in result.removed], "entities": result.entities,
-                   "timings": result.timings, "cached": result.cached}
+                   "timings": result.timings, "cached": result.cached, "chosen": result.chosen,
+                   "candidates": result.candidates}
         return result.actions, result.raw, details
 
 

@@ -25,7 +25,10 @@ from cas.errors import BackendError, BadInputError
 from cas.llm.base import LLM
 
 DEFAULT_MODEL = "smollm2"
-SPEC_OPTIONS = ("adapter", "mode")
+# `adapter` is the backend's; the others are pipeline settings (cas.pipeline.pipeline.config_from_options)
+# and the example pool (`examples=DATASET@SPLIT`), read by whoever builds the pipeline.
+SPEC_OPTIONS = ("adapter", "mode", "shots", "generators", "candidates", "retrieved", "entities", "verifiers",
+                "examples", "grammar")
 
 
 def spec_options(spec: str) -> tuple[str, dict[str, str]]:
@@ -35,7 +38,8 @@ def spec_options(spec: str) -> tuple[str, dict[str, str]]:
     for part in parts:
         key, sep, value = part.partition("=")
         if not sep or key not in SPEC_OPTIONS or not value:
-            raise BadInputError(f"bad model option '+{part}' in '{spec}': use +adapter=PATH_OR_NAME or +mode=pretrained|finetuned")
+            raise BadInputError(f"bad model option '+{part}' in '{spec}': use +KEY=VALUE with KEY one of "
+                                f"{', '.join(SPEC_OPTIONS)} (docs/pipeline-settings.md)")
         options[key] = value
     return base, options
 

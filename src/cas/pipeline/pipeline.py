@@ -16,11 +16,13 @@ from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM
+from cas.pipeline.candidates import GENERATORS, Candidate, keyword_candidate, retrieval_candidates
 from cas.pipeline.entities import SOURCES, infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
 from cas.pipeline.translate import MODES, generate
+from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence
 
 MAX_COMMAND_CHARS = 500
 
@@ -33,7 +35,14 @@ class PipelineConfig:
     max_steps: int = 8
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
-    entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py)
+    entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
+    # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
+    # and one model candidate the model's answer is taken as it is, as in the paper.
+    generators: tuple[str, ...] = ("model",)
+    model_candidates: int = 1  # edit mode: one model call per retrieved neighbour, nearest first
+    retrieval_candidates: int = 1  # with the "retrieval" generator: the nearest k examples' programs
+    implied_entities: bool = True  # edit mode: the neighbours' entities are available to the grammar
+    verifier_weights: tuple[tuple[str, float], ...] = tuple(DEFAULT_WEIGHTS.items())
 
     def __post_init__(self):
         if self.mode not in MODES:
@@ -42,6 +51,50 @@ class PipelineConfig:
             raise BadInputError(f"unknown entity source '{self.entities}': use {', '.join(SOURCES)}")
         if self.shots < 0 or self.max_steps < 1:
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
+        unknown = [g for g in self.generators if g not in GENERATORS]
+        if unknown or not self.generators:
+            raise BadInputError(f"unknown candidate generator(s) {', '.join(unknown) or '(none)'}: use {', '.join(GENERATORS)}")
+        if self.model_candidates < 1 or self.retrieval_candidates < 1:
+            raise BadInputError("model_candidates and retrieval_candidates must be >= 1")
+        bad = [name for name, _ in self.verifier_weights if name not in VERIFIERS]
+        if bad:
+            raise BadInputError(f"unknown verifier(s) {', '.join(bad)}: use {', '.join(VERIFIERS)}")
+
+    @property
+    def selects(self) -> bool:
+        """Whether the verifiers choose (more than one candidate is produced)."""
+        return len(self.generators) > 1 or (self.mode == "edit" and self.model_candidates > 1)
+
+
+def config_from_options(options: dict[str, str], base: PipelineConfig | None = None) -> PipelineConfig:
+    """A model spec's pipeline options (`+mode=edit+generators=model,retrieval+candidates=2`) applied to
+    `base`, so one evaluation run can compare settings side by side. Unknown keys are left to others."""
+    from dataclasses import replace
+
+    from cas.pipeline.verifiers import parse_weights
+
+    base = base or PipelineConfig()
+    changes: dict = {}
+    try:
+        if "mode" in options:
+            changes["mode"] = options["mode"]
+        if "shots" in options:
+            changes["shots"] = int(options["shots"])
+        if "generators" in options:
+            changes["generators"] = tuple(g for g in options["generators"].split(",") if g)
+        if "candidates" in options:
+            changes["model_candidates"] = int(options["candidates"])
+        if "retrieved" in options:
+            changes["retrieval_candidates"] = int(options["retrieved"])
+        if "entities" in options:
+            changes["entities"] = options["entities"]
+        if "grammar" in options:
+            changes["constrained"] = options["grammar"] not in ("off", "no", "false", "0")
+        if "verifiers" in options:
+            changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
+    except ValueError as exc:
+        raise BadInputError(f"bad pipeline option in {options}: {exc}") from exc
+    return replace(base, **changes)
 
 
 @dataclass
@@ -58,6 +111,8 @@ class PipelineResult:
     provenance: list[list[str]] = field(default_factory=list)  # per action: command words it came from
     timings: dict[str, float] = field(default_factory=dict)
     cached: bool = False
+    candidates: list[dict] = field(default_factory=list)  # every candidate with its verifier scores
+    chosen: str = "model"  # the source of the returned program
 
     def to_dict(self) -> dict:
         return {
@@ -73,6 +128,8 @@ class PipelineResult:
             "removed": [r.to_dict() for r in self.removed],
             "timings": self.timings,
             "cached": self.cached,
+            "chosen": self.chosen,
+            "candidates": self.candidates,
         }
 
 
@@ -105,32 +162,75 @@ class Pipeline:
         command = clean_command(command)
         cfg = self.config
         t0 = time.perf_counter()
-        inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained,
-                                   source=cfg.entities)
+        source = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
+        inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained, source=source)
         t1 = time.perf_counter()
-        examples = select_examples(self.domain, command, cfg.shots, self.examples) if cfg.mode == "pretrained" else []
-        _, completion = generate(self.domain, self.llm, command, inference.entities, cfg.mode, cfg.constrained,
-                                 examples, cfg.max_steps, strict_entities=cfg.strict_entities,
-                                 speech_from_command=cfg.speech_from_command)
+        wanted = max(cfg.shots + (cfg.model_candidates - 1 if cfg.mode == "edit" else 0),
+                     cfg.retrieval_candidates if "retrieval" in cfg.generators else 0)
+        examples = select_examples(self.domain, command, wanted, self.examples) if cfg.mode != "finetuned" or \
+            "retrieval" in cfg.generators else []
+        candidates, raw_texts = self._model_candidates(command, inference.entities, examples) \
+            if "model" in cfg.generators else ([], [])
         t2 = time.perf_counter()
-        parsed = parse_output(completion.text)
-        actions, removed = ground(self.domain, parsed)
+        if "retrieval" in cfg.generators:
+            candidates += retrieval_candidates(self.domain, examples, inference.entities, cfg.retrieval_candidates)
+        if "keywords" in cfg.generators:
+            candidates.append(keyword_candidate(self.domain, command))
+        chosen, scored = 0, candidates
+        if cfg.selects and candidates:
+            implied = [a for ex in examples for action in ex.actions for a in action.args]
+            evidence = command_evidence(self.domain, command, inference.entities, implied)
+            chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
+        best = scored[chosen] if scored else Candidate("none", ())
         t3 = time.perf_counter()
         words = {}
         for mention in inference.mentions:
             words.setdefault(mention.entity, mention.text)
+        actions = list(best.actions)
         provenance = [[words[a] for a in action.args if a in words] for action in actions]
+        completions = [c for c in raw_texts if c is not None]
         return PipelineResult(
             command=command,
             domain=self.domain.name,
             model=self.llm.model_id,
             entities=inference.entities,
             actions=actions,
-            removed=removed,
-            raw={"entities": inference.completion.text if inference.completion else "", "translation": completion.text},
+            removed=list(best.removed),
+            raw={"entities": inference.completion.text if inference.completion else "",
+                 "translation": completions[0].text if completions else "",
+                 **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {})},
             unresolved_entities=inference.unresolved,
             entity_sources=inference.sources,
             provenance=provenance,
             timings={"entities": t1 - t0, "translation": t2 - t1, "postprocess": t3 - t2, "total": t3 - t0},
-            cached=completion.cached and (inference.completion is None or inference.completion.cached),
+            cached=all(c.cached for c in completions) and (inference.completion is None or inference.completion.cached),
+            candidates=[c.to_dict() for c in scored] if cfg.selects else [],
+            chosen=best.source,
         )
+
+    def _model_candidates(self, command: str, entities: list[str], examples: list[Example]):
+        """The model's candidate(s): one call, or in edit mode one call per neighbour (nearest first),
+        each prompt showing that neighbour and offering its entities to the grammar."""
+        cfg = self.config
+        if cfg.mode != "edit":
+            shown = examples[-cfg.shots:] if cfg.shots and cfg.mode == "pretrained" else []
+            calls = [(shown, entities)]
+        else:
+            calls = []
+            nearest_first = examples[::-1]
+            per_call = max(1, cfg.shots)
+            for rank in range(1, min(cfg.model_candidates, len(examples)) + 1):
+                shown = nearest_first[rank - 1:rank - 1 + per_call][::-1]
+                extra = [a for ex in shown for action in ex.actions for a in action.args
+                         if a in self.domain.entities] if cfg.implied_entities else []
+                calls.append((shown, list(dict.fromkeys(entities + extra))))
+            calls = calls or [([], entities)]
+        out, completions = [], []
+        for rank, (shown, allowed) in enumerate(calls, 1):
+            _, completion = generate(self.domain, self.llm, command, allowed, cfg.mode, cfg.constrained, shown,
+                                     cfg.max_steps, strict_entities=cfg.strict_entities,
+                                     speech_from_command=cfg.speech_from_command, prompt_entities=entities)
+            actions, removed = ground(self.domain, parse_output(completion.text))
+            out.append(Candidate("model" if rank == 1 else f"model@{rank}", tuple(actions), tuple(removed), completion.text))
+            completions.append(completion)
+        return out, completions

@@ -1,0 +1,164 @@
+"""Candidate programs for one command, from several generators, for the verifiers to choose among.
+
+One greedy pass of a small model is often wrong in ways a check can see (the opposite verb, a dropped
+clause, speech that repeats the command). So the pipeline can produce several candidates and let
+`cas.pipeline.verifiers` pick one:
+
+- `model`: the model's translation (one per retrieved neighbour in edit mode: `model_candidates`).
+- `retrieval`: the programs of the nearest worked examples, with their entities swapped for the
+  command's where the types agree (a neighbour that makes coffee in the kitchen, for a command naming
+  the living room, moves to the living room).
+- `keywords`: the command read clause by clause against the domain's action keywords and entity names,
+  with no model at all: the paper's keyword post-processing applied to the command itself.
+
+Every generator returns domain actions only (grounded through the same post-processor as the model's
+output), so any of them can be chosen without further checks.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from cas.actions import Action, Removal
+from cas.domain.model import Domain, Example
+from cas.pipeline.postprocess import postprocessor_for, verb_forms
+from cas.pipeline.resolve import Mention, resolver_for
+
+GENERATORS = ("model", "retrieval", "keywords")
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One proposed program and where it came from."""
+
+    source: str  # "model", "model@2" (the second neighbour's edit), "retrieval@1", "keywords"
+    actions: tuple[Action, ...]
+    removed: tuple[Removal, ...] = ()
+    raw: str = ""
+    scores: dict[str, float] = field(default_factory=dict, compare=False)
+
+    def to_dict(self) -> dict:
+        return {"source": self.source, "actions": [str(a) for a in self.actions], "scores": self.scores}
+
+
+# --- retrieval ---------------------------------------------------------------------------------------
+def substitute_entities(domain: Domain, actions: tuple[Action, ...], command_entities: list[str]) -> tuple[Action, ...]:
+    """Swap each entity of a neighbour's program that the command does not name for an unused entity the
+    command names, of the same type (first come, first served). Free text and matching entities stay."""
+    used = {a for action in actions for a in action.args}
+    spare = [e for e in command_entities if e not in used]
+    mapping: dict[str, str] = {}
+    for action in actions:
+        for arg in action.args:
+            if arg in mapping or arg in command_entities or arg not in domain.entities:
+                continue
+            kind = domain.entities[arg].type
+            match = next((e for e in spare if domain.entities[e].type == kind), None)
+            if match is not None:
+                mapping[arg] = match
+                spare.remove(match)
+    if not mapping:
+        return actions
+    return tuple(Action(a.name, tuple(mapping.get(arg, arg) for arg in a.args)) for a in actions)
+
+
+def retrieval_candidates(domain: Domain, examples: list[Example], command_entities: list[str], k: int) -> list[Candidate]:
+    """The programs of the k nearest examples (`examples` is nearest-last, as the prompt shows them)."""
+    out = []
+    for rank, example in enumerate(reversed(examples[-k:] if k else []), 1):
+        actions = substitute_entities(domain, tuple(example.actions), command_entities)
+        out.append(Candidate(f"retrieval@{rank}", actions, raw=example.command))
+    return out
+
+
+# --- keywords ----------------------------------------------------------------------------------------
+_CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
+_PRONOUNS = {"it", "them", "him", "her", "that", "this", "those", "these", "one"}
+_WORD = re.compile(r"[A-Za-z']+")
+
+
+def clauses(command: str) -> list[str]:
+    """The command cut at punctuation and connectives ("turn off the lamp and vacuum the room")."""
+    return [c.strip() for c in _CLAUSE_BREAK.split(command) if c and c.strip()]
+
+
+def _keyword_at(words: list[str], start: int, index: dict[str, list], max_words: int) -> tuple[int, str] | None:
+    """The longest keyword that begins at word `start`: (its length in words, the keyword form)."""
+    for n in range(min(max_words, len(words) - start), 0, -1):
+        for form in verb_forms(" ".join(words[start:start + n])):
+            if form in index:
+                return n, form
+    return None
+
+
+def keyword_candidate(domain: Domain, command: str) -> Candidate:
+    """Each clause's first keyword, bound to the entities the clause names (by type), to a pronoun's
+    antecedent from an earlier clause, or, for speech, to the clause's remaining words."""
+    post = postprocessor_for(domain)
+    resolver = resolver_for(domain)
+    actions: list[Action] = []
+    recent: list[str] = []  # entities named so far, most recent last (pronoun antecedents)
+    for clause in clauses(command):
+        words = _WORD.findall(clause.lower())
+        mentions = resolver.mentions(clause)
+        found = None
+        for start in range(len(words)):
+            found = _keyword_at(words, start, post.by_keyword, post.max_keyword_words)
+            if found:
+                break
+        if found is None:
+            recent.extend(m.entity for m in mentions)
+            continue
+        length, form = found
+        tail = " ".join(words[start + length:])
+        action = _bind_clause(domain, post.candidates(form), mentions, tail, recent)
+        if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
+            actions.append(action)
+        recent.extend(m.entity for m in mentions)
+    return Candidate("keywords", tuple(actions), raw=command)
+
+
+def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str]) -> Action | None:
+    """The best-fitting schema for a clause: every required parameter filled, most of the clause's
+    entities used, then the narrowest parameter types (as post-processing chooses)."""
+    pronoun = any(w in _PRONOUNS for w in tail.split())
+    best: tuple[tuple, Action] | None = None
+    for order, schema in enumerate(schemas):
+        pool = list(dict.fromkeys(m.entity for m in mentions))
+        values: list[str] = []
+        specificity = 0
+        ok = True
+        for param in schema.params:
+            if param.is_text:
+                text = _speech(tail)
+                if not text:
+                    ok = param.optional
+                    break
+                values.append(text)
+                continue
+            pick = next((e for e in pool if domain.fits(e, param)), None)
+            if pick is None and pronoun:
+                pick = next((e for e in reversed(recent) if domain.fits(e, param)), None)
+            if pick is None:
+                ok = param.optional
+                break
+            if pick in pool:
+                pool.remove(pick)
+            values.append(pick)
+            specificity += len(domain.candidates(param))
+        if not ok:
+            continue
+        used = len(mentions) - len(pool)
+        key = (used, -specificity, -order)
+        if best is None or key > best[0]:
+            best = (key, Action(schema.name, tuple(values)))
+    return best[1] if best else None
+
+
+def _speech(tail: str) -> str:
+    """What a say/ask clause says: its words after the verb, without a leading addressee or `that`."""
+    words = tail.split()
+    while words and words[0] in {"them", "him", "her", "me", "us", "everyone", "to", "that", "the", "my", "your"}:
+        words = words[1:]
+    return " ".join(words)

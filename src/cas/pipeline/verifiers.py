@@ -1,0 +1,176 @@
+"""Verifiers: checks that score a candidate program against the command and the domain, and the choice.
+
+Each verifier maps (command evidence, candidate) to a number in [0, 1], higher is better, and says
+nothing about how it was produced, so a model's output, a retrieved neighbour and the keyword reading
+compete on equal terms. The choice is the candidate with the highest weighted sum; ties go to the
+earlier generator (the model first). Weights are a `PipelineConfig` setting, chosen on a development
+split (docs/pipeline-settings.md).
+
+- `entities`: the share of the entities the command names that the program uses (coverage).
+- `focus`: the share of the program's entities that the command names or the program's own neighbour
+  needs (a retrieved program about another room scores low).
+- `verbs`: the share of the command's action keywords ("turn off", "vacuum") whose action the program
+  contains; an action whose keywords contradict the command's (`activate` for "turn off") counts against.
+- `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
+  implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
+- `speech`: 0 when a say/ask merely repeats the command, else 1.
+- `repeats`: the share of steps that are not repeats of an earlier identical step.
+- `nonempty`: 1 for a program with at least one action.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.errors import CasError
+from cas.pipeline.candidates import Candidate, clauses
+from cas.pipeline.postprocess import postprocessor_for, verb_forms
+
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty")
+DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
+                                     "speech": 1.0, "repeats": 0.5, "nonempty": 2.0}
+_WORD = re.compile(r"[a-z']+")
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """What the command says, computed once per command for every candidate."""
+
+    command: str
+    entities: tuple[str, ...]  # the entities the command names
+    allowed: frozenset[str]  # entities a program may use without counting against `focus`
+    verb_actions: frozenset[str]  # actions whose keywords occur in the command
+    opposed: frozenset[str]  # actions the command's keywords rule out (the other action of the same device)
+
+
+def command_evidence(domain: Domain, command: str, entities: list[str], implied: list[str] = ()) -> Evidence:
+    post = postprocessor_for(domain)
+    words = _WORD.findall(command.lower())
+    hits: set[str] = set()
+    for clause in clauses(command.lower()):
+        clause_words = _WORD.findall(clause)
+        for start in range(len(clause_words)):
+            for n in range(min(post.max_keyword_words, len(clause_words) - start), 0, -1):
+                forms = verb_forms(" ".join(clause_words[start:start + n]))
+                schemas = [s for f in forms for s in post.by_keyword.get(f, [])]
+                if schemas:
+                    hits.update(s.name for s in schemas)
+                    break
+    del words
+    opposed = set()
+    for name in hits:
+        for other in domain.actions.values():
+            if other.name not in hits and _opposite(domain, name, other.name):
+                opposed.add(other.name)
+    return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed))
+
+
+def _opposite(domain: Domain, a: str, b: str) -> bool:
+    """Two actions are opposites when they take the same parameter types and their descriptions differ
+    only by on/off, open/close (read from the domain, so any domain's pairs are found)."""
+    sa, sb = domain.actions[a], domain.actions[b]
+    if [p.types for p in sa.params] != [p.types for p in sb.params] or not sa.params:
+        return False
+    pairs = (("on", "off"), ("open", "close"), ("activate", "deactivate"), ("lock", "unlock"), ("up", "down"))
+    da, db = set(_WORD.findall(sa.description.lower())) | {a}, set(_WORD.findall(sb.description.lower())) | {b}
+    return any((x in da and y in db) or (y in da and x in db) for x, y in pairs)
+
+
+def _entities_of(actions: tuple[Action, ...], domain: Domain) -> list[str]:
+    return [arg for a in actions for arg in a.args if arg in domain.entities]
+
+
+def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not ev.entities:
+        return 1.0
+    used = set(_entities_of(cand.actions, domain))
+    return sum(1 for e in ev.entities if e in used) / len(ev.entities)
+
+
+def score_focus(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    used = _entities_of(cand.actions, domain)
+    if not used:
+        return 1.0
+    return sum(1 for e in used if e in ev.allowed) / len(used)
+
+
+def score_verbs(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not ev.verb_actions:
+        return 1.0
+    names = {a.name for a in cand.actions}
+    covered = len(ev.verb_actions & names) / len(ev.verb_actions)
+    against = sum(1 for a in cand.actions if a.name in ev.opposed) / max(1, len(cand.actions))
+    return max(0.0, covered - against)
+
+
+def score_executable(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not cand.actions:
+        return 1.0
+    from cas.evaluate.state import check_program
+
+    try:
+        steps = check_program(domain, list(cand.actions))
+    except CasError:
+        return 1.0
+    return sum(1 for s in steps if s.status != "impossible") / len(steps)
+
+
+def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    command = set(_WORD.findall(ev.command.lower()))
+    for action in cand.actions:
+        schema = domain.actions.get(action.name)
+        if schema is None:
+            continue
+        for param, arg in zip(schema.params, action.args):
+            if param.is_text:
+                said = set(_WORD.findall(arg.lower()))
+                if said and command and len(said & command) / len(said | command) >= 0.8:
+                    return 0.0
+    return 1.0
+
+
+def score_repeats(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not cand.actions:
+        return 1.0
+    return len(set(cand.actions)) / len(cand.actions)
+
+
+def score_nonempty(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    return 1.0 if cand.actions else 0.0
+
+
+SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
+           "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty}
+
+
+def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, float]) -> dict[str, float]:
+    """Every weighted verifier's score of a candidate, and their weighted sum under `total`."""
+    out = {name: round(SCORERS[name](domain, ev, cand), 4) for name, w in weights.items() if w}
+    out["total"] = round(sum(weights[name] * value for name, value in out.items()), 4)
+    return out
+
+
+def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: dict[str, float]) -> tuple[int, list[Candidate]]:
+    """(index of the chosen candidate, the candidates with their scores). Ties go to the earliest."""
+    scored = [Candidate(c.source, c.actions, c.removed, c.raw, score(domain, ev, c, weights)) for c in candidates]
+    best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], -i))
+    return best, scored
+
+
+def parse_weights(text: str) -> dict[str, float]:
+    """`entities=1,verbs=2` -> weights (unnamed verifiers 0); used by the `+verifiers=` spec option."""
+    from cas.errors import BadInputError
+
+    weights = {name: 0.0 for name in VERIFIERS}
+    for part in filter(None, (p.strip() for p in text.split(","))):
+        name, _, value = part.partition("=")
+        if name not in VERIFIERS:
+            raise BadInputError(f"unknown verifier '{name}': use {', '.join(VERIFIERS)}")
+        try:
+            weights[name] = float(value) if value else 1.0
+        except ValueError:
+            raise BadInputError(f"verifier weight '{value}' for '{name}' is not a number") from None
+    return weights

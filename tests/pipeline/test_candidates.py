@@ -1,0 +1,126 @@
+"""Candidates and verifiers: the keyword reading, retrieval with entity substitution, each verifier,
+and the pipeline choosing among candidates (scripted model for control flow)."""
+
+import pytest
+
+from cas.actions import Action
+from cas.domain.model import Example
+from cas.errors import BadInputError
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.candidates import Candidate, clauses, keyword_candidate, substitute_entities
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.verifiers import DEFAULT_WEIGHTS, choose, command_evidence, parse_weights, score
+
+
+def acts(*texts):
+    from cas.actions import parse_sequence
+
+    return tuple(parse_sequence("\n".join(texts)))
+
+
+def test_clauses_cut_at_connectives_and_punctuation():
+    assert clauses("Turn off the lamp and vacuum the room, then wait.") == ["Turn off the lamp", "vacuum the room", "wait"]
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("Turn off the bedroom lamp and vacuum the living room", ["deactivate(bedroom_lamp)", "vacuum(living_room)"]),
+    ("Please switch on the living room lamp", ["activate(living_room_lamp)"]),
+    ("Open the fridge, grab the soda and put it on the table", ["open(refrigerator)", "grab(soda)", "place(soda, table)"]),
+])
+def test_keyword_reading_follows_every_clause(home_domain, command, expected):
+    assert [str(a) for a in keyword_candidate(home_domain, command).actions] == expected
+
+
+def test_keyword_reading_resolves_a_pronoun_to_an_earlier_entity(home_domain):
+    cand = keyword_candidate(home_domain, "Grab the phone and give it to my roommate")
+    assert cand.actions == acts("grab(phone)", "deliver(phone, roommate)")
+
+
+def test_substitution_swaps_entities_of_the_same_type_only(home_domain):
+    neighbour = acts("move_to(kitchen)", "grab(phone)", 'say("hi")')
+    out = substitute_entities(home_domain, neighbour, ["bathroom", "roommate"])
+    assert out == acts("move_to(bathroom)", "grab(phone)", 'say("hi")')  # no item named: phone stays
+
+
+def evidence(domain, command, entities):
+    return command_evidence(domain, command, entities)
+
+
+def test_verbs_verifier_penalises_the_opposite_action(home_domain):
+    ev = evidence(home_domain, "Turn off the bedroom lamp", ["bedroom_lamp"])
+    right = score(home_domain, ev, Candidate("a", acts("deactivate(bedroom_lamp)")), DEFAULT_WEIGHTS)
+    wrong = score(home_domain, ev, Candidate("b", acts("activate(bedroom_lamp)")), DEFAULT_WEIGHTS)
+    assert right["verbs"] == 1.0 and wrong["verbs"] == 0.0
+    assert right["total"] > wrong["total"]
+
+
+def test_speech_verifier_flags_an_echo_of_the_command(home_domain):
+    ev = evidence(home_domain, "Bring me a soda from the kitchen", ["soda", "kitchen"])
+    echo = Candidate("a", acts('say("Bring me a soda from the kitchen")'))
+    assert score(home_domain, ev, echo, DEFAULT_WEIGHTS)["speech"] == 0.0
+    other = Candidate("b", acts('say("Here is your soda")'))
+    assert score(home_domain, ev, other, DEFAULT_WEIGHTS)["speech"] == 1.0
+
+
+def test_entities_and_repeats_verifiers(home_domain):
+    ev = evidence(home_domain, "Turn off the bedroom lamp and vacuum the living room", ["bedroom_lamp", "living_room"])
+    half = score(home_domain, ev, Candidate("a", acts("deactivate(bedroom_lamp)", "deactivate(bedroom_lamp)")), DEFAULT_WEIGHTS)
+    full = score(home_domain, ev, Candidate("b", acts("deactivate(bedroom_lamp)", "vacuum(living_room)")), DEFAULT_WEIGHTS)
+    assert half["entities"] == 0.5 and full["entities"] == 1.0
+    assert half["repeats"] == 0.5 and full["repeats"] == 1.0
+
+
+def test_executable_verifier_uses_the_pddl_model(home_domain):
+    ev = evidence(home_domain, "Vacuum the kitchen", ["kitchen"])
+    ok = score(home_domain, ev, Candidate("a", acts("vacuum(kitchen)")), {"executable": 1.0})
+    assert ok["executable"] == 1.0
+
+
+def test_choose_prefers_the_earlier_candidate_on_ties(home_domain):
+    ev = evidence(home_domain, "Vacuum the kitchen", ["kitchen"])
+    same = [Candidate("model", acts("vacuum(kitchen)")), Candidate("keywords", acts("vacuum(kitchen)"))]
+    best, scored = choose(home_domain, ev, same, DEFAULT_WEIGHTS)
+    assert best == 0 and all("total" in c.scores for c in scored)
+
+
+def test_pipeline_replaces_a_wrong_model_answer_by_the_keyword_reading(home_domain):
+    llm = ScriptedLLM(lambda p: "activate(bedroom_lamp)\n\n")
+    cfg = PipelineConfig(generators=("model", "keywords"))
+    result = Pipeline(home_domain, llm, cfg).translate("Turn off the bedroom lamp and vacuum the living room")
+    assert [str(a) for a in result.actions] == ["deactivate(bedroom_lamp)", "vacuum(living_room)"]
+    assert result.chosen == "keywords"
+    assert [c["source"] for c in result.candidates] == ["model", "keywords"]
+
+
+def test_pipeline_keeps_a_good_model_answer(home_domain):
+    llm = ScriptedLLM(lambda p: "deactivate(bedroom_lamp)\nvacuum(living_room)\n\n")
+    cfg = PipelineConfig(generators=("model", "keywords"))
+    result = Pipeline(home_domain, llm, cfg).translate("Turn off the bedroom lamp and vacuum the living room")
+    assert result.chosen == "model"
+
+
+def test_edit_mode_shows_one_neighbour_per_call_and_offers_its_entities(home_domain):
+    pool = [Example("Go to the kitchen and grab the phone", acts("move_to(kitchen)", "grab(phone)")),
+            Example("Vacuum the bathroom", acts("vacuum(bathroom)"))]
+    llm = ScriptedLLM(lambda p: "grab(phone)\n\n")
+    cfg = PipelineConfig(mode="edit", model_candidates=2)
+    result = Pipeline(home_domain, llm, cfg, examples=pool).translate("Grab the phone in the kitchen")
+    assert len(llm.prompts) == 2
+    assert llm.prompts[0].startswith('Task: "Go to the kitchen and grab the phone"')  # nearest first
+    assert "Vacuum the bathroom" in llm.prompts[1] and "grab the phone" not in llm.prompts[1].split("Your task")[0]
+    assert "The actions available" not in llm.prompts[0]
+    assert "bathroom" in llm.params[1].grammar  # the neighbour's entity is offered to the grammar
+    assert [c["source"] for c in result.candidates] == ["model", "model@2"]
+
+
+def test_options_from_a_model_spec():
+    cfg = config_from_options({"mode": "edit", "generators": "model,retrieval", "candidates": "2",
+                               "verifiers": "entities=2,verbs"})
+    assert cfg.mode == "edit" and cfg.generators == ("model", "retrieval") and cfg.model_candidates == 2
+    assert dict(cfg.verifier_weights)["entities"] == 2.0 and dict(cfg.verifier_weights)["speech"] == 0.0
+    with pytest.raises(BadInputError):
+        config_from_options({"generators": "oracle"})
+    with pytest.raises(BadInputError):
+        parse_weights("likelihood=1")
+    with pytest.raises(BadInputError):
+        config_from_options({"candidates": "many"})
