@@ -30,7 +30,7 @@ def translate(
     shots: int = typer.Option(1, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
     entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
     examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the domain's own."),
-    examples_split: str = typer.Option("train", "--examples-split", help="The split of --examples to use."),
+    examples_split: Optional[str] = typer.Option(None, "--examples-split", help="The split of --examples to use (default: train, for a dataset with splits)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object (with entities, raw output, removals)."),
     no_cache: bool = typer.Option(False, "--no-cache", help="Do not read or write the response cache."),
 ) -> None:
@@ -41,15 +41,14 @@ def translate(
 
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
-    mode = spec_options(model)[1].get("mode", mode)  # `--model smollm2+adapter=NAME+mode=finetuned`
-    pool = None
-    if examples:
-        from cas.datasets.registry import load_dataset
-        from cas.pipeline.examples import examples_from_items
+    from cas.datasets.pools import example_pool
+    from cas.pipeline.pipeline import config_from_options
 
-        pool = examples_from_items(load_dataset(examples, split=examples_split))
-    pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache),
-                        PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities),
+    options = spec_options(model)[1]  # `--model smollm2+adapter=NAME+mode=edit+generators=model,keywords`
+    config = config_from_options(options, PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities))
+    pool_spec = (f"{examples}@{examples_split}" if examples_split else examples) if examples else options.get("examples")
+    pool = example_pool(pool_spec) if pool_spec else None
+    pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache), config,
                         examples=pool)
     if command is not None:
         result = pipeline.translate(command)

@@ -26,9 +26,13 @@ def _pool(name: str, split: str | None) -> list[Example]:
 
 
 def example_pool(spec: str) -> list[Example]:
-    """`virtualhome-eup@train` -> the split's items as worked examples (first command, reference).
-    The same list object for the same spec, so the pipeline's retrieval index is built once."""
+    """`virtualhome-eup@train` -> the split's items as worked examples (first command, reference); a
+    VirtualHome dataset named without a split gives its `train` split. The same list object for the same spec, so the pipeline's retrieval index is built once."""
     name, _, split = spec.partition("@")
     if not name:
         raise DatasetError(f"bad example pool '{spec}': use DATASET or DATASET@SPLIT")
+    from cas.datasets.registry import VH_NAMES, parse_name
+
+    if not split and parse_name(name)[0] in VH_NAMES:
+        split = "train"  # a dataset with splits lends its training split, never what is evaluated
     return _pool(name, split or None)
