@@ -18,7 +18,7 @@ class DatasetItem:
     """One command/reference pair.
 
     `commands` holds the NL command(s) to translate: one description for a VirtualHome program, three
-    summaries for a home-reference sequence. `domain` is a `load_domain` spec. `initial_state` holds
+    maintainer-written commands for a home-reference sequence. `domain` is a `load_domain` spec. `initial_state` holds
     VirtualHome `initstate` facts without instance numbers: `("is_off", "computer")`,
     `("location", "chair", "home_office")`.
     """

@@ -5,7 +5,8 @@ Names:
     virtualhome-eup[:VARIANT]    the same, reduced to critical actions (cas.datasets.eup)
     virtualhome-home[:VARIANT]   the EUP sequences mapped into the `home` domain by post-processing;
                                  sequences with an action that does not map are kept out and counted
-    home-reference               the hand-written home set (cas.datasets.home_reference)
+    home-reference               the hand-written home set, three maintainer-written commands a sequence
+                                 (cas.datasets.home_reference)
     tasktraces:PATH              a Task Traces export file, through the paper's filters
                                  (`tasktraces:PATH?exclude=FILE` adds a hand-kept exclusion list)
 VARIANT is `withdoor` (2821 programs, default) or `morepreconds` (2807). Splits (`train`, `validation`,
@@ -84,9 +85,9 @@ def load(name: str) -> Loaded:
     if base in VH_NAMES:
         return _load_vh(base, arg)
     if base == "home-reference":
-        from cas.datasets.home_reference import load_home_reference
+        from cas.datasets.home_reference import COMMANDS_BY, load_home_reference
 
-        return Loaded(base, load_home_reference(), {"authored_by": "the CAS project maintainers"})
+        return Loaded(base, load_home_reference(), {"authored_by": "the CAS project maintainers", "commands_by": COMMANDS_BY})
     from cas.datasets.task_traces import load_task_traces_dataset
 
     items, notes = load_task_traces_dataset(arg)
