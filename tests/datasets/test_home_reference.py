@@ -74,7 +74,7 @@ def test_the_loader_wants_three_distinct_commands(monkeypatch, tmp_path, command
 
 def test_generated_summaries_are_optional_and_labelled():
     generated = read_generated()
-    assert "GENERATED" in generated["about"]
+    assert "GENERATED" in generated["about"] and "not part of the home-reference dataset" in generated["about"]
     for plain, item in zip(load_home_reference(), load_home_reference(include_generated=True)):
         assert item.commands[:3] == plain.commands, item.id
         assert len(item.commands) == 4 and item.meta["command_sources"][:3] == ["maintainer"] * 3
