@@ -271,7 +271,7 @@ sequences:
     commands:
       - Find my roommate's keys and bring them to them.
       - Locate the keys and give them to my roommate.
-      - My roommate lost their keys, please find them and take them back to them.
+      - My roommate has lost their keys; could you find them and return them?
     steps:
       - ['grab(keys)', 'pick up the keys once I find them']
       - ['deliver(keys, roommate)', 'bring them to my roommate']
@@ -338,7 +338,7 @@ sequences:
     commands:
       - Welcome both guests.
       - Say welcome to each of the two guests.
-      - Our two guests just arrived, could you greet them both with a welcome?
+      - Both of our guests just got here; could you go and welcome each of them?
     steps:
       - ['approach(guest_1)', 'go to the first guest']
       - ['say("Welcome!")', 'welcome them']
@@ -485,7 +485,7 @@ sequences:
     commands:
       - Vacuum the living room.
       - Turn on the vacuum cleaner, clean the living room floor and switch it off.
-      - The living room floor is dirty; please run the vacuum over it and switch the vacuum off when you're done.
+      - The living room floor is dirty; please run the vacuum over it and turn the cleaner off when you're done.
     steps:
       - ['activate(vacuum)', 'turn on the vacuum cleaner']
       - ['vacuum(living_room)', 'vacuum the living room floor']
