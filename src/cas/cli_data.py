@@ -32,7 +32,7 @@ def list_datasets() -> None:
 @data_app.command("stats")
 @handle_errors
 def stats(
-    name: str = typer.Argument(..., help="virtualhome[:withdoor|morepreconds], virtualhome-eup, virtualhome-home, home-reference, tasktraces:PATH"),
+    name: str = typer.Argument(..., help="virtualhome[:withdoor|morepreconds], virtualhome-eup, virtualhome-home, home-reference, home-examples, tasktraces:PATH"),
     split: Optional[str] = typer.Option(None, "--split", help="train, validation, train-disjoint, validation-disjoint"),
     as_json: bool = typer.Option(False, "--json", help="One JSON object."),
 ) -> None:

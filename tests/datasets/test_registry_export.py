@@ -11,10 +11,11 @@ from cas.errors import DatasetError
 
 
 def test_names():
-    assert dataset_names() == ["virtualhome", "virtualhome-eup", "virtualhome-home", "home-reference", "tasktraces:PATH"]
+    assert dataset_names() == ["virtualhome", "virtualhome-eup", "virtualhome-home", "home-reference", "home-examples",
+                             "tasktraces:PATH"]
 
 
-@pytest.mark.parametrize("name", ["nope", "virtualhome:nope", "home-reference:x", "tasktraces:"])
+@pytest.mark.parametrize("name", ["nope", "virtualhome:nope", "home-reference:x", "home-examples:x", "tasktraces:"])
 def test_unknown_names_are_dataset_errors(name):
     with pytest.raises(DatasetError):
         load_dataset(name)
@@ -50,7 +51,8 @@ def test_human_pairs_share_a_title_and_are_bounded():
     assert all(a.domain == "virtualhome" for a, _ in human_pairs(form="eup", per_title=1))
 
 
-@pytest.mark.parametrize("name", ["virtualhome", "virtualhome-eup:morepreconds", "virtualhome-home", "home-reference"])
+@pytest.mark.parametrize("name", ["virtualhome", "virtualhome-eup:morepreconds", "virtualhome-home", "home-reference",
+                                  "home-examples"])
 def test_export_round_trip(name):
     items = load_dataset(name, limit=50)
     buf = io.StringIO()

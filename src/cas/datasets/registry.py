@@ -6,6 +6,8 @@ Names:
     virtualhome-home[:VARIANT]   the EUP sequences mapped into the `home` domain by post-processing;
                                  sequences with an action that does not map are kept out and counted
     home-reference               the hand-written home set (cas.datasets.home_reference)
+    home-examples                maintainer-written home examples, a retrieval/fine-tuning pool
+                                 (cas.datasets.home_examples); not evaluation data
     tasktraces:PATH              a Task Traces export file, through the paper's filters
                                  (`tasktraces:PATH?exclude=FILE` adds a hand-kept exclusion list)
 VARIANT is `withdoor` (2821 programs, default) or `morepreconds` (2807). Splits (`train`, `validation`,
@@ -22,7 +24,7 @@ from cas.datasets.base import DatasetItem
 from cas.errors import DatasetError
 
 VH_NAMES = ("virtualhome", "virtualhome-eup", "virtualhome-home")
-NAMES = VH_NAMES + ("home-reference", "tasktraces:PATH")
+NAMES = VH_NAMES + ("home-reference", "home-examples", "tasktraces:PATH")
 
 
 @dataclass
@@ -48,7 +50,7 @@ def parse_name(name: str) -> tuple[str, str | None]:
         if variant not in VARIANTS:
             raise DatasetError(f"unknown VirtualHome variant '{variant}' in '{name}': use {' or '.join(VARIANTS)}")
         return base, variant
-    if base == "home-reference" and not sep:
+    if base in ("home-reference", "home-examples") and not sep:
         return base, None
     if base == "tasktraces" and arg:
         return base, arg
@@ -87,10 +89,20 @@ def load(name: str) -> Loaded:
         from cas.datasets.home_reference import load_home_reference
 
         return Loaded(base, load_home_reference(), {"authored_by": "the CAS project maintainers"})
+    if base == "home-examples":
+        from cas.datasets.home_examples import load_home_examples
+
+        return Loaded(base, load_home_examples(), {"authored_by": "the CAS project maintainers",
+                                                  "use": "retrieval and fine-tuning pool (not evaluation)"})
     from cas.datasets.task_traces import load_task_traces_dataset
 
     items, notes = load_task_traces_dataset(arg)
     return Loaded(name, items, notes)
+
+
+def has_splits(name: str) -> bool:
+    """Whether a dataset has recorded splits (`virtualhome-eup` does; `home-examples`, a pool, does not)."""
+    return parse_name(name)[0] in VH_NAMES
 
 
 def select_split(items: list[DatasetItem], split: str, name: str) -> list[DatasetItem]:
@@ -123,4 +135,4 @@ def get_item(name: str, item_id: str) -> DatasetItem:
     raise DatasetError(f"no item '{item_id}' in dataset '{name}' ({len(items)} items; ids look like '{items[0].id if items else '-'}')")
 
 
-__all__ = ["DatasetItem", "Loaded", "dataset_names", "get_item", "load", "load_dataset", "parse_name"]
+__all__ = ["DatasetItem", "Loaded", "dataset_names", "get_item", "has_splits", "load", "load_dataset", "parse_name"]
