@@ -10,6 +10,7 @@ that no command of one is a command of the other. No splits: the whole set is on
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 
 import yaml
@@ -27,11 +28,17 @@ KIND = "maintainer-written examples (retrieval and fine-tuning pool, not evaluat
 
 @lru_cache(maxsize=1)
 def read_examples() -> tuple[dict, ...]:
-    """The examples, validated: unique ids and commands, a known category, admissible actions."""
+    """The examples of data/home_examples.yaml, validated (`validate`)."""
+    path = data_path(FILE)
+    return validate(yaml.safe_load(path.read_text(encoding="utf-8")) or {}, path.name)
+
+
+def validate(data: dict, source: str = FILE) -> tuple[dict, ...]:
+    """`{"examples": [...]}` -> the examples as dicts with parsed actions; a `DatasetError` naming the
+    example for a missing or repeated id or command, an unknown category, or an action the home
+    domain does not admit."""
     from cas.domain.load import load_domain
 
-    path = data_path(FILE)
-    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     domain = load_domain(DOMAIN)
     known = set(categories())
     ids: set[str] = set()
@@ -39,8 +46,8 @@ def read_examples() -> tuple[dict, ...]:
     out = []
     for n, ex in enumerate(data.get("examples") or [], start=1):
         if not isinstance(ex, dict):
-            raise DatasetError(f"{path.name}: example {n} is not a mapping")
-        where = f"{path.name}: example {n} ({ex.get('id', '?')})"
+            raise DatasetError(f"{source}: example {n} is not a mapping")
+        where = f"{source}: example {n} ({ex.get('id', '?')})"
         if not ex.get("id") or ex["id"] in ids:
             raise DatasetError(f"{where}: needs a unique id")
         ids.add(ex["id"])
@@ -49,7 +56,7 @@ def read_examples() -> tuple[dict, ...]:
         command = str(ex.get("command") or "").strip()
         if not command:
             raise DatasetError(f"{where}: no command")
-        key = " ".join(command.lower().split())
+        key = " ".join(re.findall(r"[a-z0-9]+", command.lower()))
         if key in commands:
             raise DatasetError(f"{where}: the command is already in the pool")
         commands.add(key)
@@ -65,7 +72,7 @@ def read_examples() -> tuple[dict, ...]:
                 raise DatasetError(f"{where}: {action}: {problem}")
         out.append({"id": str(ex["id"]), "category": ex["category"], "command": command, "actions": actions})
     if not out:
-        raise DatasetError(f"{path.name}: no examples")
+        raise DatasetError(f"{source}: no examples")
     return tuple(out)
 
 

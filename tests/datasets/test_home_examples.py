@@ -1,0 +1,125 @@
+"""The home example pool (`home-examples`): maintainer-written, broad, admissible, executable, and
+kept apart from the evaluation data (the home reference set) and the domain's own worked examples."""
+
+import re
+from collections import Counter
+
+import pytest
+
+from cas.datasets import eup, load_dataset
+from cas.datasets.home_examples import AUTHORED_BY, load_home_examples, validate
+from cas.datasets.home_reference import categories
+from cas.errors import DatasetError
+
+# Examples allowed an impossible step in the home PDDL model, each with the reason. Empty: none needs one.
+IMPOSSIBLE_ALLOWED: dict[str, str] = {}
+
+
+def norm(text: str) -> str:
+    """Case- and punctuation-insensitive form of a command."""
+    return " ".join(re.findall(r"[a-z0-9]+", text.lower()))
+
+
+@pytest.fixture(scope="module")
+def items():
+    return load_home_examples()
+
+
+def test_loads_as_home_items_written_by_the_maintainers(items):
+    assert len(items) >= 140
+    assert load_dataset("home-examples") == items
+    for item in items:
+        assert item.domain == "home" and len(item.commands) == 1 and item.command.strip()
+        assert item.reference and 1 <= len(item.reference) <= 6, item.id
+        assert item.meta["authored_by"] == AUTHORED_BY and "not crowdsourced" in AUTHORED_BY
+        assert item.meta["category"] == item.title
+    assert len({i.id for i in items}) == len(items)
+    assert len({norm(i.command) for i in items}) == len(items)
+
+
+def test_every_category_and_every_action_several_times(items, home_domain):
+    per_category = Counter(i.title for i in items)
+    assert set(per_category) == set(categories()) and len(per_category) == 18
+    assert min(per_category.values()) >= 5, per_category
+    used = Counter(a.name for i in items for a in i.reference)
+    assert set(used) == set(home_domain.actions), set(home_domain.actions) - set(used)
+    assert min(used.values()) >= 3, used
+
+
+def test_every_action_admissible_and_already_critical(items, home_domain):
+    for item in items:
+        assert all(home_domain.check(a) is None for a in item.reference), item.id
+        assert eup.critical_actions(item.reference, home_domain) == list(item.reference), item.id
+
+
+def test_speech_is_not_the_command_repeated(items):
+    for item in items:
+        for action in item.reference:
+            if action.name in ("say", "ask"):
+                assert norm(action.args[0]) != norm(item.command), item.id
+
+
+def test_no_impossible_step_in_the_pddl_model(items, home_domain):
+    from cas.evaluate.state import check_program
+
+    impossible = {}
+    for item in items:
+        bad = [f"{s.action}: {s.reason}" for s in check_program(home_domain, list(item.reference)) if s.status == "impossible"]
+        if bad:
+            impossible[item.id] = bad
+    assert set(impossible) == set(IMPOSSIBLE_ALLOWED), impossible
+
+
+def test_no_command_of_the_reference_set_or_of_the_worked_examples(items, home_domain):
+    reference = {norm(c) for i in load_dataset("home-reference") for c in i.commands}
+    worked = {norm(e.command) for e in home_domain.examples}
+    assert reference and worked
+    clash = [i.id for i in items if norm(i.command) in reference | worked]
+    assert not clash, f"commands also in the home reference set or home.yaml's examples: {clash}"
+
+
+def test_it_is_an_example_pool_without_splits():
+    from cas.datasets.pools import example_pool
+
+    pool = example_pool("home-examples")
+    assert len(pool) == len(load_home_examples()) and all(ex.actions for ex in pool)
+    with pytest.raises(DatasetError, match="no splits"):
+        load_dataset("home-examples", split="train")
+
+
+def test_cli_stats():
+    from typer.testing import CliRunner
+
+    from cas.cli import app
+
+    out = CliRunner().invoke(app, ["data", "stats", "home-examples"])
+    assert out.exit_code == 0, out.output
+    assert "dataset: home-examples" in out.output and "vocabulary: 17 actions" in out.output
+
+
+GOOD = {"id": "x-1", "category": "Vacuum", "command": "Hoover the garage.", "actions": "vacuum(garage)"}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"id": ""}, "unique id"),
+    ({"category": "Cooking"}, "unknown category"),
+    ({"command": " "}, "no command"),
+    ({"actions": ""}, "no actions"),
+    ({"actions": "vacuum(coffee_table)"}, "not a room"),
+    ({"actions": "fly(kitchen)"}, "unknown action"),
+    ({"actions": "grab(spaceship)"}, "unknown entity"),
+    ({"actions": "grab(keys"}, "actions"),
+])
+def test_validation_names_the_example(change, message):
+    with pytest.raises(DatasetError, match=message):
+        validate({"examples": [{**GOOD, **change}]}, "t.yaml")
+
+
+def test_validation_rejects_repeats():
+    assert len(validate({"examples": [GOOD]})) == 1
+    with pytest.raises(DatasetError, match="unique id"):
+        validate({"examples": [GOOD, {**GOOD, "command": "Vacuum the garage floor."}]})
+    with pytest.raises(DatasetError, match="already in the pool"):
+        validate({"examples": [GOOD, {**GOOD, "id": "x-2", "command": "hoover  the GARAGE!"}]})
+    with pytest.raises(DatasetError, match="no examples"):
+        validate({})
