@@ -29,8 +29,8 @@ def translate(
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
     shots: int = typer.Option(1, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
     entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
-    examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the domain's own."),
-    examples_split: str = typer.Option("train", "--examples-split", help="The split of --examples to use."),
+    examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup, home-examples, or DATASET@SPLIT) instead of the domain's own."),
+    examples_split: Optional[str] = typer.Option(None, "--examples-split", help="The split of --examples to use (default: train, for a dataset with splits)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object (with entities, raw output, removals)."),
     no_cache: bool = typer.Option(False, "--no-cache", help="Do not read or write the response cache."),
 ) -> None:
@@ -44,10 +44,9 @@ def translate(
     mode = spec_options(model)[1].get("mode", mode)  # `--model smollm2+adapter=NAME+mode=finetuned`
     pool = None
     if examples:
-        from cas.datasets.registry import load_dataset
-        from cas.pipeline.examples import examples_from_items
+        from cas.datasets.pools import example_pool, resolve_spec
 
-        pool = examples_from_items(load_dataset(examples, split=examples_split))
+        pool = example_pool(resolve_spec(examples, examples_split))
     pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache),
                         PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities),
                         examples=pool)

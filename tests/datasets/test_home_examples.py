@@ -87,6 +87,15 @@ def test_it_is_an_example_pool_without_splits():
         load_dataset("home-examples", split="train")
 
 
+def test_translate_examples_option_names_the_pool():
+    from cas.datasets.pools import resolve_spec
+
+    assert resolve_spec("home-examples") == "home-examples"
+    assert resolve_spec("virtualhome-eup") == "virtualhome-eup@train"
+    assert resolve_spec("virtualhome-eup", "validation") == "virtualhome-eup@validation"
+    assert resolve_spec("virtualhome-eup@dev", "validation") == "virtualhome-eup@dev"
+
+
 def test_cli_stats():
     from typer.testing import CliRunner
 

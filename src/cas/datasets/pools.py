@@ -32,3 +32,14 @@ def example_pool(spec: str) -> list[Example]:
     if not name:
         raise DatasetError(f"bad example pool '{spec}': use DATASET or DATASET@SPLIT")
     return _pool(name, split or None)
+
+
+def resolve_spec(name: str, split: str | None = None) -> str:
+    """`cas translate --examples NAME [--examples-split S]` -> a pool spec: `NAME@S` when a split is
+    given (in either place), `NAME@train` for a dataset with splits when none is, and plain `NAME` for a
+    pool without splits (`home-examples`)."""
+    from cas.datasets.registry import has_splits
+
+    base, _, named = name.partition("@")
+    split = named or split or ("train" if has_splits(base) else None)
+    return f"{base}@{split}" if split else base
