@@ -287,6 +287,10 @@ examples:
     category: Delivery
     command: "I'm starving. Are there any leftovers? Bring them to me."
     actions: 'grab(leftovers) deliver(leftovers, user)'
+  - id: delivery-12
+    category: Delivery
+    command: 'Bring me some chips, then vacuum the living room.'
+    actions: 'grab(chips) deliver(chips, user) vacuum(living_room)'
   # Dust
   - id: dust-01
     category: Dust
@@ -357,6 +361,10 @@ examples:
     category: Farewell
     command: 'Give the guest some cake to take home and see them off at the back door.'
     actions: 'grab(cake) deliver(cake, guest_1) open(back_door) say("Goodbye, enjoy the cake!")'
+  - id: farewell-09
+    category: Farewell
+    command: 'Turn off the lights in the living room once the guests have gone.'
+    actions: 'wait() deactivate(living_room_lamp)'
   # Find
   - id: find-01
     category: Find
@@ -550,6 +558,14 @@ examples:
     category: Patrol
     command: "Look around the living room and switch off the lamp if it's on."
     actions: 'move_to(living_room) deactivate(living_room_lamp)'
+  - id: patrol-11
+    category: Patrol
+    command: "Switch off the lamp in my roommate's room; they're asleep."
+    actions: 'deactivate(bedroom_lamp)'
+  - id: patrol-12
+    category: Patrol
+    command: 'Before you lock up, turn the living room light off.'
+    actions: 'deactivate(living_room_lamp) close(front_door)'
   # Phone
   - id: phone-01
     category: Phone
@@ -665,6 +681,14 @@ examples:
     category: Turn on Lights
     command: 'Turn off the living room lamp and turn on the one in the bedroom.'
     actions: 'deactivate(living_room_lamp) activate(bedroom_lamp)'
+  - id: turn-on-lights-10
+    category: Turn on Lights
+    command: "It's too bright in here, turn the lights off in my bedroom."
+    actions: 'deactivate(master_bedroom_lamp)'
+  - id: turn-on-lights-11
+    category: Turn on Lights
+    command: "It's pitch black in my roommate's room."
+    actions: 'activate(bedroom_lamp)'
   # Vacuum
   - id: vacuum-01
     category: Vacuum
@@ -706,3 +730,11 @@ examples:
     category: Vacuum
     command: "Someone spilled chips in the living room; vacuum it up and tell me when it's done."
     actions: 'vacuum(living_room) approach(user) say("The living room is clean.")'
+  - id: vacuum-11
+    category: Vacuum
+    command: "Stop the vacuum cleaner, it's too loud."
+    actions: 'deactivate(vacuum)'
+  - id: vacuum-12
+    category: Vacuum
+    command: 'Hoover the kitchen and afterwards bring my roommate a banana.'
+    actions: 'vacuum(kitchen) grab(banana) deliver(banana, roommate)'
