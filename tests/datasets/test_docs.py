@@ -6,7 +6,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 # Blocks that depend only on files this part owns (virtualhome-home also depends on home.yaml's keywords).
 STABLE = ["virtualhome", "virtualhome:morepreconds", "virtualhome@validation", "virtualhome@validation-disjoint",
-          "virtualhome-eup", "home-reference"]
+          "virtualhome-eup", "home-reference", "home-examples"]
 
 
 def test_figures_in_the_docs_are_current():

@@ -87,6 +87,30 @@ def test_it_is_an_example_pool_without_splits():
         load_dataset("home-examples", split="train")
 
 
+def test_the_pipeline_shows_examples_from_the_pool(home_domain):
+    from cas.datasets.pools import example_pool
+    from cas.llm.scripted import ScriptedLLM
+    from cas.pipeline.pipeline import Pipeline, PipelineConfig
+
+    pool = example_pool("home-examples")
+    llm = ScriptedLLM(lambda p: "" if p.startswith("The set of entities") else "deactivate(vacuum)")
+    Pipeline(home_domain, llm, PipelineConfig(shots=3), examples=pool).translate("Switch the hoover off")
+    shown = [ex.command for ex in pool if f'Task: "{ex.command}"' in llm.prompts[-1]]
+    assert len(shown) == 3
+    assert not any(ex.command in llm.prompts[-1] for ex in home_domain.examples)
+
+
+def test_cas_translate_takes_the_pool(monkeypatch):
+    from typer.testing import CliRunner
+
+    from cas.cli import app
+
+    monkeypatch.setenv("CAS_OPENAI_BASE_URL", "http://127.0.0.1:9/v1")
+    out = CliRunner().invoke(app, ["translate", "Vacuum the hallway", "--examples", "home-examples",
+                                   "--model", "openai:m", "--no-cache"])
+    assert out.exit_code == 3 and "CAS_OPENAI_BASE_URL" in out.output  # the pool loaded; the server is not there
+
+
 def test_translate_examples_option_names_the_pool():
     from cas.datasets.pools import resolve_spec
 
