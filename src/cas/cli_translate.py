@@ -29,7 +29,7 @@ def translate(
     constrained: bool = typer.Option(True, "--constrained/--free", help="Grammar-constrained decoding from the domain."),
     shots: int = typer.Option(1, "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt."),
     entities: str = typer.Option("auto", "--entities", help="Entity source: auto, model, command or both."),
-    examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the domain's own."),
+    examples: Optional[str] = typer.Option(None, "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup, home-examples, or DATASET@SPLIT) instead of the domain's own."),
     examples_split: Optional[str] = typer.Option(None, "--examples-split", help="The split of --examples to use (default: train, for a dataset with splits)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object (with entities, raw output, removals)."),
     no_cache: bool = typer.Option(False, "--no-cache", help="Do not read or write the response cache."),
@@ -41,12 +41,12 @@ def translate(
 
     if (command is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
-    from cas.datasets.pools import example_pool
+    from cas.datasets.pools import example_pool, resolve_spec
     from cas.pipeline.pipeline import config_from_options
 
     options = spec_options(model)[1]  # `--model smollm2+adapter=NAME+mode=edit+generators=model,keywords`
     config = config_from_options(options, PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities))
-    pool_spec = (f"{examples}@{examples_split}" if examples_split else examples) if examples else options.get("examples")
+    pool_spec = resolve_spec(examples, examples_split) if examples else options.get("examples")
     pool = example_pool(pool_spec) if pool_spec else None
     pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache), config,
                         examples=pool)

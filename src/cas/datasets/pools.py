@@ -27,12 +27,20 @@ def _pool(name: str, split: str | None) -> list[Example]:
 
 def example_pool(spec: str) -> list[Example]:
     """`virtualhome-eup@train` -> the split's items as worked examples (first command, reference); a
-    VirtualHome dataset named without a split gives its `train` split. The same list object for the same spec, so the pipeline's retrieval index is built once."""
-    name, _, split = spec.partition("@")
-    if not name:
+    dataset with splits named without one gives its `train` split. The same list object for the same
+    spec, so the pipeline's retrieval index is built once."""
+    if not spec.partition("@")[0]:
         raise DatasetError(f"bad example pool '{spec}': use DATASET or DATASET@SPLIT")
-    from cas.datasets.registry import VH_NAMES, parse_name
-
-    if not split and parse_name(name)[0] in VH_NAMES:
-        split = "train"  # a dataset with splits lends its training split, never what is evaluated
+    name, _, split = resolve_spec(spec).partition("@")  # a dataset with splits lends its train split
     return _pool(name, split or None)
+
+
+def resolve_spec(name: str, split: str | None = None) -> str:
+    """`cas translate --examples NAME [--examples-split S]` -> a pool spec: `NAME@S` when a split is
+    given (in either place), `NAME@train` for a dataset with splits when none is, and plain `NAME` for a
+    pool without splits (`home-examples`)."""
+    from cas.datasets.registry import has_splits
+
+    base, _, named = name.partition("@")
+    split = named or split or ("train" if has_splits(base) else None)
+    return f"{base}@{split}" if split else base
