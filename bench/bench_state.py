@@ -32,7 +32,7 @@ def main() -> None:
     from cas.datasets.registry import load_dataset
     from cas.domain.load import load_domain
     from cas.evaluate.metrics import state_similarity
-    from cas.evaluate.state import Simulator
+    from cas.sim.state import Simulator
 
     home = load_domain("home")
     items = load_dataset("home-reference")
@@ -99,7 +99,7 @@ def main() -> None:
 
     prog = parse_sequence('move_to(entrance) grab(mail) place(mail, table) activate(living_room_lamp) '
                           'approach(guest_1) say("Welcome!") grab(soda) deliver(soda, user)')
-    from cas.evaluate.state import check_program
+    from cas.sim.state import check_program
 
     check_program(home, prog)  # warm-up (parse, ground)
     edits = [prog[:k] + prog[k + 1:] for k in range(len(prog))]  # the editor re-checks after each deletion

@@ -9,8 +9,7 @@ The library API that the CLI, the web editor and the tests share:
 
 from cas.actions import Action, Removal, format_sequence, parse_sequence
 from cas.errors import CasError
-
-__version__ = "0.1.0"
+from cas.version import __version__
 
 __all__ = [
     "Action",

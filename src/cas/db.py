@@ -1,7 +1,10 @@
 """The SQLite database (through SQLAlchemy): one engine per file, WAL mode so readers never block.
 
 Every store (response cache, evaluation results, saved programs) declares its tables on `Base` and
-calls `engine_for(path)`; tables are created on first use.
+calls `engine_for(path)`. Why tables are created here, lazily, from whatever is declared: this module
+sits at the bottom of the package and must not import the stores above it; a store module is always
+imported before its first `engine_for` call, so creating every table declared so far (again, when a
+store declared after the engine was made asks) is enough.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from sqlalchemy import create_engine, event
 from sqlalchemy.engine import Engine
 from sqlalchemy.orm import DeclarativeBase
 
-from cas.paths import default_db_path
+from cas import settings
 
 
 class Base(DeclarativeBase):
@@ -21,12 +24,13 @@ class Base(DeclarativeBase):
 
 
 _engines: dict[str, Engine] = {}
+_tables_created: dict[str, int] = {}  # engine key -> number of declared tables at the last create_all
 _lock = threading.Lock()
 
 
 def engine_for(path: str | Path | None = None) -> Engine:
-    """The process-wide engine for a database file (created with its tables on first use)."""
-    path = Path(path) if path else default_db_path()
+    """The process-wide engine for a database file (`CAS_DB` by default), with every declared table."""
+    path = Path(path) if path else settings.db_path()
     key = str(path.resolve()) if str(path) != ":memory:" else ":memory:"
     with _lock:
         engine = _engines.get(key)
@@ -35,9 +39,11 @@ def engine_for(path: str | Path | None = None) -> Engine:
                 path.parent.mkdir(parents=True, exist_ok=True)
             engine = create_engine(f"sqlite:///{key}", connect_args={"timeout": 30, "check_same_thread": False})
             event.listen(engine, "connect", _sqlite_pragmas)
-            _import_models()
-            Base.metadata.create_all(engine)
             _engines[key] = engine
+        declared = len(Base.metadata.tables)
+        if _tables_created.get(key) != declared:
+            Base.metadata.create_all(engine)
+            _tables_created[key] = declared
         return engine
 
 
@@ -47,14 +53,3 @@ def _sqlite_pragmas(dbapi_conn, _record) -> None:
     cur.execute("PRAGMA synchronous=NORMAL")
     cur.execute("PRAGMA foreign_keys=ON")
     cur.close()
-
-
-def _import_models() -> None:
-    """Import every module that declares tables, so create_all sees them all."""
-    import cas.llm.cache  # noqa: F401
-
-    for optional in ("cas.evaluate.store", "cas.web.store"):
-        try:
-            __import__(optional)
-        except ImportError:
-            pass

@@ -1,7 +1,7 @@
 import pytest
 
 from cas.actions import parse_sequence
-from cas.evaluate.state import Simulator, check_program, simulate
+from cas.sim.state import Simulator, check_program, simulate
 
 P = parse_sequence
 

@@ -5,7 +5,7 @@ import json
 import pytest
 
 from cas.errors import BadInputError
-from cas.finetune.adapters import adapter_path, shipped_adapters
+from cas.llm.adapters import adapter_path, shipped_adapters
 
 NAME = "smollm2-virtualhome"
 

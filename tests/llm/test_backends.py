@@ -117,7 +117,7 @@ def test_registry_errors():
 
 
 def test_spec_options_adapter_by_name_and_mode():
-    from cas.finetune.adapters import adapter_path
+    from cas.llm.adapters import adapter_path
     from cas.llm.registry import spec_options
 
     assert spec_options("smollm2+adapter=x.gguf+mode=finetuned") == ("smollm2", {"adapter": "x.gguf", "mode": "finetuned"})

@@ -248,7 +248,7 @@ def test_check_falls_back_when_the_pddl_checker_cannot_handle_the_domain(client,
 
 
 def test_check_with_the_real_checker_when_installed(client, home_domain):
-    pytest.importorskip("cas.evaluate.state", reason="the evaluation layer's check_program is not in this tree yet")
+    pytest.importorskip("cas.sim.state", reason="the evaluation layer's check_program is not in this tree yet")
     data = client.post("/api/check", json={"actions": [{"name": "deliver", "args": ["soda", "user"]}]}).json()
     assert data["engine"] == "pddl"
     assert data["steps"][0]["status"] in ("needs_steps", "impossible")  # nothing held yet

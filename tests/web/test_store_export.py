@@ -125,7 +125,7 @@ def test_domain_fallback_checks(home_domain, monkeypatch):
 
 
 def test_real_pddl_checker_when_present(home_domain):
-    pytest.importorskip("cas.evaluate.state", reason="cas.evaluate.state.check_program is not installed")
+    pytest.importorskip("cas.sim.state", reason="cas.sim.state.check_program is not installed")
     result = checks.check_actions(home_domain, [Action("grab", ("soda",)), Action("grab", ("kitchen",))])
     assert result["engine"] == "pddl"
     first, second = result["steps"]
@@ -175,7 +175,7 @@ def test_serve_bad_options_are_one_line(no_server, args, word):
 
 
 def test_is_local():
-    from cas.cli_serve import is_local
+    from cas.cli.serve import is_local
 
     assert is_local("127.0.0.1") and is_local("localhost") and is_local("::1") and is_local("127.0.0.2")
     assert not is_local("0.0.0.0") and not is_local("192.168.1.5") and not is_local("::")

@@ -16,7 +16,7 @@ critical actions with a documented rule set derived from domain data:
 The rules look at the whole rest of the sequence (implied by *a* future action, as in the paper), not
 only at the next step.
 
-`method="planner"` bases "implied" on the domain's PDDL semantics instead (`cas.evaluate.state
+`method="planner"` bases "implied" on the domain's PDDL semantics instead (`cas.sim.state
 .check_program`): action i is not critical when, with i removed, a later step that was applicable becomes
 one the planner must fill in (`needs_steps`) and none becomes impossible; i.e. a planner would restore
 what i did because a later action needs it. `method="both"` drops an action either way. The rules stay
@@ -30,6 +30,8 @@ from dataclasses import dataclass
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.errors import CasError, DatasetError
+from cas.sim.state import check_program
 
 NAVIGATION = "navigation"
 
@@ -68,8 +70,6 @@ METHODS = ("rules", "planner", "both")
 
 def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Judgement]:
     """One judgement per action, in order (see the module docstring for the rules and methods)."""
-    from cas.errors import DatasetError
-
     if method not in METHODS:
         raise DatasetError(f"unknown reduction method '{method}': use {', '.join(METHODS)}")
     actions = list(actions)
@@ -82,12 +82,6 @@ def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> l
 
 
 def _judge_planner(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
-    from cas.errors import CasError, DatasetError
-
-    try:
-        from cas.evaluate.state import check_program
-    except ImportError:
-        raise DatasetError("the planner-based reduction needs cas.evaluate.state") from None
     try:
         base = check_program(domain, actions, initial_state)
         out = []

@@ -9,6 +9,7 @@ from typing import IO, Iterable
 
 from cas.datasets.base import DatasetItem
 from cas.errors import DatasetError
+from cas.files import iter_jsonl
 
 FORMATS = ("jsonl",)
 
@@ -30,16 +31,9 @@ def write_jsonl(items: Iterable[DatasetItem], out: IO[str]) -> int:
 
 def read_jsonl(path: str | Path) -> list[DatasetItem]:
     items = []
-    path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise DatasetError(f"cannot read {path}: {exc.strerror}") from None
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
+    for number, record in iter_jsonl(path):
         try:
-            items.append(DatasetItem.from_dict(json.loads(line)))
+            items.append(DatasetItem.from_dict(record))
         except (ValueError, DatasetError) as exc:
-            raise DatasetError(f"{path}:{number}: {exc}") from None
+            raise DatasetError(f"{path}:{number}: {exc}") from exc
     return items

@@ -6,7 +6,7 @@
 - length discrepancy `abs(len(A) - len(B))`;
 - in `score_pair`, free-text arguments (what `say` says) do not count: `say("hi")` = `say("hello")`;
 - final-state similarity `1 - |F_h - F_l| / |F_h - I|` with the states each program reaches when
-  simulated (cas.evaluate.state). `-` is read as plain set difference over the facts true in a state
+  simulated (cas.sim.state). `-` is read as plain set difference over the facts true in a state
   (the paper's formula as written: facts the candidate adds beyond the reference are not penalised);
   the symmetric variant reads both differences as symmetric differences, `1 - |F_h ^ F_l| / |F_h ^ I|`,
   which penalises wrong additions too. Both are 0 for an empty candidate, 1 for one that reaches the
@@ -80,7 +80,7 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     Free-text arguments are compared as equal (`erase_text`); the sequence functions above, called
     directly, compare arguments verbatim.
     """
-    from cas.evaluate.state import simulate
+    from cas.sim.state import simulate
 
     reference, candidate = list(reference), list(candidate)
     ref_n = [erase_text(domain, a) for a in reference]
@@ -118,10 +118,3 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
 def _changes(initial: frozenset, final: frozenset) -> dict:
     fmt = lambda facts: sorted(f"({' '.join(f)})" for f in facts)  # noqa: E731
     return {"added": fmt(final - initial), "removed": fmt(initial - final)}
-
-
-MEASURES = ("plan_difference", "levenshtein", "length_discrepancy", "final_state_similarity",
-            "final_state_similarity_symmetric", "plan_difference_multiset")
-LOWER_IS_BETTER = {"plan_difference": True, "plan_difference_multiset": True, "levenshtein": True,
-                   "length_discrepancy": True, "final_state_similarity": False,
-                   "final_state_similarity_symmetric": False}

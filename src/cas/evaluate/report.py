@@ -13,16 +13,9 @@ import json
 import re
 from pathlib import Path
 
-from cas.evaluate.stats import REPORTED, analyse, marker, per_item
-from cas.evaluate.store import MEASURE_COLUMNS, RunStore
-
-TITLES = {"plan_difference": "Plan difference (lower is better)",
-          "levenshtein": "Levenshtein distance (lower is better)",
-          "final_state_similarity": "Final state similarity (higher is better)",
-          "final_state_similarity_symmetric": "Final state similarity, symmetric (higher is better)",
-          "length_discrepancy": "Length discrepancy (lower is better)",
-          "plan_difference_multiset": "Plan difference, multiset (lower is better)"}
-
+from cas.evaluate.measures import ANALYSED, NAMES, REPORTED, heading
+from cas.evaluate.stats import analyse, marker, per_item
+from cas.evaluate.store import RunStore
 
 def _fmt(v, digits=3) -> str:
     if v is None:
@@ -41,7 +34,7 @@ def write_report(run_name: str, out: str | Path, db_path=None) -> dict[str, Path
     models = json.loads(run.models)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    analysis = analyse(rows, models, REPORTED + ("final_state_similarity_symmetric", "plan_difference_multiset"))
+    analysis = analyse(rows, models, ANALYSED)
     paths = {"csv": out / "results.csv", "figure": out / "results.png", "md": out / "report.md",
              "html": out / "report.html", "json": out / "analysis.json"}
     _write_csv(rows, paths["csv"])
@@ -55,7 +48,7 @@ def write_report(run_name: str, out: str | Path, db_path=None) -> dict[str, Path
 
 
 def _write_csv(rows: list[dict], path: Path) -> None:
-    cols = ["item_id", "title", "model", "command_index", "command", *MEASURE_COLUMNS, "error", "reference",
+    cols = ["item_id", "title", "model", "command_index", "command", *NAMES, "error", "reference",
             "actions", "filled_in", "skipped", "seconds"]
     with path.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
@@ -63,7 +56,7 @@ def _write_csv(rows: list[dict], path: Path) -> None:
         for r in rows:
             d = r.get("details") or {}
             w.writerow([r["item_id"], r["title"], r["model"], r["command_index"], r["command"],
-                        *[r.get(m) for m in MEASURE_COLUMNS], r.get("error") or "",
+                        *[r.get(m) for m in NAMES], r.get("error") or "",
                         r["reference"].replace("\n", " "), (r["actions"] or "").replace("\n", " "),
                         len(d.get("filled_in", [])), len(d.get("skipped", [])), round(r.get("seconds") or 0, 3)])
 
@@ -104,7 +97,7 @@ def _markdown(run, info: dict, models: list[str], rows: list[dict], analysis: di
             L.append(f"- {m}: {e} ({n}x)")
     L += ["", f"![results]({figure})", "", "## Measures per model (per-item means over commands)", ""]
     for measure, per_model in analysis["summary"].items():
-        L += [f"### {TITLES.get(measure, measure)}", "", "| model | n | mean | median | IQR (q1–q3) |", "|---|---|---|---|---|"]
+        L += [f"### {heading(measure)}", "", "| model | n | mean | median | IQR (q1–q3) |", "|---|---|---|---|---|"]
         for m in models:
             s = per_model[m]
             L.append(f"| {m} | {s['n']} | {_fmt(s['mean'])} | {_fmt(s['median'])} | {_fmt(s['q1'])}–{_fmt(s['q3'])} |")
@@ -160,7 +153,7 @@ def _figure(rows: list[dict], models: list[str], analysis: dict, path: Path) -> 
         shown = [d if d else [float("nan")] for d in data]
         ax.boxplot(shown, showmeans=True)
         ax.set_xticks(range(1, len(models) + 1), [m.replace("anchor:", "") for m in models], rotation=30, ha="right")
-        ax.set_title(TITLES.get(measure, measure).replace(" (", "\n("), fontsize=10)
+        ax.set_title(heading(measure).replace(" (", "\n("), fontsize=10)
         finite = [x for d in data for x in d]
         top = max(finite) if finite else 1.0
         bottom = min(finite) if finite else 0.0

@@ -27,7 +27,9 @@ from typing import Callable
 from cas.actions import format_sequence
 from cas.errors import BackendError, BadInputError, CasError, DatasetError
 from cas.evaluate.anchors import is_anchor, make_anchor
-from cas.evaluate.store import MEASURE_COLUMNS, RunStore
+from cas.evaluate.measures import NAMES
+from cas.evaluate.store import RunStore
+from cas.version import __version__
 
 HTTP_BACKENDS = ("openai", "anthropic")
 
@@ -62,8 +64,6 @@ class RunSummary:
 
 def code_version() -> str:
     """`git describe` of the source tree, else the package version."""
-    import cas
-
     here = Path(__file__).resolve().parent
     try:
         out = subprocess.run(["git", "describe", "--always", "--dirty", "--tags"], cwd=here, capture_output=True,
@@ -72,24 +72,18 @@ def code_version() -> str:
             return out.stdout.strip()
     except (OSError, subprocess.SubprocessError):
         pass
-    return f"cas {getattr(cas, '__version__', 'unknown')}"
+    return f"cas {__version__}"
 
 
 def load_items(dataset: str, split: str | None = None, limit: int | None = None) -> list:
     """Items of a registered dataset, or of a JSONL file of `DatasetItem.to_dict` records."""
-    from cas.datasets.base import DatasetItem
+    from cas.datasets.export import read_jsonl
 
     path = Path(dataset)
     if dataset.endswith(".jsonl") and path.exists():
         if split:
             raise DatasetError("a JSONL dataset file has no splits")
-        items = []
-        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            if line.strip():
-                try:
-                    items.append(DatasetItem.from_dict(json.loads(line)))
-                except json.JSONDecodeError as exc:
-                    raise DatasetError(f"{path}:{n}: not JSON: {exc}") from None
+        items = read_jsonl(path)
         return items[:limit] if limit is not None else items
     from cas.datasets.registry import load_dataset
 
@@ -185,7 +179,7 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
         if not item.reference:
             raise _ItemError("empty reference: no measure is defined", "data")
         scores = score_pair(domain, item.reference, actions, item.initial_state)
-        row.update({m: scores[m] for m in MEASURE_COLUMNS})
+        row.update({m: scores[m] for m in NAMES})
         details.update({k: scores[k] for k in ("filled_in", "skipped", "reference_changes", "candidate_changes",
                                                "final_state_error") if k in scores})
     except _ItemError as exc:

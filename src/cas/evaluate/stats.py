@@ -17,10 +17,7 @@ from itertools import combinations
 import numpy as np
 from scipy import stats as sps
 
-from cas.evaluate.metrics import LOWER_IS_BETTER
-from cas.evaluate.store import MEASURE_COLUMNS
-
-REPORTED = ("plan_difference", "levenshtein", "final_state_similarity", "length_discrepancy")
+from cas.evaluate.measures import BY_NAME, NAMES, REPORTED
 
 
 def marker(p: float | None) -> str:
@@ -34,7 +31,7 @@ def per_item(rows: list[dict]) -> dict[str, dict[str, dict[str, float]]]:
     """model -> item -> measure -> mean over the item's commands (rows with errors count only where scored)."""
     acc: dict[str, dict[str, dict[str, list[float]]]] = {}
     for row in rows:
-        for m in MEASURE_COLUMNS:
+        for m in NAMES:
             v = row.get(m)
             if v is None:
                 continue
@@ -54,7 +51,7 @@ def model_means(rows: list[dict]) -> dict[str, dict]:
     for model in dict.fromkeys([r["model"] for r in rows]):
         items = table.get(model, {})
         entry = {"items": len(items), "errors": errors.get(model, 0)}
-        for m in MEASURE_COLUMNS:
+        for m in NAMES:
             vals = [v[m] for v in items.values() if m in v]
             entry[m] = round(float(np.mean(vals)), 4) if vals else None
         out[model] = entry
@@ -140,7 +137,7 @@ def analyse(rows: list[dict], models: list[str] | None = None, measures=REPORTED
         items, data = paired(table, models, m)
         result["tests"][m] = {"items": len(items), "friedman": friedman(data),
                               "pairwise": pairwise(data, models) if len(models) > 1 and len(items) else [],
-                              "lower_is_better": LOWER_IS_BETTER.get(m, True)}
+                              "lower_is_better": BY_NAME[m].lower_is_better if m in BY_NAME else True}
     for fss in ("final_state_similarity", "final_state_similarity_symmetric"):
         result["one_sample"][fss] = {
             model: one_sample([v[fss] for v in table.get(model, {}).values() if fss in v]) for model in models}

@@ -16,9 +16,8 @@ from sqlalchemy.orm import Mapped, Session, mapped_column
 
 from cas.db import Base, engine_for
 from cas.errors import BadInputError
+from cas.evaluate.measures import NAMES
 
-MEASURE_COLUMNS = ("plan_difference", "plan_difference_multiset", "levenshtein", "length_discrepancy",
-                   "final_state_similarity", "final_state_similarity_symmetric")
 
 
 class EvalRun(Base):
@@ -128,7 +127,7 @@ class RunStore:
 def _row_dict(r: EvalResult) -> dict:
     out = {c: getattr(r, c) for c in ("item_id", "title", "model", "command_index", "command", "domain",
                                       "reference", "actions", "error", "error_kind", "seconds")}
-    out.update({m: getattr(r, m) for m in MEASURE_COLUMNS})
+    out.update({m: getattr(r, m) for m in NAMES})
     out["raw"] = json.loads(r.raw or "{}")
     out["details"] = json.loads(r.details or "{}")
     return out

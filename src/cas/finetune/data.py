@@ -21,6 +21,7 @@ from pathlib import Path
 
 from cas.actions import Action, format_sequence, parse_sequence
 from cas.errors import BadInputError, CasError, DatasetError
+from cas.files import iter_jsonl
 
 
 @dataclass(frozen=True)
@@ -58,21 +59,19 @@ def _from_item(item) -> ProgramPair:
 
 def _read_jsonl(path: Path, split: str | None) -> list[ProgramPair]:
     pairs = []
-    with path.open(encoding="utf-8") as fh:
-        for n, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            try:
-                row = json.loads(line)
-                if split is not None and row.get("split", split) != split:
-                    continue
-                program = row["program"]
-                text = program if isinstance(program, str) else "\n".join(program)
-                actions = tuple(parse_sequence(text))
-                pairs.append(ProgramPair(str(row.get("id", n)), str(row["command"]), actions,
-                                         str(row.get("domain", "virtualhome"))))
-            except (ValueError, KeyError, TypeError, BadInputError) as exc:
-                raise DatasetError(f"{path}:{n}: not a training pair ({exc})") from None
+    for n, row in iter_jsonl(path):
+        if not isinstance(row, dict):
+            raise DatasetError(f"{path}:{n}: not a training pair (not a JSON object)")
+        if split is not None and row.get("split", split) != split:
+            continue
+        try:
+            program = row["program"]
+            text = program if isinstance(program, str) else "\n".join(program)
+            actions = tuple(parse_sequence(text))
+            pairs.append(ProgramPair(str(row.get("id", n)), str(row["command"]), actions,
+                                     str(row.get("domain", "virtualhome"))))
+        except (ValueError, KeyError, TypeError, BadInputError) as exc:
+            raise DatasetError(f"{path}:{n}: not a training pair ({exc})") from exc
     return pairs
 
 
@@ -84,11 +83,8 @@ def load_pairs(dataset: str, split: str) -> list[ProgramPair]:
             raise DatasetError(f"dataset file not found: {path}")
         pairs = _read_jsonl(path, split)
     else:
-        try:
-            from cas.datasets.registry import load_dataset
-        except ImportError:
-            raise DatasetError(f"dataset '{dataset}' needs the dataset registry (cas.datasets), which is not installed; "
-                               "pass a .jsonl file instead") from None
+        from cas.datasets.registry import load_dataset
+
         try:
             items = load_dataset(dataset, split=split)
         except CasError:

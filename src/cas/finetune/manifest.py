@@ -14,14 +14,15 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
+from cas.files import hash_file
+from cas.version import __version__
+
 MANIFEST_NAME = "manifest.json"
 FORMAT = "cas-finetune-manifest/1"
 _FULL_HASH_LIMIT = 4 << 30  # hash weight files fully below 4 GiB; list names and sizes above
 
 
 def _sha256(path: Path) -> str:
-    from cas.llm.llamacpp import hash_file
-
     return hash_file(path)
 
 
@@ -53,10 +54,8 @@ def base_fingerprint(spec: str, source: str | Path) -> dict:
 
 def code_version() -> dict:
     """The package version and, in a git checkout, the commit and whether the tree had changes."""
-    import cas
-
-    out: dict = {"cas": cas.__version__}
-    src = Path(cas.__file__).resolve().parent
+    out: dict = {"cas": __version__}
+    src = Path(__file__).resolve().parent.parent  # the cas package directory
     try:
         commit = subprocess.run(["git", "-C", str(src), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5)
         if commit.returncode == 0:

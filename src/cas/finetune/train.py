@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from cas import settings
 from cas.errors import BadInputError, CasError
 from cas.finetune.data import Tokenized, build_examples, collate, load_pairs, tokenize_examples
 from cas.finetune.presets import TrainConfig
@@ -293,7 +294,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     if resume and checkpoint is None and (out_dir / "manifest.json").is_file():
         raise BadInputError(f"{out_dir} holds a finished run with no checkpoint to resume")
     out_dir.mkdir(parents=True, exist_ok=True)
-    threads = int(os.environ.get("CAS_THREADS") or min(os.cpu_count() or 2, 8))
+    threads = settings.threads()
     torch.set_num_threads(threads)
     random.seed(config.seed)
     torch.manual_seed(config.seed)

@@ -3,8 +3,7 @@ never logged or stored; the optional extra `cas[anthropic]` installs the client.
 
 from __future__ import annotations
 
-import os
-
+from cas import settings
 from cas.errors import BackendError
 from cas.llm.base import LLM, GenerationParams, TransientError
 
@@ -25,13 +24,14 @@ class AnthropicLLM(LLM):
 
     def _client_or_raise(self):
         if self._client is None:
-            if not os.environ.get("ANTHROPIC_API_KEY"):
+            api_key = settings.anthropic_api_key()
+            if not api_key:
                 raise BackendError("the anthropic backend needs an API key: set ANTHROPIC_API_KEY")
             try:
                 import anthropic
             except ImportError:
                 raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from None
-            self._client = anthropic.Anthropic(timeout=self.timeout, max_retries=0)
+            self._client = anthropic.Anthropic(api_key=api_key, timeout=self.timeout, max_retries=0)
         return self._client
 
     def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:

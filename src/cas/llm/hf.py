@@ -14,7 +14,9 @@ import os
 import threading
 from pathlib import Path
 
+from cas import settings
 from cas.errors import BackendError
+from cas.files import hash_file
 from cas.llm.base import LLM, GenerationParams
 
 _models: dict[tuple, tuple] = {}
@@ -28,7 +30,7 @@ def _torch():
         import transformers  # noqa: F401
     except ImportError:
         raise BackendError("the hf backend needs transformers and torch: pip install 'cas[train]'") from None
-    torch.set_num_threads(int(os.environ.get("CAS_THREADS") or min(os.cpu_count() or 2, 8)))
+    torch.set_num_threads(settings.threads())
     return torch
 
 
@@ -49,14 +51,11 @@ def materialize_gguf(gguf_path: str | Path, label: str | None = None) -> Path:
     """A transformers directory with the GGUF's weights dequantized (float32) and its tokenizer, made
     once and cached under `$CAS_HOME/models/<label>-<sha16>/`. Why: dequantizing takes 15-40 s on every
     load, and peft needs a plain (non-quantized) model to attach LoRA layers to and to save adapters."""
-    from cas.llm.llamacpp import hash_file
-    from cas.paths import cas_home
-
     gguf_path = Path(gguf_path)
     if not gguf_path.is_file():
         raise BackendError(f"GGUF model file not found: {gguf_path}")
     digest = hash_file(gguf_path)
-    cache = Path(os.environ.get("CAS_MODEL_CACHE") or cas_home() / "models")
+    cache = settings.model_cache()
     target = cache / f"{label or gguf_path.stem}-{digest[:16]}"
     if (target / "config.json").exists() and (target / "cas-source.json").exists():
         return target
@@ -161,8 +160,6 @@ class HFLLM(LLM):
     def model_id(self) -> str:
         ident = self.model
         if self.adapter:
-            from cas.llm.llamacpp import hash_file
-
             weights = Path(self.adapter) / "adapter_model.safetensors"
             ident += f"+adapter@sha256:{hash_file(weights)[:16]}" if weights.exists() else f"+{self.adapter}"
         return ident + ("" if self.chat else "#completion")

@@ -6,36 +6,16 @@ context size) and reused by every command, pipeline and evaluation in that proce
 
 from __future__ import annotations
 
-import hashlib
-import os
 import threading
-from functools import lru_cache
 from pathlib import Path
 
+from cas import settings
 from cas.errors import BackendError
+from cas.files import hash_file
 from cas.llm.base import LLM, GenerationParams
 
 _servers: dict[tuple, object] = {}
 _servers_lock = threading.Lock()
-
-
-@lru_cache(maxsize=32)
-def file_sha256(path: str, size: int, mtime: float) -> str:
-    """Content hash of a model or adapter file (memoised per file version)."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(chunk)
-    return digest.hexdigest()
-
-
-def hash_file(path: str | Path) -> str:
-    st = os.stat(path)
-    return file_sha256(str(path), st.st_size, st.st_mtime)
-
-
-def default_threads() -> int:
-    return int(os.environ.get("CAS_THREADS") or max(1, min(os.cpu_count() or 2, 8)))
 
 
 class LlamaCppLLM(LLM):
@@ -90,7 +70,7 @@ class LlamaCppLLM(LLM):
         params.n_ctx = self.n_ctx
         params.n_parallel = 1
         params.verbosity = -1
-        threads = default_threads()
+        threads = settings.threads()
         params.cpuparams.n_threads = threads
         params.cpuparams_batch.n_threads = threads
         params.sampling.temp = 0.0

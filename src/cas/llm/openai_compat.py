@@ -7,14 +7,13 @@ server accept them (`guided_grammar` / `grammar`); servers that ignore them stil
 
 from __future__ import annotations
 
-import os
-
 import httpx
 
+from cas import settings
 from cas.errors import BackendError
 from cas.llm.base import LLM, GenerationParams, TransientError
 
-DEFAULT_BASE_URL = "http://127.0.0.1:8000/v1"
+DEFAULT_BASE_URL = settings.DEFAULT_OPENAI_BASE_URL
 
 
 class OpenAICompatLLM(LLM):
@@ -25,9 +24,8 @@ class OpenAICompatLLM(LLM):
                  timeout: float = 120.0, chat: bool = True, **kw):
         super().__init__(spec, **kw)
         self.model = model
-        self.base_url = (base_url or os.environ.get("CAS_OPENAI_BASE_URL") or os.environ.get("OPENAI_BASE_URL")
-                         or DEFAULT_BASE_URL).rstrip("/")
-        self._api_key = api_key or os.environ.get("CAS_OPENAI_API_KEY") or os.environ.get("OPENAI_API_KEY") or ""
+        self.base_url = base_url.rstrip("/") if base_url else settings.openai_base_url()
+        self._api_key = api_key or settings.openai_api_key()
         self.timeout = timeout
         self.chat = chat
         self._client = httpx.Client(timeout=timeout)

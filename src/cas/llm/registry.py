@@ -21,10 +21,12 @@ import importlib.util
 import os
 from pathlib import Path
 
+from cas import settings
 from cas.errors import BackendError, BadInputError
+from cas.llm.adapters import adapter_path
 from cas.llm.base import LLM
 
-DEFAULT_MODEL = "smollm2"
+DEFAULT_MODEL = settings.DEFAULT_MODEL
 SPEC_OPTIONS = ("adapter", "mode")
 
 
@@ -46,8 +48,6 @@ def _resolve_adapter(adapter: str | None, backend_prefix: str) -> str | None:
         return adapter
     if "/" in adapter or adapter.endswith(".gguf"):
         return adapter  # a path that does not exist: the backend says so
-    from cas.finetune.adapters import adapter_path
-
     return str(adapter_path(adapter, kind="peft" if backend_prefix == "hf" else "gguf"))
 
 
@@ -115,7 +115,7 @@ def get_llm(spec: str = "default", adapter: str | None = None, use_cache: bool =
     """Build the backend a spec names. Cheap: models load lazily, once per process."""
     spec, options = spec_options((spec or "default").strip())
     if spec == "default":
-        spec = os.environ.get("CAS_DEFAULT_MODEL", DEFAULT_MODEL)
+        spec = settings.default_model()
     prefix, sep, rest = spec.partition(":")
     adapter = _resolve_adapter(adapter or options.get("adapter"), prefix)
     if spec in EMBEDDED:

@@ -1,8 +1,8 @@
 """Live checking of the program being edited: one function, whatever checker the project has.
 
 The editor marks each block fine, needing implied steps, or impossible. The real judgement comes from
-the domain's PDDL semantics (`cas.evaluate.state.check_program`, the evaluation layer). Where that is
-not installed or cannot handle the domain (no PDDL for it), the page still works: every step is checked
+the domain's PDDL semantics (`cas.sim.state.check_program`, the simulator). Where that cannot handle
+the domain (no PDDL for it) or is switched off (`_pddl_checker` returns None), the page still works: every step is checked
 for admissibility alone with `Domain.check` (known action, arity, argument types), which can say
 "impossible" but never "needs steps". The answer says which checker ran (`engine`).
 """
@@ -19,11 +19,10 @@ STATUSES = ("ok", "needs_steps", "impossible")
 
 
 def _pddl_checker() -> Callable | None:
-    """`check_program` from the evaluation layer, or None where that module does not exist (yet)."""
-    try:
-        from cas.evaluate.state import check_program
-    except ImportError:
-        return None
+    """The PDDL checker (`cas.sim.state.check_program`); a seam the tests replace with a scripted one
+    or with None (no PDDL checking)."""
+    from cas.sim.state import check_program
+
     return check_program
 
 

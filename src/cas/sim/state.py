@@ -22,7 +22,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.domain.pddl import Fact, PddlSemantics, normalize_fact, pddl_args, semantics
 from cas.errors import BadInputError, DomainError
-from cas.evaluate.grounding import GroundedProblem, PlanCache, SearchResult
+from cas.sim.grounding import GroundedProblem, PlanCache, SearchResult
 
 PLANNERS = ("search", "fast-downward")
 

@@ -2,39 +2,40 @@
 
 from __future__ import annotations
 
+from typing import Annotated
+
 import typer
 
-from cas.cli_common import handle_errors
+from cas.cli.common import DomainOption, ModelOption, command
+from cas.errors import BackendError
 
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
 
 def register(app: typer.Typer) -> None:
     """Add this module's commands to the `cas` app."""
-    app.command("serve")(serve)
+    command(app, "serve", serve)
 
 
 def is_local(host: str) -> bool:
     return host in LOCAL_HOSTS or host.startswith("127.")
 
 
-@handle_errors
 def serve(
-    host: str = typer.Option("127.0.0.1", "--host", help="Address to bind; anything but localhost exposes the editor."),
-    port: int = typer.Option(8000, "--port", min=1, max=65535, help="TCP port."),
-    domain: str = typer.Option("home", "--domain", "-d", help="Built-in domain name or path to a domain YAML file."),
-    model: str = typer.Option("default", "--model", "-m", help="Model spec: default, smollm2, gemma3-270m, gguf:PATH, openai:M, anthropic:M, hf:ID."),
+    host: Annotated[str, typer.Option(
+        "--host", help="Address to bind; anything but localhost exposes the editor.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option("--port", min=1, max=65535, help="TCP port.")] = 8000,
+    domain: DomainOption = "home",
+    model: ModelOption = "default",
 ) -> None:
     """Serve the editor: type a command, refine the blocks, check, save, export. Open http://HOST:PORT/."""
-    from cas.errors import BackendError
-
-    try:
+    try:  # the optional 'web' extra: its absence is a user's fix, not a bug
+        import fastapi  # noqa: F401
         import uvicorn
-
-        from cas.web.app import create_app
     except ImportError as exc:
-        raise BackendError(f"the editor needs the 'web' extra: pip install -e '.[web]' ({exc.name} is missing)") from None
+        raise BackendError(f"the editor needs the 'web' extra: pip install -e '.[web]' ({exc.name} is missing)") from exc
     from cas.llm.registry import get_llm
+    from cas.web.app import create_app
 
     get_llm(model)  # a bad spec fails here, in one line, not at the first request
     app = create_app(domain=domain, model=model, allowed_hosts=list(LOCAL_HOSTS) if is_local(host) else None)

@@ -1,6 +1,6 @@
 """Adapters that ship with the package, each in its own folder with its manifest.
 
-    from cas.finetune.adapters import adapter_path
+    from cas.llm.adapters import adapter_path
     get_llm("smollm2", adapter=str(adapter_path("smollm2-virtualhome")))                 # llama.cpp LoRA GGUF
     get_llm("hf:smollm2", adapter=str(adapter_path("smollm2-virtualhome", "peft")))      # peft directory
 """
@@ -14,7 +14,7 @@ from cas.errors import BadInputError
 
 
 def _root() -> Path:
-    return Path(str(resources.files("cas.finetune.adapters")))
+    return Path(str(resources.files("cas.llm.adapters")))
 
 
 def shipped_adapters() -> list[str]:

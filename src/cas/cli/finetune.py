@@ -5,49 +5,50 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
-from typing import Optional
+from typing import Annotated, Optional
 
 import typer
 
-from cas.cli_common import handle_errors, print_json
+from cas.cli.common import JsonFlag, NoProgressFlag, command, print_json
+from cas.errors import BadInputError
 
 
 def register(app: typer.Typer) -> None:
     """Add this module's commands to the `cas` app."""
-    app.command("finetune")(finetune)
-    app.command("finetune-export")(finetune_export)
+    command(app, "finetune", finetune)
+    command(app, "finetune-export", finetune_export)
 
 
 def _default_out(preset: str, base: str, dataset: str, steps: int) -> Path:
-    from cas.paths import cas_home
+    from cas.settings import cas_home
 
     slug = re.sub(r"[^A-Za-z0-9._-]+", "-", f"{base}-{Path(dataset).stem}-{steps}").strip("-")
     return cas_home() / "finetune" / slug
 
 
-@handle_errors
 def finetune(
-    base: Optional[str] = typer.Option(None, "--base", help="Base model: smollm2 (embedded GGUF, dequantized once), "
+    base: Annotated[Optional[str], typer.Option("--base", help="Base model: smollm2 (embedded GGUF, dequantized once), "
                                        "gguf:PATH, a local transformers directory or a locally cached Hugging Face id. "
-                                       "Default: the preset's."),
-    dataset: Optional[str] = typer.Option(None, "--dataset", help="A registered dataset (virtualhome) or a JSONL file of "
-                                          "{id, command, program, split}. Default: the preset's."),
-    steps: Optional[int] = typer.Option(None, "--steps", help="Optimizer steps (default: the preset's)."),
-    qlora: bool = typer.Option(False, "--qlora", help="4-bit NF4 base weights (bitsandbytes): the paper's QLoRA; meant for a GPU."),
-    preset: str = typer.Option("smollm2-cpu", "--preset", help="smollm2-cpu, mistral-7b-qlora or phi-4-qlora."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Output directory (default: $CAS_HOME/finetune/<base>-<dataset>-<steps>)."),
-    resume: bool = typer.Option(False, "--resume", help="Continue the interrupted run in --out from its last checkpoint."),
-    learning_rate: Optional[float] = typer.Option(None, "--lr", help="Peak learning rate."),
-    batch_size: Optional[int] = typer.Option(None, "--batch-size", help="Examples per micro-batch."),
-    seed: Optional[int] = typer.Option(None, "--seed", help="Seed of the data order, LoRA init and dropout."),
-    max_train: Optional[int] = typer.Option(None, "--max-train", help="Use only the first N training pairs."),
-    max_validation: Optional[int] = typer.Option(None, "--max-validation", help="Validation loss over the first N pairs."),
-    dry_run: bool = typer.Option(False, "--dry-run", help="Print the configuration (LoRA, quantization) without loading anything."),
-    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
-    as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
+                                       "Default: the preset's.")] = None,
+    dataset: Annotated[Optional[str], typer.Option("--dataset", help="A registered dataset (virtualhome) or a JSONL file of "
+                                          "{id, command, program, split}. Default: the preset's.")] = None,
+    steps: Annotated[Optional[int], typer.Option("--steps", help="Optimizer steps (default: the preset's).")] = None,
+    qlora: Annotated[bool, typer.Option("--qlora", help="4-bit NF4 base weights (bitsandbytes): the paper's QLoRA; meant for a GPU.")] = False,
+    preset: Annotated[str, typer.Option("--preset", help="smollm2-cpu, mistral-7b-qlora or phi-4-qlora.")] = "smollm2-cpu",
+    out: Annotated[Optional[Path], typer.Option("--out", help="Output directory (default: $CAS_HOME/finetune/<base>-<dataset>-<steps>).")] = None,
+    resume: Annotated[bool, typer.Option("--resume", help="Continue the interrupted run in --out from its last checkpoint.")] = False,
+    learning_rate: Annotated[Optional[float], typer.Option("--lr", help="Peak learning rate.")] = None,
+    batch_size: Annotated[Optional[int], typer.Option("--batch-size", help="Examples per micro-batch.")] = None,
+    seed: Annotated[Optional[int], typer.Option("--seed", help="Seed of the data order, LoRA init and dropout.")] = None,
+    max_train: Annotated[Optional[int], typer.Option("--max-train", help="Use only the first N training pairs.")] = None,
+    max_validation: Annotated[Optional[int], typer.Option("--max-validation", help="Validation loss over the first N pairs.")] = None,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="Print the configuration (LoRA, quantization) without loading anything.")] = False,
+    no_progress: NoProgressFlag = False,
+    as_json: JsonFlag = False,
 ) -> None:
     """Fine-tune a model with LoRA on description -> program pairs; writes the peft adapter, its llama.cpp
-    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`)."""
+    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`;
+    `--json`: the result as one object)."""
     from cas.finetune.presets import get_preset
 
     config = get_preset(preset).config.override(
@@ -81,15 +82,13 @@ def finetune(
     typer.echo(f"      or: cas translate --model hf:{config.base} --adapter {result.out_dir} --mode finetuned \"...\"")
 
 
-@handle_errors
 def finetune_export(
-    adapter: Path = typer.Argument(..., help="A peft adapter directory (adapter_config.json, adapter_model.safetensors)."),
-    out: Optional[Path] = typer.Option(None, "--out", help="The LoRA GGUF to write (default: ADAPTER/adapter.gguf)."),
-    base_dir: Optional[Path] = typer.Option(None, "--base-dir", help="The base model's transformers directory (for its config.json)."),
-    dtype: str = typer.Option("f16", "--dtype", help="f16 or f32."),
+    adapter: Annotated[Path, typer.Argument(help="A peft adapter directory (adapter_config.json, adapter_model.safetensors).")],
+    out: Annotated[Optional[Path], typer.Option("--out", help="The LoRA GGUF to write (default: ADAPTER/adapter.gguf).")] = None,
+    base_dir: Annotated[Optional[Path], typer.Option("--base-dir", help="The base model's transformers directory (for its config.json).")] = None,
+    dtype: Annotated[str, typer.Option("--dtype", help="f16 or f32.")] = "f16",
 ) -> None:
     """Convert a peft LoRA adapter into a llama.cpp LoRA GGUF (for `--model smollm2 --adapter FILE`)."""
-    from cas.errors import BadInputError
     from cas.finetune.export import export_lora_gguf
 
     if dtype not in ("f16", "f32"):

@@ -1,0 +1,5 @@
+"""`python -m cas`: the same command line as the `cas` script."""
+
+from cas.cli import main
+
+main()

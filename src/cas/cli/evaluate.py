@@ -1,0 +1,112 @@
+"""`cas score`, `cas evaluate`, `cas report`: thin wrappers over `cas.evaluate`."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from typing import Annotated, List, Optional
+
+import typer
+
+from cas.cli.common import DbOption, DomainOption, JsonFlag, NoProgressFlag, command, print_json
+
+
+def register(app: typer.Typer) -> None:
+    """Add this module's commands to the `cas` app."""
+    command(app, "score", score)
+    command(app, "evaluate", evaluate)
+    command(app, "report", report)
+
+
+def score(
+    reference: Annotated[str, typer.Option(
+        "--reference", "-r", help='The human program, e.g. "move_to(kitchen) grab(soda)".')],
+    candidate: Annotated[str, typer.Option("--candidate", "-c", help="The program to score.")],
+    domain: DomainOption = "home",
+    as_json: JsonFlag = False,
+) -> None:
+    """Every human-likeness measure for one (reference, candidate) pair."""
+    from cas.actions import parse_sequence
+    from cas.domain.load import load_domain
+    from cas.evaluate.measures import MEASURES
+    from cas.evaluate.metrics import score_pair
+
+    dom = load_domain(domain)
+    result = score_pair(dom, parse_sequence(reference), parse_sequence(candidate))
+    if as_json:
+        print_json(result)
+        return
+    for measure in MEASURES:
+        value = result[measure.name]
+        if isinstance(value, float):
+            text = f"{value:.3f}"
+        elif value is None and "final_state_error" not in result:
+            text = "undefined (the reference changes nothing)"
+        else:
+            text = str(value)
+        typer.echo(f"{measure.name:34s} {text}")
+    if "final_state_error" in result:
+        typer.echo(f"final state: {result['final_state_error']}")
+    for f in result["filled_in"]:
+        typer.echo(f"filled in ({f['program']}): {' '.join(f['actions'])} before {f['before']}  [{f['reason']}]")
+    for s in result["skipped"]:
+        typer.echo(f"skipped ({s['program']}): {s['action']}  [{s['reason']}]")
+
+
+def evaluate(
+    dataset: Annotated[str, typer.Option(
+        "--dataset", help="Dataset name (cas data list) or a JSONL file of items.")],
+    model: Annotated[List[str], typer.Option(
+        "--model", "-m", help="Model spec or anchor:human|retrieval|empty; repeatable.")],
+    split: Annotated[Optional[str], typer.Option("--split", help="train or validation")] = None,
+    limit: Annotated[Optional[int], typer.Option("--limit", help="First N items.")] = None,
+    run: Annotated[Optional[str], typer.Option(
+        "--run", help="Run name (default: from the settings); an existing run resumes.")] = None,
+    concurrency: Annotated[int, typer.Option(
+        "--concurrency", help="Parallel jobs (HTTP backends; local models run one at a time).")] = 1,
+    mode: Annotated[str, typer.Option("--mode", help="pretrained or finetuned prompt.")] = "pretrained",
+    shots: Annotated[Optional[int], typer.Option(
+        "--shots", help="Worked examples in the pretrained prompt (default: the pipeline's).")] = None,
+    db: DbOption = None,
+    as_json: JsonFlag = False,
+    no_progress: NoProgressFlag = False,
+) -> None:
+    """Run models over a dataset, score every answer and store it (resumable; `--json`: a summary at the end)."""
+    from cas.evaluate.measures import BY_NAME, REPORTED
+    from cas.evaluate.runner import EvalConfig, run_evaluation
+
+    cfg = EvalConfig(dataset=dataset, models=list(model), split=split, limit=limit, run=run,
+                     concurrency=concurrency, mode=mode, shots=shots, db_path=db,  # type: ignore[arg-type]
+                     command_line="cas " + " ".join(shlex.quote(a) for a in sys.argv[1:]))
+    summary = run_evaluation(cfg, progress=not no_progress)
+    if as_json:
+        print_json(summary.to_dict())
+        return
+    typer.echo(f"run {summary.run}: {summary.added} new rows ({summary.done_before} already done, "
+               f"{summary.errors} with errors) of {summary.total}, {summary.seconds:.1f} s")
+    for name, m in summary.per_model.items():
+        figures = "  ".join(f"{BY_NAME[name].short} {_f(m[name])}" for name in REPORTED)
+        typer.echo(f"  {name:28s} items {m['items']:4d}  {figures}")
+    typer.echo(f"report: cas report {shlex.quote(summary.run)} --out DIR" + (f" --db {shlex.quote(db)}" if db else ""))
+
+
+def report(
+    run: Annotated[str, typer.Argument(help="Run name (see cas evaluate).")],
+    out: Annotated[str, typer.Option(
+        "--out", "-o", help="Directory for report.md, report.html, results.csv, results.png.")],
+    db: DbOption = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """Write the report of a stored evaluation run (`--json`: the written paths)."""
+    from cas.evaluate.report import write_report
+
+    paths = write_report(run, out, db)
+    if as_json:
+        print_json({k: str(v) for k, v in paths.items()})
+    else:
+        for k, v in paths.items():
+            typer.echo(f"{k:7s} {v}")
+
+
+def _f(v: Optional[float]) -> str:
+    return "   –  " if v is None else f"{v:6.3f}"

@@ -1,0 +1,115 @@
+"""`cas translate` (the main job: a command, or a file of commands, to an action sequence) and
+`cas domain` (validate a domain file and show it)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from cas.actions import format_sequence
+from cas.cli.common import DOMAIN_HELP, DomainOption, JsonFlag, ModelOption, command, print_json
+from cas.errors import BadInputError, CasError
+
+
+def register(app: typer.Typer) -> None:
+    """Add this module's commands to the `cas` app."""
+    command(app, "translate", translate)
+    command(app, "domain", domain_info)
+
+
+def translate(
+    command_text: Annotated[Optional[str], typer.Argument(
+        metavar="COMMAND", help="The command, e.g. \"Bring me a soda\". Omit with --file.")] = None,
+    file: Annotated[Optional[Path], typer.Option(
+        "--file", "-f", help="Commands one per line ('-' for stdin); JSON Lines out.")] = None,
+    domain: DomainOption = "home",
+    model: ModelOption = "default",
+    adapter: Annotated[Optional[str], typer.Option(
+        "--adapter", help="LoRA adapter (GGUF for llama.cpp, peft dir for hf).")] = None,
+    mode: Annotated[str, typer.Option(
+        "--mode", help="pretrained (actions listed in the prompt) or finetuned.")] = "pretrained",
+    constrained: Annotated[bool, typer.Option(
+        "--constrained/--free", help="Grammar-constrained decoding from the domain.")] = True,
+    shots: Annotated[int, typer.Option(
+        "--shots", help="Worked examples (the domain's nearest) in the pretrained prompt.")] = 1,
+    entities: Annotated[str, typer.Option(
+        "--entities", help="Entity source: auto, model, command or both.")] = "auto",
+    examples: Annotated[Optional[str], typer.Option(
+        "--examples", help="Retrieve worked examples from this dataset (e.g. virtualhome-eup) instead of the "
+                           "domain's own.")] = None,
+    examples_split: Annotated[str, typer.Option("--examples-split", help="The split of --examples to use.")] = "train",
+    as_json: JsonFlag = False,
+    no_cache: Annotated[bool, typer.Option("--no-cache", help="Do not read or write the response cache.")] = False,
+) -> None:
+    """Translate a natural-language command into a human-like action sequence, one action a line
+    (`--json`: one object with the entities, raw model output and removals)."""
+    from cas.domain.load import load_domain
+    from cas.llm.registry import get_llm, spec_options
+    from cas.pipeline.pipeline import Pipeline, PipelineConfig
+
+    if (command_text is None) == (file is None):
+        raise BadInputError("give either a COMMAND or --file F")
+    mode = spec_options(model)[1].get("mode", mode)  # `--model smollm2+adapter=NAME+mode=finetuned`
+    pool = None
+    if examples:
+        from cas.datasets.registry import load_dataset
+        from cas.pipeline.examples import examples_from_items
+
+        pool = examples_from_items(load_dataset(examples, split=examples_split))
+    config = PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities)
+    pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache), config,
+                        examples=pool)
+    if command_text is not None:
+        result = pipeline.translate(command_text)
+        if as_json:
+            print_json(result.to_dict())
+        elif result.actions:
+            typer.echo(format_sequence(result.actions))
+        else:
+            typer.echo("cas: no action could be produced for this command", err=True)
+        return
+    assert file is not None
+    _translate_lines(pipeline, file)
+
+
+def _translate_lines(pipeline, file: Path) -> None:
+    """One JSON object a line per command; a bad line gives an error record, not a stopped run."""
+    from rich.progress import Progress
+
+    if str(file) == "-":
+        lines = sys.stdin.read().splitlines()
+    else:
+        if not file.is_file():
+            raise BadInputError(f"no such file: {file}")
+        lines = file.read_text(encoding="utf-8").splitlines()
+    commands = [line for line in lines if line.strip()]
+    with Progress(transient=True, disable=not sys.stderr.isatty()) as progress:
+        task = progress.add_task("translating", total=len(commands))
+        for line in commands:
+            try:
+                print_json(pipeline.translate(line).to_dict())
+            except CasError as exc:
+                if exc.exit_code != BadInputError.exit_code:
+                    raise
+                print_json({"command": line, "error": str(exc)})
+            progress.advance(task)
+
+
+def domain_info(
+    domain: Annotated[str, typer.Argument(help=DOMAIN_HELP)] = "home",
+    as_json: JsonFlag = False,
+) -> None:
+    """Validate a domain file and show its actions and entities."""
+    from cas.domain.load import load_domain
+
+    d = load_domain(domain)
+    if as_json:
+        print_json({**d.summary(), "actions": [a.signature() for a in d.actions.values()],
+                    "entities": {e.name: e.type for e in d.entities.values()}})
+        return
+    typer.echo(f"{d.name}: {len(d.entities)} entities, {len(d.actions)} actions")
+    for schema in d.actions.values():
+        typer.echo(f"  {schema.signature():40s} {schema.description}")
