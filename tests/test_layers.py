@@ -15,7 +15,7 @@ import pytest
 SRC = Path(__file__).resolve().parents[1] / "src" / "cas"
 
 LAYERS: list[set[str]] = [
-    {"errors", "actions", "settings", "version", "files", "db"},  # one layer: these may use each other
+    {"errors", "actions", "settings", "version", "files", "db", "textindex"},  # one layer: these may use each other
     {"domain"},
     {"sim", "llm"},
     {"pipeline"},

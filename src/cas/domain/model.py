@@ -69,9 +69,12 @@ class Domain:
     source: Path | None = None
     _derived: dict = field(default_factory=dict, repr=False, compare=False)
 
-    def derived(self, key, build):
-        """What is built from this domain once and reused (resolver, keyword index, grammars...)."""
-        if key not in self._derived:
+    def derived(self, key, build, valid=None):
+        """What is built from this domain once and reused (resolver, keyword index, grammars...).
+
+        `valid(value)`, when given, says whether a stored value still fits (e.g. an index keyed by the
+        id of a pool that may have been freed and its id reused); a stale one is rebuilt."""
+        if key not in self._derived or (valid is not None and not valid(self._derived[key])):
             self._derived[key] = build()
         return self._derived[key]
 

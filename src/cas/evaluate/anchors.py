@@ -10,13 +10,12 @@
 
 from __future__ import annotations
 
-import math
 import re
-from collections import Counter
 from dataclasses import dataclass, field
 
 from cas.actions import Action
 from cas.errors import BadInputError, DatasetError
+from cas.textindex import TfIdfIndex
 
 ANCHORS = ("anchor:human", "anchor:retrieval", "anchor:empty")
 _WORD = re.compile(r"[a-z0-9]+")
@@ -33,30 +32,8 @@ def is_anchor(spec: str) -> bool:
     return spec.startswith("anchor:")
 
 
-class TfIdf:
-    """A small TF-IDF index (smoothed idf, l2-normalised, cosine): enough for nearest-description lookup."""
-
-    def __init__(self, documents: list[str]):
-        self.tokens = [self._tokens(d) for d in documents]
-        df = Counter(t for toks in self.tokens for t in set(toks))
-        n = len(documents)
-        self.idf = {t: math.log((1 + n) / (1 + c)) + 1.0 for t, c in df.items()}
-        self.vectors = [self._vector(toks) for toks in self.tokens]
-
-    @staticmethod
-    def _tokens(text: str) -> list[str]:
-        return _WORD.findall(text.lower())
-
-    def _vector(self, toks: list[str]) -> dict[str, float]:
-        tf = Counter(toks)
-        vec = {t: c * self.idf.get(t, 0.0) for t, c in tf.items()}
-        norm = math.sqrt(sum(v * v for v in vec.values())) or 1.0
-        return {t: v / norm for t, v in vec.items() if v}
-
-    def ranked(self, query: str) -> list[tuple[float, int]]:
-        q = self._vector(self._tokens(query))
-        scores = [(sum(w * doc.get(t, 0.0) for t, w in q.items()), i) for i, doc in enumerate(self.vectors)]
-        return sorted(scores, key=lambda x: (-x[0], x[1]))
+def _words(text: str) -> list[str]:
+    return _WORD.findall(text.lower())
 
 
 class EmptyAnchor:
@@ -92,10 +69,10 @@ class RetrievalAnchor:
     def __init__(self, pool: list, leave_one_out: bool):
         self.pool = [p for p in pool if p.reference]
         self.leave_one_out = leave_one_out
-        self.index = TfIdf([" ".join(p.commands) for p in self.pool])
+        self.index = TfIdfIndex([_words(" ".join(p.commands)) for p in self.pool], unseen="ignore")
 
     def predict(self, item, command: str) -> AnchorResult:
-        for score, i in self.index.ranked(command):
+        for score, i in self.index.ranked(_words(command)):
             other = self.pool[i]
             if other.domain != item.domain or (self.leave_one_out and other.id == item.id):
                 continue

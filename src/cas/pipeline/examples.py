@@ -8,13 +8,13 @@ The most similar example comes last, nearest the command.
 
 from __future__ import annotations
 
-import math
 import re
 from collections import Counter
 from collections.abc import Sequence
 
 from cas.domain.model import Domain, Example
 from cas.pipeline.resolve import resolver_for
+from cas.textindex import TfIdfIndex
 
 _STOP = {"the", "a", "an", "to", "and", "of", "in", "on", "for", "with", "my", "your", "me", "it", "them",
          "is", "that", "this", "from", "at", "please", "can", "you", "i", "they", "their", "be", "are"}
@@ -41,24 +41,14 @@ class ExampleIndex:
         self.domain = domain
         self.pool = pool
         self.examples = list(domain.examples if pool is None else pool)
-        docs = [features(domain, ex.command) for ex in self.examples]
-        df = Counter(term for doc in docs for term in doc)
-        n = len(docs)
-        self.idf = {term: math.log((1 + n) / (1 + count)) + 1 for term, count in df.items()}
-        self.vectors = [self._weigh(doc) for doc in docs]
-
-    def _weigh(self, doc: Counter) -> dict[str, float]:
-        vec = {t: c * self.idf.get(t, math.log(1 + len(self.examples)) + 1) for t, c in doc.items()}
-        norm = math.sqrt(sum(v * v for v in vec.values())) or 1.0
-        return {t: v / norm for t, v in vec.items()}
+        self.index = TfIdfIndex([features(domain, ex.command) for ex in self.examples], unseen="smooth")
 
     def nearest(self, command: str, k: int) -> list[Example]:
+        """The k nearest examples, the nearest last (closest to the command in the prompt)."""
         if k <= 0 or not self.examples:
             return []
-        query = self._weigh(features(self.domain, command))
-        scored = [(sum(w * vec.get(t, 0.0) for t, w in query.items()), -i) for i, vec in enumerate(self.vectors)]
-        best = sorted(scored, reverse=True)[:k]
-        return [self.examples[-i] for _, i in reversed(best)]
+        best = self.index.ranked(features(self.domain, command))[:k]
+        return [self.examples[i] for _, i in reversed(best)]
 
 
 def select_examples(domain: Domain, command: str, k: int, pool: Sequence[Example] | None = None) -> list[Example]:
@@ -66,9 +56,8 @@ def select_examples(domain: Domain, command: str, k: int, pool: Sequence[Example
     if pool is None:
         index = domain.derived("example-index", lambda: ExampleIndex(domain))
     else:
-        index = domain.derived(("example-index", id(pool)), lambda: ExampleIndex(domain, pool))
-        if index.pool is not pool:  # an id reused after the old pool was freed
-            index = domain._derived[("example-index", id(pool))] = ExampleIndex(domain, pool)
+        index = domain.derived(("example-index", id(pool)), lambda: ExampleIndex(domain, pool),
+                               valid=lambda built: built.pool is pool)
     return index.nearest(command, k)
 
 
