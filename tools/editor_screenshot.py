@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests" / "e2e"))
+sys.path.insert(0, str(ROOT))  # the repository root, for tests.e2e.harness
 
 
 def main() -> int:
@@ -28,7 +28,7 @@ def main() -> int:
     work = Path(tempfile.mkdtemp(prefix="cas-shot-"))
     os.environ["CAS_HOME"] = str(work)  # a throwaway cache and database, not the user's
     os.environ.setdefault("CAS_THREADS", "2")
-    from harness import browser_page, chromium_missing_reason, serve
+    from tests.e2e.harness import browser_page, chromium_missing_reason, serve
 
     from cas.web.app import create_app
 

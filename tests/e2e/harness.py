@@ -2,7 +2,7 @@
 
 The server runs the real app (uvicorn) in a thread on a free localhost port; the browser is Debian's
 Chromium driven by Playwright's driver (never a browser Playwright downloads), with the flags this
-kind of machine needs (FACTS.md: no sandbox as root, no GPU, no background network).
+kind of machine needs: no sandbox (it runs as root in containers), no GPU, no background network.
 """
 
 from __future__ import annotations

@@ -4,13 +4,10 @@ saved program, and errors from the server shown on the page as text."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-from harness import browser_page, chromium_missing_reason, serve  # noqa: E402
+from tests.e2e.harness import browser_page, chromium_missing_reason, serve
 
 _missing = chromium_missing_reason()
 pytestmark = pytest.mark.skipif(_missing is not None, reason=_missing or "")
@@ -18,7 +15,7 @@ pytestmark = pytest.mark.skipif(_missing is not None, reason=_missing or "")
 
 def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
     from cas.actions import Action
-    from cas.llm.scripted import ScriptedLLM
+    from cas.pipeline.scripted import two_step_llm
     from cas.web import checks
     from cas.web.app import create_app
 
@@ -35,8 +32,7 @@ def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
         return out
 
     monkeypatch.setattr(checks, "_pddl_checker", lambda: check_program)
-    llm = ScriptedLLM(lambda p: "soda" if p.startswith("The set of entities")
-                      else "deliver(soda, user)\nwait()\nsay(\"<img src=x onerror=window.__xss=1>\")")
+    llm = two_step_llm("soda", "deliver(soda, user)\nwait()\nsay(\"<img src=x onerror=window.__xss=1>\")")
     with serve(create_app(llm=llm, db_path=tmp_path / "e.db")) as url, browser_page(tmp_path / "profile") as page:
         page.goto(url + "/")
         page.wait_for_selector("body[data-ready=true]", timeout=30_000)

@@ -9,13 +9,10 @@ update, save, reload, find the program and reopen it.
 from __future__ import annotations
 
 import json
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-from harness import browser_page, chromium_missing_reason, serve  # noqa: E402
+from tests.e2e.harness import browser_page, chromium_missing_reason, serve
 
 _missing = chromium_missing_reason()
 pytestmark = [pytest.mark.model, pytest.mark.skipif(_missing is not None, reason=_missing or "")]

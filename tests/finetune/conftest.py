@@ -5,16 +5,13 @@ ActivityPrograms (Puig et al. 2018, MIT; the vendored archive in src/cas/dataset
 object and action names in lower_snake form, 16 marked train and 8 validation.
 
 Dequantizing the GGUF through transformers takes ~40 s, so the test sessions share one cache directory
-in the system temp folder (`CAS_MODEL_CACHE`) instead of redoing it in every session's fresh CAS_HOME.
+in the system temp folder (`CAS_MODEL_CACHE`, set by the root conftest's session fixture) instead of
+redoing it in every session's fresh CAS_HOME.
 """
 
-import os
-import tempfile
 from pathlib import Path
 
 import pytest
-
-os.environ.setdefault("CAS_MODEL_CACHE", str(Path(tempfile.gettempdir()) / "cas-test-model-cache"))
 
 FIXTURE = Path(__file__).parent / "data" / "tiny_virtualhome.jsonl"
 

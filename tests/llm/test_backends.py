@@ -9,7 +9,7 @@ import pytest
 
 from cas.errors import BackendError, BadInputError
 from cas.llm.base import GenerationParams
-from cas.llm.cache import ResponseCache
+from cas.llm.cache import CachedLLM, ResponseCache
 from cas.llm.openai_compat import OpenAICompatLLM
 from cas.llm.registry import get_llm
 from cas.llm.scripted import ScriptedLLM
@@ -18,7 +18,7 @@ from cas.llm.scripted import ScriptedLLM
 def test_cache_makes_reruns_identical_and_free(tmp_path):
     db = tmp_path / "c.db"
     answers = iter(["first", "second"])
-    llm = ScriptedLLM(lambda p: next(answers), use_cache=True, db_path=db)
+    llm = CachedLLM(ScriptedLLM(lambda p: next(answers)), ResponseCache(db))
     a = llm.complete("hello", GenerationParams(max_tokens=5))
     b = llm.complete("hello", GenerationParams(max_tokens=5))
     assert (a.text, a.cached) == ("first", False)
@@ -30,7 +30,7 @@ def test_cache_makes_reruns_identical_and_free(tmp_path):
 
 
 def test_no_cache_bypasses(tmp_path):
-    llm = ScriptedLLM(["x"], use_cache=False, db_path=tmp_path / "c.db")
+    llm = ScriptedLLM(["x"])  # a bare backend: no cache in front of it
     llm.complete("p")
     llm.complete("p")
     assert len(llm.prompts) == 2
@@ -72,7 +72,7 @@ def _chat(text):
 def test_openai_compat_retries_transient_errors_then_succeeds(server):
     url, handler = server
     handler.script = [(503, {"error": "busy"}), (429, {"error": "slow down"}), (200, _chat("grab(apple)"))]
-    llm = OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False)
+    llm = OpenAICompatLLM("openai:m", "m", base_url=url)
     llm.retry_base_delay = 0.01
     out = llm.complete("p", GenerationParams(grammar="root ::= \"x\"", stop=("\n\n",)))
     assert out.text == "grab(apple)"
@@ -84,7 +84,7 @@ def test_openai_compat_retries_transient_errors_then_succeeds(server):
 def test_openai_compat_gives_up_after_bounded_retries(server):
     url, handler = server
     handler.script = [(500, {})] * 4
-    llm = OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False)
+    llm = OpenAICompatLLM("openai:m", "m", base_url=url)
     llm.retry_base_delay = 0.01
     with pytest.raises(BackendError, match="gave up after 4 tries"):
         llm.complete("p")
@@ -94,11 +94,11 @@ def test_openai_compat_auth_error_names_the_variable(server):
     url, handler = server
     handler.script = [(401, {"error": "no"})]
     with pytest.raises(BackendError, match="OPENAI_API_KEY"):
-        OpenAICompatLLM("openai:m", "m", base_url=url, use_cache=False).complete("p")
+        OpenAICompatLLM("openai:m", "m", base_url=url).complete("p")
 
 
 def test_unreachable_server_is_a_clear_error():
-    llm = OpenAICompatLLM("openai:m", "m", base_url="http://127.0.0.1:9/v1", use_cache=False)
+    llm = OpenAICompatLLM("openai:m", "m", base_url="http://127.0.0.1:9/v1")
     with pytest.raises(BackendError, match="CAS_OPENAI_BASE_URL"):
         llm.complete("p")
 

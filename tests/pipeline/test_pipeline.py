@@ -8,10 +8,11 @@ from cas.errors import BadInputError
 from cas.llm.registry import get_llm
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.pipeline import MAX_COMMAND_CHARS, Pipeline, PipelineConfig
+from cas.pipeline.scripted import two_step_llm
 
 
 def scripted(entity_answer, translation):
-    return ScriptedLLM(lambda p: entity_answer if p.startswith("The set of entities") else translation)
+    return two_step_llm(entity_answer, translation)
 
 
 def test_control_flow_entities_translation_postprocess(home_domain):

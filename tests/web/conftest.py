@@ -7,6 +7,7 @@ pytest.importorskip("fastapi", reason="the editor needs the 'web' extra: pip ins
 from fastapi.testclient import TestClient  # noqa: E402
 
 from cas.llm.scripted import ScriptedLLM  # noqa: E402
+from cas.pipeline.scripted import two_step_llm  # noqa: E402
 from cas.web.app import create_app  # noqa: E402
 
 ENTITY_ANSWER = "soda, kitchen"
@@ -14,7 +15,7 @@ TRANSLATION = "move_to(kitchen)\ngrab(soda)\ndeliver(soda, user)\nwait()\ngrab(k
 
 
 def scripted_llm(translation: str = TRANSLATION) -> ScriptedLLM:
-    return ScriptedLLM(lambda p: ENTITY_ANSWER if p.startswith("The set of entities") else translation)
+    return two_step_llm(ENTITY_ANSWER, translation)
 
 
 @pytest.fixture

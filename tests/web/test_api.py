@@ -11,7 +11,7 @@ from cas.web import app as web_app
 from cas.web import checks
 from cas.web.app import MAX_BODY_BYTES, create_app
 
-from conftest import scripted_llm
+from tests.web.conftest import scripted_llm
 
 SODA = [{"name": "move_to", "args": ["kitchen"]}, {"name": "grab", "args": ["soda"]},
         {"name": "deliver", "args": ["soda", "user"]}]

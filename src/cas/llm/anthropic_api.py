@@ -12,8 +12,8 @@ class AnthropicLLM(LLM):
     backend = "anthropic"
     supports_grammar = False
 
-    def __init__(self, spec: str, model: str, timeout: float = 120.0, **kw):
-        super().__init__(spec, **kw)
+    def __init__(self, spec: str, model: str, timeout: float = 120.0):
+        super().__init__(spec)
         self.model = model
         self.timeout = timeout
         self._client = None

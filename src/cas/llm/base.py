@@ -1,8 +1,9 @@
-"""The one interface every backend implements, and the caching and retry logic they share.
+"""The one interface every backend implements, and the retry logic they share.
 
-A backend implements `_generate(prompt, params) -> (text, info)`. `LLM.complete` adds the response
-cache (keyed by backend, model identity, prompt and parameters) and bounded retries with backoff on
-errors the backend marks transient.
+A backend implements `_generate(prompt, params) -> (text, info)`. `LLM.complete` drops a grammar the
+backend cannot use and adds bounded retries with backoff on errors the backend marks transient.
+Caching is not the backend's business: `cas.llm.cache.CachedLLM` wraps any backend (the registry
+does it unless told not to).
 """
 
 from __future__ import annotations
@@ -48,10 +49,8 @@ class LLM(ABC):
     max_retries: int = 3
     retry_base_delay: float = 1.0
 
-    def __init__(self, spec: str, use_cache: bool = True, db_path=None):
+    def __init__(self, spec: str):
         self.spec = spec
-        self.use_cache = use_cache
-        self.db_path = db_path
 
     @property
     @abstractmethod
@@ -65,23 +64,19 @@ class LLM(ABC):
     def describe(self) -> dict:
         return {"spec": self.spec, "backend": self.backend, "model": self.model_id}
 
-    def complete(self, prompt: str, params: GenerationParams | None = None) -> Completion:
+    def effective_params(self, params: GenerationParams | None) -> GenerationParams:
+        """The parameters this backend really runs with: a grammar it cannot use is dropped (so that
+        the response cache keys what was run, not what was asked)."""
         params = params or GenerationParams()
         if params.grammar and not self.supports_grammar:
             params = GenerationParams(**{**asdict(params), "grammar": None})
-        cache = None
-        if self.use_cache:
-            from cas.llm.cache import ResponseCache
+        return params
 
-            cache = ResponseCache(self.db_path)
-            hit = cache.get(self.backend, self.model_id, prompt, params)
-            if hit is not None:
-                return Completion(text=hit, backend=self.backend, model=self.model_id, cached=True)
+    def complete(self, prompt: str, params: GenerationParams | None = None) -> Completion:
+        params = self.effective_params(params)
         start = time.perf_counter()
         text, info = self._with_retries(prompt, params)
         seconds = time.perf_counter() - start
-        if cache is not None:
-            cache.put(self.backend, self.model_id, prompt, params, text)
         return Completion(text=text, backend=self.backend, model=self.model_id, seconds=seconds, info=info)
 
     def _with_retries(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
@@ -90,6 +85,6 @@ class LLM(ABC):
                 return self._generate(prompt, params)
             except TransientError as exc:
                 if attempt == self.max_retries:
-                    raise BackendError(f"{self.backend}: gave up after {attempt + 1} tries: {exc}") from None
+                    raise BackendError(f"{self.backend}: gave up after {attempt + 1} tries: {exc}") from exc
                 time.sleep(self.retry_base_delay * (2**attempt))
         raise AssertionError("unreachable")

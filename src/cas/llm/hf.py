@@ -148,8 +148,8 @@ class HFLLM(LLM):
     backend = "hf"
     supports_grammar = False
 
-    def __init__(self, spec: str, model: str, adapter: str | None = None, chat: bool = True, **kw):
-        super().__init__(spec, **kw)
+    def __init__(self, spec: str, model: str, adapter: str | None = None, chat: bool = True):
+        super().__init__(spec)
         self.model = model
         self.adapter = str(adapter) if adapter else None
         if self.adapter and not (Path(self.adapter) / "adapter_config.json").is_file():

@@ -27,8 +27,8 @@ class LlamaCppLLM(LLM):
     max_retries = 0  # in-process: nothing transient to retry
 
     def __init__(self, spec: str, model_path: str | Path, chat: bool = True, lora: str | Path | None = None,
-                 n_ctx: int = 2048, label: str | None = None, **kw):
-        super().__init__(spec, **kw)
+                 n_ctx: int = 2048, label: str | None = None):
+        super().__init__(spec)
         self.model_path = Path(model_path)
         if not self.model_path.is_file():
             raise BackendError(f"GGUF model file not found: {self.model_path}")

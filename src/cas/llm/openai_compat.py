@@ -21,8 +21,8 @@ class OpenAICompatLLM(LLM):
     supports_grammar = True
 
     def __init__(self, spec: str, model: str, base_url: str | None = None, api_key: str | None = None,
-                 timeout: float = 120.0, chat: bool = True, **kw):
-        super().__init__(spec, **kw)
+                 timeout: float = 120.0, chat: bool = True):
+        super().__init__(spec)
         self.model = model
         self.base_url = base_url.rstrip("/") if base_url else settings.openai_base_url()
         self._api_key = api_key or settings.openai_api_key()
