@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
 from cas.errors import BadInputError
 
@@ -44,7 +45,7 @@ class Removal:
     action: Action | None = field(default=None, compare=False)
 
     def to_dict(self) -> dict:
-        out = {"text": self.text, "reason": self.reason}
+        out: dict[str, Any] = {"text": self.text, "reason": self.reason}
         if self.action is not None:
             out["action"] = self.action.to_dict()
         return out

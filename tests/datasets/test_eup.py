@@ -1,6 +1,6 @@
 """Critical-action reduction on hand-checked examples."""
 
-from cas.actions import Action, parse_sequence
+from cas.actions import parse_sequence
 from cas.datasets import eup
 from cas.datasets.registry import get_item, load_dataset
 from cas.domain.load import load_domain

@@ -4,7 +4,6 @@ saved program, and errors from the server shown on the page as text."""
 
 from __future__ import annotations
 
-
 import pytest
 
 from tests.e2e.harness import browser_page, chromium_missing_reason, serve

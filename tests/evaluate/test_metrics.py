@@ -42,7 +42,7 @@ def test_levenshtein_by_hand():
 
 
 def test_state_similarity_both_readings():
-    I = frozenset({("at", "r", "hall")})
+    I = frozenset({("at", "r", "hall")})  # noqa: E741 - the paper's name for the initial state
     Fh = frozenset({("at", "r", "kitchen"), ("holding", "soda")})
     Fl = frozenset({("at", "r", "kitchen"), ("holding", "keys")})
     # plain: |Fh-Fl| = 1 (holding soda), |Fh-I| = 2  -> 0.5

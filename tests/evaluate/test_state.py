@@ -1,5 +1,3 @@
-import pytest
-
 from cas.actions import parse_sequence
 from cas.sim.state import Simulator, check_program, simulate
 

@@ -6,8 +6,7 @@ import pytest
 
 from cas.actions import Action
 from cas.errors import DatasetError
-from cas.finetune.data import (ProgramPair, Tokenized, build_examples, collate, load_pairs, program_entities,
-                               target_text, tokenize_examples)
+from cas.finetune.data import ProgramPair, Tokenized, build_examples, collate, load_pairs, program_entities, target_text, tokenize_examples
 
 
 def test_pairs_from_jsonl_by_split(fixture_path):

@@ -6,7 +6,6 @@ import pytest
 from cas.actions import Action
 from cas.errors import BadInputError
 from cas.llm.registry import get_llm
-from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.pipeline import MAX_COMMAND_CHARS, Pipeline, PipelineConfig
 from cas.pipeline.scripted import two_step_llm
 

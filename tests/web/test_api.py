@@ -10,7 +10,6 @@ from cas.errors import DomainError
 from cas.web import app as web_app
 from cas.web import checks
 from cas.web.app import MAX_BODY_BYTES, create_app
-
 from tests.web.conftest import scripted_llm
 
 SODA = [{"name": "move_to", "args": ["kitchen"]}, {"name": "grab", "args": ["soda"]},
@@ -421,3 +420,16 @@ def test_unexpected_failures_are_json_without_internals(client, monkeypatch):
     monkeypatch.setattr(store, "list_programs", boom)
     r = client.get("/api/programs")
     assert r.status_code == 500 and _detail(r) == "internal error: RuntimeError"
+
+
+def test_unexpected_failures_are_logged_with_their_traceback(client, monkeypatch, caplog):
+    from cas.web import store
+
+    def boom(*a, **k):
+        raise RuntimeError("secret /home/user/path")
+
+    monkeypatch.setattr(store, "list_programs", boom)
+    with caplog.at_level("ERROR", logger="cas.web.app"):
+        assert client.get("/api/programs").status_code == 500
+    [record] = [r for r in caplog.records if r.name == "cas.web.app"]
+    assert "GET /api/programs" in record.getMessage() and record.exc_info[0] is RuntimeError

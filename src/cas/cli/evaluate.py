@@ -74,9 +74,10 @@ def evaluate(
     """Run models over a dataset, score every answer and store it (resumable; `--json`: a summary at the end)."""
     from cas.evaluate.measures import BY_NAME, REPORTED
     from cas.evaluate.runner import EvalConfig, run_evaluation
+    from cas.pipeline.translate import as_mode
 
     cfg = EvalConfig(dataset=dataset, models=list(model), split=split, limit=limit, run=run,
-                     concurrency=concurrency, mode=mode, shots=shots, db_path=db,  # type: ignore[arg-type]
+                     concurrency=concurrency, mode=as_mode(mode), shots=shots, db_path=db,
                      command_line="cas " + " ".join(shlex.quote(a) for a in sys.argv[1:]))
     summary = run_evaluation(cfg, progress=not no_progress)
     if as_json:

@@ -48,7 +48,9 @@ def translate(
     (`--json`: one object with the entities, raw model output and removals)."""
     from cas.domain.load import load_domain
     from cas.llm.registry import get_llm, spec_options
+    from cas.pipeline.entities import as_source
     from cas.pipeline.pipeline import Pipeline, PipelineConfig
+    from cas.pipeline.translate import as_mode
 
     if (command_text is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
@@ -59,7 +61,7 @@ def translate(
         from cas.pipeline.examples import examples_from_items
 
         pool = examples_from_items(load_dataset(examples, split=examples_split))
-    config = PipelineConfig(mode=mode, constrained=constrained, shots=shots, entities=entities)
+    config = PipelineConfig(mode=as_mode(mode), constrained=constrained, shots=shots, entities=as_source(entities))
     pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache), config,
                         examples=pool)
     if command_text is not None:

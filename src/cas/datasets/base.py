@@ -61,4 +61,4 @@ class DatasetItem:
                 meta=dict(data.get("meta") or {}),
             )
         except (KeyError, TypeError, AttributeError) as exc:
-            raise DatasetError(f"not a dataset record (needs id, domain, commands, reference): {exc}") from None
+            raise DatasetError(f"not a dataset record (needs id, domain, commands, reference): {exc}") from exc

@@ -27,6 +27,7 @@ much the PDDL models (an action whose effect no later precondition mentions stay
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 from cas.actions import Action
 from cas.domain.model import Domain
@@ -65,10 +66,11 @@ def locations(initial_state) -> dict[str, set[str]]:
     return places
 
 
-METHODS = ("rules", "planner", "both")
+Method = Literal["rules", "planner", "both"]
+METHODS: tuple[str, ...] = get_args(Method)
 
 
-def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Judgement]:
+def judge(actions, domain: Domain, initial_state=(), method: Method = "rules") -> list[Judgement]:
     """One judgement per action, in order (see the module docstring for the rules and methods)."""
     if method not in METHODS:
         raise DatasetError(f"unknown reduction method '{method}': use {', '.join(METHODS)}")
@@ -97,7 +99,7 @@ def _judge_planner(actions: list[Action], domain: Domain, initial_state) -> list
             out.append(verdict)
         return out
     except CasError as exc:
-        raise DatasetError(f"planner-based reduction in domain '{domain.name}': {exc}") from None
+        raise DatasetError(f"planner-based reduction in domain '{domain.name}': {exc}") from exc
 
 
 def _judge_rules(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
@@ -121,12 +123,12 @@ def _judge_rules(actions: list[Action], domain: Domain, initial_state) -> list[J
     return out
 
 
-def critical_actions(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Action]:
+def critical_actions(actions, domain: Domain, initial_state=(), method: Method = "rules") -> list[Action]:
     """The critical actions of a sequence, in order."""
     return [j.action for j in judge(actions, domain, initial_state, method) if j.critical]
 
 
-def reduce_item(item, domain: Domain, method: str = "rules"):
+def reduce_item(item, domain: Domain, method: Method = "rules"):
     """A dataset item with its reference reduced to critical actions (meta records what was dropped)."""
     from dataclasses import replace
 

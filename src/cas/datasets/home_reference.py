@@ -65,7 +65,7 @@ def read_sequences() -> tuple[dict, ...]:
             try:
                 (action,) = parse_sequence(str(step[0]))
             except (CasError, ValueError) as exc:
-                raise DatasetError(f"{where}: step {step[0]!r}: {exc}") from None
+                raise DatasetError(f"{where}: step {step[0]!r}: {exc}") from exc
             problem = domain.check(action)
             if problem:
                 raise DatasetError(f"{where}: {problem}")

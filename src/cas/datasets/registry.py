@@ -89,6 +89,7 @@ def load(name: str) -> Loaded:
         return Loaded(base, load_home_reference(), {"authored_by": "the CAS project maintainers"})
     from cas.datasets.task_traces import load_task_traces_dataset
 
+    assert arg is not None  # parse_name gives tasktraces its file or refuses the name
     items, notes = load_task_traces_dataset(arg)
     return Loaded(name, items, notes)
 

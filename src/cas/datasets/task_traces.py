@@ -51,9 +51,9 @@ def read_task_traces(path: str | Path) -> list[Trace]:
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except OSError as exc:
-        raise DatasetError(f"cannot read Task Traces file {path}: {exc.strerror}") from None
+        raise DatasetError(f"cannot read Task Traces file {path}: {exc.strerror}") from exc
     except ValueError as exc:
-        raise DatasetError(f"{path}: not JSON: {exc}") from None
+        raise DatasetError(f"{path}: not JSON: {exc}") from exc
     if not isinstance(data, dict):
         raise DatasetError(f"{path}: expected an object keyed by 'data/<workerId>'")
     workers = data["data"] if isinstance(data.get("data"), dict) else {
@@ -102,7 +102,7 @@ def read_exclusions(path: str | Path | None) -> dict[str, str]:
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except OSError as exc:
-        raise DatasetError(f"cannot read exclusion list {path}: {exc.strerror}") from None
+        raise DatasetError(f"cannot read exclusion list {path}: {exc.strerror}") from exc
     out = {}
     for line in lines:
         body, _, reason = line.partition("#")

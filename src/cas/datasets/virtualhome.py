@@ -94,7 +94,7 @@ def read_archive(path: str | Path, variant: str) -> ReadResult:
     try:
         tar = tarfile.open(path)
     except (OSError, tarfile.TarError) as exc:
-        raise DatasetError(f"cannot read VirtualHome archive {path}: {exc}") from None
+        raise DatasetError(f"cannot read VirtualHome archive {path}: {exc}") from exc
     with tar:
         texts: dict[str, tuple[str, str]] = {}
         states: dict[str, tuple[str, str]] = {}
@@ -105,7 +105,10 @@ def read_archive(path: str | Path, variant: str) -> ReadResult:
             if len(parts) < 4 or parts[1] not in ("withoutconds", "initstate"):
                 continue
             key = "/".join(parts[2:]).rsplit(".", 1)[0]
-            raw = tar.extractfile(member).read()
+            handle = tar.extractfile(member)
+            if handle is None:  # not a regular file
+                continue
+            raw = handle.read()
             try:
                 text = raw.decode("utf-8")
             except UnicodeDecodeError as exc:
@@ -119,7 +122,7 @@ def read_archive(path: str | Path, variant: str) -> ReadResult:
         if state_text is None:
             result.problems.append(Problem(name, 0, "no initstate file for this program"))
         else:
-            initstate = _parse_initstate(state_name, state_text, result.problems)
+            initstate = _parse_initstate(state_name or name, state_text, result.problems)
         program = _parse_program(key, variant, name, text, initstate, result.problems)
         if program is not None:
             result.programs.append(program)

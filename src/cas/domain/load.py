@@ -60,7 +60,7 @@ def parse_domain(text: str, source: Path | None = None) -> Domain:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise DomainError(f"{where}: not valid YAML: {exc}") from None
+        raise DomainError(f"{where}: not valid YAML: {exc}") from exc
     if not isinstance(data, dict):
         raise DomainError(f"{where}: a domain file must be a mapping with name, types, entities, actions")
     for key in ("name", "entities", "actions"):
@@ -95,7 +95,8 @@ def _parse_types(raw: Any, where: str) -> dict[str, str | None]:
     for name, parent in types.items():
         if parent is not None and parent not in types:
             raise DomainError(f"{where}: type '{name}' has unknown parent '{parent}'")
-        seen, current = set(), name
+        seen: set[str] = set()
+        current: str | None = name
         while current is not None:
             if current in seen:
                 raise DomainError(f"{where}: type '{name}' is part of a cycle")
@@ -115,8 +116,9 @@ def _parse_entities(raw: Any, types: dict, where: str) -> dict[str, Entity]:
                 raise DomainError(f"{where}: entities listed under unknown type '{type_name}'")
             types[type_name] = None  # a domain without a types section: each group is a root type
         for item in items or []:
+            aliases: tuple[str, ...] = ()
             if isinstance(item, str):
-                name, aliases = item, ()
+                name = item
             elif isinstance(item, dict) and "name" in item:
                 name, aliases = str(item["name"]), tuple(str(a) for a in item.get("aliases") or ())
             else:
@@ -140,12 +142,14 @@ def _parse_actions(raw: Any, types: dict, where: str) -> dict[str, ActionSchema]
         spec = spec or {}
         if not isinstance(spec, dict):
             raise DomainError(f"{where}: action '{name}' must be a mapping")
-        params = []
+        params: list[Parameter] = []
         for i, p in enumerate(spec.get("params") or []):
             if not isinstance(p, dict) or "name" not in p:
                 raise DomainError(f"{where}: action '{name}' parameter {i + 1} needs a name")
-            ptypes = p.get("types", p.get("type", ANY))
-            ptypes = (ptypes,) if isinstance(ptypes, str) else tuple(str(t) for t in ptypes)
+            raw_types = p.get("types", p.get("type", ANY))
+            if not isinstance(raw_types, (str, list, tuple)):
+                raise DomainError(f"{where}: action '{name}' parameter '{p['name']}': types must be a name or a list")
+            ptypes = (raw_types,) if isinstance(raw_types, str) else tuple(str(t) for t in raw_types)
             for t in ptypes:
                 if t not in types and t not in (TEXT, ANY):
                     raise DomainError(f"{where}: action '{name}' parameter '{p['name']}' has unknown type '{t}'")
@@ -174,7 +178,7 @@ def _parse_examples(raw: Any, domain: Domain, where: str) -> tuple[Example, ...]
         try:
             actions = tuple(parse_sequence(text))
         except CasError as exc:
-            raise DomainError(f"{where}: example {i + 1}: {exc}") from None
+            raise DomainError(f"{where}: example {i + 1}: {exc}") from exc
         for action in actions:
             problem = domain.check(action)
             if problem:

@@ -154,7 +154,7 @@ def _build(domain: Domain) -> PddlSemantics:
             problem = PDDLReader(environment=env).parse_problem_string(text, problem_text)
     except Exception as exc:  # unified-planning raises many kinds; all mean "this PDDL is wrong"
         raise DomainError(f"{path or domain.name}: PDDL does not parse with the domain's entities: "
-                          f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from None
+                          f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from exc
     sem = PddlSemantics(domain=domain, problem=problem, init=frozenset(init), pddl_text=text, fact_map=fact_map)
     for fluent in problem.fluents:
         sem.predicates[fluent.name] = fluent.arity

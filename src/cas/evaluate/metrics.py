@@ -17,7 +17,7 @@
 from __future__ import annotations
 
 from collections import Counter
-from typing import Sequence
+from typing import Any, Sequence
 
 from rapidfuzz.distance import Levenshtein
 
@@ -85,7 +85,7 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     reference, candidate = list(reference), list(candidate)
     ref_n = [erase_text(domain, a) for a in reference]
     cand_n = [erase_text(domain, a) for a in candidate]
-    out = {
+    out: dict[str, Any] = {
         "plan_difference": plan_difference(ref_n, cand_n),
         "plan_difference_multiset": plan_difference(ref_n, cand_n, multiset=True),
         "levenshtein": levenshtein(ref_n, cand_n),

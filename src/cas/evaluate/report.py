@@ -17,6 +17,7 @@ from cas.evaluate.measures import ANALYSED, NAMES, REPORTED, heading
 from cas.evaluate.stats import analyse, marker, per_item
 from cas.evaluate.store import RunStore
 
+
 def _fmt(v, digits=3) -> str:
     if v is None:
         return "–"

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 import subprocess
 import threading
 import time
@@ -29,9 +30,11 @@ from cas.errors import BackendError, BadInputError, CasError, DatasetError
 from cas.evaluate.anchors import is_anchor, make_anchor
 from cas.evaluate.measures import NAMES
 from cas.evaluate.store import RunStore
+from cas.pipeline.translate import Mode, as_mode
 from cas.version import __version__
 
 HTTP_BACKENDS = ("openai", "anthropic")
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -42,7 +45,7 @@ class EvalConfig:
     limit: int | None = None
     run: str | None = None
     concurrency: int = 1
-    mode: str = "pretrained"
+    mode: Mode = "pretrained"
     shots: int | None = None  # worked examples in the pretrained prompt; None: the pipeline's default
     db_path: str | None = None
     command_line: str | None = None
@@ -101,9 +104,8 @@ def pipeline_config(cfg: EvalConfig, spec: str | None = None):
     from cas.llm.registry import spec_options
     from cas.pipeline.pipeline import PipelineConfig
 
-    extra = {"shots": cfg.shots} if cfg.shots is not None else {}
-    mode = spec_options(spec)[1].get("mode", cfg.mode) if spec else cfg.mode
-    return PipelineConfig(mode=mode, **extra)
+    mode = as_mode(spec_options(spec)[1].get("mode", cfg.mode) if spec else cfg.mode)
+    return PipelineConfig(mode=mode) if cfg.shots is None else PipelineConfig(mode=mode, shots=cfg.shots)
 
 
 class _Model:
@@ -126,6 +128,7 @@ class _Model:
     def describe(self) -> dict:
         if self.anchor is not None:
             return {"spec": self.spec, "backend": "anchor"}
+        assert self.llm is not None
         try:
             out = self.llm.describe()
         except CasError as exc:
@@ -133,7 +136,7 @@ class _Model:
         return {**out, "spec": self.spec, "resolved": out.get("spec")} if out.get("spec") != self.spec else out
 
     def pipeline(self, domain):
-        from cas.pipeline.pipeline import Pipeline, PipelineConfig
+        from cas.pipeline.pipeline import Pipeline
 
         p = self._pipelines.get(domain.name)
         if p is None:
@@ -189,6 +192,7 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
     except CasError as exc:
         row.update(error=str(exc), error_kind="input")
     except Exception as exc:  # noqa: BLE001 - one bad item must be a recorded row, never a crashed run
+        log.debug("internal error on item %s, model %s", item.id, model.spec, exc_info=True)
         row.update(error=f"{type(exc).__name__}: {exc}", error_kind="internal")
     row["seconds"] = time.perf_counter() - start
     return row
@@ -274,10 +278,8 @@ class _progress:
         self.p = None
         if not enabled:
             return
-        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
-                                   TimeRemainingColumn)
-
         from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
         self.p = Progress(TextColumn("evaluate"), BarColumn(), MofNCompleteColumn(),
                           TextColumn("{task.fields[rate]}"), TimeElapsedColumn(), TextColumn("ETA"),

@@ -50,7 +50,7 @@ def model_means(rows: list[dict]) -> dict[str, dict]:
     out = {}
     for model in dict.fromkeys([r["model"] for r in rows]):
         items = table.get(model, {})
-        entry = {"items": len(items), "errors": errors.get(model, 0)}
+        entry: dict[str, float | int | None] = {"items": len(items), "errors": errors.get(model, 0)}
         for m in NAMES:
             vals = [v[m] for v in items.values() if m in v]
             entry[m] = round(float(np.mean(vals)), 4) if vals else None
@@ -132,13 +132,15 @@ def analyse(rows: list[dict], models: list[str] | None = None, measures=REPORTED
     """Everything the report shows: descriptive tables, Friedman, post-hoc pairs, one-sample tests."""
     table = per_item(rows)
     models = models or list(dict.fromkeys(r["model"] for r in rows))
-    result = {"models": models, "summary": summary_table(table, models, measures), "tests": {}, "one_sample": {}}
+    tests: dict[str, dict] = {}
+    one_sampled: dict[str, dict] = {}
+    result = {"models": models, "summary": summary_table(table, models, measures), "tests": tests, "one_sample": one_sampled}
     for m in measures:
         items, data = paired(table, models, m)
-        result["tests"][m] = {"items": len(items), "friedman": friedman(data),
+        tests[m] = {"items": len(items), "friedman": friedman(data),
                               "pairwise": pairwise(data, models) if len(models) > 1 and len(items) else [],
                               "lower_is_better": BY_NAME[m].lower_is_better if m in BY_NAME else True}
     for fss in ("final_state_similarity", "final_state_similarity_symmetric"):
-        result["one_sample"][fss] = {
+        one_sampled[fss] = {
             model: one_sample([v[fss] for v in table.get(model, {}).values() if fss in v]) for model in models}
     return result

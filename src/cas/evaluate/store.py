@@ -19,7 +19,6 @@ from cas.errors import BadInputError
 from cas.evaluate.measures import NAMES
 
 
-
 class EvalRun(Base):
     __tablename__ = "eval_runs"
 
@@ -89,11 +88,11 @@ class RunStore:
             s.execute(insert(EvalRun).values(
                 name=name, dataset=dataset, split=split, limit=limit, mode=mode, models=json.dumps(models),
                 info=json.dumps(info, default=str), created=datetime.now(timezone.utc)).on_conflict_do_nothing())
-        return self.get_run(name)
+        return self.require_run(name)
 
     def update_info(self, run_id: int, info: dict) -> None:
         with Session(self.engine) as s, s.begin():
-            run = s.get(EvalRun, run_id)
+            run = s.get_one(EvalRun, run_id)
             run.info = json.dumps(info, default=str)
 
     def done_keys(self, run_id: int) -> set[tuple[str, str, int]]:
@@ -106,7 +105,7 @@ class RunStore:
     def drop_retryable(self, run_id: int) -> int:
         with Session(self.engine) as s, s.begin():
             res = s.execute(delete(EvalResult).where(EvalResult.run_id == run_id, EvalResult.error_kind == "backend"))
-            return res.rowcount or 0
+            return getattr(res, "rowcount", 0) or 0  # a CursorResult for a DELETE
 
     def add_result(self, run_id: int, row: dict) -> bool:
         """Store one result; False when that (item, model, command) is already there."""
@@ -116,7 +115,7 @@ class RunStore:
                 values[key] = json.dumps(values.get(key) or {}, ensure_ascii=False, default=str)
         with Session(self.engine) as s, s.begin():
             res = s.execute(insert(EvalResult).values(**values).on_conflict_do_nothing())
-            return bool(res.rowcount)
+            return bool(getattr(res, "rowcount", 0))  # a CursorResult for an INSERT
 
     def results(self, run_id: int) -> list[dict]:
         with Session(self.engine) as s:

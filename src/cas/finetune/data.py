@@ -15,11 +15,11 @@ optional `split`), which is what the tests use.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from cas.actions import Action, format_sequence, parse_sequence
+from cas.domain.model import Domain
 from cas.errors import BadInputError, CasError, DatasetError
 from cas.files import iter_jsonl
 
@@ -90,7 +90,7 @@ def load_pairs(dataset: str, split: str) -> list[ProgramPair]:
         except CasError:
             raise
         except Exception as exc:
-            raise DatasetError(f"could not load dataset '{dataset}' split '{split}': {exc}") from None
+            raise DatasetError(f"could not load dataset '{dataset}' split '{split}': {exc}") from exc
         pairs = [_from_item(item) for item in items]
     pairs = [p for p in pairs if p.command and p.actions]
     if not pairs:
@@ -103,7 +103,7 @@ def build_examples(pairs: list[ProgramPair]) -> list[TrainingExample]:
     from cas.domain.load import load_domain
     from cas.pipeline.translate import translation_prompt
 
-    domains: dict[str, object] = {}
+    domains: dict[str, Domain] = {}
     out = []
     for pair in pairs:
         if pair.domain not in domains:

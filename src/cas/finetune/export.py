@@ -109,7 +109,7 @@ def export_lora_gguf(adapter_dir: str | Path, out_path: str | Path, base_dir: st
     np_dtype = np.float16 if dtype == "f16" else np.float32
     out_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = out_path.with_name(out_path.name + ".tmp")
-    writer = gguf.GGUFWriter(str(tmp), arch_name)
+    writer = gguf.GGUFWriter(str(tmp), str(arch_name))
     writer.add_type(gguf.GGUFType.ADAPTER)
     writer.add_string(gguf.Keys.Adapter.TYPE, "lora")
     writer.add_float32(gguf.Keys.Adapter.LORA_ALPHA, alpha)

@@ -11,6 +11,7 @@ import hashlib
 import json
 import platform
 import subprocess
+from collections.abc import Sequence
 from importlib import metadata
 from pathlib import Path
 
@@ -79,7 +80,7 @@ def library_versions() -> dict:
 
 
 def build_manifest(*, config: dict, base: dict, data: dict, steps: int, losses: dict, seeds: dict,
-                   device: str, seconds: float, files: dict[str, Path], resumed_at: list[int] = ()) -> dict:
+                   device: str, seconds: float, files: dict[str, Path], resumed_at: Sequence[int] = ()) -> dict:
     return {
         "format": FORMAT,
         "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),

@@ -120,5 +120,5 @@ DEFAULT_PRESET = "smollm2-cpu"
 def get_preset(name: str) -> Preset:
     try:
         return PRESETS[name]
-    except KeyError:
-        raise BadInputError(f"unknown preset '{name}': use one of {', '.join(PRESETS)}") from None
+    except KeyError as exc:
+        raise BadInputError(f"unknown preset '{name}': use one of {', '.join(PRESETS)}") from exc

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import random
 import shutil
 import time
@@ -121,7 +120,6 @@ def plan(config: TrainConfig) -> dict:
 
 # --- model -------------------------------------------------------------------------------------------
 def _load_model(config: TrainConfig, device: str):
-    import torch
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     from cas.llm.hf import _quiet_transformers, resolve_model_source
@@ -134,17 +132,17 @@ def _load_model(config: TrainConfig, device: str):
         if config.qlora:
             try:
                 import bitsandbytes  # noqa: F401  (only --qlora needs it)
-            except ImportError:
-                raise BadInputError("--qlora needs bitsandbytes: pip install 'cas[train]'") from None
+            except ImportError as exc:
+                raise BadInputError("--qlora needs bitsandbytes: pip install 'cas[train]'") from exc
             model = AutoModelForCausalLM.from_pretrained(source, quantization_config=quantization_config(config),
                                                          dtype=dtype, device_map={"": 0} if device == "cuda" else {"": "cpu"})
             from peft import prepare_model_for_kbit_training
 
             model = prepare_model_for_kbit_training(model, use_gradient_checkpointing=device == "cuda")
         else:
-            model = AutoModelForCausalLM.from_pretrained(source, dtype=dtype).to(device)
+            model = AutoModelForCausalLM.from_pretrained(source, dtype=dtype).to(device)  # type: ignore[arg-type]
     except (OSError, ValueError) as exc:
-        raise BadInputError(f"cannot load the base model '{config.base}' (nothing is downloaded at run time): {exc}") from None
+        raise BadInputError(f"cannot load the base model '{config.base}' (nothing is downloaded at run time): {exc}") from exc
     if tokenizer.pad_token_id is None:
         tokenizer.pad_token = tokenizer.eos_token
     from peft import get_peft_model
@@ -159,7 +157,8 @@ def _load_model(config: TrainConfig, device: str):
 class BatchOrder:
     def __init__(self, n: int, batch_size: int, seed: int):
         self.n, self.batch_size, self.seed = n, batch_size, seed
-        self._epoch, self._perm = -1, []
+        self._epoch: int = -1
+        self._perm: list[int] = []
 
     def indices(self, micro_batch: int) -> list[int]:
         out = []
@@ -389,10 +388,10 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                            rate=f"{rate:.2f}")
                 if config.checkpoint_every and step % config.checkpoint_every == 0 and step < config.steps:
                     checkpoint_now()
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         checkpoint_now()
         raise TrainingInterrupted(f"interrupted at step {step}/{config.steps}; checkpoint saved in {out_dir}; "
-                                  "run the same command with --resume to continue") from None
+                                  "run the same command with --resume to continue") from exc
     finally:
         _restore_sigterm(previous_term)
     seconds = elapsed_before + time.perf_counter() - t0

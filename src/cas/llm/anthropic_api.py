@@ -29,8 +29,8 @@ class AnthropicLLM(LLM):
                 raise BackendError("the anthropic backend needs an API key: set ANTHROPIC_API_KEY")
             try:
                 import anthropic
-            except ImportError:
-                raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from None
+            except ImportError as exc:
+                raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from exc
             self._client = anthropic.Anthropic(api_key=api_key, timeout=self.timeout, max_retries=0)
         return self._client
 
@@ -46,10 +46,10 @@ class AnthropicLLM(LLM):
             message = client.messages.create(**kwargs)
         except (anthropic.RateLimitError, anthropic.APITimeoutError, anthropic.APIConnectionError,
                 anthropic.InternalServerError) as exc:
-            raise TransientError(f"{exc.__class__.__name__}") from None
-        except anthropic.AuthenticationError:
-            raise BackendError("Anthropic refused the API key in ANTHROPIC_API_KEY") from None
+            raise TransientError(f"{exc.__class__.__name__}") from exc
+        except anthropic.AuthenticationError as exc:
+            raise BackendError("Anthropic refused the API key in ANTHROPIC_API_KEY") from exc
         except anthropic.APIError as exc:
-            raise BackendError(f"Anthropic API error: {exc.__class__.__name__}: {getattr(exc, 'message', '')}") from None
+            raise BackendError(f"Anthropic API error: {exc.__class__.__name__}: {getattr(exc, 'message', '')}") from exc
         text = "".join(block.text for block in message.content if getattr(block, "type", "") == "text")
         return text, {"usage": {"input_tokens": message.usage.input_tokens, "output_tokens": message.usage.output_tokens}}

@@ -28,8 +28,8 @@ def _torch():
     try:
         import torch
         import transformers  # noqa: F401
-    except ImportError:
-        raise BackendError("the hf backend needs transformers and torch: pip install 'cas[train]'") from None
+    except ImportError as exc:
+        raise BackendError("the hf backend needs transformers and torch: pip install 'cas[train]'") from exc
     torch.set_num_threads(settings.threads())
     return torch
 
@@ -71,9 +71,9 @@ def materialize_gguf(gguf_path: str | Path, label: str | None = None) -> Path:
             tokenizer = AutoTokenizer.from_pretrained(str(gguf_path.parent), **kwargs)
             lm = AutoModelForCausalLM.from_pretrained(str(gguf_path.parent), dtype=torch.float32, **kwargs)
         except Exception as exc:
-            raise BackendError(f"transformers could not read the GGUF {gguf_path}: {exc}") from None
-        # save_pretrained refuses a model that still carries the GGUF quantizer (FACTS.md).
-        lm.hf_quantizer = None
+            raise BackendError(f"transformers could not read the GGUF {gguf_path}: {exc}") from exc
+        # save_pretrained refuses a model that still carries the GGUF quantizer, so it is taken off.
+        lm.hf_quantizer = None  # type: ignore[assignment]
         if hasattr(lm.config, "quantization_config"):
             del lm.config.quantization_config
         tmp = target.with_name(target.name + ".tmp")
@@ -120,16 +120,16 @@ def load_hf_model(model: str, adapter: str | None = None, dtype=None):
             tokenizer = AutoTokenizer.from_pretrained(source)
             lm = AutoModelForCausalLM.from_pretrained(source, dtype=dtype)
         except (OSError, ValueError) as exc:
-            raise BackendError(f"transformers could not load '{model}' (nothing is downloaded at run time): {exc}") from None
+            raise BackendError(f"transformers could not load '{model}' (nothing is downloaded at run time): {exc}") from exc
         if adapter:
             adapter_dir = Path(adapter)
             if not (adapter_dir / "adapter_config.json").is_file():
                 raise BackendError(f"not a peft adapter directory (no adapter_config.json): {adapter}")
             from peft import PeftModel
 
-            lm = PeftModel.from_pretrained(lm, str(adapter_dir))
+            lm = PeftModel.from_pretrained(lm, str(adapter_dir))  # type: ignore[assignment]
         if torch.cuda.is_available():
-            lm = lm.to("cuda")
+            lm = lm.to("cuda")  # type: ignore[arg-type]
         lm.eval()
         _models[key] = (lm, tokenizer)
         return lm, tokenizer

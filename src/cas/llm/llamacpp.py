@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import threading
 from pathlib import Path
+from typing import Any
 
 from cas import settings
 from cas.errors import BackendError
@@ -83,10 +84,10 @@ class LlamaCppLLM(LLM):
         try:
             return xlc.Server(params)
         except Exception as exc:  # the engine raises plain RuntimeErrors on a bad file
-            raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from None
+            raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from exc
 
     def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
-        request = {
+        request: dict[str, Any] = {
             "max_tokens": params.max_tokens,
             "temperature": params.temperature,
             "seed": params.seed,

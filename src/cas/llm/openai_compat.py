@@ -62,11 +62,11 @@ class OpenAICompatLLM(LLM):
             raise BackendError(
                 f"cannot reach the OpenAI-compatible server at {self.base_url} ({exc.__class__.__name__}); "
                 "start it or set CAS_OPENAI_BASE_URL"
-            ) from None
+            ) from exc
         except httpx.TimeoutException as exc:
-            raise TransientError(f"timeout after {self.timeout}s: {exc}") from None
+            raise TransientError(f"timeout after {self.timeout}s: {exc}") from exc
         except httpx.TransportError as exc:
-            raise TransientError(str(exc)) from None
+            raise TransientError(str(exc)) from exc
         if response.status_code == 429 or response.status_code >= 500:
             raise TransientError(f"HTTP {response.status_code}: {response.text[:200]}")
         if response.status_code in (401, 403):
@@ -78,6 +78,6 @@ class OpenAICompatLLM(LLM):
             data = response.json()
             choice = data["choices"][0]
             text = choice["message"]["content"] if self.chat else choice["text"]
-        except (ValueError, KeyError, IndexError, TypeError):
-            raise BackendError(f"{self.base_url}: unexpected response: {response.text[:300]}") from None
+        except (ValueError, KeyError, IndexError, TypeError) as exc:
+            raise BackendError(f"{self.base_url}: unexpected response: {response.text[:300]}") from exc
         return text or "", {"usage": data.get("usage", {})}

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from typing import Literal, cast, get_args
 
 from cas.domain.grammar import entity_list_grammar
 from cas.domain.model import Domain
+from cas.errors import BadInputError
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
 from cas.pipeline.resolve import Mention, resolver_for
@@ -45,11 +47,19 @@ def split_entity_answer(text: str) -> list[str]:
     return names
 
 
-SOURCES = ("auto", "model", "command", "both")
+EntitySource = Literal["auto", "model", "command", "both"]
+SOURCES: tuple[str, ...] = get_args(EntitySource)
+
+
+def as_source(value: str) -> EntitySource:
+    """An entity source from user input, or BadInputError."""
+    if value not in SOURCES:
+        raise BadInputError(f"unknown entity source '{value}': use {', '.join(SOURCES)}")
+    return cast(EntitySource, value)
 
 
 def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: bool = True,
-                   max_entities: int = 6, source: str = "auto") -> EntityInference:
+                   max_entities: int = 6, source: EntitySource = "auto") -> EntityInference:
     """`source`: "model" (the paper's step alone), "command" (only what the command names), "both",
     or "auto": what the command names when it names anything, else ask the model (measured best with
     the embedded models, which list unrelated entities; docs/pipeline-settings.md)."""

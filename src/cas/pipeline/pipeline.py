@@ -16,30 +16,28 @@ from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM
-from cas.pipeline.entities import SOURCES, infer_entities
+from cas.pipeline.entities import EntitySource, as_source, infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
-from cas.pipeline.translate import MODES, generate
+from cas.pipeline.translate import Mode, as_mode, generate
 
 MAX_COMMAND_CHARS = 500
 
 
 @dataclass(frozen=True)
 class PipelineConfig:
-    mode: str = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
+    mode: Mode = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/pipeline-settings.md)
     shots: int = 1  # worked examples in the pretrained prompt: the nearest to the command (measured: docs/pipeline-settings.md)
     max_steps: int = 8
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
-    entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py)
+    entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py)
 
     def __post_init__(self):
-        if self.mode not in MODES:
-            raise BadInputError(f"unknown mode '{self.mode}': use {' or '.join(MODES)}")
-        if self.entities not in SOURCES:
-            raise BadInputError(f"unknown entity source '{self.entities}': use {', '.join(SOURCES)}")
+        as_mode(self.mode)  # a library caller's typo fails here, with the CLI's message
+        as_source(self.entities)
         if self.shots < 0 or self.max_steps < 1:
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
 
@@ -116,7 +114,7 @@ class Pipeline:
         parsed = parse_output(completion.text)
         actions, removed = ground(self.domain, parsed)
         t3 = time.perf_counter()
-        words = {}
+        words: dict[str, str] = {}
         for mention in inference.mentions:
             words.setdefault(mention.entity, mention.text)
         provenance = [[words[a] for a in action.args if a in words] for action in actions]

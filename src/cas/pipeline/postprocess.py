@@ -65,9 +65,10 @@ class PostProcessor:
         """The domain action a raw action means, or (None, why not)."""
         verb, args = raw.verb, raw.args
         if raw.free_form:
-            verb, args = self._split_free_form(raw.verb)
-            if verb is None:
+            head, args = self._split_free_form(raw.verb)
+            if head is None:
                 return None, f"no action of this domain matches '{raw.text}'"
+            verb = head
         schemas = self.candidates(verb)
         if not schemas:
             return None, f"no action of this domain matches '{raw.verb}'"

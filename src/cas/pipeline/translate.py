@@ -4,16 +4,27 @@ from the domain so that the raw output is admissible by construction."""
 
 from __future__ import annotations
 
+from typing import Literal, cast, get_args
+
 from cas.actions import format_sequence
 from cas.domain.grammar import command_words, sequence_grammar
 from cas.domain.model import Domain, Example
+from cas.errors import BadInputError
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
 
-MODES = ("pretrained", "finetuned")
+Mode = Literal["pretrained", "finetuned"]
+MODES: tuple[str, ...] = get_args(Mode)
 
 
-def translation_prompt(domain: Domain, command: str, entities: list[str], mode: str = "pretrained",
+def as_mode(value: str) -> Mode:
+    """A prompt mode from user input (a CLI option, a `+mode=` in a model spec), or BadInputError."""
+    if value not in MODES:
+        raise BadInputError(f"unknown mode '{value}': use {' or '.join(MODES)}")
+    return cast(Mode, value)
+
+
+def translation_prompt(domain: Domain, command: str, entities: list[str], mode: Mode = "pretrained",
                        examples: list[Example] | tuple[Example, ...] = ()) -> str:
     entity_text = ", ".join(entities) if entities else "none"
     if mode == "finetuned":
@@ -24,7 +35,7 @@ def translation_prompt(domain: Domain, command: str, entities: list[str], mode: 
                   examples=shots, entities=entity_text, command=command)
 
 
-def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: str = "pretrained",
+def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: Mode = "pretrained",
              constrained: bool = True, examples=(), max_steps: int = 8, max_tokens: int = 160,
              strict_entities: bool = True, speech_from_command: bool = True) -> tuple[str, Completion]:
     prompt = translation_prompt(domain, command, entities, mode, examples)

@@ -398,10 +398,10 @@ class GroundedProblem:
             if g > best_g.get(s, g):
                 continue
             if _holds(goal, s):
-                plan = []
+                plan: list[int] = []
                 while True:
                     prev, act = parent[s]
-                    if prev is None:
+                    if prev is None or act is None:
                         break
                     plan.append(act)
                     s = prev

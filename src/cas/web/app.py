@@ -20,16 +20,18 @@ file path from the client, and every error is JSON `{"detail": message}`, which 
 
 from __future__ import annotations
 
+import logging
 import threading
 from pathlib import Path
 from typing import Annotated, Literal
 
-from fastapi import FastAPI, Path as PathParam, Request
+from fastapi import FastAPI, Request
+from fastapi import Path as PathParam
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from starlette.middleware.trustedhost import TrustedHostMiddleware
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from cas.actions import Action
 from cas.domain.load import load_domain
@@ -38,6 +40,8 @@ from cas.errors import BackendError, CasError
 from cas.web import store
 from cas.web.checks import check_actions
 from cas.web.export import FORMATS, export_program
+
+log = logging.getLogger(__name__)
 
 MAX_BODY_BYTES = 512 * 1024
 MAX_STEPS = 64
@@ -142,7 +146,7 @@ class BodyLimit:
 
 async def _too_large(limit: int, scope, send) -> None:
     response = JSONResponse({"detail": f"request body too large (limit {limit} bytes)"}, status_code=413)
-    await response(scope, None, send)
+    await response(scope, None, send)  # type: ignore[arg-type]  # a response never reads the request
 
 
 class Editor:
@@ -229,7 +233,9 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
         return JSONResponse({"detail": f"bad request: {where}: {first['msg']}", "errors": errors}, status_code=422)
 
     @app.exception_handler(Exception)
-    async def _internal(_req: Request, exc: Exception):
+    async def _internal(req: Request, exc: Exception):
+        # A bug, not a user's mistake: the client gets the type only, the log gets the traceback.
+        log.error("internal error on %s %s", req.method, req.url.path, exc_info=exc)
         return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
 
     @app.get("/", include_in_schema=False)
