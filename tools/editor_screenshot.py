@@ -28,9 +28,8 @@ def main() -> int:
     work = Path(tempfile.mkdtemp(prefix="cas-shot-"))
     os.environ["CAS_HOME"] = str(work)  # a throwaway cache and database, not the user's
     os.environ.setdefault("CAS_THREADS", "2")
-    from tests.e2e.harness import browser_page, chromium_missing_reason, serve
-
     from cas.web.app import create_app
+    from tests.e2e.harness import browser_page, chromium_missing_reason, serve
 
     missing = chromium_missing_reason()
     if missing:

@@ -47,7 +47,11 @@ MAX_BODY_BYTES = 512 * 1024
 MAX_STEPS = 64
 MAX_EDITS = 500
 STATIC_DIR = Path(__file__).parent / "static"
-BLOCKLY_DIR = Path(__file__).parent / "node_modules" / "blockly"
+# Blockly: the copy built into the package (tools/vendor_blockly.py, run by bin/setup and when a wheel is
+# built), else, in a development checkout that has not run it, the npm package itself.
+VENDORED_BLOCKLY = STATIC_DIR / "vendor" / "blockly"
+NPM_BLOCKLY = Path(__file__).parent / "node_modules" / "blockly"
+BLOCKLY_DIR = VENDORED_BLOCKLY if (VENDORED_BLOCKLY / "blockly.min.js").is_file() else NPM_BLOCKLY
 
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")]
 Arg = Annotated[str, StringConstraints(max_length=300)]
@@ -249,7 +253,7 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
         @app.get("/vendor/blockly/{rest:path}", include_in_schema=False)
         def no_blockly(rest: str):
             return JSONResponse({"detail": "the block library is not installed: run bin/setup "
-                                 "(npm ci in src/cas/web)"}, status_code=503)
+                                 "(npm ci in src/cas/web, then python tools/vendor_blockly.py)"}, status_code=503)
 
     @app.get("/api/domain")
     def get_domain() -> dict:
