@@ -163,8 +163,8 @@ def tokenize_examples(tokenizer, examples: list[TrainingExample], chat: bool = T
 
 
 def collate(batch: list[Tokenized], pad_id: int):
-    """Tensors padded on the left to the batch's longest example (not to a fixed length: 3x faster on a
-    CPU, FACTS.md). Left padding puts every target at the end, so the loss needs logits for the last
+    """Tensors padded on the left to the batch's longest example (not to a fixed length, which measured 3x
+    slower on a CPU). Left padding puts every target at the end, so the loss needs logits for the last
     `keep` positions only (`cas.finetune.train.batch_loss`); position ids count real tokens only, as at
     inference."""
     import torch

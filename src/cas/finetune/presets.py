@@ -2,7 +2,8 @@
 
 Why presets: the paper's two runs (QLoRA on Mistral 7B for 1000 steps, on Phi-4 for 2000 steps) need a
 GPU; the embedded SmolLM2 run is sized to finish in under 30 minutes on a 2-core laptop CPU (bf16, padding
-to the batch's longest example; FACTS.md). A preset is a starting point: command-line options override it.
+to the batch's longest example rather than to a fixed length, which measured about 3x faster on a CPU).
+A preset is a starting point: command-line options override it.
 """
 
 from __future__ import annotations
