@@ -40,11 +40,12 @@ for _module in (translate, data, evaluate, finetune, serve):
 
 def main() -> None:
     """The console script: warnings from the library (e.g. a fallback model) as `cas: message` lines."""
-    handler = logging.StreamHandler()
-    handler.setFormatter(logging.Formatter("cas: %(message)s"))
-    root = logging.getLogger("cas")
-    root.addHandler(handler)
-    root.setLevel(logging.WARNING)
+    log = logging.getLogger("cas")
+    if not log.handlers:
+        handler = logging.StreamHandler()
+        handler.setFormatter(logging.Formatter("cas: %(message)s"))
+        log.addHandler(handler)
+        log.setLevel(logging.WARNING)
     app()
 
 
