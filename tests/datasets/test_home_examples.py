@@ -60,7 +60,7 @@ def test_speech_is_not_the_command_repeated(items):
 
 
 def test_no_impossible_step_in_the_pddl_model(items, home_domain):
-    from cas.evaluate.state import check_program
+    from cas.sim.state import check_program
 
     impossible = {}
     for item in items:

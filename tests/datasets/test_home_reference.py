@@ -2,13 +2,11 @@
 
 from collections import Counter
 
-from cas.datasets import eup
 import pytest
 import yaml
 
-from cas.datasets import home_reference
-from cas.datasets.home_reference import (categories, load_home_reference, prompt_hash, read_generated, read_sequences,
-                                         same_command_key, summary_prompt_for)
+from cas.datasets import eup, home_reference
+from cas.datasets.home_reference import categories, load_home_reference, prompt_hash, read_generated, read_sequences, same_command_key, summary_prompt_for
 from cas.datasets.registry import load
 from cas.errors import DatasetError
 

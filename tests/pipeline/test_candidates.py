@@ -3,7 +3,6 @@ and the pipeline choosing among candidates (scripted model for control flow)."""
 
 import pytest
 
-from cas.actions import Action
 from cas.domain.model import Example
 from cas.errors import BadInputError
 from cas.llm.scripted import ScriptedLLM

@@ -10,8 +10,7 @@ from cas.errors import DomainError
 from cas.web import app as web_app
 from cas.web import checks
 from cas.web.app import MAX_BODY_BYTES, create_app
-
-from conftest import scripted_llm
+from tests.web.conftest import scripted_llm
 
 SODA = [{"name": "move_to", "args": ["kitchen"]}, {"name": "grab", "args": ["soda"]},
         {"name": "deliver", "args": ["soda", "user"]}]
@@ -248,7 +247,7 @@ def test_check_falls_back_when_the_pddl_checker_cannot_handle_the_domain(client,
 
 
 def test_check_with_the_real_checker_when_installed(client, home_domain):
-    pytest.importorskip("cas.evaluate.state", reason="the evaluation layer's check_program is not in this tree yet")
+    pytest.importorskip("cas.sim.state", reason="the evaluation layer's check_program is not in this tree yet")
     data = client.post("/api/check", json={"actions": [{"name": "deliver", "args": ["soda", "user"]}]}).json()
     assert data["engine"] == "pddl"
     assert data["steps"][0]["status"] in ("needs_steps", "impossible")  # nothing held yet
@@ -421,3 +420,16 @@ def test_unexpected_failures_are_json_without_internals(client, monkeypatch):
     monkeypatch.setattr(store, "list_programs", boom)
     r = client.get("/api/programs")
     assert r.status_code == 500 and _detail(r) == "internal error: RuntimeError"
+
+
+def test_unexpected_failures_are_logged_with_their_traceback(client, monkeypatch, caplog):
+    from cas.web import store
+
+    def boom(*a, **k):
+        raise RuntimeError("secret /home/user/path")
+
+    monkeypatch.setattr(store, "list_programs", boom)
+    with caplog.at_level("ERROR", logger="cas.web.app"):
+        assert client.get("/api/programs").status_code == 500
+    [record] = [r for r in caplog.records if r.name == "cas.web.app"]
+    assert "GET /api/programs" in record.getMessage() and record.exc_info[0] is RuntimeError

@@ -16,7 +16,7 @@ critical actions with a documented rule set derived from domain data:
 The rules look at the whole rest of the sequence (implied by *a* future action, as in the paper), not
 only at the next step.
 
-`method="planner"` bases "implied" on the domain's PDDL semantics instead (`cas.evaluate.state
+`method="planner"` bases "implied" on the domain's PDDL semantics instead (`cas.sim.state
 .check_program`): action i is not critical when, with i removed, a later step that was applicable becomes
 one the planner must fill in (`needs_steps`) and none becomes impossible; i.e. a planner would restore
 what i did because a later action needs it. `method="both"` drops an action either way. The rules stay
@@ -27,9 +27,12 @@ much the PDDL models (an action whose effect no later precondition mentions stay
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.errors import CasError, DatasetError
+from cas.sim.state import check_program
 
 NAVIGATION = "navigation"
 
@@ -63,13 +66,12 @@ def locations(initial_state) -> dict[str, set[str]]:
     return places
 
 
-METHODS = ("rules", "planner", "both")
+Method = Literal["rules", "planner", "both"]
+METHODS: tuple[str, ...] = get_args(Method)
 
 
-def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Judgement]:
+def judge(actions, domain: Domain, initial_state=(), method: Method = "rules") -> list[Judgement]:
     """One judgement per action, in order (see the module docstring for the rules and methods)."""
-    from cas.errors import DatasetError
-
     if method not in METHODS:
         raise DatasetError(f"unknown reduction method '{method}': use {', '.join(METHODS)}")
     actions = list(actions)
@@ -82,12 +84,6 @@ def judge(actions, domain: Domain, initial_state=(), method: str = "rules") -> l
 
 
 def _judge_planner(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
-    from cas.errors import CasError, DatasetError
-
-    try:
-        from cas.evaluate.state import check_program
-    except ImportError:
-        raise DatasetError("the planner-based reduction needs cas.evaluate.state") from None
     try:
         base = check_program(domain, actions, initial_state)
         out = []
@@ -103,7 +99,7 @@ def _judge_planner(actions: list[Action], domain: Domain, initial_state) -> list
             out.append(verdict)
         return out
     except CasError as exc:
-        raise DatasetError(f"planner-based reduction in domain '{domain.name}': {exc}") from None
+        raise DatasetError(f"planner-based reduction in domain '{domain.name}': {exc}") from exc
 
 
 def _judge_rules(actions: list[Action], domain: Domain, initial_state) -> list[Judgement]:
@@ -127,12 +123,12 @@ def _judge_rules(actions: list[Action], domain: Domain, initial_state) -> list[J
     return out
 
 
-def critical_actions(actions, domain: Domain, initial_state=(), method: str = "rules") -> list[Action]:
+def critical_actions(actions, domain: Domain, initial_state=(), method: Method = "rules") -> list[Action]:
     """The critical actions of a sequence, in order."""
     return [j.action for j in judge(actions, domain, initial_state, method) if j.critical]
 
 
-def reduce_item(item, domain: Domain, method: str = "rules"):
+def reduce_item(item, domain: Domain, method: Method = "rules"):
     """A dataset item with its reference reduced to critical actions (meta records what was dropped)."""
     from dataclasses import replace
 

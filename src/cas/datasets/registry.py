@@ -96,6 +96,7 @@ def load(name: str) -> Loaded:
                                                   "use": "retrieval and fine-tuning pool (not evaluation)"})
     from cas.datasets.task_traces import load_task_traces_dataset
 
+    assert arg is not None  # parse_name gives tasktraces its file or refuses the name
     items, notes = load_task_traces_dataset(arg)
     return Loaded(name, items, notes)
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 import subprocess
 import threading
 import time
@@ -27,9 +28,13 @@ from typing import Callable
 from cas.actions import format_sequence
 from cas.errors import BackendError, BadInputError, CasError, DatasetError
 from cas.evaluate.anchors import is_anchor, make_anchor
-from cas.evaluate.store import MEASURE_COLUMNS, RunStore
+from cas.evaluate.measures import NAMES
+from cas.evaluate.store import RunStore
+from cas.pipeline.translate import Mode, as_mode
+from cas.version import __version__
 
 HTTP_BACKENDS = ("openai", "anthropic")
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -40,7 +45,7 @@ class EvalConfig:
     limit: int | None = None
     run: str | None = None
     concurrency: int = 1
-    mode: str = "pretrained"
+    mode: Mode = "pretrained"
     shots: int | None = None  # worked examples in the pretrained prompt; None: the pipeline's default
     db_path: str | None = None
     command_line: str | None = None
@@ -62,8 +67,6 @@ class RunSummary:
 
 def code_version() -> str:
     """`git describe` of the source tree, else the package version."""
-    import cas
-
     here = Path(__file__).resolve().parent
     try:
         out = subprocess.run(["git", "describe", "--always", "--dirty", "--tags"], cwd=here, capture_output=True,
@@ -72,24 +75,18 @@ def code_version() -> str:
             return out.stdout.strip()
     except (OSError, subprocess.SubprocessError):
         pass
-    return f"cas {getattr(cas, '__version__', 'unknown')}"
+    return f"cas {__version__}"
 
 
 def load_items(dataset: str, split: str | None = None, limit: int | None = None) -> list:
     """Items of a registered dataset, or of a JSONL file of `DatasetItem.to_dict` records."""
-    from cas.datasets.base import DatasetItem
+    from cas.datasets.export import read_jsonl
 
     path = Path(dataset)
     if dataset.endswith(".jsonl") and path.exists():
         if split:
             raise DatasetError("a JSONL dataset file has no splits")
-        items = []
-        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            if line.strip():
-                try:
-                    items.append(DatasetItem.from_dict(json.loads(line)))
-                except json.JSONDecodeError as exc:
-                    raise DatasetError(f"{path}:{n}: not JSON: {exc}") from None
+        items = read_jsonl(path)
         return items[:limit] if limit is not None else items
     from cas.datasets.registry import load_dataset
 
@@ -105,12 +102,10 @@ def default_run_name(cfg: EvalConfig) -> str:
 def pipeline_config(cfg: EvalConfig, spec: str | None = None):
     """The pipeline settings a run uses (recorded in the run's info); a model spec's `+mode=` wins."""
     from cas.llm.registry import spec_options
-    from cas.pipeline.pipeline import PipelineConfig
-
-    from cas.pipeline.pipeline import config_from_options
+    from cas.pipeline.pipeline import PipelineConfig, config_from_options
 
     extra = {"shots": cfg.shots} if cfg.shots is not None else {}
-    base = PipelineConfig(mode=cfg.mode, **extra)
+    base = PipelineConfig(mode=as_mode(cfg.mode), **extra)
     return config_from_options(spec_options(spec)[1], base) if spec else base
 
 
@@ -134,6 +129,7 @@ class _Model:
     def describe(self) -> dict:
         if self.anchor is not None:
             return {"spec": self.spec, "backend": "anchor"}
+        assert self.llm is not None
         try:
             out = self.llm.describe()
         except CasError as exc:
@@ -141,7 +137,7 @@ class _Model:
         return {**out, "spec": self.spec, "resolved": out.get("spec")} if out.get("spec") != self.spec else out
 
     def pipeline(self, domain):
-        from cas.pipeline.pipeline import Pipeline, PipelineConfig
+        from cas.pipeline.pipeline import Pipeline
 
         p = self._pipelines.get(domain.name)
         if p is None:
@@ -194,7 +190,7 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
         if not item.reference:
             raise _ItemError("empty reference: no measure is defined", "data")
         scores = score_pair(domain, item.reference, actions, item.initial_state)
-        row.update({m: scores[m] for m in MEASURE_COLUMNS})
+        row.update({m: scores[m] for m in NAMES})
         details.update({k: scores[k] for k in ("filled_in", "skipped", "reference_changes", "candidate_changes",
                                                "final_state_error") if k in scores})
     except _ItemError as exc:
@@ -204,6 +200,7 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
     except CasError as exc:
         row.update(error=str(exc), error_kind="input")
     except Exception as exc:  # noqa: BLE001 - one bad item must be a recorded row, never a crashed run
+        log.debug("internal error on item %s, model %s", item.id, model.spec, exc_info=True)
         row.update(error=f"{type(exc).__name__}: {exc}", error_kind="internal")
     row["seconds"] = time.perf_counter() - start
     return row
@@ -289,10 +286,8 @@ class _progress:
         self.p = None
         if not enabled:
             return
-        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
-                                   TimeRemainingColumn)
-
         from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
         self.p = Progress(TextColumn("evaluate"), BarColumn(), MofNCompleteColumn(),
                           TextColumn("{task.fields[rate]}"), TimeElapsedColumn(), TextColumn("ETA"),

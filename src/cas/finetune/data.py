@@ -15,12 +15,13 @@ optional `split`), which is what the tests use.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from cas.actions import Action, format_sequence, parse_sequence
+from cas.domain.model import Domain
 from cas.errors import BadInputError, CasError, DatasetError
+from cas.files import iter_jsonl
 
 
 @dataclass(frozen=True)
@@ -58,21 +59,19 @@ def _from_item(item) -> ProgramPair:
 
 def _read_jsonl(path: Path, split: str | None) -> list[ProgramPair]:
     pairs = []
-    with path.open(encoding="utf-8") as fh:
-        for n, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            try:
-                row = json.loads(line)
-                if split is not None and row.get("split", split) != split:
-                    continue
-                program = row["program"]
-                text = program if isinstance(program, str) else "\n".join(program)
-                actions = tuple(parse_sequence(text))
-                pairs.append(ProgramPair(str(row.get("id", n)), str(row["command"]), actions,
-                                         str(row.get("domain", "virtualhome"))))
-            except (ValueError, KeyError, TypeError, BadInputError) as exc:
-                raise DatasetError(f"{path}:{n}: not a training pair ({exc})") from None
+    for n, row in iter_jsonl(path):
+        if not isinstance(row, dict):
+            raise DatasetError(f"{path}:{n}: not a training pair (not a JSON object)")
+        if split is not None and row.get("split", split) != split:
+            continue
+        try:
+            program = row["program"]
+            text = program if isinstance(program, str) else "\n".join(program)
+            actions = tuple(parse_sequence(text))
+            pairs.append(ProgramPair(str(row.get("id", n)), str(row["command"]), actions,
+                                     str(row.get("domain", "virtualhome"))))
+        except (ValueError, KeyError, TypeError, BadInputError) as exc:
+            raise DatasetError(f"{path}:{n}: not a training pair ({exc})") from exc
     return pairs
 
 
@@ -84,17 +83,14 @@ def load_pairs(dataset: str, split: str) -> list[ProgramPair]:
             raise DatasetError(f"dataset file not found: {path}")
         pairs = _read_jsonl(path, split)
     else:
-        try:
-            from cas.datasets.registry import load_dataset
-        except ImportError:
-            raise DatasetError(f"dataset '{dataset}' needs the dataset registry (cas.datasets), which is not installed; "
-                               "pass a .jsonl file instead") from None
+        from cas.datasets.registry import load_dataset
+
         try:
             items = load_dataset(dataset, split=split)
         except CasError:
             raise
         except Exception as exc:
-            raise DatasetError(f"could not load dataset '{dataset}' split '{split}': {exc}") from None
+            raise DatasetError(f"could not load dataset '{dataset}' split '{split}': {exc}") from exc
         pairs = [_from_item(item) for item in items]
     pairs = [p for p in pairs if p.command and p.actions]
     if not pairs:
@@ -122,7 +118,7 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
 
     if prompt not in PROMPTS:
         raise BadInputError(f"unknown training prompt '{prompt}': use {' or '.join(PROMPTS)}")
-    domains: dict[str, object] = {}
+    domains: dict[str, Domain] = {}
     indexes: dict[str, tuple[ExampleIndex, dict[int, Example]]] = {}
     source = pairs if pool is None else pool
     out = []
@@ -205,8 +201,8 @@ def tokenize_examples(tokenizer, examples: list[TrainingExample], chat: bool = T
 
 
 def collate(batch: list[Tokenized], pad_id: int):
-    """Tensors padded on the left to the batch's longest example (not to a fixed length: 3x faster on a
-    CPU, FACTS.md). Left padding puts every target at the end, so the loss needs logits for the last
+    """Tensors padded on the left to the batch's longest example (not to a fixed length, which measured 3x
+    slower on a CPU). Left padding puts every target at the end, so the loss needs logits for the last
     `keep` positions only (`cas.finetune.train.batch_loss`); position ids count real tokens only, as at
     inference."""
     import torch

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import random
 import shutil
 import time
@@ -24,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from cas import settings
 from cas.errors import BadInputError, CasError
 from cas.finetune.data import Tokenized, build_examples, collate, load_pairs, tokenize_examples
 from cas.finetune.presets import TrainConfig
@@ -120,7 +120,6 @@ def plan(config: TrainConfig) -> dict:
 
 # --- model -------------------------------------------------------------------------------------------
 def _load_model(config: TrainConfig, device: str):
-    import torch
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     from cas.llm.hf import _quiet_transformers, resolve_model_source
@@ -133,17 +132,17 @@ def _load_model(config: TrainConfig, device: str):
         if config.qlora:
             try:
                 import bitsandbytes  # noqa: F401  (only --qlora needs it)
-            except ImportError:
-                raise BadInputError("--qlora needs bitsandbytes: pip install 'cas[train]'") from None
+            except ImportError as exc:
+                raise BadInputError("--qlora needs bitsandbytes: pip install 'cas[train]'") from exc
             model = AutoModelForCausalLM.from_pretrained(source, quantization_config=quantization_config(config),
                                                          dtype=dtype, device_map={"": 0} if device == "cuda" else {"": "cpu"})
             from peft import prepare_model_for_kbit_training
 
             model = prepare_model_for_kbit_training(model, use_gradient_checkpointing=device == "cuda")
         else:
-            model = AutoModelForCausalLM.from_pretrained(source, dtype=dtype).to(device)
+            model = AutoModelForCausalLM.from_pretrained(source, dtype=dtype).to(device)  # type: ignore[arg-type]
     except (OSError, ValueError) as exc:
-        raise BadInputError(f"cannot load the base model '{config.base}' (nothing is downloaded at run time): {exc}") from None
+        raise BadInputError(f"cannot load the base model '{config.base}' (nothing is downloaded at run time): {exc}") from exc
     if tokenizer.pad_token_id is None:
         tokenizer.pad_token = tokenizer.eos_token
     from peft import get_peft_model
@@ -158,7 +157,8 @@ def _load_model(config: TrainConfig, device: str):
 class BatchOrder:
     def __init__(self, n: int, batch_size: int, seed: int):
         self.n, self.batch_size, self.seed = n, batch_size, seed
-        self._epoch, self._perm = -1, []
+        self._epoch: int = -1
+        self._perm: list[int] = []
 
     def indices(self, micro_batch: int) -> list[int]:
         out = []
@@ -293,7 +293,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     if resume and checkpoint is None and (out_dir / "manifest.json").is_file():
         raise BadInputError(f"{out_dir} holds a finished run with no checkpoint to resume")
     out_dir.mkdir(parents=True, exist_ok=True)
-    threads = int(os.environ.get("CAS_THREADS") or min(os.cpu_count() or 2, 8))
+    threads = settings.threads()
     torch.set_num_threads(threads)
     random.seed(config.seed)
     torch.manual_seed(config.seed)
@@ -399,10 +399,10 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
                         bar.console.print(f"step {step}: validation loss {curve[-1][1]:.4f}", highlight=False)
                 if config.checkpoint_every and step % config.checkpoint_every == 0 and step < config.steps:
                     checkpoint_now()
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         checkpoint_now()
         raise TrainingInterrupted(f"interrupted at step {step}/{config.steps}; checkpoint saved in {out_dir}; "
-                                  "run the same command with --resume to continue") from None
+                                  "run the same command with --resume to continue") from exc
     finally:
         _restore_sigterm(previous_term)
     seconds = elapsed_before + time.perf_counter() - t0

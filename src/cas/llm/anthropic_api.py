@@ -3,8 +3,7 @@ never logged or stored; the optional extra `cas[anthropic]` installs the client.
 
 from __future__ import annotations
 
-import os
-
+from cas import settings
 from cas.errors import BackendError
 from cas.llm.base import LLM, GenerationParams, TransientError
 
@@ -13,8 +12,8 @@ class AnthropicLLM(LLM):
     backend = "anthropic"
     supports_grammar = False
 
-    def __init__(self, spec: str, model: str, timeout: float = 120.0, **kw):
-        super().__init__(spec, **kw)
+    def __init__(self, spec: str, model: str, timeout: float = 120.0):
+        super().__init__(spec)
         self.model = model
         self.timeout = timeout
         self._client = None
@@ -25,13 +24,14 @@ class AnthropicLLM(LLM):
 
     def _client_or_raise(self):
         if self._client is None:
-            if not os.environ.get("ANTHROPIC_API_KEY"):
+            api_key = settings.anthropic_api_key()
+            if not api_key:
                 raise BackendError("the anthropic backend needs an API key: set ANTHROPIC_API_KEY")
             try:
                 import anthropic
-            except ImportError:
-                raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from None
-            self._client = anthropic.Anthropic(timeout=self.timeout, max_retries=0)
+            except ImportError as exc:
+                raise BackendError("the anthropic backend needs its client: pip install 'cas[anthropic]'") from exc
+            self._client = anthropic.Anthropic(api_key=api_key, timeout=self.timeout, max_retries=0)
         return self._client
 
     def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
@@ -46,10 +46,10 @@ class AnthropicLLM(LLM):
             message = client.messages.create(**kwargs)
         except (anthropic.RateLimitError, anthropic.APITimeoutError, anthropic.APIConnectionError,
                 anthropic.InternalServerError) as exc:
-            raise TransientError(f"{exc.__class__.__name__}") from None
-        except anthropic.AuthenticationError:
-            raise BackendError("Anthropic refused the API key in ANTHROPIC_API_KEY") from None
+            raise TransientError(f"{exc.__class__.__name__}") from exc
+        except anthropic.AuthenticationError as exc:
+            raise BackendError("Anthropic refused the API key in ANTHROPIC_API_KEY") from exc
         except anthropic.APIError as exc:
-            raise BackendError(f"Anthropic API error: {exc.__class__.__name__}: {getattr(exc, 'message', '')}") from None
+            raise BackendError(f"Anthropic API error: {exc.__class__.__name__}: {getattr(exc, 'message', '')}") from exc
         text = "".join(block.text for block in message.content if getattr(block, "type", "") == "text")
         return text, {"usage": {"input_tokens": message.usage.input_tokens, "output_tokens": message.usage.output_tokens}}

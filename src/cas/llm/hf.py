@@ -14,7 +14,9 @@ import os
 import threading
 from pathlib import Path
 
+from cas import settings
 from cas.errors import BackendError
+from cas.files import hash_file
 from cas.llm.base import LLM, GenerationParams
 
 _models: dict[tuple, tuple] = {}
@@ -26,9 +28,9 @@ def _torch():
     try:
         import torch
         import transformers  # noqa: F401
-    except ImportError:
-        raise BackendError("the hf backend needs transformers and torch: pip install 'cas[train]'") from None
-    torch.set_num_threads(int(os.environ.get("CAS_THREADS") or min(os.cpu_count() or 2, 8)))
+    except ImportError as exc:
+        raise BackendError("the hf backend needs transformers and torch: pip install 'cas[train]'") from exc
+    torch.set_num_threads(settings.threads())
     return torch
 
 
@@ -49,14 +51,11 @@ def materialize_gguf(gguf_path: str | Path, label: str | None = None) -> Path:
     """A transformers directory with the GGUF's weights dequantized (float32) and its tokenizer, made
     once and cached under `$CAS_HOME/models/<label>-<sha16>/`. Why: dequantizing takes 15-40 s on every
     load, and peft needs a plain (non-quantized) model to attach LoRA layers to and to save adapters."""
-    from cas.llm.llamacpp import hash_file
-    from cas.paths import cas_home
-
     gguf_path = Path(gguf_path)
     if not gguf_path.is_file():
         raise BackendError(f"GGUF model file not found: {gguf_path}")
     digest = hash_file(gguf_path)
-    cache = Path(os.environ.get("CAS_MODEL_CACHE") or cas_home() / "models")
+    cache = settings.model_cache()
     target = cache / f"{label or gguf_path.stem}-{digest[:16]}"
     if (target / "config.json").exists() and (target / "cas-source.json").exists():
         return target
@@ -72,9 +71,9 @@ def materialize_gguf(gguf_path: str | Path, label: str | None = None) -> Path:
             tokenizer = AutoTokenizer.from_pretrained(str(gguf_path.parent), **kwargs)
             lm = AutoModelForCausalLM.from_pretrained(str(gguf_path.parent), dtype=torch.float32, **kwargs)
         except Exception as exc:
-            raise BackendError(f"transformers could not read the GGUF {gguf_path}: {exc}") from None
-        # save_pretrained refuses a model that still carries the GGUF quantizer (FACTS.md).
-        lm.hf_quantizer = None
+            raise BackendError(f"transformers could not read the GGUF {gguf_path}: {exc}") from exc
+        # save_pretrained refuses a model that still carries the GGUF quantizer, so it is taken off.
+        lm.hf_quantizer = None  # type: ignore[assignment]
         if hasattr(lm.config, "quantization_config"):
             del lm.config.quantization_config
         tmp = target.with_name(target.name + ".tmp")
@@ -121,16 +120,16 @@ def load_hf_model(model: str, adapter: str | None = None, dtype=None):
             tokenizer = AutoTokenizer.from_pretrained(source)
             lm = AutoModelForCausalLM.from_pretrained(source, dtype=dtype)
         except (OSError, ValueError) as exc:
-            raise BackendError(f"transformers could not load '{model}' (nothing is downloaded at run time): {exc}") from None
+            raise BackendError(f"transformers could not load '{model}' (nothing is downloaded at run time): {exc}") from exc
         if adapter:
             adapter_dir = Path(adapter)
             if not (adapter_dir / "adapter_config.json").is_file():
                 raise BackendError(f"not a peft adapter directory (no adapter_config.json): {adapter}")
             from peft import PeftModel
 
-            lm = PeftModel.from_pretrained(lm, str(adapter_dir))
+            lm = PeftModel.from_pretrained(lm, str(adapter_dir))  # type: ignore[assignment]
         if torch.cuda.is_available():
-            lm = lm.to("cuda")
+            lm = lm.to("cuda")  # type: ignore[arg-type]
         lm.eval()
         _models[key] = (lm, tokenizer)
         return lm, tokenizer
@@ -149,8 +148,8 @@ class HFLLM(LLM):
     backend = "hf"
     supports_grammar = False
 
-    def __init__(self, spec: str, model: str, adapter: str | None = None, chat: bool = True, **kw):
-        super().__init__(spec, **kw)
+    def __init__(self, spec: str, model: str, adapter: str | None = None, chat: bool = True):
+        super().__init__(spec)
         self.model = model
         self.adapter = str(adapter) if adapter else None
         if self.adapter and not (Path(self.adapter) / "adapter_config.json").is_file():
@@ -161,8 +160,6 @@ class HFLLM(LLM):
     def model_id(self) -> str:
         ident = self.model
         if self.adapter:
-            from cas.llm.llamacpp import hash_file
-
             weights = Path(self.adapter) / "adapter_model.safetensors"
             ident += f"+adapter@sha256:{hash_file(weights)[:16]}" if weights.exists() else f"+{self.adapter}"
         return ident + ("" if self.chat else "#completion")

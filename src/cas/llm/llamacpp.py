@@ -6,36 +6,17 @@ context size) and reused by every command, pipeline and evaluation in that proce
 
 from __future__ import annotations
 
-import hashlib
-import os
 import threading
-from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
+from cas import settings
 from cas.errors import BackendError
+from cas.files import hash_file
 from cas.llm.base import LLM, GenerationParams
 
 _servers: dict[tuple, object] = {}
 _servers_lock = threading.Lock()
-
-
-@lru_cache(maxsize=32)
-def file_sha256(path: str, size: int, mtime: float) -> str:
-    """Content hash of a model or adapter file (memoised per file version)."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(chunk)
-    return digest.hexdigest()
-
-
-def hash_file(path: str | Path) -> str:
-    st = os.stat(path)
-    return file_sha256(str(path), st.st_size, st.st_mtime)
-
-
-def default_threads() -> int:
-    return int(os.environ.get("CAS_THREADS") or max(1, min(os.cpu_count() or 2, 8)))
 
 
 class LlamaCppLLM(LLM):
@@ -47,8 +28,8 @@ class LlamaCppLLM(LLM):
     max_retries = 0  # in-process: nothing transient to retry
 
     def __init__(self, spec: str, model_path: str | Path, chat: bool = True, lora: str | Path | None = None,
-                 n_ctx: int = 2048, label: str | None = None, **kw):
-        super().__init__(spec, **kw)
+                 n_ctx: int = 2048, label: str | None = None):
+        super().__init__(spec)
         self.model_path = Path(model_path)
         if not self.model_path.is_file():
             raise BackendError(f"GGUF model file not found: {self.model_path}")
@@ -90,7 +71,7 @@ class LlamaCppLLM(LLM):
         params.n_ctx = self.n_ctx
         params.n_parallel = 1
         params.verbosity = -1
-        threads = default_threads()
+        threads = settings.threads()
         params.cpuparams.n_threads = threads
         params.cpuparams_batch.n_threads = threads
         params.sampling.temp = 0.0
@@ -103,10 +84,10 @@ class LlamaCppLLM(LLM):
         try:
             return xlc.Server(params)
         except Exception as exc:  # the engine raises plain RuntimeErrors on a bad file
-            raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from None
+            raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from exc
 
     def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
-        request = {
+        request: dict[str, Any] = {
             "max_tokens": params.max_tokens,
             "temperature": params.temperature,
             "seed": params.seed,

@@ -7,14 +7,13 @@ server accept them (`guided_grammar` / `grammar`); servers that ignore them stil
 
 from __future__ import annotations
 
-import os
-
 import httpx
 
+from cas import settings
 from cas.errors import BackendError
 from cas.llm.base import LLM, GenerationParams, TransientError
 
-DEFAULT_BASE_URL = "http://127.0.0.1:8000/v1"
+DEFAULT_BASE_URL = settings.DEFAULT_OPENAI_BASE_URL
 
 
 class OpenAICompatLLM(LLM):
@@ -22,12 +21,11 @@ class OpenAICompatLLM(LLM):
     supports_grammar = True
 
     def __init__(self, spec: str, model: str, base_url: str | None = None, api_key: str | None = None,
-                 timeout: float = 120.0, chat: bool = True, **kw):
-        super().__init__(spec, **kw)
+                 timeout: float = 120.0, chat: bool = True):
+        super().__init__(spec)
         self.model = model
-        self.base_url = (base_url or os.environ.get("CAS_OPENAI_BASE_URL") or os.environ.get("OPENAI_BASE_URL")
-                         or DEFAULT_BASE_URL).rstrip("/")
-        self._api_key = api_key or os.environ.get("CAS_OPENAI_API_KEY") or os.environ.get("OPENAI_API_KEY") or ""
+        self.base_url = base_url.rstrip("/") if base_url else settings.openai_base_url()
+        self._api_key = api_key or settings.openai_api_key()
         self.timeout = timeout
         self.chat = chat
         self._client = httpx.Client(timeout=timeout)
@@ -64,11 +62,11 @@ class OpenAICompatLLM(LLM):
             raise BackendError(
                 f"cannot reach the OpenAI-compatible server at {self.base_url} ({exc.__class__.__name__}); "
                 "start it or set CAS_OPENAI_BASE_URL"
-            ) from None
+            ) from exc
         except httpx.TimeoutException as exc:
-            raise TransientError(f"timeout after {self.timeout}s: {exc}") from None
+            raise TransientError(f"timeout after {self.timeout}s: {exc}") from exc
         except httpx.TransportError as exc:
-            raise TransientError(str(exc)) from None
+            raise TransientError(str(exc)) from exc
         if response.status_code == 429 or response.status_code >= 500:
             raise TransientError(f"HTTP {response.status_code}: {response.text[:200]}")
         if response.status_code in (401, 403):
@@ -80,6 +78,6 @@ class OpenAICompatLLM(LLM):
             data = response.json()
             choice = data["choices"][0]
             text = choice["message"]["content"] if self.chat else choice["text"]
-        except (ValueError, KeyError, IndexError, TypeError):
-            raise BackendError(f"{self.base_url}: unexpected response: {response.text[:300]}") from None
+        except (ValueError, KeyError, IndexError, TypeError) as exc:
+            raise BackendError(f"{self.base_url}: unexpected response: {response.text[:300]}") from exc
         return text or "", {"usage": data.get("usage", {})}

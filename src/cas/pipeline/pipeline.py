@@ -17,11 +17,11 @@ from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM
 from cas.pipeline.candidates import GENERATORS, Candidate, keyword_candidate, retrieval_candidates
-from cas.pipeline.entities import SOURCES, infer_entities
+from cas.pipeline.entities import EntitySource, as_source, infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
-from cas.pipeline.translate import MODES, generate
+from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence
 
 MAX_COMMAND_CHARS = 500
@@ -29,13 +29,13 @@ MAX_COMMAND_CHARS = 500
 
 @dataclass(frozen=True)
 class PipelineConfig:
-    mode: str = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
+    mode: Mode = "pretrained"  # "finetuned": no action list in the prompt (a model trained on programs)
     constrained: bool = True  # grammar-constrained decoding from the domain (measured better: docs/pipeline-settings.md)
     shots: int = 1  # worked examples in the pretrained prompt: the nearest to the command (measured: docs/pipeline-settings.md)
     max_steps: int = 8
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
-    entities: str = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
+    entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
     # and one model candidate the model's answer is taken as it is, as in the paper.
     generators: tuple[str, ...] = ("model",)
@@ -45,10 +45,8 @@ class PipelineConfig:
     verifier_weights: tuple[tuple[str, float], ...] = tuple(DEFAULT_WEIGHTS.items())
 
     def __post_init__(self):
-        if self.mode not in MODES:
-            raise BadInputError(f"unknown mode '{self.mode}': use {' or '.join(MODES)}")
-        if self.entities not in SOURCES:
-            raise BadInputError(f"unknown entity source '{self.entities}': use {', '.join(SOURCES)}")
+        as_mode(self.mode)  # a library caller's typo fails here, with the CLI's message
+        as_source(self.entities)
         if self.shots < 0 or self.max_steps < 1:
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
         unknown = [g for g in self.generators if g not in GENERATORS]
@@ -77,7 +75,7 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
     changes: dict = {}
     try:
         if "mode" in options:
-            changes["mode"] = options["mode"]
+            changes["mode"] = as_mode(options["mode"])
         if "shots" in options:
             changes["shots"] = int(options["shots"])
         if "generators" in options:
@@ -87,7 +85,7 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
         if "retrieved" in options:
             changes["retrieval_candidates"] = int(options["retrieved"])
         if "entities" in options:
-            changes["entities"] = options["entities"]
+            changes["entities"] = as_source(options["entities"])
         if "grammar" in options:
             changes["constrained"] = options["grammar"] not in ("off", "no", "false", "0")
         if "verifiers" in options:
@@ -162,7 +160,7 @@ class Pipeline:
         command = clean_command(command)
         cfg = self.config
         t0 = time.perf_counter()
-        source = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
+        source: EntitySource = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
         inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained, source=source)
         t1 = time.perf_counter()
         wanted = max(cfg.shots + (cfg.model_candidates - 1 if cfg.mode == "edit" else 0),
@@ -183,7 +181,7 @@ class Pipeline:
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         t3 = time.perf_counter()
-        words = {}
+        words: dict[str, str] = {}
         for mention in inference.mentions:
             words.setdefault(mention.entity, mention.text)
         actions = list(best.actions)

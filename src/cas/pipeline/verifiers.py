@@ -109,7 +109,7 @@ def score_verbs(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 def score_executable(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not cand.actions:
         return 1.0
-    from cas.evaluate.state import check_program
+    from cas.sim.state import check_program
 
     try:
         steps = check_program(domain, list(cand.actions))

@@ -20,16 +20,18 @@ file path from the client, and every error is JSON `{"detail": message}`, which 
 
 from __future__ import annotations
 
+import logging
 import threading
 from pathlib import Path
 from typing import Annotated, Literal
 
-from fastapi import FastAPI, Path as PathParam, Request
+from fastapi import FastAPI, Request
+from fastapi import Path as PathParam
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
-from starlette.middleware.trustedhost import TrustedHostMiddleware
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+from starlette.middleware.trustedhost import TrustedHostMiddleware
 
 from cas.actions import Action
 from cas.domain.load import load_domain
@@ -39,11 +41,17 @@ from cas.web import store
 from cas.web.checks import check_actions
 from cas.web.export import FORMATS, export_program
 
+log = logging.getLogger(__name__)
+
 MAX_BODY_BYTES = 512 * 1024
 MAX_STEPS = 64
 MAX_EDITS = 500
 STATIC_DIR = Path(__file__).parent / "static"
-BLOCKLY_DIR = Path(__file__).parent / "node_modules" / "blockly"
+# Blockly: the copy built into the package (tools/vendor_blockly.py, run by bin/setup and when a wheel is
+# built), else, in a development checkout that has not run it, the npm package itself.
+VENDORED_BLOCKLY = STATIC_DIR / "vendor" / "blockly"
+NPM_BLOCKLY = Path(__file__).parent / "node_modules" / "blockly"
+BLOCKLY_DIR = VENDORED_BLOCKLY if (VENDORED_BLOCKLY / "blockly.min.js").is_file() else NPM_BLOCKLY
 
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")]
 Arg = Annotated[str, StringConstraints(max_length=300)]
@@ -142,7 +150,7 @@ class BodyLimit:
 
 async def _too_large(limit: int, scope, send) -> None:
     response = JSONResponse({"detail": f"request body too large (limit {limit} bytes)"}, status_code=413)
-    await response(scope, None, send)
+    await response(scope, None, send)  # type: ignore[arg-type]  # a response never reads the request
 
 
 class Editor:
@@ -229,7 +237,9 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
         return JSONResponse({"detail": f"bad request: {where}: {first['msg']}", "errors": errors}, status_code=422)
 
     @app.exception_handler(Exception)
-    async def _internal(_req: Request, exc: Exception):
+    async def _internal(req: Request, exc: Exception):
+        # A bug, not a user's mistake: the client gets the type only, the log gets the traceback.
+        log.error("internal error on %s %s", req.method, req.url.path, exc_info=exc)
         return JSONResponse({"detail": f"internal error: {type(exc).__name__}"}, status_code=500)
 
     @app.get("/", include_in_schema=False)
@@ -243,7 +253,7 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
         @app.get("/vendor/blockly/{rest:path}", include_in_schema=False)
         def no_blockly(rest: str):
             return JSONResponse({"detail": "the block library is not installed: run bin/setup "
-                                 "(npm ci in src/cas/web)"}, status_code=503)
+                                 "(npm ci in src/cas/web, then python tools/vendor_blockly.py)"}, status_code=503)
 
     @app.get("/api/domain")
     def get_domain() -> dict:
