@@ -78,6 +78,7 @@ def parse_domain(text: str, source: Path | None = None) -> Domain:
         actions=actions,
         source=source,
     )
+    domain.instances = _parse_instances(data.get("instances") or {}, entities, where)
     domain.examples = _parse_examples(data.get("examples") or [], domain, where)
     pddl = data.get("pddl")
     if pddl is not None:
@@ -128,6 +129,23 @@ def _parse_entities(raw: Any, types: dict, where: str) -> dict[str, Entity]:
     if not entities:
         raise DomainError(f"{where}: a domain needs at least one entity")
     return entities
+
+
+def _parse_instances(raw: Any, entities: dict[str, Entity], where: str) -> dict[str, Entity]:
+    """`instances: {plate: 3}` -> entities `plate_2`, `plate_3` of plate's type (the first is `plate`)."""
+    if not isinstance(raw, dict):
+        raise DomainError(f"{where}: 'instances' must map an entity to how many instances it has")
+    out: dict[str, Entity] = {}
+    for name, count in raw.items():
+        base = entities.get(str(name))
+        if base is None or not isinstance(count, int) or count < 2:
+            raise DomainError(f"{where}: instances: '{name}' must be an entity with a count of 2 or more")
+        for n in range(2, count + 1):
+            inst = f"{base.name}_{n}"
+            if inst in entities:
+                raise DomainError(f"{where}: instance '{inst}' is also an entity")
+            out[inst] = Entity(name=inst, type=base.type)
+    return out
 
 
 def _parse_actions(raw: Any, types: dict, where: str) -> dict[str, ActionSchema]:

@@ -66,6 +66,9 @@ class Domain:
     actions: dict[str, ActionSchema]
     examples: tuple[Example, ...] = ()
     pddl: dict = field(default_factory=dict)  # PDDL semantics, filled by the evaluation layer
+    # Further instances of an entity (`plate_2`: a second plate). Programs and initial states may name
+    # them and the simulator keeps them apart, but prompts and grammars list only `entities`.
+    instances: dict[str, Entity] = field(default_factory=dict)
     source: Path | None = None
     _derived: dict = field(default_factory=dict, repr=False, compare=False)
 
@@ -85,10 +88,14 @@ class Domain:
             current = self.types.get(current)
         return chain
 
+    def entity(self, name: str) -> Entity | None:
+        """An entity or a further instance of one (`plate_2`), or None."""
+        return self.entities.get(name) or self.instances.get(name)
+
     def is_a(self, entity: str, type_name: str) -> bool:
         if type_name == ANY:
-            return entity in self.entities
-        ent = self.entities.get(entity)
+            return self.entity(entity) is not None
+        ent = self.entity(entity)
         return ent is not None and type_name in self.ancestors(ent.type)
 
     def fits(self, value: str, param: Parameter) -> bool:
@@ -121,7 +128,7 @@ class Domain:
             if not self.fits(value, param):
                 if param.is_text:
                     return f"{schema.name}: empty {param.name}"
-                if value not in self.entities:
+                if self.entity(value) is None:
                     return f"unknown entity '{value}'"
                 return f"{schema.name}: '{value}' is not a {' or '.join(param.types)}"
         return None

@@ -91,7 +91,7 @@ def normalize_fact(raw: Any, fact_map: dict | None = None) -> list[Fact]:
 
 def _problem_text(domain: Domain, init: Iterable[Fact], pddl_domain_name: str) -> str:
     by_type: dict[str, list[str]] = {}
-    for ent in domain.entities.values():
+    for ent in [*domain.entities.values(), *domain.instances.values()]:
         by_type.setdefault(ent.type, []).append(ent.name)
     objects = "\n    ".join(f"{' '.join(names)} - {t}" for t, names in by_type.items())
     facts = "\n    ".join(f"({' '.join(f)})" for f in sorted(set(init)))

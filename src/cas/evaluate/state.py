@@ -106,7 +106,7 @@ class Simulator:
         if arity != len(fact) - 1:
             return f"'{fact[0]}' takes {arity} argument(s)"
         for arg in fact[1:]:
-            if arg not in self.domain.entities:
+            if self.domain.entity(arg) is None:
                 return f"unknown entity '{arg}'"
         return None
 
@@ -118,9 +118,9 @@ class Simulator:
         always = set((self.sem.domain.pddl or {}).get("always", ["room"]))
         names = {e.name for e in self.domain.entities.values() if self.domain.ancestors(e.type)[0] in always
                  or e.type in always}
-        names.update(a for act in actions for a in act.args if a in self.domain.entities)
+        names.update(a for act in actions for a in act.args if self.domain.entity(a) is not None)
         names.update(a for f in facts for a in f[1:])
-        names.update(a for a in extra if a in self.domain.entities)
+        names.update(a for a in extra if self.domain.entity(a) is not None)
         return frozenset(names)
 
     def grounded(self, facts: frozenset[Fact], scope: frozenset | None = None) -> tuple[GroundedProblem, PlanCache]:
