@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from cas.actions import Action
-from cas.datasets.virtualhome import read_archive, read_programs, to_item
+from cas.datasets.virtualhome import read_archive, read_programs, step_action, to_item
 from cas.domain.load import load_domain
 from cas.errors import DatasetError
 
@@ -82,7 +82,10 @@ def test_a_missing_archive_is_a_dataset_error(tmp_path):
 
 def test_virtualhome_domain_is_generated_from_the_archives():
     domain = load_domain("virtualhome")
-    assert len(domain.actions) == 76
+    assert len(domain.actions) == 77  # the archives' 76 and the simulator's PutIn
+    assert [p.name for p in domain.actions["put_in"].params] == ["object", "target"]
+    assert domain.entity("plate_2") is not None and "plate_2" not in domain.entities  # an instance
+    assert "tvstand" in domain.entities  # a scene object no program names
     assert "putobjback" in domain.actions["put_obj_back"].keywords  # the original CamelCase name
     assert domain.actions["pour"].min_arity == 2
     assert [p.optional for p in domain.actions["sit"].params] == [False, True]  # Sit has 1 or 2 objects
@@ -90,3 +93,15 @@ def test_virtualhome_domain_is_generated_from_the_archives():
     check = subprocess.run([sys.executable, str(ROOT / "tools/gen_virtualhome_domain.py"), "--check"],
                            capture_output=True, text=True)
     assert check.returncode == 0, check.stdout + check.stderr
+
+
+def test_instances_and_implied_rooms():
+    from cas.datasets.virtualhome import completed_state, entity_name, parse_program
+
+    assert entity_name("plate", "1") == "plate" and entity_name("plate", "2") == "plate_2"
+    assert entity_name("light", "2.411") == "light_2"  # a simulator program's instance.node
+    program = parse_program("f/x", "t", "T\nd\n\n[PutBack] <plate> (2) <sink> (1)\n[SwitchOn] <light> (2.411)\n")
+    assert [str(step_action(s)) for s in program.steps] == ["put_back(plate_2, sink)", "switch_on(light_2)"]
+    state = completed_state((("location", "cabinet", "kitchen"), ("inside", "box", "cabinet"), ("in", "cup", "box"),
+                             ("atreach", "spoon", "cup")))
+    assert {("location", "box", "kitchen"), ("location", "cup", "kitchen"), ("location", "spoon", "kitchen")} <= set(state)

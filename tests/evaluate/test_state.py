@@ -81,3 +81,25 @@ def test_planner_giving_up_is_a_recorded_skip(home):
     steps = sim.simulate(P("place(soda, table)")).steps  # needs move, open, grab: more than one state
     assert steps[0].status == "impossible" and "gave up" in steps[0].reason
     assert Simulator(home).simulate(P("place(soda, table)")).steps[0].status == "needs_steps"
+
+
+def test_virtualhome_rules_agree_with_the_virtualhome_simulator():
+    # The rules the replay against VirtualHome's simulator (test_simcheck.py) found wrong, one by one.
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    init = [("location", "sofa", "living_room"), ("location", "remote_control", "living_room"),
+            ("on", "remote_control", "sofa"), ("location", "cup", "kitchen"), ("location", "sink", "kitchen")]
+    run = lambda text: simulate(vh, P(text), init)  # noqa: E731
+    seated = run("walk(sofa) sit(sofa) find(remote_control) grab(remote_control) put_obj_back(remote_control)")
+    assert ("sitting_on", "sofa") in seated.final  # find does not stand a seated agent up
+    assert ("on", "remote_control", "sofa") in seated.final  # put_obj_back puts it where it was
+    assert ("agent_in", "living_room") in seated.final  # the room of what it walked to
+    moved = run("walk(cup) grab(cup) walk(sink) put_in(cup, sink) turn_to(sink) walk(sofa)")
+    assert ("inside", "cup", "sink") in moved.final and ("holding", "cup") not in moved.final
+    assert not any(f[0] == "facing" for f in moved.final)  # walking ends what it faced
+    assert ("agent_in", "living_room") in moved.final and ("agent_in", "kitchen") not in moved.final
+    poured = run("walk(cup) grab(water) grab(cup) pour(water, cup)")
+    assert ("holding", "water") not in poured.final and ("holding", "cup") in poured.final
+    two = run("walk(sink) switch_on(light) switch_on(light_2)")
+    assert {("is_on", "light"), ("is_on", "light_2")} <= two.final  # two instances, two objects

@@ -2,7 +2,7 @@
 # (src/cas/datasets/data/virtualhome/, MIT licence, Puig et al. 2018). Do not edit by hand: edit the
 # script and run it again. Everything a program or an initial state names is here.
 name: virtualhome
-description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): 76 actions over 310 household objects and rooms."
+description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): 77 actions over 322 household objects and rooms."
 
 types:
   object: null
@@ -56,6 +56,7 @@ entities:
     - cd
     - cd_player
     - ceiling
+    - ceilinglamp
     - cellphone
     - centerpiece
     - chair
@@ -67,6 +68,7 @@ entities:
     - cleaning_bottle
     - cleaning_solution
     - closet
+    - closetdrawer
     - cloth_napkin
     - clothes_dress
     - clothes_gloves
@@ -94,6 +96,7 @@ entities:
     - controller
     - cookingpot
     - couch
+    - cpuscreen
     - crackers
     - crayon
     - creditcard
@@ -112,6 +115,7 @@ entities:
     - document
     - dog
     - door
+    - doorjamb
     - dough
     - drawing
     - dresser
@@ -240,6 +244,7 @@ entities:
     - notes
     - novel
     - oil
+    - orchid
     - oven
     - oven_mitts
     - painting
@@ -251,12 +256,14 @@ entities:
     - pen
     - pencil
     - phone
+    - photoframe
     - piano_bench
     - picture
     - pillow
     - placemat
     - plate
     - pot
+    - powersocket
     - printer
     - printing_paper
     - purse
@@ -287,8 +294,10 @@ entities:
     - stamp
     - stereo
     - stove
+    - stovefan
     - table
     - table_cloth
+    - tablelamp
     - tape
     - tea
     - tea_bag
@@ -308,11 +317,14 @@ entities:
     - toy
     - trashcan
     - tray
+    - tvstand
     - vacuum_cleaner
     - video_game_console
     - video_game_controller
     - wall
     - wall_clock
+    - walllamp
+    - wallshelf
     - washing_machine
     - water
     - water_glass
@@ -321,6 +333,125 @@ entities:
     - wine_glass
     - woman
     - wooden_spoon
+
+# Further instances (`plate: 3` -> plate_2, plate_3): objects the simulator keeps apart; prompts
+# list only the entities above.
+instances:
+  basket_for_clothes: 3
+  bed: 2
+  bedroom: 2
+  blanket: 2
+  book: 4
+  bowl: 5
+  box: 4
+  button: 3
+  cat: 2
+  chair: 4
+  child: 2
+  cleaning_solution: 2
+  cloth_napkin: 2
+  clothes_dress: 4
+  clothes_jacket: 2
+  clothes_pants: 5
+  clothes_shirt: 5
+  clothes_skirt: 2
+  clothes_socks: 5
+  clothes_underwear: 5
+  coffe_maker: 3
+  coffee: 2
+  coffee_cup: 4
+  coffee_pot: 3
+  coffee_table: 2
+  coin: 3
+  computer: 2
+  controller: 2
+  cookingpot: 3
+  couch: 2
+  cup: 5
+  curtain: 3
+  dirt: 3
+  dish_soap: 2
+  dishrack: 3
+  dishwasher: 2
+  document: 4
+  door: 2
+  drawing: 3
+  dresser: 2
+  drinking_glass: 2
+  electrical_outlet: 2
+  faucet: 2
+  folder: 5
+  food_apple: 2
+  food_bread: 2
+  food_carrot: 5
+  food_cheese: 2
+  food_egg: 4
+  food_food: 3
+  food_noodles: 2
+  food_onion: 3
+  food_pizza: 2
+  food_potato: 2
+  food_vegetable: 5
+  fork: 5
+  fridge: 2
+  glass: 5
+  groceries: 2
+  ground_coffee: 2
+  hands_both: 3
+  homework: 2
+  juice: 2
+  kitchen_cabinet: 2
+  knife: 5
+  lamp: 3
+  laundry_detergent: 4
+  light: 3
+  light_bulb: 2
+  lighting: 2
+  magazine: 5
+  mail: 4
+  man: 2
+  mug: 3
+  napkin: 4
+  notebook: 2
+  painting: 3
+  paper: 3
+  paper_towel: 2
+  picture: 3
+  pillow: 3
+  placemat: 2
+  plate: 5
+  pot: 3
+  radio: 2
+  rag: 2
+  remote_control: 3
+  shampoo: 2
+  sheets: 2
+  shoes: 5
+  shower: 2
+  soap: 2
+  sofa: 2
+  spoon: 5
+  stove: 2
+  table: 2
+  table_cloth: 3
+  teeth: 2
+  telephone: 2
+  television: 2
+  textbook: 2
+  toilet: 2
+  toilet_paper: 2
+  tooth_paste: 3
+  toothbrush: 4
+  towel: 3
+  toy: 4
+  video_game_console: 2
+  video_game_controller: 2
+  wall: 3
+  washing_machine: 2
+  water: 5
+  water_glass: 3
+  wine_glass: 2
+  woman: 2
 
 # role: navigation marks actions that a later action on the same object implies
 # (cas.datasets.eup, the critical-action reduction). uses: steps in both archives together.
@@ -534,6 +665,13 @@ actions:
       - {name: target, types: [object]}
     keywords: [PutBack, put back]
     # uses: 5461; objects per step: {2: 5461}
+  put_in:
+    description: "put in (VirtualHome PutIn)"
+    params:
+      - {name: object, types: [object]}
+      - {name: target, types: [object]}
+    keywords: [PutIn, put in]
+    # not in the archives: an action of VirtualHome's simulator (SIMULATOR_ACTIONS)
   put_obj_back:
     description: "put obj back (VirtualHome PutObjBack)"
     params:
@@ -797,6 +935,13 @@ pddl:
   domain: virtualhome.pddl
   scope: mentioned
   fact_map: {is_off: null, closed: null, unplugged: null, free: null, atreach: null, facing: null, sitting: null, in: inside}
+  # Water runs from a tap: poured, it leaves the hand (pouring from a bottle keeps the bottle in hand).
+  init: [liquid water]
+  # What final-state similarity counts (docs/evaluation.md, "What counts as state"): the room the agent
+  # is in, what it holds, sits or lies on and wears, what is open, on, plugged in, and what is on or
+  # inside what. Left out: the object-level `robot_at`, `facing` and the bookkeeping facts (used,
+  # cleaned, consumed, dropped, returned, folded...) that VirtualHome's simulator has not.
+  measure: [agent_in, holding, sitting_on, lying_on, wearing, is_open, is_on, plugged, on, inside]
 
 # Worked examples for the pretrained prompt (the pipeline shows the nearest): for each of 14 common
 # titles, the first training-split program of 2-5 critical actions (virtualhome-eup, train split), with
