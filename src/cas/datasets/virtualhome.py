@@ -7,7 +7,10 @@ Each program file is: line 1 title, line 2 description, blank line(s), then one 
 
 Names are normalised to the `virtualhome` domain (src/cas/domain/data/virtualhome.yaml, generated from
 these archives): objects lower_snake (`HOME OFFICE` -> `home_office`), actions by the domain's keywords
-(`PutObjBack` -> `put_obj_back`), so no action list is repeated here.
+(`PutObjBack` -> `put_obj_back`), so no action list is repeated here. Instance numbers are kept where
+they tell objects apart: `<plate> (1)` is `plate`, `<plate> (2)` is `plate_2` (two plates, two objects
+in the simulation; the domain lists these under `instances`). Programs written for VirtualHome's simulator
+number objects `instance.node` (`<light> (2.411)`): the instance is the part before the dot.
 """
 
 from __future__ import annotations
@@ -188,17 +191,61 @@ def _verb_index() -> dict[str, str]:
     return index
 
 
+def entity_name(name: str, instance: str) -> str:
+    """`("plate", "1")` -> `plate`; `("plate", "2")` or `("plate", "2.411")` -> `plate_2`."""
+    head = instance.split(".")[0]
+    n = int(head) if head.isdigit() else 1
+    return name if n <= 1 else f"{name}_{n}"
+
+
+def parse_program(key: str, variant: str, text: str, initstate: tuple = (), name: str | None = None) -> Program:
+    """One program's text in the archives' format (also the format of VirtualHome simulator programs);
+    raises DatasetError naming the first malformed line."""
+    problems: list[Problem] = []
+    program = _parse_program(key, variant, name or key, text, initstate, problems)
+    if problems or program is None:
+        raise DatasetError(str(problems[0]))
+    return program
+
+
 def step_action(step: Step) -> Action:
     """A step as a `virtualhome`-domain action (`[PutBack] <cup> (1) <table> (1)` -> put_back(cup, table))."""
     name = _verb_index().get(step.action.lower())
     if name is None:
         raise DatasetError(f"action '{step.action}' is not in the virtualhome domain: run tools/gen_virtualhome_domain.py")
-    return Action(name, tuple(o for o, _ in step.objects))
+    return Action(name, tuple(entity_name(o, n) for o, n in step.objects))
 
 
 def plain_state(program: Program) -> tuple[tuple[str, ...], ...]:
-    """Initial-state facts without instance numbers: ("location", "chair", "home_office")."""
-    return tuple((fact[0],) + fact[1::2] for fact in program.initstate)
+    """Initial-state facts with entity names: ("location", "chair", "home_office"), ("inside", "plate_2", "sink")."""
+    return tuple((fact[0],) + tuple(entity_name(o, n) for o, n in zip(fact[1::2], fact[2::2]))
+                 for fact in program.initstate)
+
+
+def completed_state(facts: tuple[tuple[str, ...], ...]) -> tuple[tuple[str, ...], ...]:
+    """The initial state with the rooms it implies: what is inside (`inside`, `in`) or on something
+    located in a room, or within reach of it (`atreach`), is in that room too.
+
+    Why: an initstate locates the furniture (`location cabinet kitchen`) but often not what is in it; the
+    simulation needs an object's room to know where walking to it takes the agent.
+    """
+    rooms: dict[str, str] = {}
+    for f in facts:
+        if f[0] == "location" and len(f) == 3:
+            rooms.setdefault(f[1], f[2])
+    links = [(f[1], f[2]) for f in facts if f[0] in ("inside", "in", "on") and len(f) == 3]
+    reach = [(f[1], f[2]) for f in facts if f[0] == "atreach" and len(f) == 3]
+    links += reach + [(b, a) for a, b in reach]
+    derived: list[tuple[str, ...]] = []
+    changed = True
+    while changed:  # a chain (cup in box in cabinet) needs as many passes as it is long
+        changed = False
+        for x, y in links:
+            if x not in rooms and y in rooms and x != y:
+                rooms[x] = rooms[y]
+                derived.append(("location", x, rooms[y]))
+                changed = True
+    return tuple(facts) + tuple(derived)
 
 
 def to_item(program: Program) -> DatasetItem:
@@ -208,7 +255,7 @@ def to_item(program: Program) -> DatasetItem:
         commands=(program.description,),
         reference=tuple(step_action(s) for s in program.steps),
         domain=DOMAIN,
-        initial_state=plain_state(program),
+        initial_state=completed_state(plain_state(program)),
         meta={
             "key": program.key,
             "variant": program.variant,
