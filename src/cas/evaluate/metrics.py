@@ -48,6 +48,20 @@ def length_discrepancy(a: Sequence[Action], b: Sequence[Action]) -> int:
     return abs(len(a) - len(b))
 
 
+def measured(domain: Domain, facts) -> frozenset:
+    """The facts final-state similarity counts: the domain's `pddl.measure` predicates (all when absent).
+
+    Why a list: some facts are bookkeeping (VirtualHome's `used`, `facing`, object-level `robot_at`) that
+    VirtualHome's own simulator does not have or has differently; the measure counts what the simulator
+    agrees on (docs/evaluation.md, "What counts as state").
+    """
+    keep = (domain.pddl or {}).get("measure")
+    if not keep:
+        return frozenset(facts)
+    keep = set(keep)
+    return frozenset(f for f in facts if f[0] in keep)
+
+
 def state_similarity(initial: frozenset, reference: frozenset, candidate: frozenset,
                      symmetric: bool = False) -> float | None:
     """`1 - |F_h - F_l| / |F_h - I|` (or with symmetric differences)."""
@@ -102,15 +116,15 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     except DomainError as exc:  # a domain without PDDL semantics: the other measures still hold
         out["final_state_error"] = str(exc)
         return out
-    initial = ref.initial
+    initial, ref_final, cand_final = (measured(domain, x) for x in (ref.initial, ref.final, cand.final))
     tag = lambda items, which: [{**item, "program": which} for item in items]  # noqa: E731
     out.update({
-        "final_state_similarity": state_similarity(initial, ref.final, cand.final),
-        "final_state_similarity_symmetric": state_similarity(initial, ref.final, cand.final, symmetric=True),
+        "final_state_similarity": state_similarity(initial, ref_final, cand_final),
+        "final_state_similarity_symmetric": state_similarity(initial, ref_final, cand_final, symmetric=True),
         "filled_in": tag(ref.filled_in, "reference") + tag(cand.filled_in, "candidate"),
         "skipped": tag(ref.skipped, "reference") + tag(cand.skipped, "candidate"),
-        "reference_changes": _changes(initial, ref.final),
-        "candidate_changes": _changes(initial, cand.final),
+        "reference_changes": _changes(initial, ref_final),
+        "candidate_changes": _changes(initial, cand_final),
     })
     return out
 
