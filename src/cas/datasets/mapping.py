@@ -20,9 +20,17 @@ from cas.pipeline.postprocess import ground
 _HARMLESS = ("extraneous", "duplicate of the previous action")
 
 
+def _without_instances(args: tuple[str, ...]) -> tuple[str, ...]:
+    """`plate_2` -> `plate`: the target domain (and a model's output) names classes, not instances."""
+    from cas.domain.load import load_domain
+
+    instances = load_domain("virtualhome").instances
+    return tuple(a.rsplit("_", 1)[0] if a in instances else a for a in args)
+
+
 def map_sequence(actions, domain: Domain):
     """(mapped actions, removals) for one sequence."""
-    parsed = ParsedOutput(actions=[RawAction(a.name, tuple(a.args), str(a)) for a in actions])
+    parsed = ParsedOutput(actions=[RawAction(a.name, _without_instances(tuple(a.args)), str(a)) for a in actions])
     return ground(domain, parsed)
 
 
