@@ -55,3 +55,12 @@ def test_hash_split_is_order_independent():
     keys = [f"k{i}" for i in range(100)]
     assert random_split(keys) == random_split(list(reversed(keys)))
     assert len(random_split(keys)[1]) == 20
+
+
+def test_dev_and_train_fit_partition_the_train_split():
+    from cas.datasets.splits import split_keys
+
+    train, dev, fit = split_keys("train"), split_keys("dev"), split_keys("train-fit")
+    assert dev | fit == train and not dev & fit
+    assert abs(len(dev) - round(len(train) * 0.1)) <= 1
+    assert not dev & split_keys("validation")

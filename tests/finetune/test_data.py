@@ -98,3 +98,40 @@ def test_loss_covers_the_reply_only():
     assert dropped == 0
     kept, dropped = tokenize_examples(_Tok(), [ex], chat=True, max_length=20)
     assert kept == [] and dropped == 1
+
+
+def test_edit_prompt_shows_the_nearest_other_program_never_the_item_itself(fixture_path):
+    from cas.domain.load import load_domain
+    from cas.finetune.data import command_entities
+    from cas.pipeline.translate import translation_prompt
+
+    train = load_pairs(fixture_path, "train")
+    examples = build_examples(train, "edit")
+    domain = load_domain("virtualhome")
+    for pair, ex in zip(train, examples):
+        shown = ex.prompt.split("The entities in the environment")[0]
+        assert f'Task: "{pair.command}"' not in shown  # the pair is never its own neighbour
+        assert ex.prompt.startswith('Task: "') and ex.prompt.rstrip().endswith(f'"{pair.command}"')
+        assert "The actions available" not in ex.prompt
+        assert ex.target == target_text(pair.actions)
+    # exactly the prompt the pipeline builds in edit mode, with the command's entities (no oracle list)
+    first = examples[0]
+    entities = command_entities(domain, train[0].command)
+    assert first.prompt.endswith(translation_prompt(domain, train[0].command, entities, mode="edit")
+                                 .split("The entities in the environment")[1])
+
+
+def test_edit_prompt_for_validation_draws_neighbours_from_the_training_pool(fixture_path):
+    train = load_pairs(fixture_path, "train")
+    val = load_pairs(fixture_path, "validation")
+    commands = {p.command for p in train}
+    for ex in build_examples(val, "edit", pool=train):
+        neighbour = ex.prompt.split('"')[1]
+        assert neighbour in commands
+
+
+def test_unknown_training_prompt_is_a_clear_error(fixture_path):
+    from cas.errors import BadInputError
+
+    with pytest.raises(BadInputError, match="unknown training prompt"):
+        build_examples(load_pairs(fixture_path, "train"), "oracle")
