@@ -123,3 +123,25 @@ def test_options_from_a_model_spec():
         parse_weights("likelihood=1")
     with pytest.raises(BadInputError):
         config_from_options({"candidates": "many"})
+
+
+def test_a_domain_names_what_default_means():
+    from cas.domain.load import parse_domain
+    from cas.errors import DomainError
+    from cas.pipeline.pipeline import resolve_default
+
+    text = """
+name: tiny
+default_model: smollm2+mode=edit+examples=home-examples
+types: {room: null}
+entities: {room: [kitchen]}
+actions:
+  move_to: {description: move, params: [{name: to, types: [room]}], keywords: [go]}
+"""
+    domain = parse_domain(text)
+    assert domain.default_model == "smollm2+mode=edit+examples=home-examples"
+    assert resolve_default("default", domain) == "smollm2+mode=edit+examples=home-examples"
+    assert resolve_default("default+shots=2", domain).endswith("+shots=2")
+    assert resolve_default("gemma3-270m", domain) == "gemma3-270m"
+    with pytest.raises(DomainError, match="default_model"):
+        parse_domain(text.replace("default_model: smollm2+mode=edit+examples=home-examples", "default_model: 5"))

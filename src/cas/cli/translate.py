@@ -56,15 +56,16 @@ def translate(
     if (command_text is None) == (file is None):
         raise BadInputError("give either a COMMAND or --file F")
     from cas.datasets.pools import example_pool, resolve_spec
-    from cas.pipeline.pipeline import config_from_options
+    from cas.pipeline.pipeline import config_from_options, resolve_default
 
+    the_domain = load_domain(domain)
+    model = resolve_default(model, the_domain)
     options = spec_options(model)[1]  # `--model smollm2+adapter=NAME+mode=edit+generators=model,keywords`
     config = config_from_options(options, PipelineConfig(mode=as_mode(mode), constrained=constrained, shots=shots,
                                                          entities=as_source(entities)))
     pool_spec = resolve_spec(examples, examples_split) if examples else options.get("examples")
     pool = example_pool(pool_spec) if pool_spec else None
-    pipeline = Pipeline(load_domain(domain), get_llm(model, adapter=adapter, use_cache=not no_cache), config,
-                        examples=pool)
+    pipeline = Pipeline(the_domain, get_llm(model, adapter=adapter, use_cache=not no_cache), config, examples=pool)
     if command_text is not None:
         result = pipeline.translate(command_text)
         if as_json:

@@ -80,6 +80,11 @@ def parse_domain(text: str, source: Path | None = None) -> Domain:
     )
     domain.instances = _parse_instances(data.get("instances") or {}, entities, where)
     domain.examples = _parse_examples(data.get("examples") or [], domain, where)
+    default_model = data.get("default_model")
+    if default_model is not None:
+        if not isinstance(default_model, str) or not default_model.strip():
+            raise DomainError(f"{where}: default_model must be a model spec (a string such as 'smollm2+mode=edit')")
+        domain.default_model = default_model.strip()
     pddl = data.get("pddl")
     if pddl is not None:
         domain.pddl = _parse_pddl(pddl, source, where)

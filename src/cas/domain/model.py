@@ -69,6 +69,9 @@ class Domain:
     # Further instances of an entity (`plate_2`: a second plate). Programs and initial states may name
     # them and the simulator keeps them apart, but prompts and grammars list only `entities`.
     instances: dict[str, Entity] = field(default_factory=dict)
+    # What `--model default` means in this domain: a model spec with its pipeline options (for example a
+    # LoRA adapter fine-tuned on this domain's data and the example pool it edits). None: the global default.
+    default_model: str | None = None
     source: Path | None = None
     _derived: dict = field(default_factory=dict, repr=False, compare=False)
 

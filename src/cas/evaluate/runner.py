@@ -115,6 +115,13 @@ class _Model:
     def __init__(self, spec: str, cfg: EvalConfig, items: list, llm=None):
         self.spec = spec
         self.cfg = cfg
+        # `default` means the dataset's domain's default model where the domain names one
+        self.resolved = spec
+        if items and not is_anchor(spec) and spec.partition("+")[0] == "default":
+            from cas.domain.load import load_domain
+            from cas.pipeline.pipeline import resolve_default
+
+            self.resolved = resolve_default(spec, load_domain(items[0].domain))
         self.anchor = make_anchor(spec, cfg.dataset, cfg.split, items) if is_anchor(spec) else None
         self.llm = None
         self.lock: threading.Lock | None = None
@@ -122,7 +129,7 @@ class _Model:
         if self.anchor is None:
             from cas.llm.registry import get_llm
 
-            self.llm = llm if llm is not None else get_llm(spec, db_path=cfg.db_path)
+            self.llm = llm if llm is not None else get_llm(self.resolved, db_path=cfg.db_path)
             if not getattr(self.llm, "concurrent", self.llm.backend in HTTP_BACKENDS):
                 self.lock = threading.Lock()
 
@@ -144,9 +151,9 @@ class _Model:
             from cas.datasets.pools import example_pool
             from cas.llm.registry import spec_options
 
-            pool_spec = spec_options(self.spec)[1].get("examples")
+            pool_spec = spec_options(self.resolved)[1].get("examples")
             pool = example_pool(pool_spec) if pool_spec else None
-            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg, self.spec),
+            p = self._pipelines[domain.name] = Pipeline(domain, self.llm, pipeline_config(self.cfg, self.resolved),
                                                         examples=pool)
         return p
 

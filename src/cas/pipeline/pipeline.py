@@ -95,6 +95,15 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
     return replace(base, **changes)
 
 
+def resolve_default(spec: str, domain: Domain) -> str:
+    """`default[+OPTIONS]` -> the domain's `default_model` (OPTIONS appended) when it names one, so a
+    domain can ship the adapter and pool that did best on it; any other spec stays as it is."""
+    base, _, options = spec.partition("+")
+    if base != "default" or not domain.default_model:
+        return spec
+    return f"{domain.default_model}+{options}" if options else domain.default_model
+
+
 @dataclass
 class PipelineResult:
     command: str
