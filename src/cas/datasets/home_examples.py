@@ -17,7 +17,7 @@ import yaml
 
 from cas.actions import parse_sequence
 from cas.datasets.base import DatasetItem
-from cas.datasets.home_reference import categories, data_path
+from cas.datasets.home_reference import categories, check_header, data_path
 from cas.errors import CasError, DatasetError
 
 DOMAIN = "home"
@@ -48,11 +48,7 @@ def validate(data: dict, source: str = FILE) -> tuple[dict, ...]:
         if not isinstance(ex, dict):
             raise DatasetError(f"{source}: example {n} is not a mapping")
         where = f"{source}: example {n} ({ex.get('id', '?')})"
-        if not ex.get("id") or ex["id"] in ids:
-            raise DatasetError(f"{where}: needs a unique id")
-        ids.add(ex["id"])
-        if ex.get("category") not in known:
-            raise DatasetError(f"{where}: unknown category '{ex.get('category')}'")
+        check_header(ex, where, ids, known)
         command = str(ex.get("command") or "").strip()
         if not command:
             raise DatasetError(f"{where}: no command")

@@ -45,6 +45,15 @@ def same_command_key(command: str) -> str:
     return " ".join(command.lower().split()).strip(" .!?")
 
 
+def check_header(record: dict, where: str, seen: set[str], known: set[str]) -> None:
+    """A record's unique id and known Task Traces category (both hand-written home files check these)."""
+    if not record.get("id") or record["id"] in seen:
+        raise DatasetError(f"{where}: needs a unique id")
+    seen.add(record["id"])
+    if record.get("category") not in known:
+        raise DatasetError(f"{where}: unknown category '{record.get('category')}'")
+
+
 def prompt_hash(prompt: str) -> str:
     return hashlib.sha256(prompt.encode("utf-8")).hexdigest()
 
@@ -65,11 +74,7 @@ def read_sequences() -> tuple[dict, ...]:
     out = []
     for n, seq in enumerate(data.get("sequences") or [], start=1):
         where = f"{path.name}: sequence {n} ({seq.get('id', '?')})"
-        if not seq.get("id") or seq["id"] in seen:
-            raise DatasetError(f"{where}: needs a unique id")
-        seen.add(seq["id"])
-        if seq.get("category") not in known:
-            raise DatasetError(f"{where}: unknown category '{seq.get('category')}'")
+        check_header(seq, where, seen, known)
         commands = [str(c).strip() for c in seq.get("commands") or []]
         if len(commands) != COMMANDS_PER_SEQUENCE or not all(commands):
             raise DatasetError(f"{where}: needs exactly {COMMANDS_PER_SEQUENCE} hand-written commands")
