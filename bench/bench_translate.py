@@ -1,9 +1,11 @@
 """Latency of `cas translate` with the embedded default model, per stage, and the raw engine's speed.
 
-Run: .venv/bin/python bench/bench_translate.py [--repeats 3] [--model default]
-Prints the median per-stage and total latency per command (model loaded first, cache off), the raw
-engine's decode tokens/s on the same prompts in the same run, and the pipeline's overhead as a ratio
-of total time to pure generation time. Target (issue 2): median total under 1.5 s on 2 CPU cores.
+Run: .venv/bin/python bench/bench_translate.py [--repeats 3] [--model default] [--domain home]
+Prints the cold start (the first command: model load, example-pool index) apart from the rest, then the
+median per-stage and total latency per command (model loaded, cache off) with the domain's default
+pipeline (its `default_model`, candidates and verifiers included), the raw engine's decode tokens/s on
+the same prompts in the same run, and the pipeline's overhead as a ratio of total time to pure generation
+time. Target: median total under 1.5 s on 2 CPU cores, whatever the candidates cost.
 """
 
 from __future__ import annotations
@@ -12,10 +14,11 @@ import argparse
 import statistics
 import time
 
+from cas.datasets.pools import example_pool
 from cas.domain.load import load_domain
 from cas.llm.base import GenerationParams
-from cas.llm.registry import get_llm
-from cas.pipeline.pipeline import Pipeline, PipelineConfig
+from cas.llm.registry import get_llm, spec_options
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options, resolve_default
 
 COMMANDS = [
     "Find your roommate and tell them they have a phone call",
@@ -33,26 +36,36 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--model", default="default")
+    parser.add_argument("--domain", default="home", help="home (its own commands) or any domain (its examples' commands)")
     parser.add_argument("--free", action="store_true", help="without the grammar")
     args = parser.parse_args()
-    domain = load_domain("home")
-    llm = get_llm(args.model, use_cache=False)
-    pipeline = Pipeline(domain, llm, PipelineConfig(constrained=not args.free))
+    domain = load_domain(args.domain)
+    spec = resolve_default(args.model, domain)
+    options = spec_options(spec)[1]
+    llm = get_llm(spec, use_cache=False)
+    config = config_from_options(options, PipelineConfig(constrained=not args.free))
+    pool = example_pool(options["examples"]) if "examples" in options else None
+    pipeline = Pipeline(domain, llm, config, examples=pool)
+    commands = COMMANDS if domain.name == "home" else [ex.command for ex in domain.examples][:8]
+    start = time.perf_counter()
     pipeline.translate("warm up the model")  # load once
+    cold = time.perf_counter() - start
     stages: dict[str, list[float]] = {"entities": [], "translation": [], "postprocess": [], "total": []}
     gen_seconds, gen_tokens = 0.0, 0
     for _ in range(args.repeats):
-        for command in COMMANDS:
+        for command in commands:
             result = pipeline.translate(command)
             for key in stages:
                 stages[key].append(result.timings[key])
     # raw engine, same run: plain generation of 64 tokens on the same commands, no grammar
-    for command in COMMANDS:
+    for command in commands:
         start = time.perf_counter()
         out = llm.complete(command, GenerationParams(max_tokens=64))
         gen_seconds += time.perf_counter() - start
         gen_tokens += int(out.info.get("usage", {}).get("completion_tokens", 0))
-    print(f"model: {llm.model_id}  commands: {len(COMMANDS)}  repeats: {args.repeats}  grammar: {not args.free}")
+    print(f"model: {spec}  ({llm.model_id})  domain: {domain.name}  commands: {len(commands)}  repeats: {args.repeats}  "
+          f"grammar: {not args.free}  generators: {','.join(config.generators)}")
+    print(f"  cold start   {cold:.2f} s (first command: model load, example-pool index)")
     for key, values in stages.items():
         print(f"  {key:12s} median {statistics.median(values):.3f} s   max {max(values):.3f} s")
     tok_s = gen_tokens / gen_seconds if gen_seconds else float("nan")

@@ -145,3 +145,15 @@ actions:
     assert resolve_default("gemma3-270m", domain) == "gemma3-270m"
     with pytest.raises(DomainError, match="default_model"):
         parse_domain(text.replace("default_model: smollm2+mode=edit+examples=home-examples", "default_model: 5"))
+
+
+@pytest.mark.model
+def test_real_model_with_keyword_candidates_keeps_every_clause(home_domain):
+    from cas.llm.registry import get_llm
+
+    cfg = PipelineConfig(generators=("model", "keywords"))
+    result = Pipeline(home_domain, get_llm("smollm2", use_cache=False), cfg).translate(
+        "Turn off the bedroom lamp and vacuum the living room")
+    names = [a.name for a in result.actions]
+    assert "deactivate" in names and "vacuum" in names and "activate" not in names
+    assert {c["source"] for c in result.candidates} == {"model", "keywords"}
