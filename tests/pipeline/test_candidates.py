@@ -157,3 +157,17 @@ def test_real_model_with_keyword_candidates_keeps_every_clause(home_domain):
     names = [a.name for a in result.actions]
     assert "deactivate" in names and "vacuum" in names and "activate" not in names
     assert {c["source"] for c in result.candidates} == {"model", "keywords"}
+
+
+def test_consensus_picks_the_program_most_like_the_others(home_domain):
+    from cas.pipeline.verifiers import consensus
+
+    a = Candidate("model", acts("grab(phone)", 'say("hi")'))
+    b = Candidate("retrieval@1", acts("grab(phone)", 'say("hello")', "vacuum(kitchen)"))
+    c = Candidate("retrieval@2", acts("grab(phone)", 'say("hey")'))
+    d = Candidate("retrieval@3", acts("vacuum(bathroom)"))
+    agreement = consensus(home_domain, [a, b, c, d])
+    assert agreement[0] == agreement[2] > agreement[1] > agreement[3]  # free text equal: a and c agree fully
+    ev = evidence(home_domain, "Grab the phone and greet", ["phone"])
+    best, scored = choose(home_domain, ev, [d, b, a, c], {"consensus": 1.0})
+    assert scored[best].source == "model" and "consensus" in scored[best].scores

@@ -16,11 +16,16 @@ split (docs/pipeline-settings.md).
 - `speech`: 0 when a say/ask merely repeats the command, else 1.
 - `repeats`: the share of steps that are not repeats of an earlier identical step.
 - `nonempty`: 1 for a program with at least one action.
+- `consensus` (off by default): the candidate's mean agreement with the other candidates (F1 of their
+  actions as multisets, free text equal). Minimum-Bayes-risk choice: when the candidates are several
+  people's programs for similar commands (retrieved neighbours) and the model's edits of them, the one
+  most like the rest is the best guess at what yet another person would write.
 """
 
 from __future__ import annotations
 
 import re
+from collections import Counter
 from dataclasses import dataclass
 
 from cas.actions import Action
@@ -29,7 +34,7 @@ from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses
 from cas.pipeline.postprocess import postprocessor_for, verb_forms
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
                                      "speech": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
@@ -142,6 +147,7 @@ def score_nonempty(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return 1.0 if cand.actions else 0.0
 
 
+# consensus is computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
            "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty}
 
@@ -153,9 +159,40 @@ def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, floa
     return out
 
 
+def _bag(domain: Domain, actions: tuple[Action, ...]) -> Counter:
+    """Actions as a multiset, free-text arguments erased (two people never say the same words)."""
+    out: Counter = Counter()
+    for a in actions:
+        schema = domain.actions.get(a.name)
+        text = {i for i, p in enumerate(schema.params) if p.is_text} if schema else set()
+        out[(a.name, tuple("" if i in text else arg for i, arg in enumerate(a.args)))] += 1
+    return out
+
+
+def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
+    """Each candidate's mean multiset F1 with the others (1.0 when it is alone)."""
+    bags = [_bag(domain, c.actions) for c in candidates]
+    out = []
+    for i, bag in enumerate(bags):
+        sims = []
+        for j, other in enumerate(bags):
+            if i == j:
+                continue
+            total = sum(bag.values()) + sum(other.values())
+            sims.append(2 * sum((bag & other).values()) / total if total else 1.0)
+        out.append(sum(sims) / len(sims) if sims else 1.0)
+    return out
+
+
 def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: dict[str, float]) -> tuple[int, list[Candidate]]:
     """(index of the chosen candidate, the candidates with their scores). Ties go to the earliest."""
-    scored = [Candidate(c.source, c.actions, c.removed, c.raw, score(domain, ev, c, weights)) for c in candidates]
+    plain = {k: v for k, v in weights.items() if k != "consensus"}
+    scores = [score(domain, ev, c, plain) for c in candidates]
+    if weights.get("consensus"):
+        for s, agreement in zip(scores, consensus(domain, candidates)):
+            s["consensus"] = round(agreement, 4)
+            s["total"] = round(s["total"] + weights["consensus"] * agreement, 4)
+    scored = [Candidate(c.source, c.actions, c.removed, c.raw, s) for c, s in zip(candidates, scores)]
     best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], -i))
     return best, scored
 
