@@ -110,6 +110,9 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
     return arities, uses, objects, rooms, {k: v for k, v in instances.items() if v > 1}
 
 
+DEFAULT_MODEL = "smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train"
+
+
 def render() -> str:
     arities, uses, objects, rooms, instances = scan()
     out = io.StringIO()
@@ -119,7 +122,10 @@ def render() -> str:
     w("# script and run it again. Everything a program or an initial state names is here.\n")
     w("name: virtualhome\n")
     w('description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): ')
-    w(f'{len(arities)} actions over {len(objects)} household objects and rooms."\n\n')
+    w(f'{len(arities)} actions over {len(objects)} household objects and rooms."\n')
+    w("# `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on\n")
+    w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split.\n")
+    w(f"default_model: {DEFAULT_MODEL}\n\n")
     w("types:\n  object: null\n  room: object\n\n")
     w("entities:\n  room:\n")
     for name in sorted(rooms):
