@@ -4,6 +4,9 @@
 # (phone, broom) and the person giving the command (user). Actions: the 17 Task Traces primitives.
 name: home
 description: A household robot in the Task Traces home, with the 17 Task Traces action primitives.
+# `--model default` here: SmolLM2 with worked examples retrieved from the maintainer-written home-examples
+# pool (chosen on a development split, docs/pipeline-settings.md).
+default_model: smollm2+examples=home-examples
 
 types:
   location: null
