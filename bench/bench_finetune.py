@@ -11,7 +11,6 @@ and projects the preset's full run (steps x s/step + two validation passes). Fig
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 
@@ -35,11 +34,12 @@ def main() -> int:
     args = ap.parse_args()
     import torch
 
+    from cas import settings
     from cas.finetune.data import build_examples, collate, load_pairs, tokenize_examples
     from cas.finetune.presets import get_preset
     from cas.finetune.train import _load_model, batch_loss, resolve_device
 
-    threads = int(os.environ.get("CAS_THREADS") or 2)
+    threads = settings.threads()
     torch.set_num_threads(threads)
     f32, bf16 = matmul_gflops(torch.float32), matmul_gflops(torch.bfloat16)
     print(f"threads {threads}; matmul fp32 {f32:.1f} GFLOP/s, bf16 {bf16:.1f} GFLOP/s (fp32/bf16 = {f32 / bf16:.1f}x)")
