@@ -123,8 +123,8 @@ def load_home_reference(include_generated: bool = False) -> list[DatasetItem]:
     generated = read_generated().get("summaries", {}) if include_generated else {}
     items = []
     for seq in read_sequences():
-        gen = generated.get(seq["id"])
-        extra = bool(gen and gen.get("text"))
+        gen: dict = generated.get(seq["id"]) or {}
+        extra = bool(gen.get("text"))
         commands = seq["commands"] + ((gen["text"],) if extra else ())
         sources = ["maintainer"] * len(seq["commands"]) + ([f"generated:{gen['model']}"] if extra else [])
         items.append(DatasetItem(

@@ -104,8 +104,9 @@ def pipeline_config(cfg: EvalConfig, spec: str | None = None):
     from cas.llm.registry import spec_options
     from cas.pipeline.pipeline import PipelineConfig, config_from_options
 
-    extra = {"shots": cfg.shots} if cfg.shots is not None else {}
-    base = PipelineConfig(mode=as_mode(cfg.mode), **extra)
+    base = PipelineConfig(mode=as_mode(cfg.mode))
+    if cfg.shots is not None:
+        base = dataclasses.replace(base, shots=cfg.shots)
     return config_from_options(spec_options(spec)[1], base) if spec else base
 
 

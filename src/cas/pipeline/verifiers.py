@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import re
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cas.actions import Action
@@ -51,7 +52,7 @@ class Evidence:
     opposed: frozenset[str]  # actions the command's keywords rule out (the other action of the same device)
 
 
-def command_evidence(domain: Domain, command: str, entities: list[str], implied: list[str] = ()) -> Evidence:
+def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = ()) -> Evidence:
     post = postprocessor_for(domain)
     words = _WORD.findall(command.lower())
     hits: set[str] = set()
