@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cas.actions import Action
+
 TEXT = "text"
 ANY = "any"
 
@@ -147,3 +149,17 @@ class Domain:
             "actions": len(self.actions),
             "types": len(self.types),
         }
+
+
+TEXT_PLACEHOLDER = "…"
+
+
+def erase_text(domain: Domain, action: Action) -> Action:
+    """The action with its free-text arguments replaced by one placeholder: `say("hi")` and
+    `say("hello")` are the same action for the measures (two people never say the same words)."""
+    schema = domain.actions.get(action.name)
+    if schema is None or not any(p.is_text for p in schema.params):
+        return action
+    args = tuple(TEXT_PLACEHOLDER if i < len(schema.params) and schema.params[i].is_text else a
+                 for i, a in enumerate(action.args))
+    return Action(action.name, args)

@@ -22,7 +22,7 @@ from typing import Any, Sequence
 from rapidfuzz.distance import Levenshtein
 
 from cas.actions import Action
-from cas.domain.model import Domain
+from cas.domain.model import TEXT_PLACEHOLDER, Domain, erase_text  # noqa: F401  (erase_text: the measures' rule)
 from cas.errors import DomainError
 
 
@@ -74,18 +74,6 @@ def state_similarity(initial: frozenset, reference: frozenset, candidate: frozen
     return 1.0 - num / den
 
 
-TEXT_PLACEHOLDER = "…"
-
-
-def erase_text(domain: Domain, action: Action) -> Action:
-    """The action with its free-text arguments replaced by one placeholder: `say("hi")` and
-    `say("hello")` are the same action for the measures (two people never say the same words)."""
-    schema = domain.actions.get(action.name)
-    if schema is None or not any(p.is_text for p in schema.params):
-        return action
-    args = tuple(TEXT_PLACEHOLDER if i < len(schema.params) and schema.params[i].is_text else a
-                 for i, a in enumerate(action.args))
-    return Action(action.name, args)
 
 
 def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[Action], initial_state=()) -> dict:

@@ -42,6 +42,11 @@ class Candidate:
         return {"source": self.source, "actions": [str(a) for a in self.actions], "scores": self.scores}
 
 
+def entity_args(domain: Domain, actions) -> list[str]:
+    """The entity arguments of a program, in order, repeats kept (free text left out)."""
+    return [arg for action in actions for arg in action.args if arg in domain.entities]
+
+
 # --- retrieval ---------------------------------------------------------------------------------------
 def substitute_entities(domain: Domain, actions: tuple[Action, ...], command_entities: list[str]) -> tuple[Action, ...]:
     """Swap each entity of a neighbour's program that the command does not name for an unused entity the

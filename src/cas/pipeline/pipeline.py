@@ -16,7 +16,7 @@ from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM
-from cas.pipeline.candidates import GENERATORS, Candidate, keyword_candidate, retrieval_candidates
+from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.entities import EntitySource, as_source, infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.parse import parse_output
@@ -185,7 +185,7 @@ class Pipeline:
             candidates.append(keyword_candidate(self.domain, command))
         chosen, scored = 0, candidates
         if cfg.selects and candidates:
-            implied = [a for ex in examples for action in ex.actions for a in action.args]
+            implied = [a for ex in examples for a in entity_args(self.domain, ex.actions)]
             evidence = command_evidence(self.domain, command, inference.entities, implied)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
@@ -195,7 +195,7 @@ class Pipeline:
             words.setdefault(mention.entity, mention.text)
         actions = list(best.actions)
         provenance = [[words[a] for a in action.args if a in words] for action in actions]
-        completions = [c for c in raw_texts if c is not None]
+        completions = raw_texts
         return PipelineResult(
             command=command,
             domain=self.domain.name,
@@ -228,8 +228,7 @@ class Pipeline:
             per_call = max(1, cfg.shots)
             for rank in range(1, min(cfg.model_candidates, len(examples)) + 1):
                 shown = nearest_first[rank - 1:rank - 1 + per_call][::-1]
-                extra = [a for ex in shown for action in ex.actions for a in action.args
-                         if a in self.domain.entities] if cfg.implied_entities else []
+                extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)] if cfg.implied_entities else []
                 calls.append((shown, list(dict.fromkeys(entities + extra))))
             calls = calls or [([], entities)]
         out, completions = [], []

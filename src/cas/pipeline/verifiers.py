@@ -30,9 +30,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cas.actions import Action
-from cas.domain.model import Domain
+from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
-from cas.pipeline.candidates import Candidate, clauses
+from cas.pipeline.candidates import Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for, verb_forms
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus")
@@ -54,7 +54,6 @@ class Evidence:
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = ()) -> Evidence:
     post = postprocessor_for(domain)
-    words = _WORD.findall(command.lower())
     hits: set[str] = set()
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
@@ -65,7 +64,6 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
                 if schemas:
                     hits.update(s.name for s in schemas)
                     break
-    del words
     opposed = set()
     for name in hits:
         for other in domain.actions.values():
@@ -85,19 +83,15 @@ def _opposite(domain: Domain, a: str, b: str) -> bool:
     return any((x in da and y in db) or (y in da and x in db) for x, y in pairs)
 
 
-def _entities_of(actions: tuple[Action, ...], domain: Domain) -> list[str]:
-    return [arg for a in actions for arg in a.args if arg in domain.entities]
-
-
 def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not ev.entities:
         return 1.0
-    used = set(_entities_of(cand.actions, domain))
+    used = set(entity_args(domain, cand.actions))
     return sum(1 for e in ev.entities if e in used) / len(ev.entities)
 
 
 def score_focus(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    used = _entities_of(cand.actions, domain)
+    used = entity_args(domain, cand.actions)
     if not used:
         return 1.0
     return sum(1 for e in used if e in ev.allowed) / len(used)
@@ -161,13 +155,8 @@ def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, floa
 
 
 def _bag(domain: Domain, actions: tuple[Action, ...]) -> Counter:
-    """Actions as a multiset, free-text arguments erased (two people never say the same words)."""
-    out: Counter = Counter()
-    for a in actions:
-        schema = domain.actions.get(a.name)
-        text = {i for i, p in enumerate(schema.params) if p.is_text} if schema else set()
-        out[(a.name, tuple("" if i in text else arg for i, arg in enumerate(a.args)))] += 1
-    return out
+    """Actions as a multiset, free text erased as the measures erase it (`erase_text`)."""
+    return Counter(erase_text(domain, a) for a in actions)
 
 
 def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
