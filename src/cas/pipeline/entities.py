@@ -18,6 +18,7 @@ from cas.domain.model import Domain
 from cas.errors import BadInputError
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
+from cas.pipeline.references import refine_mentions
 from cas.pipeline.resolve import Mention, resolver_for
 
 
@@ -59,10 +60,12 @@ def as_source(value: str) -> EntitySource:
 
 
 def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: bool = True,
-                   max_entities: int = 6, source: EntitySource = "auto") -> EntityInference:
+                   max_entities: int = 6, source: EntitySource = "auto", references: bool = True) -> EntityInference:
     """`source`: "model" (the paper's step alone), "command" (only what the command names), "both",
     or "auto": what the command names when it names anything, else ask the model (measured best with
-    the embedded models, which list unrelated entities; docs/pipeline-settings.md)."""
+    the embedded models, which list unrelated entities; docs/pipeline-settings.md). `references`: read
+    counted, ordinal and generic mentions as the entities they mean ("both guests", "the lamp" of the
+    room named; `cas.pipeline.references`)."""
     resolver = resolver_for(domain)
     prompt = entity_prompt(domain, command)
     completion = None
@@ -70,6 +73,8 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
     sources: dict[str, str] = {}
     unresolved: list[str] = []
     mentions = resolver.mentions(command)
+    if references:
+        mentions = refine_mentions(domain, command, mentions)
     ask_model = source in ("model", "both") or (source == "auto" and not mentions)
     if llm is not None and ask_model:
         params = GenerationParams(max_tokens=48, stop=("\n\n",),

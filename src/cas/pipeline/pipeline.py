@@ -57,6 +57,7 @@ class PipelineConfig:
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
     entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
+    references: bool = True  # "both guests", "the second guest", the named room's "lamp" read as the entities meant (cas.pipeline.references)
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
     # and one model candidate the model's answer is taken as it is, as in the paper.
     generators: tuple[str, ...] = ("model",)
@@ -120,13 +121,24 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["entities"] = as_source(options["entities"])
         if "implied" in options:
             changes["implied"] = as_implied(options["implied"])
+        if "references" in options:
+            changes["references"] = _switch(options["references"], "references")
         if "grammar" in options:
-            changes["constrained"] = options["grammar"] not in ("off", "no", "false", "0")
+            changes["constrained"] = _switch(options["grammar"], "grammar")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
         raise BadInputError(f"bad pipeline option in {options}: {exc}") from exc
     return replace(base, **changes)
+
+
+def _switch(value: str, name: str) -> bool:
+    """`on`/`off` (and yes/no, true/false, 1/0) of a spec option, or BadInputError."""
+    if value in ("on", "yes", "true", "1"):
+        return True
+    if value in ("off", "no", "false", "0"):
+        return False
+    raise BadInputError(f"+{name}={value}: use on or off")
 
 
 def resolve_default(spec: str, domain: Domain) -> str:
@@ -218,7 +230,8 @@ class Pipeline:
         loads = [load_seconds()]  # a model's first call loads it: that time is reported as `load`, apart
         t0 = time.perf_counter()
         source: EntitySource = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
-        inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained, source=source)
+        inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained, source=source,
+                                   references=cfg.references)
         named = [e for e in inference.entities if inference.sources.get(e) == "command"]
         implied = implied_entities(self.domain, named) if "domain" in cfg.implied else {}
         available = inference.entities + list(implied)

@@ -1,0 +1,244 @@
+"""Which entities a counted, ordinal or generic mention means: "the second guest", "both roommates",
+"the lamp" in a command that names the bedroom, "the duck".
+
+The resolver (`cas.pipeline.resolve`) maps each mention to one entity by its words alone: "the lamp"
+is whichever entity the domain gives the alias `lamp`, and "both guests" is one guest. A person's
+program uses the lamp of the room they named and each of the guests. Three readings correct that. All
+are derived from the domain's names and initial facts; none is written for a particular home:
+
+- **Numbered instances** (entities named `<stem>_<n>`: `guest_1`, `guest_2`...). An ordinal just before
+  the mention picks one ("the third guest" -> guest_3). "Other" or "another" picks the lowest-numbered
+  one after the first that the command does not already name. A count or quantifier picks several
+  ("both", "two": the first n; "each", "every", "all": every one).
+- **Siblings** (entities whose names end in the same head noun: `bedroom_lamp`, `living_room_lamp`;
+  `table`, `coffee_table`). Take a mention that does not spell out its entity's own name, in a command
+  that also names an entity *related* to some siblings and not to the resolved one. A static fact of
+  the domain's initial state relates two entities (`in_room bedroom_lamp bedroom`), and so does a name
+  that begins with another's (`kitchen_cabinets`, `kitchen`). Such a mention means those siblings:
+  all of them for a plural or quantified mention, else the first. A quantified plural with no such
+  relation means every sibling ("both bedrooms").
+- **Head nouns**: the last word of a multi-word name (`duck` of `rubber_duck`) names that entity when
+  no other entity ends in it and the word is not already a name, an alias or an action keyword. A head
+  that several entities share counts only where a relation singles some out ("the cabinet in the
+  kitchen").
+
+A mention keeps its place in the command. A mention read as several entities becomes several mentions
+with the same span. `PipelineConfig.references` turns all of this off for an ablation
+(docs/pipeline-settings.md).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from cas.domain.model import Domain
+from cas.domain.names import normalize, plural, singular, singular_word
+from cas.pipeline.resolve import Mention, resolver_for
+
+ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+            "eighth": 8, "ninth": 9, "tenth": 10}
+COUNTS = {"both": 2, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8}
+EVERY = frozenset({"each", "every", "all"})
+OTHER = frozenset({"other", "another"})
+LOOKBACK = 3  # words before a mention searched for its ordinal or count ("each of the two guests")
+MIN_HEAD_LETTERS = 4  # a shorter head noun ("cd", "tv") is too likely to be some other word
+_NUMBERED = re.compile(r"^(.+)_(\d+)$")
+_WORD = re.compile(r"[a-z']+")
+_BREAK = re.compile(r"[,;.!?]")
+
+
+@dataclass(frozen=True)
+class ReferenceIndex:
+    """What the readings need from a domain, built once (`reference_index`)."""
+
+    numbered: dict[str, list[str]]  # stem -> its numbered entities in number order (`guest` -> guest_1, ...)
+    siblings: dict[str, list[str]]  # entity -> every entity with the same head noun (itself included), domain order
+    related: dict[str, frozenset[str]]  # entity -> the entities a static fact or its name relates it to
+    head_words: dict[str, list[str]]  # a head noun no name or alias claims -> the entities ending in it
+    one_word: frozenset[str]  # single-word names that are the head of other names too (`table`)
+
+
+def _stem(name: str) -> str:
+    match = _NUMBERED.match(name)
+    return match.group(1) if match else name
+
+
+def _head(name: str) -> str:
+    return singular_word(_stem(name).split("_")[-1])
+
+
+def _build(domain: Domain) -> ReferenceIndex:
+    names = list(domain.entities)
+    numbered: dict[str, list[tuple[int, str]]] = {}
+    for name in names:
+        match = _NUMBERED.match(name)
+        if match:
+            numbered.setdefault(match.group(1), []).append((int(match.group(2)), name))
+    by_head: dict[str, list[str]] = {}
+    for name in names:
+        if not _NUMBERED.match(name):
+            by_head.setdefault(_head(name), []).append(name)
+    siblings = {name: group for group in by_head.values() if len(group) > 1 for name in group}
+    related: dict[str, set[str]] = {name: set() for name in names}
+    for fact in _initial_facts(domain):
+        args = [a for a in fact[1:] if a in related]
+        for a in args:
+            related[a].update(b for b in args if b != a)
+    for name in names:
+        for other in names:
+            if other != name and name.startswith(other + "_"):
+                related[name].add(other)
+                related[other].add(name)
+    taken = set(resolver_for(domain).index)
+    keywords = {w for phrase in _keywords(domain) for w in phrase.split()}
+    head_words: dict[str, list[str]] = {}
+    for head, group in by_head.items():
+        multi = [n for n in group if "_" in _stem(n)]
+        if not multi or len(head) < MIN_HEAD_LETTERS or head in keywords:
+            continue
+        for form in (head, plural(head)):
+            if form not in taken:
+                head_words[form] = group
+    one_word = frozenset(n for n in names if "_" not in n and n in siblings)
+    return ReferenceIndex({stem: [n for _, n in sorted(members)] for stem, members in numbered.items() if len(members) > 1},
+                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word)
+
+
+def _initial_facts(domain: Domain) -> frozenset:
+    """The domain's initial facts (empty for a domain without PDDL semantics)."""
+    if not domain.pddl:
+        return frozenset()
+    from cas.domain.pddl import semantics
+
+    return semantics(domain).init
+
+
+def _keywords(domain: Domain) -> list[str]:
+    from cas.pipeline.postprocess import postprocessor_for
+
+    return list(postprocessor_for(domain).by_keyword)
+
+
+def reference_index(domain: Domain) -> ReferenceIndex:
+    return domain.derived("references", lambda: _build(domain))
+
+
+@dataclass(frozen=True)
+class _Words:
+    """The command's words with their spans, for looking just before a mention."""
+
+    spans: list[tuple[int, int, str]]
+    breaks: list[int]
+
+    @classmethod
+    def of(cls, command: str) -> _Words:
+        lowered = command.lower()
+        return cls([(m.start(), m.end(), m.group()) for m in _WORD.finditer(lowered)],
+                   [m.start() for m in _BREAK.finditer(lowered)])
+
+    def before(self, position: int, n: int = LOOKBACK) -> list[str]:
+        """Up to n words right before `position`, nearest first, not across punctuation."""
+        wall = max((b for b in self.breaks if b < position), default=-1)
+        words = [w for start, end, w in self.spans if end <= position and start > wall]
+        return words[::-1][:n]
+
+
+def _count(words: list[str]) -> int | str | None:
+    """The nearest ordinal, count or quantifier among `words` (nearest first): ('ordinal', n) as -n,
+    a count n, 'every' or 'other'."""
+    for word in words:
+        if word in ORDINALS:
+            return -ORDINALS[word]
+        if word in COUNTS:
+            return COUNTS[word]
+        if word in EVERY:
+            return "every"
+        if word in OTHER:
+            return "other"
+    return None
+
+
+def refine_mentions(domain: Domain, command: str, mentions: list[Mention]) -> list[Mention]:
+    """`mentions` (the resolver's, left to right) with counted, ordinal and generic ones read as the
+    entities they mean (see the module's docstring), and unclaimed head nouns added. Two passes: what
+    the first reads ("both bedrooms": the bedroom and the master bedroom) is what the second relates
+    the other mentions to ("the lamps" in them)."""
+    index = reference_index(domain)
+    words = _Words.of(command)
+    out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
+    out.sort(key=lambda m: m.start)
+    named = {m.entity for m in out if m.entity}
+    for _ in range(2):
+        refined = [r for mention in out for r in _by_relation(index, words, mention, named)]
+        named = {m.entity for m in refined}
+    return list(dict.fromkeys(refined))
+
+
+def _numbered(index: ReferenceIndex, words: _Words, mentions: list[Mention]) -> list[Mention]:
+    named = {m.entity for m in mentions}
+    out: list[Mention] = []
+    for mention in mentions:
+        members = index.numbered.get(_stem(mention.entity))
+        count = _count(words.before(mention.start)) if members else None
+        if members is None or count is None:
+            out.append(mention)
+            continue
+        if isinstance(count, int) and count < 0:
+            picked = members[-count - 1:-count]
+        elif count == "other":
+            picked = [next((m for m in members[1:] if m not in named), members[-1])]
+        elif count == "every":
+            picked = members
+        else:
+            picked = members[:int(count)]
+        if not picked:  # "the ninth guest" of six: keep what the words said
+            out.append(mention)
+            continue
+        out.extend(Mention(m, mention.start, mention.end, mention.text) for m in picked)
+        named.update(picked)
+    return out
+
+
+def _head_mentions(index: ReferenceIndex, command: str, mentions: list[Mention]) -> list[Mention]:
+    """Mentions of head nouns no name claims ("the duck"), where no other mention covers the word."""
+    if not index.head_words:
+        return []
+    lowered = command.lower()
+    out = []
+    for match in _WORD.finditer(lowered):
+        group = index.head_words.get(match.group())
+        if group is None or any(m.start <= match.start() < m.end for m in mentions):
+            continue
+        # an ambiguous head stays unresolved ("") until a relation singles its entity out
+        entity = group[0] if len(group) == 1 else ""
+        out.append(Mention(entity, match.start(), match.end(), command[match.start():match.end()]))
+    return out
+
+
+def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: set[str]) -> list[Mention]:
+    """A generic mention read as the siblings a named entity relates to (module docstring)."""
+    group = index.siblings.get(mention.entity) or index.head_words.get(normalize(mention.text))
+    if not group:
+        return [mention]
+    text = normalize(mention.text)
+    own = normalize(mention.entity)
+    count = _count(words.before(mention.start))
+    many = singular(text) != text or count == "every" or (isinstance(count, int) and count > 1)
+    # A mention that spells its entity's name means that entity, unless the name is a single word that
+    # other names end in and the mention is plural ("the living room tables").
+    if text in (own, plural(own), singular(own)) and not (mention.entity in index.one_word and many):
+        return [mention]
+    others = named - set(group)
+    related = [s for s in group if index.related.get(s, frozenset()) & others]
+    if related and (many or mention.entity not in related):
+        picked = related if many else related[:1]
+    elif related or mention.entity in group and not (many and count is not None):
+        return [mention] if mention.entity in group else []
+    elif many and count is not None:  # "both bedrooms", "all the lights": every sibling
+        picked = list(group)
+    else:  # an ambiguous head noun that nothing singles out: say nothing rather than guess
+        return []
+    if isinstance(count, int) and count > 1:  # "both bedrooms": as many as it says, related ones first
+        picked = (picked + [s for s in group if s not in picked])[:count]
+    return [Mention(s, mention.start, mention.end, mention.text) for s in picked]

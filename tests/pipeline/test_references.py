@@ -1,0 +1,135 @@
+"""Counted, ordinal and generic mentions read as the entities they mean (cas.pipeline.references), on a
+domain written here (an office, not the shipped home), so the readings are shown to come from names
+and facts, not from words about a particular house."""
+
+import pytest
+
+from cas.domain.load import load_domain
+from cas.errors import BadInputError
+from cas.pipeline.entities import infer_entities
+from cas.pipeline.pipeline import PipelineConfig, config_from_options
+
+OFFICE = """\
+name: office
+types: {room: null, fixture: null, item: null, person: null}
+entities:
+  room: [lab, office, hall]
+  fixture:
+    - {name: office_light, aliases: [light, lights]}
+    - ceiling_light
+    - hall_light
+    - table
+    - coffee_table
+    - lab_shelf
+    - hall_shelf
+  item: [blue_folder, stapler]
+  person:
+    - {name: visitor_1, aliases: [visitor, guest]}
+    - visitor_2
+    - visitor_3
+actions:
+  switch_on: {params: [{name: thing, types: [fixture]}], keywords: [switch on, turn on]}
+  greet: {params: [{name: who, types: [person]}], keywords: [greet, welcome]}
+  bring: {params: [{name: what, types: [item]}], keywords: [bring]}
+  go_to: {params: [{name: where, types: [room]}], keywords: [go to]}
+pddl:
+  domain: office.pddl
+  init:
+    - in_room office_light office
+    - in_room ceiling_light lab
+    - in_room coffee_table lab
+"""
+
+OFFICE_PDDL = """\
+(define (domain office)
+  (:requirements :strips :typing)
+  (:types room fixture item person - object)
+  (:predicates (in_room ?f - fixture ?r - room) (on ?f - fixture) (greeted ?p - person) (have ?i - item)
+               (at ?r - room))
+  (:action switch_on :parameters (?f - fixture) :precondition (not (on ?f)) :effect (on ?f))
+  (:action greet :parameters (?p - person) :precondition (not (greeted ?p)) :effect (greeted ?p))
+  (:action bring :parameters (?i - item) :precondition (not (have ?i)) :effect (have ?i))
+  (:action go_to :parameters (?r - room) :precondition (not (at ?r)) :effect (at ?r)))
+"""
+
+
+@pytest.fixture(scope="module")
+def office(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("office")
+    (folder / "office.yaml").write_text(OFFICE, encoding="utf-8")
+    (folder / "office.pddl").write_text(OFFICE_PDDL, encoding="utf-8")
+    return load_domain(str(folder / "office.yaml"))
+
+
+def named(domain, command, references=True):
+    return infer_entities(domain, command, None, source="command", references=references).entities
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("Greet the second visitor.", ["visitor_2"]),
+    ("Greet the third guest.", ["visitor_3"]),
+    ("Welcome both visitors.", ["visitor_1", "visitor_2"]),
+    ("Welcome each of the two guests.", ["visitor_1", "visitor_2"]),
+    ("Greet every visitor.", ["visitor_1", "visitor_2", "visitor_3"]),
+    ("Greet the visitor, then the other visitor.", ["visitor_1", "visitor_2"]),
+    ("Greet the visitor.", ["visitor_1"]),  # nothing counted: the resolver's reading stands
+])
+def test_numbered_instances_follow_ordinals_and_counts(office, command, expected):
+    assert named(office, command) == expected
+
+
+def test_an_ordinal_beyond_the_instances_keeps_the_plain_reading(office):
+    assert named(office, "Greet the ninth visitor.") == ["visitor_1"]
+
+
+def test_the_generic_light_is_the_one_the_domain_puts_in_the_named_room(office):
+    # `light` is office_light's alias; the initial state puts ceiling_light in the lab
+    assert named(office, "Turn on the light in the lab.") == ["ceiling_light", "lab"]
+    assert named(office, "Turn on the light in the office.") == ["office_light", "office"]
+    # a name that begins with the room's relates them too (no fact needed)
+    assert named(office, "Go to the hall and turn on the light.") == ["hall", "hall_light"]
+
+
+def test_a_spelled_out_name_is_never_reread(office):
+    assert named(office, "Go to the lab and switch on the office light.") == ["lab", "office_light"]
+    assert named(office, "Put it on the table in the lab.") == ["table", "lab"]  # singular: the table it says
+
+
+def test_a_plural_single_word_name_means_the_related_siblings(office):
+    # `table` is a name and the head of coffee_table; the lab holds the coffee table
+    assert named(office, "Wipe the tables in the lab.") == ["coffee_table", "lab"]
+
+
+def test_quantified_plurals_take_every_sibling(office):
+    assert named(office, "Turn on all the lights.") == ["office_light", "ceiling_light", "hall_light"]
+    assert named(office, "Turn on the lights.") == ["office_light"]  # a plain plural is not a quantifier
+
+
+def test_a_head_noun_names_its_only_entity(office):
+    assert named(office, "Bring the folder.") == ["blue_folder"]
+
+
+def test_an_ambiguous_head_noun_needs_a_relation(office):
+    assert named(office, "Look at the shelf.") == []  # lab_shelf or hall_shelf: no guess
+    assert named(office, "Look at the shelf in the hall.") == ["hall_shelf", "hall"]
+
+
+def test_references_off_is_the_resolver_alone(office):
+    assert named(office, "Welcome both visitors.", references=False) == ["visitor_1"]
+    assert named(office, "Turn on the light in the lab.", references=False) == ["office_light", "lab"]
+    assert named(office, "Bring the folder.", references=False) == []
+
+
+def test_the_pipeline_option(office):
+    assert PipelineConfig().references is True
+    assert config_from_options({"references": "off"}).references is False
+    assert config_from_options({"references": "on"}).references is True
+    with pytest.raises(BadInputError, match="use on or off"):
+        config_from_options({"references": "maybe"})
+
+
+def test_the_shipped_home_reads_the_room_lamp_and_both_guests():
+    home = load_domain("home")
+    assert "bedroom_lamp" in named(home, "Turn on the bedroom light.")
+    assert "living_room_lamp" not in named(home, "Turn on the bedroom light.")
+    assert named(home, "Welcome both guests.") == ["guest_1", "guest_2"]
