@@ -6,6 +6,7 @@ import pytest
 
 from cas.domain.load import load_domain
 from cas.errors import BadInputError
+from cas.llm.registry import spec_options
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.pipeline import PipelineConfig, config_from_options
 
@@ -124,6 +125,7 @@ def test_the_pipeline_option(office):
     assert PipelineConfig().references is True
     assert config_from_options({"references": "off"}).references is False
     assert config_from_options({"references": "on"}).references is True
+    assert spec_options("smollm2+references=off")[1] == {"references": "off"}  # a model spec takes it
     with pytest.raises(BadInputError, match="use on or off"):
         config_from_options({"references": "maybe"})
 

@@ -51,7 +51,7 @@ log = logging.getLogger(__name__)
 DEFAULT_MODEL = settings.DEFAULT_MODEL
 # `adapter` and `constraint` are the backend's; the others are pipeline settings (cas.pipeline.pipeline.config_from_options)
 # and the example pool (`examples=DATASET@SPLIT`), read by whoever builds the pipeline.
-SPEC_OPTIONS = ("adapter", "mode", "shots", "steps", "similarity", "generators", "candidates", "retrieved", "entities", "implied", "verifiers",
+SPEC_OPTIONS = ("adapter", "mode", "shots", "steps", "similarity", "generators", "candidates", "retrieved", "entities", "implied", "references", "verifiers",
                 "examples", "grammar", "via", "constraint")
 
 

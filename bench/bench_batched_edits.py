@@ -1,0 +1,108 @@
+"""Would decoding the home default's three edits together (llama.cpp's parallel slots) be faster, and
+would it say the same? The measurement behind "Speed of the home default" in docs/results.md.
+
+Run: .venv/bin/python bench/bench_translate.py is the latency of the default as it runs; this script
+takes the same three edit requests per command (the default's prompts, grammars and adapter) and sends
+them to one llama.cpp server with three slots, first one after another, then all three at once from
+three threads (continuous batching), then at once again. It prints seconds per command both ways, the
+ratio, and how many of the answers differ between one-at-a-time and batched decoding and between the
+two batched runs: batched decoding is only worth having if it says what one-at-a-time decoding says,
+every time.
+
+    .venv/bin/python bench/bench_batched_edits.py [--commands 48]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from cas import settings
+from cas.datasets.home_reference import load_home_reference
+from cas.datasets.pools import example_pool
+from cas.domain.grammar import sequence_constraint
+from cas.domain.load import load_domain
+from cas.llm.registry import get_llm, spec_options
+from cas.pipeline.candidates import entity_args
+from cas.pipeline.entities import infer_entities
+from cas.pipeline.examples import select_examples
+from cas.pipeline.pipeline import resolve_default
+from cas.pipeline.translate import command_words, translation_prompt
+
+SLOTS = 3
+
+
+def requests_for(domain, command: str, pool, similarity: str) -> list[dict]:
+    """The default's three edit requests for one command, as the pipeline builds them."""
+    entities = infer_entities(domain, command, None, source="command").entities
+    nearest_first = select_examples(domain, command, SLOTS, pool, similarity)[::-1]
+    out = []
+    for example in nearest_first:
+        allowed = list(dict.fromkeys(entities + entity_args(domain, example.actions)))
+        grammar = sequence_constraint(domain, allowed, None, strict=True, text_words=command_words(command)).gbnf()
+        prompt = translation_prompt(domain, command, entities, "edit", [example])
+        out.append({"messages": [{"role": "user", "content": prompt}], "max_tokens": 160, "temperature": 0.0,
+                    "seed": 0, "stop": ["\n\n"], "grammar": grammar})
+    return out
+
+
+def server_with_slots(model_path: str, lora: str | None):
+    import xllamacpp as xlc
+
+    params = xlc.CommonParams()
+    params.model.path = model_path
+    params.n_ctx = 2048 * SLOTS  # each slot gets the 2048 tokens the default backend has
+    params.n_parallel = SLOTS
+    params.verbosity = -1
+    params.cpuparams.n_threads = params.cpuparams_batch.n_threads = settings.threads()
+    params.sampling.temp = 0.0
+    params.sampling.seed = 0
+    if lora:
+        adapter = xlc.CommonAdapterLoraInfo()
+        adapter.path, adapter.scale = lora, 1.0
+        params.lora_adapters = [adapter]
+    return xlc.Server(params)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--commands", type=int, default=48, help="the first N home reference commands")
+    args = parser.parse_args()
+    domain = load_domain("home")
+    spec = resolve_default("default", domain)
+    options = spec_options(spec)[1]
+    llm = get_llm(spec, use_cache=False)
+    pool = example_pool(options["examples"])
+    commands = [c for item in load_home_reference() for c in item.commands][:args.commands]
+    jobs = [requests_for(domain, c, pool, options.get("similarity", "stems")) for c in commands]
+    server = server_with_slots(str(llm.model_path), str(llm.lora) if llm.lora else None)
+
+    def answer(request: dict) -> str:
+        return server.handle_chat_completions(request)["choices"][0]["message"]["content"]
+
+    answer(jobs[0][0])  # warm up
+    start = time.perf_counter()
+    one_at_a_time = [[answer(r) for r in job] for job in jobs]
+    sequential = (time.perf_counter() - start) / len(jobs)
+    with ThreadPoolExecutor(SLOTS) as threads:
+        start = time.perf_counter()
+        batched = [list(threads.map(answer, job)) for job in jobs]
+        together = (time.perf_counter() - start) / len(jobs)
+        again = [list(threads.map(answer, job)) for job in jobs]
+
+    def differ(a, b) -> int:
+        return sum(x != y for ja, jb in zip(a, b) for x, y in zip(ja, jb))
+
+    calls = sum(len(job) for job in jobs)
+    print(f"model: {spec}  commands: {len(jobs)}  calls: {calls}  slots: {SLOTS}  threads: {settings.threads()}  "
+          f"load average: {os.getloadavg()[0]:.2f}")
+    print(f"  one at a time   {sequential:.3f} s per command (three edits)")
+    print(f"  batched         {together:.3f} s per command   ratio {sequential / together:.2f}x")
+    print(f"  answers that differ: batched vs one at a time {differ(one_at_a_time, batched)} of {calls}, "
+          f"batched vs batched again {differ(batched, again)} of {calls}")
+
+
+if __name__ == "__main__":
+    main()
