@@ -12,8 +12,8 @@ are derived from the domain's names and initial facts; none is written for a par
   ("both", "two": the first n; "each", "every", "all": every one).
 - **Siblings** (entities whose names end in the same head noun: `bedroom_lamp`, `living_room_lamp`;
   `table`, `coffee_table`). Take a mention that does not spell out its entity's own name, in a command
-  that also names an entity *related* to some siblings and not to the resolved one. A static fact of
-  the domain's initial state relates two entities (`in_room bedroom_lamp bedroom`), and so does a name
+  that also names an entity *related* to some siblings and not to the resolved one. A fact of the
+  domain's initial state relates two entities (`in_room bedroom_lamp bedroom`), and so does a name
   that begins with another's (`kitchen_cabinets`, `kitchen`). Such a mention means those siblings:
   all of them for a plural or quantified mention, else the first. A quantified plural with no such
   relation means every sibling ("both bedrooms").
@@ -105,13 +105,19 @@ def _build(domain: Domain) -> ReferenceIndex:
                           siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word)
 
 
-def _initial_facts(domain: Domain) -> frozenset:
-    """The domain's initial facts (empty for a domain without PDDL semantics)."""
-    if not domain.pddl:
-        return frozenset()
-    from cas.domain.pddl import semantics
+def _initial_facts(domain: Domain) -> list[tuple[str, ...]]:
+    """The domain file's initial facts (`pddl.init`), read as facts without building the planner's
+    problem (which costs seconds for a large domain); one the loader would reject relates nothing."""
+    from cas.domain.pddl import normalize_fact
+    from cas.errors import DomainError
 
-    return semantics(domain).init
+    facts: list[tuple[str, ...]] = []
+    for raw in (domain.pddl or {}).get("init") or []:
+        try:
+            facts.extend(normalize_fact(raw, None))
+        except DomainError:
+            continue
+    return facts
 
 
 def _keywords(domain: Domain) -> list[str]:
