@@ -135,3 +135,17 @@ def test_the_shipped_home_reads_the_room_lamp_and_both_guests():
     assert "bedroom_lamp" in named(home, "Turn on the bedroom light.")
     assert "living_room_lamp" not in named(home, "Turn on the bedroom light.")
     assert named(home, "Welcome both guests.") == ["guest_1", "guest_2"]
+
+
+@pytest.mark.model
+def test_the_home_default_model_turns_on_the_named_rooms_lamp():
+    """Through the real embedded default (the home edit adapter, three edits): the lamp the model may use
+    is the bedroom's, so it cannot switch on the living room's for "the bedroom light"."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    home = load_domain("home")
+    result = pipeline_from_spec(home, "default", use_cache=False).translate("Turn on the bedroom light.")
+    assert "bedroom_lamp" in result.entities and "living_room_lamp" not in result.entities
+    assert [str(a) for a in result.actions if a.name == "activate"] == ["activate(bedroom_lamp)"], result.raw
+    off = pipeline_from_spec(home, "default+references=off", use_cache=False).translate("Turn on the bedroom light.")
+    assert "living_room_lamp" in off.entities  # the resolver alone reads `light` as the alias says
