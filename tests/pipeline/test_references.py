@@ -9,57 +9,12 @@ from cas.errors import BadInputError
 from cas.llm.registry import spec_options
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.pipeline import PipelineConfig, config_from_options
-
-OFFICE = """\
-name: office
-types: {room: null, fixture: null, item: null, person: null}
-entities:
-  room: [lab, office, hall]
-  fixture:
-    - {name: office_light, aliases: [light, lights]}
-    - ceiling_light
-    - hall_light
-    - table
-    - coffee_table
-    - lab_shelf
-    - hall_shelf
-  item: [blue_folder, stapler]
-  person:
-    - {name: visitor_1, aliases: [visitor, guest]}
-    - visitor_2
-    - visitor_3
-actions:
-  switch_on: {params: [{name: thing, types: [fixture]}], keywords: [switch on, turn on]}
-  greet: {params: [{name: who, types: [person]}], keywords: [greet, welcome]}
-  bring: {params: [{name: what, types: [item]}], keywords: [bring]}
-  go_to: {params: [{name: where, types: [room]}], keywords: [go to]}
-pddl:
-  domain: office.pddl
-  init:
-    - in_room office_light office
-    - in_room ceiling_light lab
-    - in_room coffee_table lab
-"""
-
-OFFICE_PDDL = """\
-(define (domain office)
-  (:requirements :strips :typing)
-  (:types room fixture item person - object)
-  (:predicates (in_room ?f - fixture ?r - room) (on ?f - fixture) (greeted ?p - person) (have ?i - item)
-               (at ?r - room))
-  (:action switch_on :parameters (?f - fixture) :precondition (not (on ?f)) :effect (on ?f))
-  (:action greet :parameters (?p - person) :precondition (not (greeted ?p)) :effect (greeted ?p))
-  (:action bring :parameters (?i - item) :precondition (not (have ?i)) :effect (have ?i))
-  (:action go_to :parameters (?r - room) :precondition (not (at ?r)) :effect (at ?r)))
-"""
+from tests.office_domain import write_office
 
 
 @pytest.fixture(scope="module")
 def office(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("office")
-    (folder / "office.yaml").write_text(OFFICE, encoding="utf-8")
-    (folder / "office.pddl").write_text(OFFICE_PDDL, encoding="utf-8")
-    return load_domain(str(folder / "office.yaml"))
+    return write_office(tmp_path_factory.mktemp("office"))
 
 
 def named(domain, command, references=True):

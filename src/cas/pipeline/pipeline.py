@@ -17,6 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
+from cas.pipeline.coordination import expand_coordination
 from cas.pipeline.entities import EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
@@ -58,6 +59,7 @@ class PipelineConfig:
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
     entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
     references: bool = True  # "both guests", "the second guest", the named room's "lamp" read as the entities meant (cas.pipeline.references)
+    coordination: bool = True  # "the lamp and the desk": what the program does to one it does to the other too (cas.pipeline.coordination)
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
     # and one model candidate the model's answer is taken as it is, as in the paper.
     generators: tuple[str, ...] = ("model",)
@@ -123,6 +125,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["implied"] = as_implied(options["implied"])
         if "references" in options:
             changes["references"] = _switch(options["references"], "references")
+        if "coordination" in options:
+            changes["coordination"] = _switch(options["coordination"], "coordination")
         if "grammar" in options:
             changes["constrained"] = _switch(options["grammar"], "grammar")
         if "verifiers" in options:
@@ -167,6 +171,7 @@ class PipelineResult:
     cached: bool = False
     candidates: list[dict] = field(default_factory=list)  # every candidate with its verifier scores
     chosen: str = "model"  # the source of the returned program
+    coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
 
     def to_dict(self) -> dict:
         return {
@@ -185,6 +190,7 @@ class PipelineResult:
             "cached": self.cached,
             "chosen": self.chosen,
             "candidates": self.candidates,
+            "coordinated": [a.to_dict() for a in self.coordinated],
         }
 
 
@@ -255,8 +261,11 @@ class Pipeline:
             evidence = command_evidence(self.domain, command, inference.entities, unnamed)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
+        actions, coordinated = list(best.actions), []
+        if cfg.coordination:
+            actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
+                                                       cfg.max_steps or self.domain.max_steps)
         t3 = time.perf_counter()
-        actions = list(best.actions)
         completions = raw_texts
         return PipelineResult(
             command=command,
@@ -277,6 +286,7 @@ class Pipeline:
             cached=all(c.cached for c in completions) and (inference.completion is None or inference.completion.cached),
             candidates=[c.to_dict() for c in scored] if cfg.selects else [],
             chosen=best.source,
+            coordinated=coordinated,
         )
 
     def _translate_via(self, command: str) -> PipelineResult:

@@ -1,0 +1,87 @@
+"""Coordinated objects: "switch on the master bedroom lamp and the bedroom lamp", "welcome both guests".
+
+A small model that edits a neighbour's program tends to do the verb once, for the first object, where a
+person does it for each ("Switch on the master bedroom lamp and the bedroom lamp" gives one `activate`).
+So when the command coordinates entities and the program acts on one of them but never names another,
+the steps that act on the first are repeated for the other, right after them:
+
+- **Coordinated** means two mentions of entities that share a type, with nothing between them but
+  connectives ("and", "or", a comma) and articles ("the lamp, the desk and the table"), or one mention
+  read as several (`cas.pipeline.references`: "both guests", "the lamps in both bedrooms").
+- **The steps that act on it**: the first step that names the entity, and the steps right after it that
+  name no entity at all (what is said to a guest after approaching them), so "approach(guest_1)
+  say("Welcome!")" becomes the same again for guest_2.
+- A copy is made only where the other entity fits every place the first one held (the domain's types),
+  and only up to the step limit. Nothing is added to a program that already names every coordinated entity.
+
+Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
+for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.pipeline.resolve import Mention
+
+CONNECTIVES = frozenset({"and", "or", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
+_TOKEN = re.compile(r"[a-z']+|,")
+
+
+def coordinated_groups(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[list[str]]:
+    """Groups of entities the command coordinates, each in the command's order (see the module)."""
+    lowered = command.lower()
+    groups: list[list[str]] = []
+    ordered = sorted(mentions, key=lambda m: (m.start, m.end))
+    for prev, mention in zip(ordered, ordered[1:]):
+        if prev.entity == mention.entity or not domain.share_type(prev.entity, mention.entity):
+            continue
+        same_span = (prev.start, prev.end) == (mention.start, mention.end)
+        if not same_span:
+            between = _TOKEN.findall(lowered[prev.end:mention.start])
+            if not between or not {"and", "or", ","} & set(between) or not set(between) <= CONNECTIVES | {","}:
+                continue
+        group = next((g for g in groups if g[-1] == prev.entity), None)
+        if group is None:
+            groups.append([prev.entity, mention.entity])
+        elif mention.entity not in group:
+            group.append(mention.entity)
+    return groups
+
+
+def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
+    """The step at `start` and the entity-free steps right after it."""
+    block = [actions[start]]
+    for action in actions[start + 1:]:
+        if any(arg in domain.entities or domain.entity(arg) is not None for arg in action.args):
+            break
+        block.append(action)
+    return block
+
+
+def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
+                        max_steps: int) -> tuple[list[Action], list[Action]]:
+    """(the program with the coordinated entities it leaves out done like the ones it has, the steps added)."""
+    program = list(actions)
+    added: list[Action] = []
+    for group in coordinated_groups(domain, command, mentions):
+        used = {arg for action in program for arg in action.args}
+        anchor = next((e for e in group if e in used), None)
+        if anchor is None:
+            continue
+        for missing in (e for e in group if e not in used):
+            start = next(i for i, a in enumerate(program) if anchor in a.args)
+            block = _block(domain, program, start)
+            copies = [Action(a.name, tuple(missing if arg == anchor else arg for arg in a.args)) for a in block]
+            if any(domain.check(c) is not None for c in copies) or len(program) + len(copies) > max_steps:
+                continue
+            at = start + len(block)
+            # after the copies made for this group so far, so "X, Y and Z" stays in that order
+            while at < len(program) and program[at] in added:
+                at += 1
+            program[at:at] = copies
+            added.extend(copies)
+    return program, added

@@ -1,0 +1,68 @@
+"""Coordinated entities done alike (cas.pipeline.coordination), on the office domain of the tests (not
+the shipped home), and through the pipeline with a scripted model that does the verb once."""
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.pipeline.coordination import coordinated_groups, expand_coordination
+from cas.pipeline.entities import infer_entities
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.scripted import two_step_llm
+from tests.office_domain import write_office
+
+
+@pytest.fixture(scope="module")
+def office(tmp_path_factory):
+    return write_office(tmp_path_factory.mktemp("office"))
+
+
+def expand(domain, command, program, max_steps=8):
+    mentions = infer_entities(domain, command, None, source="command").mentions
+    actions, added = expand_coordination(domain, command, mentions, parse_sequence(program), max_steps)
+    return " ".join(map(str, actions)), " ".join(map(str, added))
+
+
+def groups(domain, command):
+    return coordinated_groups(domain, command, infer_entities(domain, command, None, source="command").mentions)
+
+
+def test_which_entities_are_coordinated(office):
+    assert groups(office, "Switch on the hall light and the ceiling light.") == [["hall_light", "ceiling_light"]]
+    assert groups(office, "Switch on the hall light, the ceiling light and the office light.") == [
+        ["hall_light", "ceiling_light", "office_light"]]
+    assert groups(office, "Welcome both visitors.") == [["visitor_1", "visitor_2"]]  # one mention read as two
+    # other words between, or entities of different types: not coordinated
+    assert groups(office, "Go to the lab and switch on the hall light.") == []
+    assert groups(office, "Switch on the hall light in the lab and the office light.") == []
+
+
+def test_the_step_on_one_is_done_on_the_other(office):
+    assert expand(office, "Switch on the hall light and the ceiling light.", "switch_on(hall_light)") == (
+        "switch_on(hall_light) switch_on(ceiling_light)", "switch_on(ceiling_light)")
+    three = "Switch on the hall light, the ceiling light and the office light."
+    assert expand(office, three, "switch_on(hall_light)")[0] == (
+        "switch_on(hall_light) switch_on(ceiling_light) switch_on(office_light)")
+
+
+def test_what_is_said_after_approaching_comes_along(office):
+    program, added = expand(office, "Welcome both visitors.", 'greet(visitor_1) say("Welcome!") go_to(hall)')
+    assert program == 'greet(visitor_1) say("Welcome!") greet(visitor_2) say("Welcome!") go_to(hall)'
+    assert added == 'greet(visitor_2) say("Welcome!")'
+
+
+def test_nothing_is_added_when_every_entity_is_there_or_none_is(office):
+    command = "Switch on the hall light and the ceiling light."
+    assert expand(office, command, "switch_on(hall_light) switch_on(ceiling_light)")[1] == ""
+    assert expand(office, command, "go_to(lab)")[1] == ""  # nothing acts on either
+    assert expand(office, command, "switch_on(hall_light)", max_steps=1)[1] == ""  # the step limit holds
+
+
+def test_the_pipeline_adds_the_step_and_says_so(office):
+    command = "Switch on the hall light and the ceiling light."
+    llm = two_step_llm("hall_light, ceiling_light", "switch_on(hall_light)")
+    result = Pipeline(office, llm, PipelineConfig(mode="finetuned")).translate(command)
+    assert [str(a) for a in result.actions] == ["switch_on(hall_light)", "switch_on(ceiling_light)"]
+    assert result.to_dict()["coordinated"] == [{"name": "switch_on", "args": ["ceiling_light"]}]
+    off = Pipeline(office, two_step_llm("hall_light, ceiling_light", "switch_on(hall_light)"),
+                   config_from_options({"coordination": "off", "mode": "finetuned"})).translate(command)
+    assert [str(a) for a in off.actions] == ["switch_on(hall_light)"] and off.coordinated == []
