@@ -29,6 +29,7 @@ actions:
   bring: {params: [{name: what, types: [item]}], keywords: [bring]}
   go_to: {params: [{name: where, types: [room]}], keywords: [go to]}
   say: {params: [{name: speech, types: [text]}], keywords: [say, tell]}
+  take_to: {params: [{name: what, types: [item]}, {name: where, types: [room]}], keywords: [take]}
 pddl:
   domain: office.pddl
   init:
@@ -46,7 +47,8 @@ OFFICE_PDDL = """\
   (:action switch_on :parameters (?f - fixture) :precondition (not (on ?f)) :effect (on ?f))
   (:action greet :parameters (?p - person) :precondition (not (greeted ?p)) :effect (greeted ?p))
   (:action bring :parameters (?i - item) :precondition (not (have ?i)) :effect (have ?i))
-  (:action go_to :parameters (?r - room) :precondition (not (at ?r)) :effect (at ?r)))
+  (:action go_to :parameters (?r - room) :precondition (not (at ?r)) :effect (at ?r))
+  (:action take_to :parameters (?i - item ?r - room) :precondition (have ?i) :effect (not (have ?i))))
 """
 
 

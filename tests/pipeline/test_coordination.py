@@ -50,6 +50,15 @@ def test_what_is_said_after_approaching_comes_along(office):
     assert added == 'greet(visitor_2) say("Welcome!")'
 
 
+def test_pairs_are_done_alike(office):
+    command = "Take the folder to the lab and the stapler to the hall."
+    program, added = expand(office, command, "bring(blue_folder) take_to(blue_folder, lab)")
+    assert program == "bring(blue_folder) take_to(blue_folder, lab) bring(stapler) take_to(stapler, hall)"
+    assert added == "bring(stapler) take_to(stapler, hall)"
+    # the program already names the second pair's object: nothing to do
+    assert expand(office, command, "take_to(blue_folder, lab) take_to(stapler, lab)")[1] == ""
+
+
 def test_nothing_is_added_when_every_entity_is_there_or_none_is(office):
     command = "Switch on the hall light and the ceiling light."
     assert expand(office, command, "switch_on(hall_light) switch_on(ceiling_light)")[1] == ""

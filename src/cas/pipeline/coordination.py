@@ -11,6 +11,10 @@ the steps that act on the first are repeated for the other, right after them:
 - **The steps that act on it**: the first step that names the entity, and the steps right after it that
   name no entity at all (what is said to a guest after approaching them), so "approach(guest_1)
   say("Welcome!")" becomes the same again for guest_2.
+- **Pairs** ("put the elephant in the cabinet and the duck in the bathroom"): two mentions, a
+  connective, and two more whose first shares a type with the first. When the program names the first
+  pair and neither of the second, its steps on the first pair (from the first step that names the
+  object to the last that names either, with nothing else named between) are repeated with the second.
 - A copy is made only where the other entity fits every place the first one held (the domain's types),
   and only up to the step limit. Nothing is added to a program that already names every coordinated entity.
 
@@ -39,17 +43,54 @@ def coordinated_groups(domain: Domain, command: str, mentions: Sequence[Mention]
     for prev, mention in zip(ordered, ordered[1:]):
         if prev.entity == mention.entity or not domain.share_type(prev.entity, mention.entity):
             continue
-        same_span = (prev.start, prev.end) == (mention.start, mention.end)
-        if not same_span:
-            between = _TOKEN.findall(lowered[prev.end:mention.start])
-            if not between or not {"and", "or", ","} & set(between) or not set(between) <= CONNECTIVES | {","}:
-                continue
+        if (prev.start, prev.end) != (mention.start, mention.end) and not _connected(lowered, prev, mention):
+            continue
         group = next((g for g in groups if g[-1] == prev.entity), None)
         if group is None:
             groups.append([prev.entity, mention.entity])
         elif mention.entity not in group:
             group.append(mention.entity)
     return groups
+
+
+def _connected(lowered: str, before: Mention, after: Mention) -> bool:
+    """Whether only connectives and articles, with an "and", "or" or comma, stand between two mentions."""
+    between = _TOKEN.findall(lowered[before.end:after.start])
+    return bool(between) and bool({"and", "or", ","} & set(between)) and set(between) <= CONNECTIVES | {","}
+
+
+def coordinated_pairs(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[dict[str, str]]:
+    """(a, b) and (c, d) joined by a connective, a and c of a shared type: each as {a: c, b: d}."""
+    lowered = command.lower()
+    ordered = sorted(mentions, key=lambda m: (m.start, m.end))
+    out = []
+    for i in range(2, len(ordered) - 1):
+        a, b, c, d = ordered[i - 2], ordered[i - 1], ordered[i], ordered[i + 1]
+        if len({a.entity, b.entity, c.entity, d.entity}) < 4 or (a.start, a.end) == (b.start, b.end) or \
+                (c.start, c.end) == (d.start, d.end) or domain.share_type(a.entity, b.entity):
+            continue
+        if domain.share_type(a.entity, c.entity) and _connected(lowered, b, c):
+            out.append({a.entity: c.entity, b.entity: d.entity})
+    return out
+
+
+def _pair_block(domain: Domain, actions: list[Action], keys: dict[str, str]) -> tuple[int, list[Action]] | None:
+    """Where the steps on a pair begin, and those steps (module docstring), or None."""
+    first = next(iter(keys))
+    start = next((i for i, a in enumerate(actions) if first in a.args), None)
+    if start is None:
+        return None
+    end = start
+    for j in range(start + 1, len(actions)):
+        named = {arg for arg in actions[j].args if domain.entity(arg) is not None}
+        if named - set(keys):
+            break
+        if named:
+            end = j
+    block = actions[start:end + 1]
+    if not all(any(k in a.args for a in block) for k in keys):
+        return None
+    return start, block + _block(domain, actions, end)[1:]
 
 
 def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
@@ -84,4 +125,17 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
                 at += 1
             program[at:at] = copies
             added.extend(copies)
+    for keys in coordinated_pairs(domain, command, mentions):
+        used = {arg for action in program for arg in action.args}
+        if not set(keys) <= used or set(keys.values()) & used:
+            continue
+        found = _pair_block(domain, program, keys)
+        if found is None:
+            continue
+        start, block = found
+        copies = [Action(a.name, tuple(keys.get(arg, arg) for arg in a.args)) for a in block]
+        if any(domain.check(c) is not None for c in copies) or len(program) + len(copies) > max_steps:
+            continue
+        program[start + len(block):start + len(block)] = copies
+        added.extend(copies)
     return program, added
