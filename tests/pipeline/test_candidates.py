@@ -171,3 +171,29 @@ def test_consensus_picks_the_program_most_like_the_others(home_domain):
     ev = evidence(home_domain, "Grab the phone and greet", ["phone"])
     best, scored = choose(home_domain, ev, [d, b, a, c], {"consensus": 1.0})
     assert scored[best].source == "model" and "consensus" in scored[best].scores
+
+
+def test_a_settled_consensus_skips_the_last_edit(home_domain):
+    """With consensus alone, two equal edits of three decide the choice: the third is not generated, and
+    the answer is the one all three would give, whatever the third says."""
+    from cas.pipeline.verifiers import settled
+
+    pool = [Example(f"Put the {x} in the fridge", tuple(acts(f"grab({x})", f"place({x}, refrigerator)")))
+            for x in ("soda", "cake", "pie")]
+    same, other = "grab(apple)\nplace(apple, refrigerator)", "vacuum(kitchen)"
+    cfg = config_from_options({"mode": "edit", "candidates": "3", "verifiers": "consensus=1"})
+    for third in (other, same):
+        llm = ScriptedLLM([same, same, third])
+        result = Pipeline(home_domain, llm, cfg, examples=pool).translate("Put the apple in the fridge")
+        assert len(llm.prompts) == 2 and [str(a) for a in result.actions] == ["grab(apple)", "place(apple, refrigerator)"]
+    split = ScriptedLLM([same, other, same])  # the first two differ: the third is needed, and decides
+    assert [str(a) for a in Pipeline(home_domain, split, cfg, examples=pool).translate("Put the apple in the fridge").actions] == [
+        "grab(apple)", "place(apple, refrigerator)"]
+    assert len(split.prompts) == 3
+    # another verifier weighted: nothing is settled early
+    weighted = config_from_options({"mode": "edit", "candidates": "3", "verifiers": "consensus=1,entities=1"})
+    llm = ScriptedLLM([same, same, other])
+    Pipeline(home_domain, llm, weighted, examples=pool).translate("Put the apple in the fridge")
+    assert len(llm.prompts) == 3
+    one = Candidate("model", acts("vacuum(kitchen)"))
+    assert settled(home_domain, {"consensus": 1.0}, [one], 2) and not settled(home_domain, {"consensus": 1.0}, [], 1)

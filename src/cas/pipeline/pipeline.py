@@ -26,7 +26,7 @@ from cas.pipeline.postprocess import ground
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
-from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence
+from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
 
 MAX_COMMAND_CHARS = 500
 
@@ -331,7 +331,10 @@ class Pipeline:
                 calls.append((shown, list(dict.fromkeys(entities + implied + extra))))
             calls = calls or [([], list(dict.fromkeys(entities + implied)))]
         out, completions = [], []
+        weights = dict(cfg.verifier_weights)
         for rank, (shown, allowed) in enumerate(calls, 1):
+            if cfg.generators == ("model",) and settled(self.domain, weights, out, len(calls)):
+                break  # the consensus is decided: the last edit could not change the choice
             _, completion = generate(self.domain, self.llm, command, allowed, cfg.mode, cfg.constrained, shown,
                                      cfg.max_steps, strict_entities=cfg.strict_entities,
                                      speech_from_command=cfg.speech_from_command, prompt_entities=entities)

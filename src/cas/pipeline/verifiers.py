@@ -175,6 +175,20 @@ def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
     return out
 
 
+def settled(domain: Domain, weights: dict[str, float], produced: list[Candidate], total: int) -> bool:
+    """Whether the choice among `total` candidates is already known from the first ones `produced`, so
+    the rest need not be generated. Exact, for a choice by consensus alone: when all but one of the
+    candidates have the same actions (as a multiset), the first of them wins whatever the last one is
+    (its agreement with each of them is the same s <= 1, so theirs is (k - 1 + s) / k >= its k·s / k),
+    and ties go to the earliest. With any other verifier weighted nothing is settled early."""
+    if not weights.get("consensus") or any(w for name, w in weights.items() if name != "consensus"):
+        return False
+    if not produced or len(produced) < total - 1:
+        return False
+    first = _bag(domain, produced[0].actions)
+    return all(_bag(domain, c.actions) == first for c in produced[1:])
+
+
 def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: dict[str, float]) -> tuple[int, list[Candidate]]:
     """(index of the chosen candidate, the candidates with their scores). Ties go to the earliest."""
     plain = {k: v for k, v in weights.items() if k != "consensus"}
