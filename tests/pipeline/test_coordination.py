@@ -34,6 +34,7 @@ def test_which_entities_are_coordinated(office):
     # other words between, or entities of different types: not coordinated
     assert groups(office, "Go to the lab and switch on the hall light.") == []
     assert groups(office, "Switch on the hall light in the lab and the office light.") == []
+    assert groups(office, "Switch on the hall light or the ceiling light.") == []  # a choice, not both
 
 
 def test_the_step_on_one_is_done_on_the_other(office):

@@ -6,7 +6,7 @@ So when the command coordinates entities and the program acts on one of them but
 the steps that act on the first are repeated for the other, right after them:
 
 - **Coordinated** means two mentions of entities that share a type, with nothing between them but
-  connectives ("and", "or", a comma) and articles ("the lamp, the desk and the table"), or one mention
+  "and", a comma and articles ("the lamp, the desk and the table"), or one mention
   read as several (`cas.pipeline.references`: "both guests", "the lamps in both bedrooms").
 - **The steps that act on it**: the first step that names the entity, and the steps right after it that
   name no entity at all (what is said to a guest after approaching them), so "approach(guest_1)
@@ -31,7 +31,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.resolve import Mention
 
-CONNECTIVES = frozenset({"and", "or", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
+CONNECTIVES = frozenset({"and", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
 _TOKEN = re.compile(r"[a-z']+|,")
 
 
@@ -54,9 +54,10 @@ def coordinated_groups(domain: Domain, command: str, mentions: Sequence[Mention]
 
 
 def _connected(lowered: str, before: Mention, after: Mention) -> bool:
-    """Whether only connectives and articles, with an "and", "or" or comma, stand between two mentions."""
+    """Whether only connectives and articles, with an "and" or a comma, stand between two mentions ("or"
+    offers a choice, "sit on the couch or the chair": one of them, not each)."""
     between = _TOKEN.findall(lowered[before.end:after.start])
-    return bool(between) and bool({"and", "or", ","} & set(between)) and set(between) <= CONNECTIVES | {","}
+    return bool(between) and bool({"and", ","} & set(between)) and set(between) <= CONNECTIVES | {","}
 
 
 def coordinated_pairs(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[dict[str, str]]:
