@@ -98,7 +98,7 @@ def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
     """The step at `start` and the entity-free steps right after it."""
     block = [actions[start]]
     for action in actions[start + 1:]:
-        if any(arg in domain.entities or domain.entity(arg) is not None for arg in action.args):
+        if any(domain.entity(arg) is not None for arg in action.args):
             break
         block.append(action)
     return block
