@@ -151,8 +151,8 @@ class _Words:
 
 
 def _count(words: list[str]) -> int | str | None:
-    """The nearest ordinal, count or quantifier among `words` (nearest first): ('ordinal', n) as -n,
-    a count n, 'every' or 'other'."""
+    """The nearest ordinal, count or quantifier among `words` (nearest first): an ordinal n as -n, a
+    count n, "every" or "other"; None when there is none."""
     for word in words:
         if word in ORDINALS:
             return -ORDINALS[word]
@@ -239,7 +239,7 @@ def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: 
     related = [s for s in group if index.related.get(s, frozenset()) & others]
     if related and (many or mention.entity not in related):
         picked = related if many else related[:1]
-    elif related or mention.entity in group and not (many and count is not None):
+    elif related or (mention.entity in group and not (many and count is not None)):
         return [mention] if mention.entity in group else []
     elif many and count is not None:  # "both bedrooms", "all the lights": every sibling
         picked = list(group)
