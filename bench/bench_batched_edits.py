@@ -77,7 +77,8 @@ def main() -> None:
     pool = example_pool(options["examples"])
     commands = [c for item in load_home_reference() for c in item.commands][:args.commands]
     jobs = [requests_for(domain, c, pool, options.get("similarity", "stems")) for c in commands]
-    server = server_with_slots(str(llm.model_path), str(llm.lora) if llm.lora else None)
+    engine = getattr(llm, "inner", llm)  # the llama.cpp backend (no cache wrapper with use_cache=False)
+    server = server_with_slots(str(engine.model_path), str(engine.lora) if engine.lora else None)
 
     def answer(request: dict) -> str:
         return server.handle_chat_completions(request)["choices"][0]["message"]["content"]

@@ -261,7 +261,8 @@ class Pipeline:
             evidence = command_evidence(self.domain, command, inference.entities, unnamed)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
-        actions, coordinated = list(best.actions), []
+        actions: list[Action] = list(best.actions)
+        coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
                                                        cfg.max_steps or self.domain.max_steps)
@@ -330,7 +331,8 @@ class Pipeline:
                 extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)] if "neighbours" in cfg.implied else []
                 calls.append((shown, list(dict.fromkeys(entities + implied + extra))))
             calls = calls or [([], list(dict.fromkeys(entities + implied)))]
-        out, completions = [], []
+        out: list[Candidate] = []
+        completions = []
         weights = dict(cfg.verifier_weights)
         for rank, (shown, allowed) in enumerate(calls, 1):
             if cfg.generators == ("model",) and settled(self.domain, weights, out, len(calls)):
