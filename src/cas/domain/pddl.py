@@ -213,6 +213,19 @@ def _domain_text(domain: Domain) -> tuple[str, Path | None]:
     return read_text(path, "PDDL file"), path
 
 
+def init_facts(domain: Domain) -> tuple[set[Fact], list[str]]:
+    """The domain file's initial facts (`pddl.init`) and a problem line for each one that is no fact.
+    Read without the planner's problem, so what needs only the facts does not pay for parsing the PDDL."""
+    facts: set[Fact] = set()
+    problems: list[str] = []
+    for raw in (domain.pddl or {}).get("init") or []:
+        try:
+            facts.update(normalize_fact(raw, None))
+        except DomainError as exc:
+            problems.append(f"{domain.source or domain.name}: pddl.init: {exc}")
+    return facts, problems
+
+
 def semantics(domain: Domain) -> PddlSemantics:
     """The parsed PDDL semantics of a domain (parsed once per Domain object)."""
     cached = _CACHE.get(id(domain))
@@ -239,13 +252,7 @@ def _build(domain: Domain) -> PddlSemantics:
     where = str(path or f"domain '{domain.name}' (inline PDDL)")
     spec = domain.pddl or {}
     fact_map = dict(spec.get("fact_map") or {})
-    problems: list[str] = []
-    init: set[Fact] = set()
-    for raw in spec.get("init") or []:
-        try:
-            init.update(normalize_fact(raw, None))
-        except DomainError as exc:
-            problems.append(f"{domain.source or domain.name}: pddl.init: {exc}")
+    init, problems = init_facts(domain)
     m = re.search(r"\(\s*domain\s+([A-Za-z0-9_\-]+)\s*\)", text)
     if not m:
         raise DomainError(f"{where}: not a PDDL domain (no `(domain NAME)`)")

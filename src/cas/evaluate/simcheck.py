@@ -45,9 +45,14 @@ class SimProgram:
 
     def node_refs(self) -> dict[int, str]:
         """Scene node id -> the entity name the program calls it (`<light> (2.411)` -> 411: light_2)."""
-        from cas.datasets.virtualhome import entity_name, snake
+        return node_refs_of(self.text)
 
-        return {int(node): entity_name(snake(name), inst) for name, inst, node in _OBJ.findall(self.text) if node}
+
+def node_refs_of(script: str) -> dict[int, str]:
+    """Scene node id -> the entity name a script's lines call it (`<light> (2.411)` -> 411: light_2)."""
+    from cas.datasets.virtualhome import entity_name, snake
+
+    return {int(node): entity_name(snake(name), inst) for name, inst, node in _OBJ.findall(script) if node}
 
 
 def sim_data_dir() -> Path | None:

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from cas.domain.model import Domain
 from cas.domain.pddl import Fact
-from cas.evaluate.simcheck import SimProgram, counted, dataset_state, scene_state, sim_actions
+from cas.evaluate.simcheck import SimProgram, counted, node_refs_of, scene_state, sim_actions, start_facts
 
 _NODE = re.compile(r"\((\d+)\.(\d+)\)")
 
@@ -86,13 +86,7 @@ def script_lines(prog: SimProgram, remap: dict[int, int] | None = None) -> list[
 
 def refs(lines: list[str]) -> dict[int, str]:
     """Node id -> the entity name the lines call it (`<light> (2.411)` -> 411: light_2)."""
-    from cas.datasets.virtualhome import entity_name, snake
-
-    out = {}
-    for line in lines:
-        for m in re.finditer(r"<([^<>]+)>\s*\(\s*(\d+)\.(\d+)\s*\)", line):
-            out[int(m.group(3))] = entity_name(snake(m.group(1)), m.group(2))
-    return out
+    return node_refs_of("\n".join(lines))
 
 
 @dataclass
@@ -202,12 +196,9 @@ def pair_similarity(a: SimProgram, b: SimProgram, domain: Domain, start: str) ->
     from cas.sim.state import simulate
 
     scene, refused, sim_states = _simulated(a, b, domain)
-    if start == "simulator":
-        init = scene_state(scene.graph, scene.names, scene.relevant).as_start()
-    elif start == "dataset":
-        init = sorted(set(dataset_state(a, domain)))
-    else:
-        raise ValueError(f"unknown start '{start}': simulator or dataset")
+    # the simulator's start is the pair's shared graph; any other is the reference's own (start_facts)
+    init = scene_state(scene.graph, scene.names, scene.relevant).as_start() if start == "simulator" \
+        else start_facts(a, domain, start)
     acts_a, acts_b = sim_actions(a), sim_actions(b)
     mentioned = {x for act in acts_a + acts_b for x in act.args}
     ref = simulate(domain, acts_a, init, mentioned)

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 
 from cas.domain.model import Domain
 from cas.domain.names import normalize, plural, singular, singular_word
+from cas.domain.pddl import init_facts
 from cas.pipeline.resolve import Mention, resolver_for
 
 ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
@@ -81,7 +82,7 @@ def _build(domain: Domain) -> ReferenceIndex:
             by_head.setdefault(_head(name), []).append(name)
     siblings = {name: group for group in by_head.values() if len(group) > 1 for name in group}
     related: dict[str, set[str]] = {name: set() for name in names}
-    for fact in _initial_facts(domain):
+    for fact in init_facts(domain)[0]:  # one the loader would reject relates nothing
         args = [a for a in fact[1:] if a in related]
         for a in args:
             related[a].update(b for b in args if b != a)
@@ -103,21 +104,6 @@ def _build(domain: Domain) -> ReferenceIndex:
     one_word = frozenset(n for n in names if "_" not in n and n in siblings)
     return ReferenceIndex({stem: [n for _, n in sorted(members)] for stem, members in numbered.items() if len(members) > 1},
                           siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word)
-
-
-def _initial_facts(domain: Domain) -> list[tuple[str, ...]]:
-    """The domain file's initial facts (`pddl.init`), read as facts without building the planner's
-    problem (which costs seconds for a large domain); one the loader would reject relates nothing."""
-    from cas.domain.pddl import normalize_fact
-    from cas.errors import DomainError
-
-    facts: list[tuple[str, ...]] = []
-    for raw in (domain.pddl or {}).get("init") or []:
-        try:
-            facts.extend(normalize_fact(raw, None))
-        except DomainError:
-            continue
-    return facts
 
 
 def _keywords(domain: Domain) -> list[str]:
