@@ -21,30 +21,28 @@ from concurrent.futures import ThreadPoolExecutor
 
 from cas import settings
 from cas.datasets.home_reference import load_home_reference
-from cas.datasets.pools import example_pool
-from cas.domain.grammar import sequence_constraint
+from cas.datasets.pools import pipeline_from_spec
 from cas.domain.load import load_domain
-from cas.llm.registry import get_llm, spec_options
-from cas.pipeline.candidates import entity_args
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.pipeline import resolve_default
-from cas.pipeline.translate import command_words, translation_prompt
+from cas.pipeline.translate import translation_request
 
 SLOTS = 3
 
 
-def requests_for(domain, command: str, pool, similarity: str) -> list[dict]:
-    """The default's three edit requests for one command, as the pipeline builds them."""
-    entities = infer_entities(domain, command, None, source="command").entities
-    nearest_first = select_examples(domain, command, SLOTS, pool, similarity)[::-1]
+def requests_for(pipeline, engine, command: str) -> list[dict]:
+    """The default's edit requests for one command, built by the pipeline's own pieces (its entities,
+    neighbours, model calls and translation request) and put in the engine's form."""
+    cfg, domain = pipeline.config, pipeline.domain
+    entities = infer_entities(domain, command, None, source="command", references=cfg.references).entities
+    examples = select_examples(domain, command, cfg.model_candidates, pipeline.examples, cfg.similarity)
     out = []
-    for example in nearest_first:
-        allowed = list(dict.fromkeys(entities + entity_args(domain, example.actions)))
-        grammar = sequence_constraint(domain, allowed, None, strict=True, text_words=command_words(command)).gbnf()
-        prompt = translation_prompt(domain, command, entities, "edit", [example])
-        out.append({"messages": [{"role": "user", "content": prompt}], "max_tokens": 160, "temperature": 0.0,
-                    "seed": 0, "stop": ["\n\n"], "grammar": grammar})
+    for shown, allowed in pipeline.model_calls(entities, examples, []):
+        prompt, params = translation_request(domain, command, allowed, cfg.mode, cfg.constrained, shown, cfg.max_steps,
+                                             strict_entities=cfg.strict_entities,
+                                             speech_from_command=cfg.speech_from_command, prompt_entities=entities)
+        out.append(engine.request(prompt, engine.effective_params(params)))
     return out
 
 
@@ -72,12 +70,10 @@ def main() -> None:
     args = parser.parse_args()
     domain = load_domain("home")
     spec = resolve_default("default", domain)
-    options = spec_options(spec)[1]
-    llm = get_llm(spec, use_cache=False)
-    pool = example_pool(options["examples"])
+    pipeline = pipeline_from_spec(domain, spec, use_cache=False)
+    engine = getattr(pipeline.llm, "inner", pipeline.llm)  # the llama.cpp backend
     commands = [c for item in load_home_reference() for c in item.commands][:args.commands]
-    jobs = [requests_for(domain, c, pool, options.get("similarity", "stems")) for c in commands]
-    engine = getattr(llm, "inner", llm)  # the llama.cpp backend (no cache wrapper with use_cache=False)
+    jobs = [requests_for(pipeline, engine, c) for c in commands]
     server = server_with_slots(str(engine.model_path), str(engine.lora) if engine.lora else None)
 
     def answer(request: dict) -> str:

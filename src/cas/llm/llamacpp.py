@@ -87,7 +87,9 @@ class LlamaCppLLM(LLM):
         except Exception as exc:  # the engine raises plain RuntimeErrors on a bad file
             raise BackendError(f"llama.cpp could not load {self.model_path}: {exc}") from exc
 
-    def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
+    def request(self, prompt: str, params: GenerationParams) -> dict[str, Any]:
+        """The engine's request for one call (`params` as `effective_params` gives them): a chat turn, or
+        the raw prompt for `chat=False`."""
         request: dict[str, Any] = {
             "max_tokens": params.max_tokens,
             "temperature": params.temperature,
@@ -99,13 +101,16 @@ class LlamaCppLLM(LLM):
             request["grammar"] = params.grammar
         elif params.json_schema:
             request["json_schema"] = params.json_schema
-        server = self.server()
         if self.chat:
             request["messages"] = [{"role": "user", "content": prompt}]
-            response = server.handle_chat_completions(request)
         else:
             request["prompt"] = prompt
-            response = server.handle_completions(request)
+        return request
+
+    def _generate(self, prompt: str, params: GenerationParams) -> tuple[str, dict]:
+        request = self.request(prompt, params)
+        server = self.server()
+        response = server.handle_chat_completions(request) if self.chat else server.handle_completions(request)
         if not isinstance(response, dict) or "choices" not in response:
             raise BackendError(f"llama.cpp returned an error: {str(response)[:300]}")
         choice = response["choices"][0]

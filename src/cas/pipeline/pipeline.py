@@ -314,23 +314,28 @@ class Pipeline:
                        removed=earlier + removed, raw=raw, timings=timings,
                        provenance=provenance_of(resolver_for(self.domain).mentions(command), actions))
 
+    def model_calls(self, entities: list[str], examples: list[Example], implied: list[str]) -> list[tuple[list[Example], list[str]]]:
+        """The model calls a command gets, each as (the examples its prompt shows, the entities its grammar
+        offers): one call, or in edit mode one per neighbour, nearest first, with that neighbour's entities."""
+        cfg = self.config
+        if cfg.mode != "edit":
+            shown = examples[-cfg.shots:] if cfg.shots and cfg.mode == "pretrained" else []
+            return [(shown, list(dict.fromkeys(entities + implied)))]
+        calls = []
+        nearest_first = examples[::-1]
+        per_call = max(1, cfg.shots)
+        for rank in range(1, min(cfg.model_candidates, len(examples)) + 1):
+            shown = nearest_first[rank - 1:rank - 1 + per_call][::-1]
+            extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)] if "neighbours" in cfg.implied else []
+            calls.append((shown, list(dict.fromkeys(entities + implied + extra))))
+        return calls or [([], list(dict.fromkeys(entities + implied)))]
+
     def _model_candidates(self, command: str, entities: list[str], examples: list[Example], implied: list[str]):
         """The model's candidate(s): one call, or in edit mode one call per neighbour (nearest first),
         each prompt showing that neighbour and offering its entities to the grammar. `implied` (the
         domain's) go to every call's grammar; every prompt lists only `entities`, as at training."""
         cfg = self.config
-        if cfg.mode != "edit":
-            shown = examples[-cfg.shots:] if cfg.shots and cfg.mode == "pretrained" else []
-            calls = [(shown, list(dict.fromkeys(entities + implied)))]
-        else:
-            calls = []
-            nearest_first = examples[::-1]
-            per_call = max(1, cfg.shots)
-            for rank in range(1, min(cfg.model_candidates, len(examples)) + 1):
-                shown = nearest_first[rank - 1:rank - 1 + per_call][::-1]
-                extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)] if "neighbours" in cfg.implied else []
-                calls.append((shown, list(dict.fromkeys(entities + implied + extra))))
-            calls = calls or [([], list(dict.fromkeys(entities + implied)))]
+        calls = self.model_calls(entities, examples, implied)
         out: list[Candidate] = []
         completions = []
         weights = dict(cfg.verifier_weights)
