@@ -41,7 +41,8 @@ def requests_for(pipeline, engine, command: str) -> list[dict]:
     for shown, allowed in pipeline.model_calls(entities, examples, []):
         prompt, params = translation_request(domain, command, allowed, cfg.mode, cfg.constrained, shown, cfg.max_steps,
                                              strict_entities=cfg.strict_entities,
-                                             speech_from_command=cfg.speech_from_command, prompt_entities=entities)
+                                             speech_from_command=cfg.speech_from_command, prompt_entities=entities,
+                                             statics=cfg.statics)
         out.append(engine.request(prompt, engine.effective_params(params)))
     return out
 

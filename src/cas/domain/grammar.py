@@ -23,6 +23,7 @@ import re
 from dataclasses import dataclass
 
 from cas.domain.model import Domain, Parameter
+from cas.domain.statics import StaticCheck, StaticRequirements, static_requirements
 
 TEXT_RULE = 'text ::= "\\"" [^"\\\\\\n]{1,80} "\\""'
 TEXT = "text"  # the rule (and `$defs` entry) of free text
@@ -176,7 +177,8 @@ def _quote(value) -> str:
 
 
 def sequence_constraint(domain: Domain, entities: list[str] | None = None, max_steps: int | None = None,
-                        strict: bool = False, text_words: list[str] | None = None) -> SequenceConstraint:
+                        strict: bool = False, text_words: list[str] | None = None,
+                        statics: bool = True) -> SequenceConstraint:
     """What an action sequence may be.
 
     With `entities`, each argument is limited to those of them that fit. A parameter that none of
@@ -184,21 +186,23 @@ def sequence_constraint(domain: Domain, entities: list[str] | None = None, max_s
     that cannot be written with these entities are left out (a tiny model otherwise fills the gap
     with whatever entity comes first). With `text_words`, free text (what `say` says) is made of
     those words only, normally the command's own: people write `say("phone call")`, and a small model
-    otherwise copies the speech of the examples. `max_steps` None: the domain's.
+    otherwise copies the speech of the examples. With `statics`, an argument is also limited to the
+    entities the static part of the action's PDDL precondition allows (`open` takes what is `openable`:
+    cas.domain.statics), so no step is written that no state could allow. `max_steps` None: the domain's.
     """
     preferred = set(entities or [])
-    walk = _walk(domain, preferred, strict=strict and bool(preferred))
+    walk = _walk(domain, preferred, strict=strict and bool(preferred), statics=statics)
     if not walk.forms:  # nothing writable with these entities alone: fall back to the loose constraint
-        walk = _walk(domain, preferred, strict=False)
+        walk = _walk(domain, preferred, strict=False, statics=statics)
     words = tuple(dict.fromkeys(w for w in (text_words or []) if w and '"' not in w and "\\" not in w))[:MAX_TEXT_WORDS]
     return SequenceConstraint(tuple(walk.forms), tuple(walk.sets.items()), words, max_steps or domain.max_steps,
                               tuple(walk.layout))
 
 
 def sequence_grammar(domain: Domain, entities: list[str] | None = None, max_steps: int | None = None,
-                     strict: bool = False, text_words: list[str] | None = None) -> str:
+                     strict: bool = False, text_words: list[str] | None = None, statics: bool = True) -> str:
     """The GBNF of `sequence_constraint` (same arguments)."""
-    return sequence_constraint(domain, entities, max_steps, strict, text_words).gbnf()
+    return sequence_constraint(domain, entities, max_steps, strict, text_words, statics).gbnf()
 
 
 class _Walk:
@@ -210,12 +214,13 @@ class _Walk:
         self.layout: list[str] = []
 
 
-def _walk(domain: Domain, preferred: set[str], strict: bool) -> _Walk:
+def _walk(domain: Domain, preferred: set[str], strict: bool, statics: bool = True) -> _Walk:
     walk = _Walk()
+    requirements = static_requirements(domain) if statics else None
     for schema in domain.actions.values():
         if schema.extraneous:  # post-processing would remove it anyway
             continue
-        slots = _slots(domain, schema, preferred, walk, strict)
+        slots = _slots(domain, schema, preferred, walk, strict, requirements)
         if slots is not None:
             form = ActionForm(schema.name, f"act-{_rule_name(schema.name)}", slots)
             walk.forms.append(form)
@@ -223,12 +228,14 @@ def _walk(domain: Domain, preferred: set[str], strict: bool) -> _Walk:
     return walk
 
 
-def _slots(domain: Domain, schema, preferred: set[str], walk: _Walk, strict: bool) -> tuple[Slot, ...] | None:
+def _slots(domain: Domain, schema, preferred: set[str], walk: _Walk, strict: bool,
+           requirements: StaticRequirements | None = None) -> tuple[Slot, ...] | None:
     """The action's argument slots, or None when a required argument has no entity to take (an
     optional one that has none ends the list)."""
     slots = []
-    for param in schema.params:
-        rule = _param_rule(domain, param, preferred, walk, strict)
+    for index, param in enumerate(schema.params):
+        check = requirements.check(schema.name, index) if requirements else None
+        rule = _param_rule(domain, param, preferred, walk, strict, check)
         if rule is None:
             if param.optional:
                 break
@@ -242,15 +249,24 @@ def command_words(command: str) -> list[str]:
     return re.findall(r"[\w']+", command)
 
 
-def _param_rule(domain: Domain, param: Parameter, preferred: set[str], walk: _Walk, strict: bool = False) -> str | None:
+def _param_rule(domain: Domain, param: Parameter, preferred: set[str], walk: _Walk, strict: bool = False,
+                check: StaticCheck | None = None) -> str | None:
+    """The rule for one parameter: the entities that fit it (and pass `check`), the preferred ones
+    where any fit; None when `strict` and no preferred one fits, or when `check` leaves none."""
     if param.is_text:
         return TEXT
     names = domain.candidates(param)
+    if check is not None:
+        names = [n for n in names if check(n)]
+        if not names:
+            return None
     narrowed = [n for n in names if n in preferred]
     if strict and not narrowed:
         return None
     names = narrowed or names
     key = f"ent-{_rule_name('-'.join(param.types))}-{'p' if narrowed else 'all'}"
+    if check is not None:
+        key += f"-{_rule_name(check.key)}"
     if key not in walk.sets:
         walk.sets[key] = tuple(names)
         walk.layout.append(key)

@@ -19,6 +19,7 @@ records (`{"is_off": ["computer", "1"]}`) are read through the `pddl.fact_map` o
 from __future__ import annotations
 
 import re
+import threading
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -227,16 +228,21 @@ def init_facts(domain: Domain) -> tuple[set[Fact], list[str]]:
 
 
 def semantics(domain: Domain) -> PddlSemantics:
-    """The parsed PDDL semantics of a domain (parsed once per Domain object)."""
-    cached = _CACHE.get(id(domain))
-    if cached is not None and cached.domain is domain:
-        return cached
-    sem = _build(domain)
-    _CACHE[id(domain)] = sem
-    return sem
+    """The parsed PDDL semantics of a domain (parsed once per Domain object).
+
+    Under a lock: unified-planning's reader works in its global environment, and two threads parsing
+    at once (`cas translate --file --concurrency K` building grammars) break each other's parse."""
+    with _BUILD_LOCK:
+        cached = _CACHE.get(id(domain))
+        if cached is not None and cached.domain is domain:
+            return cached
+        sem = _build(domain)
+        _CACHE[id(domain)] = sem
+        return sem
 
 
 _CACHE: dict[int, PddlSemantics] = {}
+_BUILD_LOCK = threading.RLock()
 
 
 def _build(domain: Domain) -> PddlSemantics:

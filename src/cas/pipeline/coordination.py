@@ -15,8 +15,9 @@ the steps that act on the first are repeated for the other, right after them:
   connective, and two more whose first shares a type with the first. When the program names the first
   pair and neither of the second, its steps on the first pair (from the first step that names the
   object to the last that names either, with nothing else named between) are repeated with the second.
-- A copy is made only where the other entity fits every place the first one held (the domain's types),
-  and only up to the step limit. Nothing is added to a program that already names every coordinated entity.
+- A copy is made only where the other entity fits every place the first one held (the domain's types
+  and, with `statics`, the static part of the PDDL preconditions: "start the press and the lathe"
+  starts no press that has no power), and only up to the step limit. Nothing is added to a program that already names every coordinated entity.
 
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
@@ -29,6 +30,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.domain.statics import static_violations
 from cas.pipeline.resolve import Mention
 
 CONNECTIVES = frozenset({"and", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
@@ -104,8 +106,13 @@ def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
     return block
 
 
+def _refused(domain: Domain, copies: list[Action], statics: bool) -> bool:
+    """Whether a copy is not to be made: a step the domain rejects, or (with `statics`) one no state allows."""
+    return any(domain.check(c) is not None for c in copies) or (statics and bool(static_violations(domain, copies)))
+
+
 def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
-                        max_steps: int) -> tuple[list[Action], list[Action]]:
+                        max_steps: int, statics: bool = True) -> tuple[list[Action], list[Action]]:
     """(the program with the coordinated entities it leaves out done like the ones it has, the steps added)."""
     program = list(actions)
     added: list[Action] = []
@@ -118,7 +125,7 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
             start = next(i for i, a in enumerate(program) if anchor in a.args)
             block = _block(domain, program, start)
             copies = [Action(a.name, tuple(missing if arg == anchor else arg for arg in a.args)) for a in block]
-            if any(domain.check(c) is not None for c in copies) or len(program) + len(copies) > max_steps:
+            if _refused(domain, copies, statics) or len(program) + len(copies) > max_steps:
                 continue
             at = start + len(block)
             # after the copies made for this group so far, so "X, Y and Z" stays in that order
@@ -135,7 +142,7 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
             continue
         start, block = found
         copies = [Action(a.name, tuple(keys.get(arg, arg) for arg in a.args)) for a in block]
-        if any(domain.check(c) is not None for c in copies) or len(program) + len(copies) > max_steps:
+        if _refused(domain, copies, statics) or len(program) + len(copies) > max_steps:
             continue
         program[start + len(block):start + len(block)] = copies
         added.extend(copies)

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain, Example
+from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
@@ -57,6 +58,7 @@ class PipelineConfig:
     max_steps: int | None = None  # the most steps a plan may have; None: the domain's `max_steps` (8 unless it says)
     strict_entities: bool = True  # grammar: leave out actions the relevant entities cannot fill
     speech_from_command: bool = True  # grammar: what say/ask say is made of the command's words
+    statics: bool = True  # grammar: no argument the PDDL's static preconditions rule out, e.g. open(bathroom) (cas.domain.statics)
     entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
     references: bool = True  # "both guests", "the second guest", the named room's "lamp" read as the entities meant (cas.pipeline.references)
     coordination: bool = True  # "the lamp and the desk": what the program does to one it does to the other too (cas.pipeline.coordination)
@@ -129,6 +131,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["coordination"] = _switch(options["coordination"], "coordination")
         if "grammar" in options:
             changes["constrained"] = _switch(options["grammar"], "grammar")
+        if "statics" in options:
+            changes["statics"] = _switch(options["statics"], "statics")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -233,6 +237,8 @@ class Pipeline:
         cfg = self.config
         if cfg.via and cfg.via != self.domain.name:
             return self._translate_via(command)
+        if cfg.constrained and cfg.statics:
+            static_requirements(self.domain)  # the domain's PDDL, parsed once: set-up like a model's load, before the clock
         loads = [load_seconds()]  # a model's first call loads it: that time is reported as `load`, apart
         t0 = time.perf_counter()
         source: EntitySource = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
@@ -265,7 +271,7 @@ class Pipeline:
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
-                                                       cfg.max_steps or self.domain.max_steps)
+                                                       cfg.max_steps or self.domain.max_steps, cfg.constrained and cfg.statics)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -344,7 +350,8 @@ class Pipeline:
                 break  # the consensus is decided: the last edit could not change the choice
             _, completion = generate(self.domain, self.llm, command, allowed, cfg.mode, cfg.constrained, shown,
                                      cfg.max_steps, strict_entities=cfg.strict_entities,
-                                     speech_from_command=cfg.speech_from_command, prompt_entities=entities)
+                                     speech_from_command=cfg.speech_from_command, prompt_entities=entities,
+                                     statics=cfg.statics)
             actions, removed = ground(self.domain, parse_output(completion.text))
             limit = cfg.max_steps or self.domain.max_steps  # the grammar caps a constrained answer; this, a free one
             removed += [Removal(format_sequence([a]), f"beyond the step limit ({limit})", a, limit) for a in actions[limit:]]
