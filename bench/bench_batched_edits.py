@@ -26,6 +26,7 @@ from cas.domain.load import load_domain
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.examples import select_examples
 from cas.pipeline.pipeline import resolve_default
+from cas.pipeline.reported import speech_words
 from cas.pipeline.translate import translation_request
 
 SLOTS = 3
@@ -35,14 +36,16 @@ def requests_for(pipeline, engine, command: str) -> list[dict]:
     """The default's edit requests for one command, built by the pipeline's own pieces (its entities,
     neighbours, model calls and translation request) and put in the engine's form."""
     cfg, domain = pipeline.config, pipeline.domain
-    entities = infer_entities(domain, command, None, source="command", references=cfg.references).entities
+    inference = infer_entities(domain, command, None, source="command", references=cfg.references,
+                               reported=cfg.reported)
+    entities = inference.entities
     examples = select_examples(domain, command, cfg.model_candidates, pipeline.examples, cfg.similarity)
     out = []
-    for shown, allowed in pipeline.model_calls(entities, examples, []):
+    for shown, allowed in pipeline.model_calls(entities, examples, [], inference.reported_only):
         prompt, params = translation_request(domain, command, allowed, cfg.mode, cfg.constrained, shown, cfg.max_steps,
                                              strict_entities=cfg.strict_entities,
                                              speech_from_command=cfg.speech_from_command, prompt_entities=entities,
-                                             statics=cfg.statics)
+                                             statics=cfg.statics, speech_words=speech_words(inference.reports))
         out.append(engine.request(prompt, engine.effective_params(params)))
     return out
 

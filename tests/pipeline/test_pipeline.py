@@ -16,9 +16,12 @@ def scripted(entity_answer, translation):
 
 def test_control_flow_entities_translation_postprocess(home_domain):
     llm = scripted("phone, roommate, unicorn", "Walk(roommate)\nTalk(\"You have a phone call\")\nwait()")
-    result = Pipeline(home_domain, llm, PipelineConfig(entities="model")).translate(
-        "Find your roommate and tell them they have a phone call")
+    command = "Find your roommate and tell them they have a phone call"
+    # the model's answer as it is (the reading of reported speech off: the phone is only talked about)
+    result = Pipeline(home_domain, llm, PipelineConfig(entities="model", reported=False)).translate(command)
     assert result.entities == ["phone", "roommate"]
+    assert Pipeline(home_domain, scripted("phone, roommate", "approach(roommate)"),
+                    PipelineConfig(entities="model")).translate(command).entities == ["roommate"]
     assert result.unresolved_entities == ["unicorn"]
     assert result.actions == [Action("approach", ("roommate",)), Action("say", ("You have a phone call",))]
     assert [r.reason.split(":")[0] for r in result.removed] == ["extraneous"]

@@ -19,6 +19,7 @@ from cas.errors import BadInputError
 from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
 from cas.pipeline.references import refine_mentions
+from cas.pipeline.reported import Report, outside_reports, reported_speech
 from cas.pipeline.resolve import Mention, resolver_for
 
 
@@ -28,6 +29,8 @@ class EntityInference:
     sources: dict[str, str]  # entity -> "model" | "command"
     unresolved: list[str]
     mentions: list[Mention] = field(default_factory=list)
+    reports: list[Report] = field(default_factory=list)  # reported speech ("tell them they have a phone call")
+    reported_only: list[str] = field(default_factory=list)  # entities named only inside it (the phone)
     prompt: str = ""
     completion: Completion | None = None
 
@@ -60,12 +63,14 @@ def as_source(value: str) -> EntitySource:
 
 
 def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: bool = True,
-                   max_entities: int = 6, source: EntitySource = "auto", references: bool = True) -> EntityInference:
+                   max_entities: int = 6, source: EntitySource = "auto", references: bool = True,
+                   reported: bool = True) -> EntityInference:
     """`source`: "model" (the paper's step alone), "command" (only what the command names), "both",
     or "auto": what the command names when it names anything, else ask the model (measured best with
     the embedded models, which list unrelated entities; docs/pipeline-settings.md). `references`: read
     counted, ordinal and generic mentions as the entities they mean ("both guests", "the lamp" of the
-    room named; `cas.pipeline.references`)."""
+    room named; `cas.pipeline.references`). `reported`: a mention only inside reported speech ("tell them
+    they have a phone call") is not an entity of the command (`cas.pipeline.reported`)."""
     resolver = resolver_for(domain)
     prompt = entity_prompt(domain, command)
     completion = None
@@ -75,6 +80,10 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
     mentions = resolver.mentions(command)
     if references:
         mentions = refine_mentions(domain, command, mentions)
+    reports = reported_speech(domain, command, mentions) if reported else []
+    kept = outside_reports(mentions, reports)
+    reported_only = list(dict.fromkeys(m.entity for m in mentions if m not in kept))
+    mentions = kept
     ask_model = source in ("model", "both") or (source == "auto" and not mentions)
     if llm is not None and ask_model:
         params = GenerationParams(max_tokens=48, stop=("\n\n",),
@@ -84,7 +93,7 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
             entity = resolver.resolve(name)
             if entity is None:
                 unresolved.append(name)
-            elif entity not in sources:
+            elif entity not in sources and entity not in reported_only:
                 entities.append(entity)
                 sources[entity] = "model"
     if source != "model":
@@ -92,4 +101,4 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
             if mention.entity not in sources:
                 entities.append(mention.entity)
                 sources[mention.entity] = "command"
-    return EntityInference(entities, sources, unresolved, mentions, prompt, completion)
+    return EntityInference(entities, sources, unresolved, mentions, reports, reported_only, prompt, completion)

@@ -24,6 +24,8 @@ from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
+from cas.pipeline.references import other_instances
+from cas.pipeline.reported import speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
@@ -62,6 +64,7 @@ class PipelineConfig:
     entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
     references: bool = True  # "both guests", "the second guest", the named room's "lamp" read as the entities meant (cas.pipeline.references)
     coordination: bool = True  # "the lamp and the desk": what the program does to one it does to the other too (cas.pipeline.coordination)
+    reported: bool = True  # "tell them they have a phone call": no entity of what is to be said, which makes the speech (cas.pipeline.reported)
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
     # and one model candidate the model's answer is taken as it is, as in the paper.
     generators: tuple[str, ...] = ("model",)
@@ -129,6 +132,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["references"] = _switch(options["references"], "references")
         if "coordination" in options:
             changes["coordination"] = _switch(options["coordination"], "coordination")
+        if "reported" in options:
+            changes["reported"] = _switch(options["reported"], "reported")
         if "grammar" in options:
             changes["constrained"] = _switch(options["grammar"], "grammar")
         if "statics" in options:
@@ -243,7 +248,7 @@ class Pipeline:
         t0 = time.perf_counter()
         source: EntitySource = "command" if cfg.mode == "edit" and cfg.entities == "auto" else cfg.entities
         inference = infer_entities(self.domain, command, self.entity_llm, constrained=cfg.constrained, source=source,
-                                   references=cfg.references)
+                                   references=cfg.references, reported=cfg.reported)
         named = [e for e in inference.entities if inference.sources.get(e) == "command"]
         implied = implied_entities(self.domain, named) if "domain" in cfg.implied else {}
         available = inference.entities + list(implied)
@@ -253,7 +258,9 @@ class Pipeline:
                      cfg.retrieval_candidates if "retrieval" in cfg.generators else 0)
         examples = select_examples(self.domain, command, wanted, self.examples, cfg.similarity) if cfg.mode != "finetuned" or \
             "retrieval" in cfg.generators else []
-        candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied)) \
+        excluded = inference.reported_only + (other_instances(self.domain, named) if cfg.references else [])
+        candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied),
+                                                       excluded, speech_words(inference.reports)) \
             if "model" in cfg.generators else ([], [])
         t2 = time.perf_counter()
         loads.append(load_seconds())
@@ -320,9 +327,11 @@ class Pipeline:
                        removed=earlier + removed, raw=raw, timings=timings,
                        provenance=provenance_of(resolver_for(self.domain).mentions(command), actions))
 
-    def model_calls(self, entities: list[str], examples: list[Example], implied: list[str]) -> list[tuple[list[Example], list[str]]]:
+    def model_calls(self, entities: list[str], examples: list[Example], implied: list[str],
+                    excluded: Sequence[str] = ()) -> list[tuple[list[Example], list[str]]]:
         """The model calls a command gets, each as (the examples its prompt shows, the entities its grammar
-        offers): one call, or in edit mode one per neighbour, nearest first, with that neighbour's entities."""
+        offers): one call, or in edit mode one per neighbour, nearest first, with that neighbour's entities
+        (but not the `excluded`: what the command names only as something to say)."""
         cfg = self.config
         if cfg.mode != "edit":
             shown = examples[-cfg.shots:] if cfg.shots and cfg.mode == "pretrained" else []
@@ -332,16 +341,19 @@ class Pipeline:
         per_call = max(1, cfg.shots)
         for rank in range(1, min(cfg.model_candidates, len(examples)) + 1):
             shown = nearest_first[rank - 1:rank - 1 + per_call][::-1]
-            extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)] if "neighbours" in cfg.implied else []
+            extra = [a for ex in shown for a in entity_args(self.domain, ex.actions)
+                     if a not in excluded] if "neighbours" in cfg.implied else []
             calls.append((shown, list(dict.fromkeys(entities + implied + extra))))
         return calls or [([], list(dict.fromkeys(entities + implied)))]
 
-    def _model_candidates(self, command: str, entities: list[str], examples: list[Example], implied: list[str]):
+    def _model_candidates(self, command: str, entities: list[str], examples: list[Example], implied: list[str],
+                          excluded: Sequence[str] = (), speech: list[str] | None = None):
         """The model's candidate(s): one call, or in edit mode one call per neighbour (nearest first),
         each prompt showing that neighbour and offering its entities to the grammar. `implied` (the
-        domain's) go to every call's grammar; every prompt lists only `entities`, as at training."""
+        domain's) go to every call's grammar; every prompt lists only `entities`, as at training.
+        `excluded`: entities no grammar offers; `speech`: the words say/ask may use (None: the command's)."""
         cfg = self.config
-        calls = self.model_calls(entities, examples, implied)
+        calls = self.model_calls(entities, examples, implied, excluded)
         out: list[Candidate] = []
         completions = []
         weights = dict(cfg.verifier_weights)
@@ -351,7 +363,7 @@ class Pipeline:
             _, completion = generate(self.domain, self.llm, command, allowed, cfg.mode, cfg.constrained, shown,
                                      cfg.max_steps, strict_entities=cfg.strict_entities,
                                      speech_from_command=cfg.speech_from_command, prompt_entities=entities,
-                                     statics=cfg.statics)
+                                     statics=cfg.statics, speech_words=speech)
             actions, removed = ground(self.domain, parse_output(completion.text))
             limit = cfg.max_steps or self.domain.max_steps  # the grammar caps a constrained answer; this, a free one
             removed += [Removal(format_sequence([a]), f"beyond the step limit ({limit})", a, limit) for a in actions[limit:]]

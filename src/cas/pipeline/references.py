@@ -22,6 +22,9 @@ are derived from the domain's names and initial facts; none is written for a par
   that several entities share counts only where a relation singles some out ("the cabinet in the
   kitchen").
 
+What the command names also keeps a neighbour's other instances out of an edit (`other_instances`): a
+neighbour's `approach(roommate_2)` is its own roommate, and "find your roommate" means `roommate`.
+
 A mention keeps its place in the command. A mention read as several entities becomes several mentions
 with the same span. `PipelineConfig.references` turns all of this off for an ablation
 (docs/pipeline-settings.md).
@@ -114,6 +117,16 @@ def _keywords(domain: Domain) -> list[str]:
 
 def reference_index(domain: Domain) -> ReferenceIndex:
     return domain.derived("references", lambda: _build(domain))
+
+
+def other_instances(domain: Domain, named: list[str]) -> list[str]:
+    """The numbered instances of what the command names that it does not name: for `roommate`, the
+    `roommate_1` and `roommate_2` a neighbour's program may use. The command chose its instance ("my
+    roommate", "the second guest"), so an edit should not swap in the neighbour's."""
+    numbered = reference_index(domain).numbered
+    stems = {m.group(1) if (m := _NUMBERED.match(e)) else e for e in named}
+    return [other for stem in stems for other in [stem, *numbered.get(stem, ())]
+            if other not in named and other in domain.entities and stem in numbered]
 
 
 @dataclass(frozen=True)

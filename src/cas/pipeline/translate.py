@@ -53,14 +53,15 @@ def translation_prompt(domain: Domain, command: str, entities: list[str], mode: 
 def translation_request(domain: Domain, command: str, entities: list[str], mode: Mode = "pretrained",
                         constrained: bool = True, examples=(), max_steps: int | None = None,
                         max_tokens: int | None = None, strict_entities: bool = True, speech_from_command: bool = True,
-                        prompt_entities: list[str] | None = None, statics: bool = True) -> tuple[str, GenerationParams]:
+                        prompt_entities: list[str] | None = None, statics: bool = True,
+                        speech_words: list[str] | None = None) -> tuple[str, GenerationParams]:
     """The translation call's prompt and parameters (see `generate`), for a caller that sends them itself
     (bench/bench_batched_edits.py sends the default's requests to a server of its own)."""
     prompt = translation_prompt(domain, command, entities if prompt_entities is None else prompt_entities, mode, examples)
     constraint = None
     if constrained:
         constraint = sequence_constraint(domain, entities, max_steps, strict=strict_entities,
-                                         text_words=command_words(command) if speech_from_command else None,
+                                         text_words=(speech_words or command_words(command)) if speech_from_command else None,
                                          statics=statics)
     tokens = max_tokens or max(160, 20 * (max_steps or domain.max_steps))
     return prompt, GenerationParams(max_tokens=tokens, stop=("\n\n",), constraint=constraint)
@@ -69,12 +70,14 @@ def translation_request(domain: Domain, command: str, entities: list[str], mode:
 def generate(domain: Domain, llm: LLM, command: str, entities: list[str], mode: Mode = "pretrained",
              constrained: bool = True, examples=(), max_steps: int | None = None, max_tokens: int | None = None,
              strict_entities: bool = True, speech_from_command: bool = True,
-             prompt_entities: list[str] | None = None, statics: bool = True) -> tuple[str, Completion]:
+             prompt_entities: list[str] | None = None, statics: bool = True,
+             speech_words: list[str] | None = None) -> tuple[str, Completion]:
     """The translation call. `entities` fill the grammar's arguments; `prompt_entities` (default: the
     same) are the ones the prompt lists, so edit mode can offer a neighbour's entities to the grammar
     while its prompt lists only the command's, as at training. `max_steps` None: the domain's;
     `max_tokens` None: room for that many steps (160 tokens for the usual 8, as always); `statics`: the
-    grammar's arguments limited by the PDDL's static preconditions (`sequence_constraint`)."""
+    grammar's arguments limited by the PDDL's static preconditions (`sequence_constraint`); `speech_words`:
+    the words say/ask may use when speech comes from the command (None: all of the command's)."""
     prompt, params = translation_request(domain, command, entities, mode, constrained, examples, max_steps, max_tokens,
-                                         strict_entities, speech_from_command, prompt_entities, statics)
+                                         strict_entities, speech_from_command, prompt_entities, statics, speech_words)
     return prompt, llm.complete(prompt, params)

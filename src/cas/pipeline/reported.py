@@ -1,0 +1,168 @@
+"""Reported speech: what the robot is to say is not what it is to act on.
+
+"Find your roommate and tell them they have a phone call" names a phone, and a person's program does
+not fetch it: `approach(roommate) say("you have a phone call")`. In the home reference programs and
+the maintainer-written examples, an entity named inside what is to be said ("tell the guest where the
+bathroom is", "say my roommate is out", "ask my friend if they want some leftovers") is acted on
+almost never. So the words a speech action reports are found, and the mentions inside them are not
+taken as the command's entities (unless the entity is named outside them too).
+
+Where reported speech is, from the domain and English function words only:
+
+- **The speech verbs** are the keywords of the domain's actions whose parameters are all text (`say`,
+  `ask`: "tell", "remind", "ask", "inform"...).
+- After a speech verb, an optional **addressee**: `to`, then a person the resolver found (after
+  determiners, ordinals and counts: "my second roommate") or an object pronoun ("them", "everyone"), and optionally a place
+  phrase before a `that` ("everyone in the living room that...").
+- Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
+  "where", "whether", "who's"), an infinitive `to` ("to get up"; not "to the kitchen"), or a subject
+  ("they", "it's", "my", "there's"). Without one nothing is reported: "tell my nephew the story",
+  "answer the door", "say goodbye to the guests" keep their entities.
+- The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
+  may be the next step: "ask them to hold and hand the phone to my friend").
+
+The words of the reports also make what the robot may say (with "you" and "your", since a report
+about "them" is said to them), instead of every word of the command. `PipelineConfig.reported`
+turns both off for the ablation (docs/pipeline-settings.md).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from cas.domain.model import Domain
+from cas.pipeline.references import COUNTS, EVERY, ORDINALS, OTHER
+from cas.pipeline.resolve import Mention
+
+# not "when": "greet the guests when they knock on the door" is a time, not what to say
+COMPLEMENTIZERS = frozenset({"that", "where", "what", "who", "whom", "whose", "which", "why", "how", "if",
+                             "whether", "where's", "what's", "who's", "how's"})
+SUBJECTS = frozenset({"they", "he", "she", "it", "it's", "we", "i", "you", "there", "there's", "they're", "we're",
+                      "their", "his", "her", "my", "our", "your", "everyone", "everybody", "someone", "nobody",
+                      "dinner", "lunch", "breakfast"})
+ADDRESSEES = frozenset({"them", "him", "her", "me", "us", "you", "everyone", "everybody"})
+DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "this", "that", "these",
+                         "those", "some"})
+# what may stand between a determiner and the person it introduces ("my second roommate", "the other guest")
+PRE_NOUN = frozenset(ORDINALS) | frozenset(COUNTS) | EVERY | OTHER
+PLACE_PREPOSITIONS = frozenset({"in", "at", "on", "upstairs", "downstairs"})
+CLAUSE_ENDS = frozenset({"and", "then", "but"})
+LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
+PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
+_TOKEN = re.compile(r"[A-Za-z0-9']+|[.;!?,]")
+
+
+@dataclass(frozen=True)
+class Report:
+    """One stretch of reported speech: its character span in the command and its words."""
+
+    start: int
+    end: int
+    text: str
+
+
+def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:
+    """The keywords (as word tuples) of the domain's actions whose parameters are all text."""
+    verbs = {tuple(k.lower().split()) for schema in domain.actions.values()
+             if schema.params and all(p.is_text for p in schema.params) for k in schema.keywords}
+    return sorted(verbs, key=len, reverse=True)
+
+
+def _tokens(command: str) -> list[tuple[str, int, int]]:
+    return [(m.group().lower(), m.start(), m.end()) for m in _TOKEN.finditer(command)]
+
+
+def _person_mention_end(domain: Domain, mentions: Sequence[Mention], start: int) -> int | None:
+    """The end of a person mention that begins at character `start`, or None."""
+    for m in mentions:
+        if m.start == start and domain.is_a(m.entity, "person"):
+            return m.end
+    return None
+
+
+def _after_addressee(domain: Domain, tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention]) -> int:
+    """The token index after an addressee starting at token `j` (j itself when there is none)."""
+    k = j + 1 if j < len(tokens) and tokens[j][0] == "to" else j
+    if k < len(tokens) and tokens[k][0] in ADDRESSEES:
+        return k + 1
+    d = k
+    while d < len(tokens) and (tokens[d][0] in DETERMINERS or tokens[d][0] in PRE_NOUN):
+        d += 1
+    if d < len(tokens):
+        end = _person_mention_end(domain, mentions, tokens[d][1])
+        if end is not None:
+            while d < len(tokens) and tokens[d][2] <= end:
+                d += 1
+            return d
+    return j
+
+
+def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention]) -> int | None:
+    """The token index where a report begins at `j` (the word after the verb and its addressee), or None."""
+    if j >= len(tokens):
+        return None
+    word = tokens[j][0]
+    if word in COMPLEMENTIZERS or word in SUBJECTS:
+        return j + 1 if word == "that" else j  # "that" opens the report; "where the bathroom is" is one
+    if word == "to" and j + 1 < len(tokens):
+        nxt = tokens[j + 1]
+        if nxt[0] not in DETERMINERS and nxt[0] not in ADDRESSEES and nxt[0] not in PRE_NOUN \
+                and not any(m.start == nxt[1] for m in mentions) and nxt[0] not in ".;!?,":
+            return j
+    if word in PLACE_PREPOSITIONS:
+        for k in range(j + 1, min(len(tokens), j + PLACE_LOOKAHEAD + 1)):
+            if tokens[k][0] == "that":
+                return k + 1
+            if tokens[k][0] in ".;!?,":
+                break
+    return None
+
+
+def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[Report]:
+    """The stretches of `command` that a speech action is to report (module docstring)."""
+    verbs = speech_verbs(domain)
+    if not verbs:
+        return []
+    tokens = _tokens(command)
+    words = [t[0] for t in tokens]
+    reports: list[Report] = []
+    i = 0
+    while i < len(tokens):
+        verb = next((v for v in verbs if tuple(words[i:i + len(v)]) == v), None)
+        if verb is None:
+            i += 1
+            continue
+        j = _after_addressee(domain, tokens, i + len(verb), mentions)
+        begin = _report_start(tokens, j, mentions)
+        if begin is None or begin >= len(tokens):
+            i += len(verb)
+            continue
+        end = begin
+        while end < len(tokens) and tokens[end][0] not in CLAUSE_ENDS and tokens[end][0] not in ".;!?,":
+            end += 1
+        if end > begin:
+            reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]]))
+        i = max(end, i + 1)
+    return reports
+
+
+def outside_reports(mentions: Sequence[Mention], reports: Sequence[Report]) -> list[Mention]:
+    """The mentions that are not inside a report, and those whose entity is also named outside one."""
+    def inside(m: Mention) -> bool:
+        return any(r.start <= m.start and m.end <= r.end for r in reports)
+
+    named_outside = {m.entity for m in mentions if not inside(m)}
+    return [m for m in mentions if not inside(m) or m.entity in named_outside]
+
+
+def speech_words(reports: Sequence[Report]) -> list[str] | None:
+    """The words the robot may say: the reports' own and `LISTENER_WORDS`; None when nothing is reported."""
+    if not reports:
+        return None
+    words = [w for r in reports for w in re.findall(r"[\w']+", r.text)]
+    return list(dict.fromkeys(words + [w for w in LISTENER_WORDS if w not in words]))
+
+
+__all__ = ["Report", "outside_reports", "reported_speech", "speech_verbs", "speech_words"]

@@ -1,0 +1,104 @@
+"""Reported speech (cas.pipeline.reported) and the neighbours' other instances
+(cas.pipeline.references.other_instances): on the shipped home, on the office domain written in the
+tests, through the pipeline with a scripted model, and through the real embedded default."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import Action
+from cas.domain.load import load_domain
+from cas.domain.model import Example
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.entities import infer_entities
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.references import other_instances
+from cas.pipeline.reported import reported_speech, speech_verbs, speech_words
+from cas.pipeline.resolve import resolver_for
+from tests.office_domain import write_office
+
+
+def _reports(domain, command):
+    return [r.text for r in reported_speech(domain, command, resolver_for(domain).mentions(command))]
+
+
+@pytest.fixture(scope="module")
+def home():
+    return load_domain("home")
+
+
+@pytest.mark.parametrize("command, reports", [
+    ("Find your roommate and tell them they have a phone call", ["they have a phone call"]),
+    ("Tell the guest where the bathroom is.", ["where the bathroom is"]),
+    ("Tell everyone in the living room that dinner is served in the kitchen.", ["dinner is served in the kitchen"]),
+    ("Pick up the telephone and tell them my roommate is out.", ["my roommate is out"]),
+    ("Ask my second roommate if anything happened at work.", ["if anything happened at work"]),
+    ("Someone's calling; ask them to hold and hand the phone to my friend.", ["to hold"]),
+    # no report: what follows the verb is its object, an addressee and a story, a time, or a place
+    ("Tell my nephew the story of the three little pigs.", []),
+    ("Answer the door, take the package, and leave it on the side table.", []),
+    ("Say goodbye to the guests and open the front door for them.", []),
+    ("Greet the guests when they knock on the door.", []),
+    ("Call my roommate to the kitchen.", []),
+    ("Vacuum the living room.", []),
+])
+def test_what_a_speech_verb_reports(home, command, reports):
+    assert _reports(home, command) == reports
+
+
+def test_entities_named_only_in_what_is_said_are_not_the_commands(home):
+    phone_call = infer_entities(home, "Find your roommate and tell them they have a phone call", None, source="command")
+    assert phone_call.entities == ["roommate"] and phone_call.reported_only == ["phone"]
+    kept = infer_entities(home, "Take the phone to my roommate and tell them the phone is for them", None, source="command")
+    assert "phone" in kept.entities and kept.reported_only == []  # named outside the report too
+    off = infer_entities(home, "Find your roommate and tell them they have a phone call", None, source="command",
+                         reported=False)
+    assert off.entities == ["roommate", "phone"] and off.reports == []
+    assert speech_words(phone_call.reports) == ["they", "have", "a", "phone", "call", "you", "your"]
+    assert speech_words([]) is None
+
+
+def test_the_reading_comes_from_the_domains_speech_actions(tmp_path: Path):
+    office = write_office(tmp_path)
+    assert ("tell",) in speech_verbs(office) and ("bring",) not in speech_verbs(office)
+    assert _reports(office, "Tell the visitor that the stapler is on the table") == ["the stapler is on the table"]
+    inference = infer_entities(office, "Tell the visitor that the stapler is on the table", None, source="command")
+    assert inference.entities == ["visitor_1"] and inference.reported_only == ["stapler", "table"]
+    assert other_instances(office, ["visitor_1"]) == ["visitor_2", "visitor_3"]
+    assert other_instances(office, ["stapler"]) == []
+    assert speech_verbs(load_domain("virtualhome")) == []  # no all-text action: nothing is ever reported
+
+
+def test_the_edits_grammar_offers_neither_the_reported_nor_a_neighbours_other_instance(home):
+    """The neighbour fetches a phone for roommate_2; the command's roommate is `roommate` and its phone is
+    only talked about: no grammar offers either, and what is said is made of the report's words."""
+    pool = [Example("Take the phone to my second roommate", (Action("grab", ("phone",)),
+                                                              Action("deliver", ("phone", "roommate_2"))))]
+    command = "Find your roommate and tell them they have a phone call"
+    for reported, offered in ((True, False), (False, True)):
+        llm = ScriptedLLM(['approach(roommate)\nsay("you have a phone call")'])
+        config = config_from_options({"mode": "edit", "reported": "on" if reported else "off"})
+        result = Pipeline(home, llm, config, examples=pool).translate(command)
+        grammar = llm.params[0].grammar
+        entity_rules = "\n".join(line for line in grammar.splitlines() if line.startswith("ent-"))
+        assert [str(a) for a in result.actions] == ['approach(roommate)', 'say("you have a phone call")']
+        assert ('"phone"' in entity_rules) is offered
+        assert '"roommate_2"' not in entity_rules  # the command named `roommate`: references keep the neighbour's out
+        assert ('"Find"' in grammar) is not reported  # the speech words: the report's, or all the command's
+    llm = ScriptedLLM(['approach(roommate)'])
+    Pipeline(home, llm, PipelineConfig(mode="edit", references=False), examples=pool).translate(command)
+    assert '"roommate_2"' in llm.params[0].grammar
+
+
+@pytest.mark.model
+def test_the_home_default_tells_the_roommate_and_fetches_no_phone(home):
+    """The README's second example through the real embedded default."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    command = "Find your roommate and tell them they have a phone call"
+    result = pipeline_from_spec(home, "default", use_cache=False).translate(command)
+    names = [str(a) for a in result.actions]
+    assert "approach(roommate)" in names and not any("phone" in a.args for a in result.actions), result.raw
+    assert result.actions[-1].name == "say", result.raw
+    off = pipeline_from_spec(home, "default+reported=off", use_cache=False).translate(command)
+    assert "grab(phone)" in [str(a) for a in off.actions], off.raw
