@@ -197,3 +197,20 @@ def test_a_settled_consensus_skips_the_last_edit(home_domain):
     assert len(llm.prompts) == 3
     one = Candidate("model", acts("vacuum(kitchen)"))
     assert settled(home_domain, {"consensus": 1.0}, [one], 2) and not settled(home_domain, {"consensus": 1.0}, [], 1)
+
+
+def test_the_neighbours_vote_for_the_edit_most_like_their_programs(home_domain):
+    """Two edits disagree (consensus ties, so the first would be taken); the neighbours' programs, with
+    the command's entities swapped in, side with the second, and outvote the order."""
+    pool = [Example(f"Put the {x} in the fridge and close it", tuple(acts(f"grab({x})", "open(refrigerator)",
+                                                                         f"place({x}, refrigerator)", "close(refrigerator)")))
+            for x in ("soda", "cake")]
+    short, full = "grab(apple)", "grab(apple)\nopen(refrigerator)\nplace(apple, refrigerator)\nclose(refrigerator)"
+    command = "Put the apple in the fridge and close it"
+    alone = config_from_options({"mode": "edit", "candidates": "2", "verifiers": "consensus=1"})
+    voted = config_from_options({"mode": "edit", "candidates": "2", "verifiers": "consensus=1,neighbours=1"})
+    assert Pipeline(home_domain, ScriptedLLM([short, full]), alone, examples=pool).translate(command).chosen == "model"
+    result = Pipeline(home_domain, ScriptedLLM([short, full]), voted, examples=pool).translate(command)
+    assert result.chosen == "model@2" and [c["scores"]["neighbours"] for c in result.candidates] == [0.4, 1.0]
+    no_voters = command_evidence(home_domain, command, ["apple", "refrigerator"])
+    assert score(home_domain, no_voters, Candidate("model", acts(short)), {"neighbours": 1.0})["neighbours"] == 1.0

@@ -271,7 +271,9 @@ class Pipeline:
         chosen, scored = 0, candidates
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
-            evidence = command_evidence(self.domain, command, inference.entities, unnamed)
+            voters = [c.actions for c in retrieval_candidates(self.domain, examples, available, cfg.model_candidates)] \
+                if dict(cfg.verifier_weights).get("neighbours") else []
+            evidence = command_evidence(self.domain, command, inference.entities, unnamed, voters)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)

@@ -21,6 +21,11 @@ split (docs/pipeline-settings.md).
   actions as multisets, free text equal). Minimum-Bayes-risk choice: when the candidates are several
   people's programs for similar commands (retrieved neighbours) and the model's edits of them, the one
   most like the rest is the best guess at what yet another person would write.
+- `neighbours` (off by default): the candidate's mean agreement (the same F1) with the programs of the
+  retrieved neighbours the edits were made from, their entities swapped for the command's as the
+  `retrieval` generator swaps them. The neighbours vote without standing: people's programs for similar
+  commands are evidence of what a person writes (how much, and how long) even where the one that is
+  chosen must be the model's edit.
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for, verb_forms
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
                                      "speech": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
@@ -51,9 +56,11 @@ class Evidence:
     allowed: frozenset[str]  # entities a program may use without counting against `focus`
     verb_actions: frozenset[str]  # actions whose keywords occur in the command
     opposed: frozenset[str]  # actions the command's keywords rule out (the other action of the same device)
+    voters: tuple[tuple[Action, ...], ...] = ()  # the retrieved neighbours' programs (`neighbours`)
 
 
-def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = ()) -> Evidence:
+def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
+                     voters: Sequence[tuple[Action, ...]] = ()) -> Evidence:
     post = postprocessor_for(domain)
     hits: set[str] = set()
     for clause in clauses(command.lower()):
@@ -70,7 +77,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
         for other in domain.actions.values():
             if other.name not in hits and _opposite(domain, name, other.name):
                 opposed.add(other.name)
-    return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed))
+    return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
+                    tuple(tuple(v) for v in voters))
 
 
 def _opposite(domain: Domain, a: str, b: str) -> bool:
@@ -143,9 +151,16 @@ def score_nonempty(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return 1.0 if cand.actions else 0.0
 
 
+def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not ev.voters:
+        return 1.0
+    bag = _bag(domain, cand.actions)
+    return sum(_f1(bag, _bag(domain, v)) for v in ev.voters) / len(ev.voters)
+
+
 # consensus is computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
-           "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty}
+           "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
 
 
 def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, float]) -> dict[str, float]:
@@ -160,17 +175,18 @@ def _bag(domain: Domain, actions: tuple[Action, ...]) -> Counter:
     return Counter(erase_text(domain, a) for a in actions)
 
 
+def _f1(bag: Counter, other: Counter) -> float:
+    """Multiset F1 of two programs' actions (1.0 for two empty ones)."""
+    total = sum(bag.values()) + sum(other.values())
+    return 2 * sum((bag & other).values()) / total if total else 1.0
+
+
 def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
     """Each candidate's mean multiset F1 with the others (1.0 when it is alone)."""
     bags = [_bag(domain, c.actions) for c in candidates]
     out = []
     for i, bag in enumerate(bags):
-        sims = []
-        for j, other in enumerate(bags):
-            if i == j:
-                continue
-            total = sum(bag.values()) + sum(other.values())
-            sims.append(2 * sum((bag & other).values()) / total if total else 1.0)
+        sims = [_f1(bag, other) for j, other in enumerate(bags) if i != j]
         out.append(sum(sims) / len(sims) if sims else 1.0)
     return out
 
