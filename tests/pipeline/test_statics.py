@@ -118,6 +118,25 @@ def test_the_shipped_home_opens_only_what_opens_and_its_references_agree():
         assert all(not static_violations(home, item.reference) for item in load_dataset(name)), name
 
 
+def test_a_coordinated_copy_leaves_out_the_steps_no_state_allows():
+    """The pair "the elephant in the cabinets and the duck in the bathroom": the cabinets are opened and
+    closed, and the copy for the bathroom (a room: not `openable`) grabs and places only."""
+    from cas.actions import parse_sequence
+    from cas.pipeline.coordination import expand_coordination
+    from cas.pipeline.entities import infer_entities
+
+    home = load_domain("home")
+    command = "Put the toy elephant in the living room cabinets and the rubber duck back in the bathroom."
+    mentions = infer_entities(home, command, None, source="command").mentions
+    program = parse_sequence("grab(toy_elephant)\nopen(living_room_cabinets)\n"
+                             "place(toy_elephant, living_room_cabinets)\nclose(living_room_cabinets)")
+    _, added = expand_coordination(home, command, mentions, program, 8)
+    assert [str(a) for a in added] == ["grab(rubber_duck)", "place(rubber_duck, bathroom)"]
+    _, added = expand_coordination(home, command, mentions, program, 8, statics=False)
+    assert [str(a) for a in added] == ["grab(rubber_duck)", "open(bathroom)", "place(rubber_duck, bathroom)",
+                                       "close(bathroom)"]
+
+
 @pytest.mark.model
 def test_the_home_default_no_longer_opens_the_bathroom():
     """Through the real embedded default: with the static preconditions off it opens and closes the

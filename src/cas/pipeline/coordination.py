@@ -15,9 +15,11 @@ the steps that act on the first are repeated for the other, right after them:
   connective, and two more whose first shares a type with the first. When the program names the first
   pair and neither of the second, its steps on the first pair (from the first step that names the
   object to the last that names either, with nothing else named between) are repeated with the second.
-- A copy is made only where the other entity fits every place the first one held (the domain's types
-  and, with `statics`, the static part of the PDDL preconditions: "start the press and the lathe"
-  starts no press that has no power), and only up to the step limit. Nothing is added to a program that already names every coordinated entity.
+- A copy is made only where the other entity fits every place the first one held (the domain's types),
+  and only up to the step limit. With `statics`, a copied step that the static part of the PDDL
+  preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
+  bathroom": the cabinet is opened and closed, the bathroom is not), and a copy left with nothing on
+  the other entity is not made ("start the press and the lathe" starts no press that has no power). Nothing is added to a program that already names every coordinated entity.
 
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
@@ -106,9 +108,15 @@ def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
     return block
 
 
-def _refused(domain: Domain, copies: list[Action], statics: bool) -> bool:
-    """Whether a copy is not to be made: a step the domain rejects, or (with `statics`) one no state allows."""
-    return any(domain.check(c) is not None for c in copies) or (statics and bool(static_violations(domain, copies)))
+def _fitted(domain: Domain, copies: list[Action], others: set[str], statics: bool) -> list[Action] | None:
+    """The copy as it is made (with `statics`, without the steps no state allows), or None when a step is
+    one the domain rejects or no step is left that names one of the `others`."""
+    if any(domain.check(c) is not None for c in copies):
+        return None
+    if statics:
+        impossible = set(static_violations(domain, copies))
+        copies = [c for k, c in enumerate(copies) if k not in impossible]
+    return copies if any(others & set(c.args) for c in copies) else None
 
 
 def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
@@ -124,8 +132,9 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
         for missing in (e for e in group if e not in used):
             start = next(i for i, a in enumerate(program) if anchor in a.args)
             block = _block(domain, program, start)
-            copies = [Action(a.name, tuple(missing if arg == anchor else arg for arg in a.args)) for a in block]
-            if _refused(domain, copies, statics) or len(program) + len(copies) > max_steps:
+            copies = _fitted(domain, [Action(a.name, tuple(missing if arg == anchor else arg for arg in a.args))
+                                      for a in block], {missing}, statics)
+            if copies is None or len(program) + len(copies) > max_steps:
                 continue
             at = start + len(block)
             # after the copies made for this group so far, so "X, Y and Z" stays in that order
@@ -141,8 +150,9 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
         if found is None:
             continue
         start, block = found
-        copies = [Action(a.name, tuple(keys.get(arg, arg) for arg in a.args)) for a in block]
-        if _refused(domain, copies, statics) or len(program) + len(copies) > max_steps:
+        copies = _fitted(domain, [Action(a.name, tuple(keys.get(arg, arg) for arg in a.args)) for a in block],
+                         set(keys.values()), statics)
+        if copies is None or len(program) + len(copies) > max_steps:
             continue
         program[start + len(block):start + len(block)] = copies
         added.extend(copies)
