@@ -85,6 +85,8 @@ def test_the_edits_grammar_offers_neither_the_reported_nor_a_neighbours_other_in
         assert ('"phone"' in entity_rules) is offered
         assert '"roommate_2"' not in entity_rules  # the command named `roommate`: references keep the neighbour's out
         assert ('"Find"' in grammar) is not reported  # the speech words: the report's, or all the command's
+        assert result.to_dict()["reported_speech"] == (["they have a phone call"] if reported else [])
+        assert result.to_dict()["reported_entities"] == (["phone"] if reported else [])
     llm = ScriptedLLM(['approach(roommate)'])
     Pipeline(home, llm, PipelineConfig(mode="edit", references=False), examples=pool).translate(command)
     assert '"roommate_2"' in llm.params[0].grammar

@@ -19,7 +19,8 @@ the steps that act on the first are repeated for the other, right after them:
   and only up to the step limit. With `statics`, a copied step that the static part of the PDDL
   preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
   bathroom": the cabinet is opened and closed, the bathroom is not), and a copy left with nothing on
-  the other entity is not made ("start the press and the lathe" starts no press that has no power). Nothing is added to a program that already names every coordinated entity.
+  the other entity is not made ("start the press and the lathe" starts no press that has no power).
+  Nothing is added to a program that already names every coordinated entity.
 
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.

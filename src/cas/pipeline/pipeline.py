@@ -181,6 +181,8 @@ class PipelineResult:
     candidates: list[dict] = field(default_factory=list)  # every candidate with its verifier scores
     chosen: str = "model"  # the source of the returned program
     coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
+    reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
+    reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
     def to_dict(self) -> dict:
         return {
@@ -200,6 +202,8 @@ class PipelineResult:
             "chosen": self.chosen,
             "candidates": self.candidates,
             "coordinated": [a.to_dict() for a in self.coordinated],
+            "reported_speech": self.reported_speech,
+            "reported_entities": self.reported_entities,
         }
 
 
@@ -303,6 +307,8 @@ class Pipeline:
             candidates=[c.to_dict() for c in scored] if cfg.selects else [],
             chosen=best.source,
             coordinated=coordinated,
+            reported_speech=[r.text for r in inference.reports],
+            reported_entities=inference.reported_only,
         )
 
     def _translate_via(self, command: str) -> PipelineResult:
