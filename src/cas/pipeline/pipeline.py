@@ -72,6 +72,9 @@ class PipelineConfig:
     retrieval_candidates: int = 1  # with the "retrieval" generator: the nearest k examples' programs
     implied: tuple[str, ...] = DEFAULT_IMPLIED  # entities not named but available: IMPLIED_SOURCES, above
     verifier_weights: tuple[tuple[str, float], ...] = tuple(DEFAULT_WEIGHTS.items())
+    # With the consensus and other verifiers weighted: stop when all edits but the last agree, as the
+    # consensus alone does exactly (an approximation here, measured: docs/pipeline-settings.md).
+    settle: bool = False
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -138,6 +141,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["constrained"] = _switch(options["grammar"], "grammar")
         if "statics" in options:
             changes["statics"] = _switch(options["statics"], "statics")
+        if "settle" in options:
+            changes["settle"] = _switch(options["settle"], "settle")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -366,8 +371,8 @@ class Pipeline:
         completions = []
         weights = dict(cfg.verifier_weights)
         for rank, (shown, allowed) in enumerate(calls, 1):
-            if cfg.generators == ("model",) and settled(self.domain, weights, out, len(calls)):
-                break  # the consensus is decided: the last edit could not change the choice
+            if cfg.generators == ("model",) and settled(self.domain, weights, out, len(calls), cfg.settle):
+                break  # the consensus is decided: the last edit could not change the choice (or, with settle, hardly)
             _, completion = generate(self.domain, self.llm, command, allowed, cfg.mode, cfg.constrained, shown,
                                      cfg.max_steps, strict_entities=cfg.strict_entities,
                                      speech_from_command=cfg.speech_from_command, prompt_entities=entities,

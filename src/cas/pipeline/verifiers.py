@@ -191,13 +191,18 @@ def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
     return out
 
 
-def settled(domain: Domain, weights: dict[str, float], produced: list[Candidate], total: int) -> bool:
+def settled(domain: Domain, weights: dict[str, float], produced: list[Candidate], total: int,
+            agreement: bool = False) -> bool:
     """Whether the choice among `total` candidates is already known from the first ones `produced`, so
     the rest need not be generated. Exact, for a choice by consensus alone: when all but one of the
     candidates have the same actions (as a multiset), the first of them wins whatever the last one is
     (its agreement with each of them is the same s <= 1, so theirs is (k - 1 + s) / k >= its k·s / k),
-    and ties go to the earliest. With any other verifier weighted nothing is settled early."""
-    if not weights.get("consensus") or any(w for name, w in weights.items() if name != "consensus"):
+    and ties go to the earliest. With any other verifier weighted nothing is settled early, unless
+    `agreement`: then all but one agreeing settles it too, which is no longer exact (the last one could
+    outscore them on the other verifiers) and is a setting measured on its own (`PipelineConfig.settle`)."""
+    if not weights.get("consensus"):
+        return False
+    if not agreement and any(w for name, w in weights.items() if name != "consensus"):
         return False
     if not produced or len(produced) < total - 1:
         return False
