@@ -197,6 +197,14 @@ def test_a_settled_consensus_skips_the_last_edit(home_domain):
     assert len(llm.prompts) == 3
     one = Candidate("model", acts("vacuum(kitchen)"))
     assert settled(home_domain, {"consensus": 1.0}, [one], 2) and not settled(home_domain, {"consensus": 1.0}, [], 1)
+    # `settle`: the same stop with the neighbours' vote weighted too (no longer exact, so a setting)
+    for settle, calls in (("on", 2), ("off", 3)):
+        voted = config_from_options({"mode": "edit", "candidates": "3", "verifiers": "consensus=1,neighbours=1",
+                                     "settle": settle})
+        llm = ScriptedLLM([same, same, other])
+        Pipeline(home_domain, llm, voted, examples=pool).translate("Put the apple in the fridge")
+        assert len(llm.prompts) == calls
+    assert not settled(home_domain, {"neighbours": 1.0}, [one, one], 3, agreement=True)  # no consensus: never
 
 
 def test_the_neighbours_vote_for_the_edit_most_like_their_programs(home_domain):
