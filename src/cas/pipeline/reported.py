@@ -11,8 +11,9 @@ Where reported speech is, from the domain and English function words only:
 
 - **The speech verbs** are the keywords of the domain's actions whose parameters are all text (`say`,
   `ask`: "tell", "remind", "ask", "inform"...).
-- After a speech verb, an optional **addressee**: `to`, then a person the resolver found (after
-  determiners, ordinals and counts: "my second roommate") or an object pronoun ("them", "everyone"), and optionally a place
+- After a speech verb, an optional **addressee**: `to`, then an entity the resolver found (after
+  determiners, ordinals and counts: "my second roommate"; any type, since types say nothing of who
+  hears) or an object pronoun ("them", "everyone"), and optionally a place
   phrase before a `that` ("everyone in the living room that...").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
   "where", "whether", "who's"), an infinitive `to` ("to get up"; not "to the kitchen"), or a subject
@@ -74,15 +75,16 @@ def _tokens(command: str) -> list[tuple[str, int, int]]:
     return [(m.group().lower(), m.start(), m.end()) for m in _TOKEN.finditer(command)]
 
 
-def _person_mention_end(domain: Domain, mentions: Sequence[Mention], start: int) -> int | None:
-    """The end of a person mention that begins at character `start`, or None."""
+def _mention_end(mentions: Sequence[Mention], start: int) -> int | None:
+    """The end of a mention that begins at character `start`, or None. Any entity may be addressed
+    ("tell my roommate", "answer the door"): a domain's types say nothing of who can hear."""
     for m in mentions:
-        if m.start == start and domain.is_a(m.entity, "person"):
+        if m.start == start:
             return m.end
     return None
 
 
-def _after_addressee(domain: Domain, tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention]) -> int:
+def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention]) -> int:
     """The token index after an addressee starting at token `j` (j itself when there is none)."""
     k = j + 1 if j < len(tokens) and tokens[j][0] == "to" else j
     if k < len(tokens) and tokens[k][0] in ADDRESSEES:
@@ -91,7 +93,7 @@ def _after_addressee(domain: Domain, tokens: list[tuple[str, int, int]], j: int,
     while d < len(tokens) and (tokens[d][0] in DETERMINERS or tokens[d][0] in PRE_NOUN):
         d += 1
     if d < len(tokens):
-        end = _person_mention_end(domain, mentions, tokens[d][1])
+        end = _mention_end(mentions, tokens[d][1])
         if end is not None:
             while d < len(tokens) and tokens[d][2] <= end:
                 d += 1
@@ -134,7 +136,7 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
         if verb is None:
             i += 1
             continue
-        j = _after_addressee(domain, tokens, i + len(verb), mentions)
+        j = _after_addressee(tokens, i + len(verb), mentions)
         begin = _report_start(tokens, j, mentions)
         if begin is None or begin >= len(tokens):
             i += len(verb)
