@@ -300,6 +300,47 @@ def _raise(problems: list[str]) -> None:
                       tuple(problems))
 
 
+# --- conditions as plain tuples (the simulator's grounding, the implied entities and the static
+# preconditions read them) ---------------------------------------------------------------------------
+def term_ir(node) -> tuple[str, str]:
+    """A UP term as a plain tuple: `("v", name)` for a parameter or variable, `("o", name)` for an object."""
+    if node.is_parameter_exp():
+        return ("v", node.parameter().name)
+    if node.is_variable_exp():
+        return ("v", node.variable().name)
+    if node.is_object_exp():
+        return ("o", node.object().name)
+    raise ValueError(f"unsupported PDDL term {node}")
+
+
+def condition_ir(node) -> tuple:
+    """A UP condition as plain tuples: walking UP's FNodes per grounding is what made grounding slow."""
+    if node.is_bool_constant():
+        return ("const", node.is_true())
+    if node.is_fluent_exp():
+        return ("atom", node.fluent().name, tuple(term_ir(a) for a in node.args))
+    if node.is_not():
+        return ("not", condition_ir(node.arg(0)))
+    if node.is_equals():
+        return ("eq", term_ir(node.arg(0)), term_ir(node.arg(1)))
+    if node.is_and():
+        return ("and", [condition_ir(a) for a in node.args])
+    if node.is_or():
+        return ("or", [condition_ir(a) for a in node.args])
+    if node.is_implies():
+        return ("imp", condition_ir(node.arg(0)), condition_ir(node.arg(1)))
+    if node.is_exists() or node.is_forall():
+        return ("exists" if node.is_exists() else "forall",
+                [(v.name, v.type) for v in node.variables()], condition_ir(node.arg(0)))
+    raise ValueError(f"unsupported PDDL condition {node}")
+
+
+def precondition_ir(action) -> tuple:
+    """An action's whole precondition as plain tuples (`condition_ir`'s form): `("and", [...])`. Parameters and
+    quantified variables are both `("v", name)`; a quantifier lists its `(name, type)` pairs."""
+    return ("and", [condition_ir(c) for c in action.preconditions])
+
+
 def pddl_args(sem: PddlSemantics, action) -> tuple[str, ...] | None:
     """The PDDL arguments of a domain action (text args dropped), or None when too few are given."""
     idx = sem.param_map.get(action.name)

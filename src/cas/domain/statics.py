@@ -78,8 +78,7 @@ def _collect(node: tuple, params: dict[str, int], out: dict[int, list[Literal]],
 
 
 def _build(domain: Domain) -> StaticRequirements:
-    from cas.domain.pddl import semantics
-    from cas.sim.grounding import precondition_ir
+    from cas.domain.pddl import precondition_ir, semantics  # unified-planning: loaded only when needed
 
     sem = semantics(domain)
     dynamic = {eff.fluent.fluent().name for a in sem.problem.actions for eff in a.effects}

@@ -48,7 +48,7 @@ class _Pattern:
 
 
 def _patterns(domain: Domain) -> list[_Pattern]:
-    from cas.sim.grounding import precondition_ir
+    from cas.domain.pddl import precondition_ir
 
     sem = semantics(domain)
     out = []

@@ -17,7 +17,8 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Iterable
 
-from cas.domain.pddl import Fact, PddlSemantics
+from cas.domain.pddl import Fact, PddlSemantics, precondition_ir
+from cas.domain.pddl import condition_ir as _ir
 
 DNF = tuple[tuple[int, int], ...]
 Literal = tuple[bool, Fact]  # (True, fact): the fact holds; (False, fact): it does not
@@ -76,50 +77,12 @@ def _simplify(clauses: Iterable[tuple[int, int]]) -> DNF:
     return tuple(uniq)
 
 
-def _term_ir(node) -> tuple[str, str]:
-    if node.is_parameter_exp():
-        return ("v", node.parameter().name)
-    if node.is_variable_exp():
-        return ("v", node.variable().name)
-    if node.is_object_exp():
-        return ("o", node.object().name)
-    raise ValueError(f"unsupported PDDL term {node}")
-
-
 def _term(t: tuple[str, str], env: dict[str, str]) -> str:
     return env[t[1]] if t[0] == "v" else t[1]
 
 
 def _bind(atom_ir, env) -> Fact:
     return (atom_ir[1], *(env[n] if k == "v" else n for k, n in atom_ir[2]))
-
-
-def _ir(node) -> tuple:
-    """A UP condition as plain tuples: walking UP's FNodes per grounding is what made grounding slow."""
-    if node.is_bool_constant():
-        return ("const", node.is_true())
-    if node.is_fluent_exp():
-        return ("atom", node.fluent().name, tuple(_term_ir(a) for a in node.args))
-    if node.is_not():
-        return ("not", _ir(node.arg(0)))
-    if node.is_equals():
-        return ("eq", _term_ir(node.arg(0)), _term_ir(node.arg(1)))
-    if node.is_and():
-        return ("and", [_ir(a) for a in node.args])
-    if node.is_or():
-        return ("or", [_ir(a) for a in node.args])
-    if node.is_implies():
-        return ("imp", _ir(node.arg(0)), _ir(node.arg(1)))
-    if node.is_exists() or node.is_forall():
-        return ("exists" if node.is_exists() else "forall",
-                [(v.name, v.type) for v in node.variables()], _ir(node.arg(0)))
-    raise ValueError(f"unsupported PDDL condition {node}")
-
-
-def precondition_ir(action) -> tuple:
-    """An action's whole precondition as plain tuples (`_ir`'s form): `("and", [...])`. Parameters and
-    quantified variables are both `("v", name)`; a quantifier lists its `(name, type)` pairs."""
-    return ("and", [_ir(c) for c in action.preconditions])
 
 
 def _effect_ir(eff) -> tuple:
