@@ -41,7 +41,7 @@ def requests_for(pipeline, engine, command: str) -> list[dict]:
     entities = inference.entities
     examples = select_examples(domain, command, cfg.model_candidates, pipeline.examples, cfg.similarity)
     out = []
-    for shown, allowed in pipeline.model_calls(entities, examples, [], inference.reported_only):
+    for shown, allowed in pipeline.model_calls(entities, examples, [], pipeline.excluded_entities(inference)):
         prompt, params = translation_request(domain, command, allowed, cfg.mode, cfg.constrained, shown, cfg.max_steps,
                                              strict_entities=cfg.strict_entities,
                                              speech_from_command=cfg.speech_from_command, prompt_entities=entities,

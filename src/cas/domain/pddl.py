@@ -22,6 +22,7 @@ import re
 import threading
 import warnings
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -46,6 +47,17 @@ class PddlSemantics:
 
     def has_action(self, name: str) -> bool:
         return name in self.param_map
+
+    @cached_property
+    def dynamic_predicates(self) -> frozenset[str]:
+        """The predicates some action's effect changes; every other one is static, decided by the initial
+        facts alone (the grounding evaluates them away; the static preconditions read them)."""
+        return frozenset(eff.fluent.fluent().name for action in self.problem.actions for eff in action.effects)
+
+    @property
+    def static_predicates(self) -> frozenset[str]:
+        """The predicates no action changes."""
+        return frozenset(self.predicates) - self.dynamic_predicates
 
 
 _FACT_TOKEN = re.compile(r"[A-Za-z0-9_\-]+")

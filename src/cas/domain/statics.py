@@ -8,9 +8,10 @@ are both locations; only some locations open), the PDDL model does, in data.
 `static_requirements` reads, for each action, the static unary literals its precondition requires of
 each parameter: only literals every satisfying state needs (reached through `and` and `exists`, never
 through `or`, `imply` or `forall`), positive (`(openable ?x)`) or negative (`(not (fixed ?x))`).
-`statically_admissible` filters a parameter's candidate entities by them; the grammar uses it so a
-model cannot write an argument that could never work, and `static_violations` names the steps of a
-program that break them. A domain without PDDL has no requirements, and every entity stays admissible.
+`StaticRequirements.check` is the test for one parameter; the grammar filters each parameter's
+candidate entities with it, so a model cannot write an argument that could never work.
+`statically_admissible` applies it to a list of names, and `static_violations` names the steps of a
+program that break one. A domain without PDDL has no requirements, and every entity stays admissible.
 """
 
 from __future__ import annotations
@@ -81,8 +82,7 @@ def _build(domain: Domain) -> StaticRequirements:
     from cas.domain.pddl import precondition_ir, semantics  # unified-planning: loaded only when needed
 
     sem = semantics(domain)
-    dynamic = {eff.fluent.fluent().name for a in sem.problem.actions for eff in a.effects}
-    static = frozenset(sem.predicates) - dynamic
+    static = sem.static_predicates
     by_action: dict[str, dict[int, tuple[Literal, ...]]] = {}
     for action in sem.problem.actions:
         index = sem.param_map.get(action.name, [])
@@ -115,10 +115,9 @@ def static_violations(domain: Domain, actions: Sequence) -> list[int]:
     req = static_requirements(domain)
     if req is None:
         return []
+    # a text argument, or one past the action's parameters, has no requirement: `allows` admits it
     return [k for k, step in enumerate(actions)
-            if any(not req.allows(step.name, i, arg) for i, arg in enumerate(step.args)
-                   if i < len(getattr(domain.actions.get(step.name), "params", ()))
-                   and not domain.actions[step.name].params[i].is_text)]
+            if any(not req.allows(step.name, i, arg) for i, arg in enumerate(step.args))]
 
 
 __all__ = ["StaticCheck", "StaticRequirements", "static_requirements", "static_violations", "statically_admissible"]

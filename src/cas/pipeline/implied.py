@@ -102,8 +102,7 @@ def _facts(domain: Domain) -> _Facts:
     by_predicate: dict[str, list[Fact]] = {}
     for fact in sorted(sem.init):
         by_predicate.setdefault(fact[0], []).append(fact)
-    dynamic = {eff.fluent.fluent().name for a in sem.problem.actions for eff in a.effects}
-    return _Facts(by_predicate, frozenset(sem.predicates) - dynamic, sem.init)
+    return _Facts(by_predicate, sem.static_predicates, sem.init)
 
 
 def _fits(domain: Domain, entity: str, pattern: _Pattern, term: str) -> bool:

@@ -19,7 +19,7 @@ from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.coordination import expand_coordination
-from cas.pipeline.entities import EntitySource, as_source, infer_entities
+from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.parse import parse_output
@@ -267,9 +267,9 @@ class Pipeline:
                      cfg.retrieval_candidates if "retrieval" in cfg.generators else 0)
         examples = select_examples(self.domain, command, wanted, self.examples, cfg.similarity) if cfg.mode != "finetuned" or \
             "retrieval" in cfg.generators else []
-        excluded = inference.reported_only + (other_instances(self.domain, named) if cfg.references else [])
         candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied),
-                                                       excluded, speech_words(inference.reports)) \
+                                                       self.excluded_entities(inference),
+                                                       speech_words(inference.reports)) \
             if "model" in cfg.generators else ([], [])
         t2 = time.perf_counter()
         loads.append(load_seconds())
@@ -339,6 +339,13 @@ class Pipeline:
         return replace(inner, domain=self.domain.name, entities=list(dict.fromkeys(entity_args(self.domain, actions))), actions=actions,
                        removed=earlier + removed, raw=raw, timings=timings,
                        provenance=provenance_of(resolver_for(self.domain).mentions(command), actions))
+
+    def excluded_entities(self, inference: EntityInference) -> list[str]:
+        """The entities no edit's grammar offers, even where a neighbour's program uses them: those the
+        command names only as something to say, and (with `references`) the other numbered instances of
+        what it names (`roommate_2` where it says "your roommate")."""
+        named = [e for e in inference.entities if inference.sources.get(e) == "command"]
+        return inference.reported_only + (other_instances(self.domain, named) if self.config.references else [])
 
     def model_calls(self, entities: list[str], examples: list[Example], implied: list[str],
                     excluded: Sequence[str] = ()) -> list[tuple[list[Example], list[str]]]:

@@ -65,10 +65,14 @@ class Report:
 
 
 def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:
-    """The keywords (as word tuples) of the domain's actions whose parameters are all text."""
-    verbs = {tuple(k.lower().split()) for schema in domain.actions.values()
-             if schema.params and all(p.is_text for p in schema.params) for k in schema.keywords}
-    return sorted(verbs, key=len, reverse=True)
+    """The keywords (as word tuples, longest first) of the domain's actions whose parameters are all
+    text; read once per domain, since every command is searched for them."""
+    def build() -> list[tuple[str, ...]]:
+        verbs = {tuple(k.lower().split()) for schema in domain.actions.values()
+                 if schema.params and all(p.is_text for p in schema.params) for k in schema.keywords}
+        return sorted(verbs, key=len, reverse=True)
+
+    return domain.derived("speech-verbs", build)
 
 
 def _tokens(command: str) -> list[tuple[str, int, int]]:

@@ -99,10 +99,7 @@ class GroundedProblem:
         self.sem = sem
         self.scope = scope  # ground over these objects only (large domains: what a program mentions)
         problem = sem.problem
-        self.dynamic: set[str] = set()
-        for action in problem.actions:
-            for eff in action.effects:
-                self.dynamic.add(eff.fluent.fluent().name)
+        self.dynamic = sem.dynamic_predicates
         init = sem.init if static_facts is None else static_facts
         self.static_true = frozenset(f for f in init if f[0] not in self.dynamic)
         self.atoms: list[Fact] = []

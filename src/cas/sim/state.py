@@ -81,7 +81,7 @@ class Simulator:
         self._caches: dict[tuple, PlanCache] = {}
         self.max_grounded = 256
         self._lock = threading.RLock()
-        self.dynamic = {eff.fluent.fluent().name for a in self.sem.problem.actions for eff in a.effects}
+        self.dynamic = self.sem.dynamic_predicates
 
     # --- initial state -------------------------------------------------------------------
     def initial_facts(self, initial_state: Iterable[Any] = ()) -> tuple[frozenset[Fact], list[str]]:
