@@ -24,6 +24,7 @@ from rapidfuzz.distance import Levenshtein
 from cas.actions import Action
 from cas.domain.model import TEXT_PLACEHOLDER, Domain, erase_text  # noqa: F401  (erase_text: the measures' rule)
 from cas.errors import DomainError
+from cas.sim.measure import measured, state_similarity  # noqa: F401  (the measure's state rule lives with the simulator)
 
 
 def _key(action: Action) -> tuple:
@@ -46,34 +47,6 @@ def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
 
 def length_discrepancy(a: Sequence[Action], b: Sequence[Action]) -> int:
     return abs(len(a) - len(b))
-
-
-def measured(domain: Domain, facts) -> frozenset:
-    """The facts final-state similarity counts: the domain's `pddl.measure` predicates (all when absent).
-
-    Why a list: some facts are bookkeeping (VirtualHome's `used`, `facing`, object-level `robot_at`) that
-    VirtualHome's own simulator does not have or has differently; the measure counts what the simulator
-    agrees on (docs/evaluation.md, "What counts as state").
-    """
-    keep = (domain.pddl or {}).get("measure")
-    if not keep:
-        return frozenset(facts)
-    keep = set(keep)
-    return frozenset(f for f in facts if f[0] in keep)
-
-
-def state_similarity(initial: frozenset, reference: frozenset, candidate: frozenset,
-                     symmetric: bool = False) -> float | None:
-    """`1 - |F_h - F_l| / |F_h - I|` (or with symmetric differences)."""
-    if symmetric:
-        num, den = len(reference ^ candidate), len(reference ^ initial)
-    else:
-        num, den = len(reference - candidate), len(reference - initial)
-    if den == 0:
-        return None
-    return 1.0 - num / den
-
-
 
 
 def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[Action], initial_state=()) -> dict:

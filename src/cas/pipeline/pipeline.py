@@ -281,7 +281,7 @@ class Pipeline:
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
             voters = [c.actions for c in retrieval_candidates(self.domain, examples, available, cfg.model_candidates)] \
-                if dict(cfg.verifier_weights).get("neighbours") else []
+                if any(dict(cfg.verifier_weights).get(name) for name in ("neighbours", "states")) else []
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, voters)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())

@@ -26,6 +26,12 @@ split (docs/pipeline-settings.md).
   `retrieval` generator swaps them. The neighbours vote without standing: people's programs for similar
   commands are evidence of what a person writes (how much, and how long) even where the one that is
   chosen must be the model's edit.
+- `states` (off by default): the same vote in state space. Each candidate and each neighbour's program
+  is simulated from the domain's initial state (cas.sim.state: implied steps filled in, impossible ones
+  skipped), and the candidate scores the mean final-state similarity it would get with each neighbour's
+  program as the reference: the measure the evaluation reports, so this is its minimum-Bayes-risk
+  choice. Two programs that differ in steps but reach the same state agree here; one that stops short
+  of what the neighbours do scores low. Neutral (1) without neighbours or PDDL semantics.
 """
 
 from __future__ import annotations
@@ -41,7 +47,7 @@ from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for, verb_forms
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
                                      "speech": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
@@ -158,7 +164,7 @@ def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return sum(_f1(bag, _bag(domain, v)) for v in ev.voters) / len(ev.voters)
 
 
-# consensus is computed over all candidates at once, in choose()
+# consensus and states are computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
            "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
 
@@ -191,6 +197,32 @@ def consensus(domain: Domain, candidates: list[Candidate]) -> list[float]:
     return out
 
 
+def state_agreement(domain: Domain, candidates: list[Candidate], voters: Sequence[tuple[Action, ...]]) -> list[float]:
+    """Each candidate's mean final-state similarity with each voter's program as the reference (1.0 for
+    all when there are no voters, the domain has no PDDL semantics, or no voter changes the state).
+
+    Every program is simulated once, over the objects any of them names, so the states compare."""
+    from cas.sim.measure import measured, state_similarity
+    from cas.sim.state import simulate
+
+    if not voters or not candidates:
+        return [1.0] * len(candidates)
+    programs = [c.actions for c in candidates] + list(voters)
+    scope = sorted({arg for program in programs for action in program for arg in action.args})
+    try:
+        runs = [simulate(domain, program, (), scope) for program in programs]
+    except CasError:
+        return [1.0] * len(candidates)
+    initial = measured(domain, runs[0].initial)
+    finals = [measured(domain, r.final) for r in runs]
+    references = finals[len(candidates):]
+    out = []
+    for final in finals[:len(candidates)]:
+        sims = [x for x in (state_similarity(initial, ref, final) for ref in references) if x is not None]
+        out.append(sum(sims) / len(sims) if sims else 1.0)
+    return out
+
+
 def settled(domain: Domain, weights: dict[str, float], produced: list[Candidate], total: int,
             agreement: bool = False) -> bool:
     """Whether the choice among `total` candidates is already known from the first ones `produced`, so
@@ -210,14 +242,20 @@ def settled(domain: Domain, weights: dict[str, float], produced: list[Candidate]
     return all(_bag(domain, c.actions) == first for c in produced[1:])
 
 
+# verifiers that score a candidate against the others (or against the voters' simulated states)
+_COLLECTIVE = {"consensus": lambda domain, ev, cands: consensus(domain, cands),
+               "states": lambda domain, ev, cands: state_agreement(domain, cands, ev.voters)}
+
+
 def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: dict[str, float]) -> tuple[int, list[Candidate]]:
     """(index of the chosen candidate, the candidates with their scores). Ties go to the earliest."""
-    plain = {k: v for k, v in weights.items() if k != "consensus"}
+    plain = {k: v for k, v in weights.items() if k not in _COLLECTIVE}
     scores = [score(domain, ev, c, plain) for c in candidates]
-    if weights.get("consensus"):
-        for s, agreement in zip(scores, consensus(domain, candidates)):
-            s["consensus"] = round(agreement, 4)
-            s["total"] = round(s["total"] + weights["consensus"] * agreement, 4)
+    for name, collective in _COLLECTIVE.items():
+        if weights.get(name):
+            for s, agreement in zip(scores, collective(domain, ev, candidates)):
+                s[name] = round(agreement, 4)
+                s["total"] = round(s["total"] + weights[name] * agreement, 4)
     scored = [Candidate(c.source, c.actions, c.removed, c.raw, s) for c, s in zip(candidates, scores)]
     best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], -i))
     return best, scored
