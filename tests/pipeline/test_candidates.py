@@ -222,3 +222,24 @@ def test_the_neighbours_vote_for_the_edit_most_like_their_programs(home_domain):
     assert result.chosen == "model@2" and [c["scores"]["neighbours"] for c in result.candidates] == [0.4, 1.0]
     no_voters = command_evidence(home_domain, command, ["apple", "refrigerator"])
     assert score(home_domain, no_voters, Candidate("model", acts(short)), {"neighbours": 1.0})["neighbours"] == 1.0
+
+
+def test_the_states_vote_scores_the_final_state_each_neighbour_would_grant(home_domain):
+    """`states`: a candidate scores the mean final-state similarity it gets with each neighbour's
+    simulated program as the reference. A different order that reaches the same state agrees fully; one
+    that stops short of the neighbours' state scores less; without neighbours it is neutral."""
+    from cas.pipeline.verifiers import state_agreement
+
+    full = acts("grab(apple)", "open(refrigerator)", "place(apple, refrigerator)", "close(refrigerator)")
+    reordered = Candidate("model", acts("open(refrigerator)", "grab(apple)", "place(apple, refrigerator)", "close(refrigerator)"))
+    short = Candidate("model@2", acts("grab(apple)"))
+    agreement = state_agreement(home_domain, [reordered, short], [full])
+    assert agreement[0] == 1.0 and agreement[1] < 1.0
+    assert state_agreement(home_domain, [reordered, short], []) == [1.0, 1.0]
+    pool = [Example(f"Put the {x} in the fridge and close it", tuple(acts(f"grab({x})", "open(refrigerator)",
+                                                                         f"place({x}, refrigerator)", "close(refrigerator)")))
+            for x in ("soda", "cake")]
+    cfg = config_from_options({"mode": "edit", "candidates": "2", "verifiers": "states=1"})
+    llm = ScriptedLLM(["grab(apple)", "open(refrigerator)\ngrab(apple)\nplace(apple, refrigerator)\nclose(refrigerator)"])
+    result = Pipeline(home_domain, llm, cfg, examples=pool).translate("Put the apple in the fridge and close it")
+    assert result.chosen == "model@2" and [c["scores"]["states"] for c in result.candidates][1] == 1.0
