@@ -70,3 +70,15 @@ def test_resolver_variants_and_fuzzy(home_domain):
     assert r.resolve("livng room") == "living_room"  # fuzzy
     assert r.resolve("spaceship") is None
     assert [m.entity for m in r.mentions("Put the groceries in the kitchen cabinets")] == ["groceries", "kitchen_cabinets"]
+
+
+def test_speech_loses_a_stutter_but_keeps_its_words_and_punctuation(home_domain):
+    from cas.pipeline.postprocess import without_stutter
+
+    assert without_stutter("it is is is is is") == "it is"
+    assert without_stutter("the time the time the time.") == "the time."
+    assert without_stutter("Dinner is ready ready!") == "Dinner is ready!"
+    assert without_stutter("you have a phone call.") == "you have a phone call."
+    assert without_stutter("is it it that it") == "is it that it"  # only back-to-back copies go
+    actions, _ = ground(home_domain, parse_output('approach(friend)\nsay("it is is is is")'))
+    assert [str(a) for a in actions] == ["approach(friend)", 'say("it is")']

@@ -4,7 +4,8 @@ Mapping is keyword-based: a raw verb (VirtualHome's `PutObjBack`, a free `pick u
 looked up in the keywords of the domain's actions. When a verb is a keyword of several actions, the one
 whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`). Actions are
 removed, each with its reason, when they fail to map, name entities the domain lacks, repeat the
-previous action, or are extraneous (`wait`).
+previous action, or are extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or
+a few words repeated back to back ("it is is is", a greedy small model's loop) are said once.
 """
 
 from __future__ import annotations
@@ -108,7 +109,7 @@ class PostProcessor:
                 entity = self.resolver.resolve(raw, fuzzy=False)
                 if entity is not None and len(schema.params) == 1 and raw.replace(" ", "_").lower() == entity:
                     return _Binding(None, f"{schema.name} needs words to say, got the entity '{raw}'")
-                text = " ".join(raw.split())[:MAX_TEXT]
+                text = without_stutter(" ".join(raw.split()))[:MAX_TEXT]
                 if not text:
                     return _Binding(None, f"{schema.name}: empty {param.name}")
                 values.append(text)
@@ -145,6 +146,26 @@ class PostProcessor:
                 continue
             kept.append(action)
         return kept, removed
+
+
+def without_stutter(text: str, longest: int = 4) -> str:
+    """`text` with every run of a repeated word or phrase (up to `longest` words, case and end punctuation
+    ignored) said once: "it is is is" -> "it is", "the time the time" -> "the time". No one writes a
+    repeat back to back to a robot, while a small model in a loop does."""
+    words = text.split()
+    key = [w.strip(".,!?;:").lower() for w in words]
+    changed = True
+    while changed:
+        changed = False
+        for n in range(1, longest + 1):
+            i = 0
+            while i + 2 * n <= len(words):
+                if key[i:i + n] == key[i + n:i + 2 * n] and all(key[i:i + n]):
+                    del words[i:i + n], key[i:i + n]  # the last copy stays: it carries the punctuation
+                    changed = True
+                else:
+                    i += 1
+    return " ".join(words)
 
 
 def postprocessor_for(domain: Domain) -> PostProcessor:
