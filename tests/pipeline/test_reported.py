@@ -34,8 +34,12 @@ def home():
     ("Pick up the telephone and tell them my roommate is out.", ["my roommate is out"]),
     ("Ask my second roommate if anything happened at work.", ["if anything happened at work"]),
     ("Someone's calling; ask them to hold and hand the phone to my friend.", ["to hold"]),
+    # the report without its "that": a noun phrase and a finite verb after the addressee
+    ("Tell my roommate the pizza has arrived and bring me a soda.", ["the pizza has arrived"]),
+    ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),
     # no report: what follows the verb is its object, an addressee and a story, a time, or a place
     ("Tell my nephew the story of the three little pigs.", []),
+    ("Tell the story to the guest.", []),  # no addressee before the noun phrase: its object
     ("Answer the door, take the package, and leave it on the side table.", []),
     ("Say goodbye to the guests and open the front door for them.", []),
     ("Greet the guests when they knock on the door.", []),

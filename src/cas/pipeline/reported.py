@@ -17,8 +17,10 @@ Where reported speech is, from the domain and English function words only:
   phrase before a `that` ("everyone in the living room that...").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
   "where", "whether", "who's"), an infinitive `to` ("to get up"; not "to the kitchen"), or a subject
-  ("they", "it's", "my", "there's"). Without one nothing is reported: "tell my nephew the story",
-  "answer the door", "say goodbye to the guests" keep their entities.
+  ("they", "it's", "my", "there's"). After an addressee, a noun phrase opens one too when a finite
+  verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
+  "that": "tell the nurse the patient needs water". Without one nothing is reported: "tell my nephew
+  the story", "answer the door", "say goodbye to the guests" keep their entities.
 - The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
   may be the next step: "ask them to hold and hand the phone to my friend").
 
@@ -50,6 +52,12 @@ DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "t
 PRE_NOUN = frozenset(ORDINALS) | frozenset(COUNTS) | EVERY | OTHER
 PLACE_PREPOSITIONS = frozenset({"in", "at", "on", "upstairs", "downstairs"})
 CLAUSE_ENDS = frozenset({"and", "then", "but"})
+# finite verbs that make "the patient in ward A needs water" a clause after an addressee, where "the
+# story" is only an object: auxiliaries and the commonest verbs of what one person tells another
+FINITE_VERBS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't", "weren't", "has", "have", "had",
+                          "hasn't", "haven't", "will", "won't", "would", "can", "can't", "could", "should", "must",
+                          "may", "might", "does", "doesn't", "did", "didn't", "needs", "wants", "looks", "seems",
+                          "says", "called", "arrived", "left", "finished"})
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[.;!?,]")
@@ -105,13 +113,17 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
     return j
 
 
-def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention]) -> int | None:
-    """The token index where a report begins at `j` (the word after the verb and its addressee), or None."""
+def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention],
+                  addressed: bool = False) -> int | None:
+    """The token index where a report begins at `j` (the word after the verb and its addressee, when
+    `addressed`), or None."""
     if j >= len(tokens):
         return None
     word = tokens[j][0]
     if word in COMPLEMENTIZERS or word in SUBJECTS:
         return j + 1 if word == "that" else j  # "that" opens the report; "where the bathroom is" is one
+    if addressed and word in DETERMINERS and _finite_verb_follows(tokens, j + 1):
+        return j
     if word == "to" and j + 1 < len(tokens):
         nxt = tokens[j + 1]
         if nxt[0] not in DETERMINERS and nxt[0] not in ADDRESSEES and nxt[0] not in PRE_NOUN \
@@ -124,6 +136,15 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
             if tokens[k][0] in ".;!?,":
                 break
     return None
+
+
+def _finite_verb_follows(tokens: list[tuple[str, int, int]], k: int) -> bool:
+    """Whether a word of `FINITE_VERBS` comes at or after token `k`, before the clause ends."""
+    while k < len(tokens) and tokens[k][0] not in CLAUSE_ENDS and tokens[k][0] not in ".;!?,":
+        if tokens[k][0] in FINITE_VERBS:
+            return True
+        k += 1
+    return False
 
 
 def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[Report]:
@@ -141,7 +162,7 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
             i += 1
             continue
         j = _after_addressee(tokens, i + len(verb), mentions)
-        begin = _report_start(tokens, j, mentions)
+        begin = _report_start(tokens, j, mentions, addressed=j > i + len(verb))
         if begin is None or begin >= len(tokens):
             i += len(verb)
             continue
