@@ -75,6 +75,9 @@ class PipelineConfig:
     # With the consensus and other verifiers weighted: stop when all edits but the last agree, as the
     # consensus alone does exactly (an approximation here, measured: docs/pipeline-settings.md).
     settle: bool = False
+    # How many retrieved neighbours vote (`neighbours`, `states` verifiers); 0: as many as the edits,
+    # the neighbours they were made from. More voters than edits costs no model call.
+    voters: int = 0
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -90,6 +93,8 @@ class PipelineConfig:
             raise BadInputError(f"unknown candidate generator(s) {', '.join(unknown) or '(none)'}: use {', '.join(GENERATORS)}")
         if self.model_candidates < 1 or self.retrieval_candidates < 1:
             raise BadInputError("model_candidates and retrieval_candidates must be >= 1")
+        if self.voters < 0:
+            raise BadInputError("voters must be >= 0 (0: as many as the edits)")
         as_implied(",".join(self.implied))
         bad = [name for name, _ in self.verifier_weights if name not in VERIFIERS]
         if bad:
@@ -143,6 +148,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["statics"] = _switch(options["statics"], "statics")
         if "settle" in options:
             changes["settle"] = _switch(options["settle"], "settle")
+        if "voters" in options:
+            changes["voters"] = int(options["voters"])
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -265,8 +272,11 @@ class Pipeline:
         loads.append(load_seconds())
         wanted = max(cfg.shots + (cfg.model_candidates - 1 if cfg.mode == "edit" else 0),
                      cfg.retrieval_candidates if "retrieval" in cfg.generators else 0)
-        examples = select_examples(self.domain, command, wanted, self.examples, cfg.similarity) if cfg.mode != "finetuned" or \
-            "retrieval" in cfg.generators else []
+        voting = cfg.selects and any(dict(cfg.verifier_weights).get(name) for name in ("neighbours", "states"))
+        voters = (cfg.voters or cfg.model_candidates) if voting else 0
+        nearest = select_examples(self.domain, command, max(wanted, voters), self.examples, cfg.similarity) \
+            if cfg.mode != "finetuned" or "retrieval" in cfg.generators or voters else []
+        examples = nearest[len(nearest) - wanted:] if wanted else []  # the nearest last: the calls' and candidates' share
         candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied),
                                                        self.excluded_entities(inference),
                                                        speech_words(inference.reports)) \
@@ -280,9 +290,8 @@ class Pipeline:
         chosen, scored = 0, candidates
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
-            voters = [c.actions for c in retrieval_candidates(self.domain, examples, available, cfg.model_candidates)] \
-                if any(dict(cfg.verifier_weights).get(name) for name in ("neighbours", "states")) else []
-            evidence = command_evidence(self.domain, command, inference.entities, unnamed, voters)
+            votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
+            evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)
