@@ -243,3 +243,23 @@ def test_the_states_vote_scores_the_final_state_each_neighbour_would_grant(home_
     llm = ScriptedLLM(["grab(apple)", "open(refrigerator)\ngrab(apple)\nplace(apple, refrigerator)\nclose(refrigerator)"])
     result = Pipeline(home_domain, llm, cfg, examples=pool).translate("Put the apple in the fridge and close it")
     assert result.chosen == "model@2" and [c["scores"]["states"] for c in result.candidates][1] == 1.0
+
+
+def test_more_voters_than_edits_hear_more_neighbours(home_domain):
+    """`voters`: the vote hears the k nearest neighbours' programs, not only the ones the edits were
+    made from. Here the two nearest (edited) neighbours side with the short edit, the three after them
+    with the full one, so five voters outvote two."""
+    near = [Example(f"Put the {x} in the fridge and close it", tuple(acts(f"grab({x})"))) for x in ("soda", "cake")]
+    far = [Example(f"Store the {x} in the fridge", tuple(acts(f"grab({x})", "open(refrigerator)", f"place({x}, refrigerator)",
+                                                               "close(refrigerator)"))) for x in ("pie", "milk", "juice")]
+    short, full = "grab(apple)", "grab(apple)\nopen(refrigerator)\nplace(apple, refrigerator)\nclose(refrigerator)"
+    command = "Put the apple in the fridge and close it"
+    chosen = {}
+    for voters in ("0", "5"):
+        cfg = config_from_options({"mode": "edit", "candidates": "2", "verifiers": "neighbours=1", "voters": voters})
+        llm = ScriptedLLM([short, full])
+        chosen[voters] = Pipeline(home_domain, llm, cfg, examples=far + near).translate(command).chosen
+        assert len(llm.prompts) == 2  # voters cost no model call
+    assert chosen == {"0": "model", "5": "model@2"}
+    with pytest.raises(BadInputError):
+        PipelineConfig(voters=-1)
