@@ -25,6 +25,7 @@ from cas.pipeline.implied import implied_entities
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
+from cas.pipeline.completion import completed
 from cas.pipeline.reported import speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.transfer import map_program
@@ -78,6 +79,9 @@ class PipelineConfig:
     # How many retrieved neighbours vote (`neighbours`, `states` verifiers); 0: as many as the edits,
     # the neighbours they were made from. More voters than edits costs no model call.
     voters: int = 0
+    # Add the steps a majority of the voters share and the chosen program lacks, where they reach a fact
+    # most of the voters reach (cas.pipeline.completion; measured: docs/pipeline-settings.md).
+    completion: bool = False
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -150,6 +154,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["settle"] = _switch(options["settle"], "settle")
         if "voters" in options:
             changes["voters"] = int(options["voters"])
+        if "complete" in options:
+            changes["completion"] = _switch(options["complete"], "complete")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -193,6 +199,7 @@ class PipelineResult:
     candidates: list[dict] = field(default_factory=list)  # every candidate with its verifier scores
     chosen: str = "model"  # the source of the returned program
     coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
+    completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
@@ -214,6 +221,7 @@ class PipelineResult:
             "chosen": self.chosen,
             "candidates": self.candidates,
             "coordinated": [a.to_dict() for a in self.coordinated],
+            "completed": [a.to_dict() for a in self.completed],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
         }
@@ -272,7 +280,7 @@ class Pipeline:
         loads.append(load_seconds())
         wanted = max(cfg.shots + (cfg.model_candidates - 1 if cfg.mode == "edit" else 0),
                      cfg.retrieval_candidates if "retrieval" in cfg.generators else 0)
-        voting = cfg.selects and any(dict(cfg.verifier_weights).get(name) for name in ("neighbours", "states"))
+        voting = cfg.completion or (cfg.selects and any(dict(cfg.verifier_weights).get(name) for name in ("neighbours", "states")))
         voters = (cfg.voters or cfg.model_candidates) if voting else 0
         nearest = select_examples(self.domain, command, max(wanted, voters), self.examples, cfg.similarity) \
             if cfg.mode != "finetuned" or "retrieval" in cfg.generators or voters else []
@@ -288,13 +296,17 @@ class Pipeline:
         if "keywords" in cfg.generators:
             candidates.append(keyword_candidate(self.domain, command))
         chosen, scored = 0, candidates
+        votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
-            votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes)
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)
+        limit = cfg.max_steps or self.domain.max_steps
+        completions_added: list[Action] = []
+        if cfg.completion and actions:
+            actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference))
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
@@ -321,6 +333,7 @@ class Pipeline:
             candidates=[c.to_dict() for c in scored] if cfg.selects else [],
             chosen=best.source,
             coordinated=coordinated,
+            completed=completions_added,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
         )
