@@ -18,6 +18,7 @@ from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
+from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
@@ -25,7 +26,6 @@ from cas.pipeline.implied import implied_entities
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
-from cas.pipeline.completion import completed
 from cas.pipeline.reported import speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.transfer import map_program
