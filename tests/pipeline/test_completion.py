@@ -67,3 +67,11 @@ def test_the_spec_option_is_on_or_off():
     assert config_from_options({"complete": "on"}).completion and not config_from_options({}).completion
     with pytest.raises(BadInputError):
         config_from_options({"complete": "maybe"})
+
+
+def test_no_step_the_command_rules_out_or_that_undoes_the_program(home_domain):
+    """Neighbours for "turn on the lamp" switch it on; the answer to "turn off the lamp" must stay off."""
+    on = [acts("activate(bedroom_lamp)")] * 3
+    assert completed(home_domain, acts("vacuum(living_room)"), on, 8)[1] == acts("activate(bedroom_lamp)")
+    assert completed(home_domain, acts("vacuum(living_room)"), on, 8, opposed=["activate"])[1] == []
+    assert completed(home_domain, acts("deactivate(bedroom_lamp) vacuum(living_room)"), on, 8)[1] == []

@@ -11,6 +11,9 @@ write. A step is added when all of these hold:
 - a majority of the voters have it (after the swap, free text equal);
 - the chosen program does not, and it uses no entity the edits may not (what the command names only
   as something to say: cas.pipeline.reported);
+- it is not an action the command's verbs rule out (`activate` for "turn off": the `verbs` verifier's
+  opposites) nor the opposite of a step the program has (`activate(lamp)` beside `deactivate(lamp)`):
+  neighbours for "turn on the lamp" must not undo "turn off the lamp";
 - in the nearest neighbour it makes a fact true (of those the final-state measure counts) that a
   majority of the voters' programs make true and the chosen program does not. Steps that change
   nothing the neighbours agree on (a `walk` on the way, a `look_at`) are not added, so the program
@@ -25,17 +28,20 @@ was chosen on a development split (docs/pipeline-settings.md).
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
+from cas.pipeline.verifiers import opposite
 
 
 def completed(domain: Domain, actions: Sequence[Action], voters: Sequence[Sequence[Action]],
-              max_steps: int, excluded: Sequence[str] = ()) -> tuple[list[Action], list[Action]]:
+              max_steps: int, excluded: Sequence[str] = (), opposed: Iterable[str] = ()) -> tuple[list[Action], list[Action]]:
     """(the program with the neighbours' missing steps added, the steps added); `voters` nearest first.
-    No step with an `excluded` entity is added (what the command names only as something to say)."""
+    No step with an `excluded` entity is added (what the command names only as something to say), no
+    step of an `opposed` action (one the command's verbs rule out: `activate` for "turn off"), and no
+    step that is the opposite of one the program has (`activate(lamp)` beside `deactivate(lamp)`)."""
     from cas.sim.measure import measured
     from cas.sim.state import simulate
 
@@ -63,12 +69,15 @@ def completed(domain: Domain, actions: Sequence[Action], voters: Sequence[Sequen
             useful.add(erase_text(domain, check.action))
         before = now
     have = Counter(erase_text(domain, a) for a in program)
+    opposed = set(opposed)
+    against = {(other, a.args) for a in program for other in domain.actions if other != a.name and opposite(domain, a.name, other)}
     added: list[Action] = []
     for index, action in enumerate(nearest):
         key = erase_text(domain, action)
         if len(program) >= max_steps:
             break
-        if share[key] < need or have[key] or key not in useful or any(arg in excluded for arg in action.args):
+        if share[key] < need or have[key] or key not in useful or any(arg in excluded for arg in action.args) \
+                or action.name in opposed or (action.name, action.args) in against:
             continue
         earlier = {erase_text(domain, a) for a in nearest[:index]}
         at = max((i + 1 for i, a in enumerate(program) if erase_text(domain, a) in earlier), default=0)

@@ -306,7 +306,8 @@ class Pipeline:
         limit = cfg.max_steps or self.domain.max_steps
         completions_added: list[Action] = []
         if cfg.completion and actions:
-            actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference))
+            opposed = command_evidence(self.domain, command, inference.entities).opposed
+            actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,

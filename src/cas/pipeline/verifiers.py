@@ -81,13 +81,13 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     opposed = set()
     for name in hits:
         for other in domain.actions.values():
-            if other.name not in hits and _opposite(domain, name, other.name):
+            if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters))
 
 
-def _opposite(domain: Domain, a: str, b: str) -> bool:
+def opposite(domain: Domain, a: str, b: str) -> bool:
     """Two actions are opposites when they take the same parameter types and their descriptions differ
     only by on/off, open/close (read from the domain, so any domain's pairs are found)."""
     sa, sb = domain.actions[a], domain.actions[b]
