@@ -263,3 +263,12 @@ def test_more_voters_than_edits_hear_more_neighbours(home_domain):
     assert chosen == {"0": "model", "5": "model@2"}
     with pytest.raises(BadInputError):
         PipelineConfig(voters=-1)
+
+
+def test_a_pool_smaller_than_the_edits_gives_one_edit_per_example(home_domain):
+    """Five voters and three edits asked of a two-example pool: both examples are edited, none invented."""
+    pool = [Example(f"Put the {x} in the fridge", tuple(acts(f"grab({x})", f"place({x}, refrigerator)"))) for x in ("soda", "cake")]
+    cfg = config_from_options({"mode": "edit", "candidates": "3", "verifiers": "consensus=1,neighbours=1", "voters": "5"})
+    llm = ScriptedLLM(["grab(apple)", "vacuum(kitchen)", "grab(apple)"])
+    Pipeline(home_domain, llm, cfg, examples=pool).translate("Put the apple in the fridge")
+    assert len(llm.prompts) == 2 and "cake" in llm.prompts[0] + llm.prompts[1] and "soda" in llm.prompts[0] + llm.prompts[1]

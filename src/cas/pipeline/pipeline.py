@@ -284,7 +284,7 @@ class Pipeline:
         voters = (cfg.voters or cfg.model_candidates) if voting else 0
         nearest = select_examples(self.domain, command, max(wanted, voters), self.examples, cfg.similarity) \
             if cfg.mode != "finetuned" or "retrieval" in cfg.generators or voters else []
-        examples = nearest[len(nearest) - wanted:] if wanted else []  # the nearest last: the calls' and candidates' share
+        examples = nearest[max(0, len(nearest) - wanted):] if wanted else []  # the nearest last: the calls' and candidates' share
         candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied),
                                                        self.excluded_entities(inference),
                                                        speech_words(inference.reports)) \
@@ -295,7 +295,7 @@ class Pipeline:
             candidates += retrieval_candidates(self.domain, examples, available, cfg.retrieval_candidates)
         if "keywords" in cfg.generators:
             candidates.append(keyword_candidate(self.domain, command))
-        chosen, scored = 0, candidates
+        chosen, scored, evidence = 0, candidates, None
         votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
@@ -306,12 +306,12 @@ class Pipeline:
         limit = cfg.max_steps or self.domain.max_steps
         completions_added: list[Action] = []
         if cfg.completion and actions:
-            opposed = command_evidence(self.domain, command, inference.entities).opposed
+            opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
-                                                       cfg.max_steps or self.domain.max_steps, cfg.constrained and cfg.statics)
+                                                       limit, cfg.constrained and cfg.statics)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
