@@ -129,7 +129,7 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
 # Editors with a YAML language server complete and check the file against the format's JSON Schema.
 SCHEMA_LINE = "# yaml-language-server: $schema=domain.schema.json"
 DEFAULT_MODEL = ("smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words"
-                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+voters=5+complete=on")
+                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on")
 
 
 def render() -> str:

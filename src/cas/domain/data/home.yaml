@@ -10,7 +10,7 @@ description: A household robot in the Task Traces home, with the 17 Task Traces 
 # it retrieves from the same pool; three edits, of the three nearest programs, and the one most like the
 # other two and the three programs it edited is kept (minimum Bayes risk). Chosen on a development split,
 # docs/pipeline-settings.md.
-default_model: smollm2+adapter=smollm2-home-edit+mode=edit+examples=virtualhome-home@train,home-examples+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+voters=5+complete=on
+default_model: smollm2+adapter=smollm2-home-edit+mode=edit+examples=virtualhome-home@train,home-examples+candidates=3+verifiers=consensus=1,neighbours=1+settle=on
 
 types:
   location: null

@@ -6,7 +6,7 @@ name: virtualhome
 description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): 77 actions over 322 household objects and rooms."
 # `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on
 # the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split.
-default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+voters=5+complete=on
+default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on
 
 types:
   object: null
