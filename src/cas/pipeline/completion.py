@@ -32,7 +32,6 @@ from collections.abc import Iterable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, erase_text
-from cas.errors import CasError
 from cas.pipeline.verifiers import opposite
 
 
@@ -42,18 +41,15 @@ def completed(domain: Domain, actions: Sequence[Action], voters: Sequence[Sequen
     No step with an `excluded` entity is added (what the command names only as something to say), no
     step of an `opposed` action (one the command's verbs rule out: `activate` for "turn off"), and no
     step that is the opposite of one the program has (`activate(lamp)` beside `deactivate(lamp)`)."""
-    from cas.sim.measure import measured
-    from cas.sim.state import simulate
+    from cas.sim.measure import measured, simulate_together
 
     program = list(actions)
     if not voters or not voters[0] or len(program) >= max_steps:
         return program, []
     need = len(voters) // 2 + 1
     share = Counter(key for voter in voters for key in {erase_text(domain, a) for a in voter})
-    scope = sorted({arg for p in [program, *voters] for a in p for arg in a.args})
-    try:
-        runs = [simulate(domain, p, (), scope) for p in [program, *voters]]
-    except CasError:
+    runs = simulate_together(domain, [program, *voters])
+    if runs is None:
         return program, []
     initial = measured(domain, runs[0].initial)
     reached = Counter(fact for run in runs[1:] for fact in measured(domain, run.final) - initial)

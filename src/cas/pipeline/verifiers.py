@@ -201,17 +201,13 @@ def state_agreement(domain: Domain, candidates: list[Candidate], voters: Sequenc
     """Each candidate's mean final-state similarity with each voter's program as the reference (1.0 for
     all when there are no voters, the domain has no PDDL semantics, or no voter changes the state).
 
-    Every program is simulated once, over the objects any of them names, so the states compare."""
-    from cas.sim.measure import measured, state_similarity
-    from cas.sim.state import simulate
+    Every program is simulated once, together (`simulate_together`), so the states compare."""
+    from cas.sim.measure import measured, simulate_together, state_similarity
 
     if not voters or not candidates:
         return [1.0] * len(candidates)
-    programs = [c.actions for c in candidates] + list(voters)
-    scope = sorted({arg for program in programs for action in program for arg in action.args})
-    try:
-        runs = [simulate(domain, program, (), scope) for program in programs]
-    except CasError:
+    runs = simulate_together(domain, [c.actions for c in candidates] + list(voters))
+    if runs is None:
         return [1.0] * len(candidates)
     initial = measured(domain, runs[0].initial)
     finals = [measured(domain, r.final) for r in runs]

@@ -7,7 +7,11 @@ pipeline sits below the evaluation (docs/architecture.md).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+from cas.actions import Action
 from cas.domain.model import Domain
+from cas.errors import CasError
 
 
 def measured(domain: Domain, facts) -> frozenset:
@@ -34,3 +38,16 @@ def state_similarity(initial: frozenset, reference: frozenset, candidate: frozen
     if den == 0:
         return None
     return 1.0 - num / den
+
+
+def simulate_together(domain: Domain, programs: Sequence[Sequence[Action]]) -> list | None:
+    """Each program's `SimulationResult`, all from the domain's initial state and grounded over the
+    objects any of them names, so that their states compare fact for fact; None when the domain has no
+    PDDL semantics (or a program cannot be simulated at all)."""
+    from cas.sim.state import simulate
+
+    scope = sorted({arg for program in programs for action in program for arg in action.args})
+    try:
+        return [simulate(domain, program, (), scope) for program in programs]
+    except CasError:
+        return None
