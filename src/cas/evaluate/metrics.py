@@ -55,7 +55,7 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
     Free-text arguments are compared as equal (`erase_text`); the sequence functions above, called
     directly, compare arguments verbatim.
     """
-    from cas.sim.state import simulate
+    from cas.sim.measure import simulate_together
 
     reference, candidate = list(reference), list(candidate)
     ref_n = [erase_text(domain, a) for a in reference]
@@ -71,9 +71,7 @@ def score_pair(domain: Domain, reference: Sequence[Action], candidate: Sequence[
         "skipped": [],
     }
     try:
-        mentioned = {a for act in reference + candidate for a in act.args}
-        ref = simulate(domain, reference, initial_state, mentioned)
-        cand = simulate(domain, candidate, initial_state, mentioned)
+        ref, cand = simulate_together(domain, [reference, candidate], initial_state)
     except DomainError as exc:  # a domain without PDDL semantics: the other measures still hold
         out["final_state_error"] = str(exc)
         return out

@@ -192,17 +192,14 @@ def pair_similarity(a: SimProgram, b: SimProgram, domain: Domain, start: str) ->
     """Final-state similarity of b against reference a, both run from one start by CAS (from the shared
     scene graph, `start="simulator"`, or from a's dataset initial state, `"dataset"`, as `cas evaluate`
     runs) and by VirtualHome's simulator (from the shared scene graph)."""
-    from cas.evaluate.metrics import state_similarity
-    from cas.sim.state import simulate
+    from cas.sim.measure import simulate_together, state_similarity
 
     scene, refused, sim_states = _simulated(a, b, domain)
     # the simulator's start is the pair's shared graph; any other is the reference's own (start_facts)
     init = scene_state(scene.graph, scene.names, scene.relevant).as_start() if start == "simulator" \
         else start_facts(a, domain, start)
     acts_a, acts_b = sim_actions(a), sim_actions(b)
-    mentioned = {x for act in acts_a + acts_b for x in act.args}
-    ref = simulate(domain, acts_a, init, mentioned)
-    cand = simulate(domain, acts_b, init, mentioned)
+    ref, cand = simulate_together(domain, [acts_a, acts_b], init)
     i, fh, fl = (counted(x, domain) for x in (ref.initial, ref.final, cand.final))
     si, sfh, sfl = sim_states
     return PairScore(a.key, b.key, a.title, state_similarity(i, fh, fl), state_similarity(si, sfh, sfl),

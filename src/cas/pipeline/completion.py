@@ -32,6 +32,7 @@ from collections.abc import Iterable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, erase_text
+from cas.errors import CasError
 from cas.pipeline.verifiers import opposite
 
 
@@ -48,8 +49,9 @@ def completed(domain: Domain, actions: Sequence[Action], voters: Sequence[Sequen
         return program, []
     need = len(voters) // 2 + 1
     share = Counter(key for voter in voters for key in {erase_text(domain, a) for a in voter})
-    runs = simulate_together(domain, [program, *voters])
-    if runs is None:
+    try:
+        runs = simulate_together(domain, [program, *voters])
+    except CasError:  # no PDDL semantics: no state to compare
         return program, []
     initial = measured(domain, runs[0].initial)
     reached = Counter(fact for run in runs[1:] for fact in measured(domain, run.final) - initial)

@@ -138,13 +138,16 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
     return None
 
 
+def _clause_end(tokens: list[tuple[str, int, int]], k: int) -> int:
+    """The index of the token that ends the clause running from token `k` (len(tokens) at the end)."""
+    while k < len(tokens) and tokens[k][0] not in CLAUSE_ENDS and tokens[k][0] not in ".;!?,":
+        k += 1
+    return k
+
+
 def _finite_verb_follows(tokens: list[tuple[str, int, int]], k: int) -> bool:
     """Whether a word of `FINITE_VERBS` comes at or after token `k`, before the clause ends."""
-    while k < len(tokens) and tokens[k][0] not in CLAUSE_ENDS and tokens[k][0] not in ".;!?,":
-        if tokens[k][0] in FINITE_VERBS:
-            return True
-        k += 1
-    return False
+    return any(tokens[m][0] in FINITE_VERBS for m in range(k, _clause_end(tokens, k)))
 
 
 def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[Report]:
@@ -166,9 +169,7 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
         if begin is None or begin >= len(tokens):
             i += len(verb)
             continue
-        end = begin
-        while end < len(tokens) and tokens[end][0] not in CLAUSE_ENDS and tokens[end][0] not in ".;!?,":
-            end += 1
+        end = _clause_end(tokens, begin)
         if end > begin:
             reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]]))
         i = max(end, i + 1)

@@ -206,8 +206,9 @@ def state_agreement(domain: Domain, candidates: list[Candidate], voters: Sequenc
 
     if not voters or not candidates:
         return [1.0] * len(candidates)
-    runs = simulate_together(domain, [c.actions for c in candidates] + list(voters))
-    if runs is None:
+    try:
+        runs = simulate_together(domain, [c.actions for c in candidates] + list(voters))
+    except CasError:  # no PDDL semantics: no state to compare
         return [1.0] * len(candidates)
     initial = measured(domain, runs[0].initial)
     finals = [measured(domain, r.final) for r in runs]

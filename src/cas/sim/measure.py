@@ -11,7 +11,6 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.errors import CasError
 
 
 def measured(domain: Domain, facts) -> frozenset:
@@ -40,14 +39,11 @@ def state_similarity(initial: frozenset, reference: frozenset, candidate: frozen
     return 1.0 - num / den
 
 
-def simulate_together(domain: Domain, programs: Sequence[Sequence[Action]]) -> list | None:
-    """Each program's `SimulationResult`, all from the domain's initial state and grounded over the
-    objects any of them names, so that their states compare fact for fact; None when the domain has no
-    PDDL semantics (or a program cannot be simulated at all)."""
+def simulate_together(domain: Domain, programs: Sequence[Sequence[Action]], initial_state=()) -> list:
+    """Each program's `SimulationResult`, all from one initial state and grounded over the objects any
+    of them names, so that their states compare fact for fact: the evaluation's pairs, the state vote
+    and the completion. Raises what `simulate` raises (DomainError for a domain without PDDL semantics)."""
     from cas.sim.state import simulate
 
-    scope = sorted({arg for program in programs for action in program for arg in action.args})
-    try:
-        return [simulate(domain, program, (), scope) for program in programs]
-    except CasError:
-        return None
+    scope = {arg for program in programs for action in program for arg in action.args}
+    return [simulate(domain, program, initial_state, scope) for program in programs]
