@@ -135,6 +135,38 @@ def test_edit_prompt_for_validation_draws_neighbours_from_the_training_pool(fixt
         assert neighbour in commands
 
 
+def test_neighbour_ranks_train_each_pair_with_each_of_its_nearest_as_the_pipelines_edits_show_them(fixture_path):
+    from cas.domain.load import load_domain
+    from cas.domain.model import Example
+    from cas.pipeline.examples import select_examples
+
+    train = load_pairs(fixture_path, "train")
+    ranked = build_examples(train, "edit", ranks=3, similarity="words")
+    single = build_examples(train, "edit", similarity="words")
+    by_id = {ex.id: ex for ex in ranked}
+    assert [ex for ex in ranked if "@" not in ex.id] == single  # rank 1 is the plain edit example
+    domain = load_domain("virtualhome")
+    pair = train[0]
+    pool = [Example(p.command, p.actions) for p in train if p is not pair]
+    # the pipeline's edits of this command (nearest last) from the pool without the item itself
+    nearest = select_examples(domain, pair.command, 3, pool, "words")
+    for rank, example in zip((1, 2, 3), reversed(nearest)):
+        ex = by_id[pair.id if rank == 1 else f"{pair.id}@{rank}"]
+        assert ex.prompt.startswith(f'Task: "{example.command}"')
+        assert ex.target == target_text(pair.actions)
+    assert len({by_id[i].prompt for i in (pair.id, f"{pair.id}@2", f"{pair.id}@3")}) == 3
+
+
+def test_neighbour_ranks_must_be_at_least_one():
+    from cas.errors import BadInputError
+    from cas.finetune.presets import TrainConfig
+
+    with pytest.raises(BadInputError, match="neighbour_ranks"):
+        TrainConfig(neighbour_ranks=0)
+    with pytest.raises(BadInputError, match="similarity"):
+        TrainConfig(similarity="cosine")
+
+
 def test_unknown_training_prompt_is_a_clear_error(fixture_path):
     from cas.errors import BadInputError
 

@@ -103,7 +103,8 @@ def data_summary(config) -> dict:
     """What a run would train on, for the dry run: the counts and the first training example as the
     model would see it (so a user can check that their records are read as they meant)."""
     train, val = training_pairs(config)
-    first = build_examples(train[:1], config.prompt, pool=train, neighbours=config.neighbours)[0]
+    first = build_examples(train[:1], config.prompt, pool=train, neighbours=config.neighbours,
+                           similarity=config.similarity)[0]
     return {"dataset": config.dataset, **dataset_identity(config.dataset), "train_pairs": len(train),
             "validation_pairs": len(val),
             "first_example": {"id": first.id, "prompt": first.prompt, "target": first.target}}
@@ -134,14 +135,17 @@ def load_training_pairs(datasets: str, split: str, training: bool, required: boo
 
 
 def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
-                   pool: list[ProgramPair] | None = None, neighbours: int = 1) -> list[TrainingExample]:
+                   pool: list[ProgramPair] | None = None, neighbours: int = 1, ranks: int = 1,
+                   similarity: str = "stems") -> list[TrainingExample]:
     """The training prompt of each pair, exactly as the pipeline builds it at inference.
 
     - `finetuned` (the paper's): the task and the program's objects (sorted), no action list.
     - `edit`: the `neighbours` pairs of `pool` (default: `pairs` itself) nearest to the command, by the
       pipeline's own example retrieval, with the pair itself left out; and the entities the command
       names, as the pipeline resolves them. The model learns to copy and edit the nearest program, and
-      sees at training what it will see at inference (no oracle entity list).
+      sees at training what it will see at inference (no oracle entity list). `ranks` > 1: each pair once
+      per rank r (ids `ID`, `ID@2`, ...), showing the `neighbours` nearest from the r-th on, as the
+      pipeline's r-th edit does; `similarity` is the retrieval's (cas.pipeline.examples).
     """
     from cas.domain.load import load_domain
     from cas.domain.model import Example
@@ -167,11 +171,18 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
             if pair.domain not in indexes:
                 own = [p for p in source if p.domain == pair.domain]
                 examples = {id(p): Example(p.command, p.actions) for p in own}
-                indexes[pair.domain] = (ExampleIndex(domain, list(examples.values())), examples)
+                indexes[pair.domain] = (ExampleIndex(domain, list(examples.values()), similarity), examples)
             index, by_pair = indexes[pair.domain]
-            shown = index.nearest(pair.command, neighbours, skip=by_pair.get(id(pair)))
-            text = translation_prompt(domain, pair.command, command_entities(domain, pair.command), mode="edit",
-                                      examples=shown)
+            entities = command_entities(domain, pair.command)
+            for rank in range(1, ranks + 1):
+                # nearest() puts the nearest last, so the first `neighbours` of the k are those from the rank-th on
+                shown = index.nearest(pair.command, neighbours + rank - 1, skip=by_pair.get(id(pair)))[:neighbours]
+                if rank > 1 and len(shown) < neighbours:
+                    break  # the pool has no neighbour this far out
+                text = translation_prompt(domain, pair.command, entities, mode="edit", examples=shown)
+                out.append(TrainingExample(pair.id if rank == 1 else f"{pair.id}@{rank}", text,
+                                           target_text(pair.actions)))
+            continue
         out.append(TrainingExample(pair.id, text, target_text(pair.actions)))
     return out
 

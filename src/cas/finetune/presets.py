@@ -50,6 +50,11 @@ class TrainConfig:
     chat: bool = True  # wrap the prompt in the model's chat template when it has one
     prompt: str = "finetuned"  # finetuned (the paper's prompt) | edit (nearest training programs shown; cas.finetune.data)
     neighbours: int = 1  # edit prompt: training programs shown, nearest to the command, the item itself left out
+    # Edit prompt: each pair is trained once per rank r = 1..neighbour_ranks, showing the neighbours from the
+    # r-th nearest on. The pipeline's edits show the 1st, 2nd, ... nearest (`+candidates=N`); a model trained
+    # on the nearest alone never sees the farther neighbours it is asked to edit. Validation stays at rank 1.
+    neighbour_ranks: int = 1
+    similarity: str = "stems"  # the example retrieval's similarity (cas.pipeline.examples), as the pipeline's spec sets it
     eval_every: int = 0  # validation loss every N steps (learning curve), with an adapter snapshot in OUT/curve/
     device: str = "auto"  # auto | cpu | cuda
     requires_gpu: bool = False
@@ -67,6 +72,11 @@ class TrainConfig:
             raise BadInputError(f"unknown training prompt '{self.prompt}': use finetuned or edit")
         if self.neighbours < 0 or self.eval_every < 0:
             raise BadInputError("neighbours and eval_every must be >= 0")
+        if self.neighbour_ranks < 1:
+            raise BadInputError("neighbour_ranks must be >= 1")
+        from cas.pipeline.examples import as_similarity  # lazily: presets are read before any pipeline is needed
+
+        as_similarity(self.similarity)
         if self.device not in ("auto", "cpu", "cuda"):
             raise BadInputError(f"unknown device '{self.device}': use auto, cpu or cuda")
 
@@ -114,6 +124,18 @@ PRESETS: dict[str, Preset] = {
                         lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
                         checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
                         neighbours=1, eval_every=100),
+        ),
+        Preset(
+            "smollm2-cpu-edit-ranks",
+            "As smollm2-cpu-edit, but each pair is trained with each of its three nearest neighbours in turn "
+            "(neighbour_ranks=3), found by the similarity the virtualhome default retrieves with (words): the "
+            "pipeline edits the three nearest, and the model trained on the nearest alone never saw the other two. "
+            "1200 steps of batch 4 (about one pass over the three-fold examples).",
+            TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
+                        steps=1200, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
+                        lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
+                        checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
+                        neighbours=1, neighbour_ranks=3, similarity="words", eval_every=100),
         ),
         Preset(
             "smollm2-cpu-home-edit",

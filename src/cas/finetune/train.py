@@ -33,7 +33,8 @@ GGUF_NAME = "adapter.gguf"
 STATE_NAME = "state.pt"
 # Fields that must not change between a run and its resumption (the rest, e.g. steps, may).
 _RESUME_FIXED = ("base", "dataset", "train_split", "batch_size", "grad_accum", "lora_r", "lora_alpha", "target_modules",
-                 "qlora", "seed", "max_length", "max_train_examples", "chat", "prompt", "neighbours")
+                 "qlora", "seed", "max_length", "max_train_examples", "chat", "prompt", "neighbours",
+                 "neighbour_ranks", "similarity")
 
 
 class TrainingInterrupted(CasError):
@@ -312,8 +313,10 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
 
     model, tokenizer, source, dtype = _load_model(config, device)
     # Validation prompts retrieve their neighbours from the training pairs, as inference does.
-    train_examples = build_examples(train_pairs, config.prompt, neighbours=config.neighbours)
-    val_examples = build_examples(val_pairs, config.prompt, pool=train_pairs, neighbours=config.neighbours)
+    train_examples = build_examples(train_pairs, config.prompt, neighbours=config.neighbours,
+                                    ranks=config.neighbour_ranks, similarity=config.similarity)
+    val_examples = build_examples(val_pairs, config.prompt, pool=train_pairs, neighbours=config.neighbours,
+                                  similarity=config.similarity)
     train_data, dropped = tokenize_examples(tokenizer, train_examples, config.chat, config.max_length)
     val_data, val_dropped = tokenize_examples(tokenizer, val_examples, config.chat, config.max_length)
     if not train_data:
@@ -447,6 +450,8 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
               "validation_examples": len(val_data), "dropped_too_long": {"train": dropped, "validation": val_dropped},
               "target_format": "predicate lines name(args), one a line, ended by a blank line",
               "prompt": f"translation_prompt(mode='{config.prompt}')" + (f", {config.neighbours} retrieved neighbour(s)"
+                        f" by {config.similarity} similarity" + (f", each pair once per rank 1..{config.neighbour_ranks}"
+                                                                 if config.neighbour_ranks > 1 else "")
                         if config.prompt == "edit" else "") + (" through the chat template" if config.chat else ", raw")},
         steps=step,
         resumed_at=resumed_at,
