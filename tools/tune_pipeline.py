@@ -70,8 +70,6 @@ def write(path: Path, args, rows, n: int) -> None:
     fmt = lambda v: "-" if v is None else f"{v:.2f}"  # noqa: E731
     command = "python tools/tune_pipeline.py " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     lines = [
-        "# Pipeline settings, measured",
-        "",
         f"Written by `{command.strip()}` (development set: `{args.dataset}`, split `{args.split}`, first "
         f"{n} items, one command each; home domain). Each row changes one setting of the default "
         f"`PipelineConfig()`: {DEFAULT}. Lower is better for the distances, higher for final-state similarity.",
@@ -84,8 +82,25 @@ def write(path: Path, args, rows, n: int) -> None:
     lines += ["", "Read each row against the default row and the empty program's floor. With this few items a "
               "difference of a few tenths is within noise; the defaults were chosen where the distances were "
               "lowest. The quality figures on held-out data are in docs/results.md."]
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    path.write_text(with_block(path, "\n".join(lines)), encoding="utf-8")
     print(f"wrote {path}", file=sys.stderr)
+
+
+BEGIN, END = "<!-- tune-pipeline -->", "<!-- /tune-pipeline -->"
+
+
+def with_block(path: Path, block: str) -> str:
+    """The document with its tune-pipeline block replaced by `block`. Why a block: the rest of the
+    document holds the other measured settings (written by results_summary.py) and their prose, which a
+    rerun of this table must not erase. A new document gets a title and the block."""
+    wrapped = f"{BEGIN}\n{block}\n{END}"
+    if not path.exists():
+        return f"# Pipeline settings, measured\n\n{wrapped}\n"
+    text = path.read_text(encoding="utf-8")
+    start, end = text.find(BEGIN), text.find(END)
+    if start < 0 or end < start:
+        raise SystemExit(f"{path} has no {BEGIN} ... {END} block to replace; add the two markers where the table goes")
+    return text[:start] + wrapped + text[end + len(END):]
 
 
 if __name__ == "__main__":
