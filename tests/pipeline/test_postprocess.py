@@ -12,6 +12,20 @@ def test_verb_forms():
     assert verb_forms("move_to") == ["move to", "moveto"]
 
 
+def test_the_longest_keyword_at_a_word_is_read_with_every_form_it_has(home_domain):
+    from cas.pipeline.postprocess import postprocessor_for
+
+    post = postprocessor_for(home_domain)
+    words = "please turn off the lamp then pick it up".split()
+    found = {i: post.keywords_at(words, i) for i in range(len(words))}
+    length, forms = found[1]
+    assert length == 2 and "turn off" in forms  # "turn off", not "turn" alone
+    assert all(post.by_keyword[f] for f in forms)
+    assert found[0] == (0, []) and found[3] == (0, [])  # "please", "the": no keyword
+    assert found[6][0] == 1 and found[6][1]  # "pick" alone: "pick up" is not contiguous here
+    assert post.keywords_at(words, len(words)) == (0, [])
+
+
 def test_paper_worked_example_into_home(home_domain):
     actions, removed = ground(home_domain, parse_output(PAPER_RAW))
     assert actions == [

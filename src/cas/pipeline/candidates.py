@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
-from cas.pipeline.postprocess import postprocessor_for, verb_forms
+from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import Mention, resolver_for
 
 GENERATORS = ("model", "retrieval", "keywords")
@@ -87,15 +87,6 @@ def clauses(command: str) -> list[str]:
     return [c.strip() for c in _CLAUSE_BREAK.split(command) if c and c.strip()]
 
 
-def _keyword_at(words: list[str], start: int, index: dict[str, list], max_words: int) -> tuple[int, str] | None:
-    """The longest keyword that begins at word `start`: (its length in words, the keyword form)."""
-    for n in range(min(max_words, len(words) - start), 0, -1):
-        for form in verb_forms(" ".join(words[start:start + n])):
-            if form in index:
-                return n, form
-    return None
-
-
 def keyword_candidate(domain: Domain, command: str) -> Candidate:
     """Each clause's first keyword, bound to the entities the clause names (by type), to a pronoun's
     antecedent from an earlier clause, or, for speech, to the clause's remaining words."""
@@ -106,15 +97,15 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     for clause in clauses(command):
         words = _WORD.findall(clause.lower())
         mentions = resolver.mentions(clause)
-        found = None
+        length, forms = 0, []
         for start in range(len(words)):
-            found = _keyword_at(words, start, post.by_keyword, post.max_keyword_words)
-            if found:
+            length, forms = post.keywords_at(words, start)
+            if forms:
                 break
-        if found is None:
+        if not forms:
             recent.extend(m.entity for m in mentions)
             continue
-        length, form = found
+        form = forms[0]
         tail = " ".join(words[start + length:])
         action = _bind_clause(domain, post.candidates(form), mentions, tail, recent)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):

@@ -52,6 +52,16 @@ class PostProcessor:
                     self.by_keyword.setdefault(form, []).append(schema)
         self.max_keyword_words = max((len(k.split()) for k in self.by_keyword), default=1)
 
+    def keywords_at(self, words: list[str], start: int) -> tuple[int, list[str]]:
+        """The longest keyword that begins at word `start`: (its length in words, its forms that are
+        keywords), or (0, []) when none does. The one reading of "which keyword is here" that the keyword
+        candidate and the command's evidence share."""
+        for n in range(min(self.max_keyword_words, len(words) - start), 0, -1):
+            forms = [f for f in verb_forms(" ".join(words[start:start + n])) if f in self.by_keyword]
+            if forms:
+                return n, forms
+        return 0, []
+
     # --- mapping -----------------------------------------------------------------------------
     def candidates(self, verb: str) -> list[ActionSchema]:
         """Actions a verb may mean: the action of that name first, then those listing it as a keyword."""

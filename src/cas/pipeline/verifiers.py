@@ -45,7 +45,7 @@ from cas.actions import Action
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
-from cas.pipeline.postprocess import postprocessor_for, verb_forms
+from cas.pipeline.postprocess import postprocessor_for
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
@@ -72,12 +72,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
         for start in range(len(clause_words)):
-            for n in range(min(post.max_keyword_words, len(clause_words) - start), 0, -1):
-                forms = verb_forms(" ".join(clause_words[start:start + n]))
-                schemas = [s for f in forms for s in post.by_keyword.get(f, [])]
-                if schemas:
-                    hits.update(s.name for s in schemas)
-                    break
+            hits.update(s.name for form in post.keywords_at(clause_words, start)[1] for s in post.by_keyword[form])
     opposed = set()
     for name in hits:
         for other in domain.actions.values():
@@ -90,12 +85,24 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
 def opposite(domain: Domain, a: str, b: str) -> bool:
     """Two actions are opposites when they take the same parameter types and their descriptions differ
     only by on/off, open/close (read from the domain, so any domain's pairs are found)."""
-    sa, sb = domain.actions[a], domain.actions[b]
-    if [p.types for p in sa.params] != [p.types for p in sb.params] or not sa.params:
-        return False
-    pairs = (("on", "off"), ("open", "close"), ("activate", "deactivate"), ("lock", "unlock"), ("up", "down"))
-    da, db = set(_WORD.findall(sa.description.lower())) | {a}, set(_WORD.findall(sb.description.lower())) | {b}
-    return any((x in da and y in db) or (y in da and x in db) for x, y in pairs)
+    return (a, b) in domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
+
+
+_OPPOSITE_WORDS = (("on", "off"), ("open", "close"), ("activate", "deactivate"), ("lock", "unlock"), ("up", "down"))
+
+
+def _opposite_pairs(domain: Domain) -> frozenset[tuple[str, str]]:
+    """Every ordered pair of opposite actions, read once per domain (command evidence and completion
+    ask about every pair of actions for every command)."""
+    words = {name: set(_WORD.findall(s.description.lower())) | {name} for name, s in domain.actions.items()}
+    out = set()
+    for a, sa in domain.actions.items():
+        for b, sb in domain.actions.items():
+            if a == b or not sa.params or [p.types for p in sa.params] != [p.types for p in sb.params]:
+                continue
+            if any((x in words[a] and y in words[b]) or (y in words[a] and x in words[b]) for x, y in _OPPOSITE_WORDS):
+                out.add((a, b))
+    return frozenset(out)
 
 
 def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:
