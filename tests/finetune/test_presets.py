@@ -71,3 +71,14 @@ def test_cli_dry_run_and_bad_preset():
     result = runner.invoke(app, ["finetune", "--preset", "nope"])
     assert result.exit_code == 2 and "unknown preset" in result.output
     assert "Traceback" not in result.output
+
+
+def test_cli_neighbour_ranks_reach_the_config():
+    from cas.cli import app
+
+    runner = CliRunner()
+    result = runner.invoke(app, ["finetune", "--preset", "smollm2-cpu-edit", "--neighbour-ranks", "3", "--dry-run"])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["config"]["neighbour_ranks"] == 3
+    bad = runner.invoke(app, ["finetune", "--preset", "smollm2-cpu-edit", "--neighbour-ranks", "0", "--dry-run"])
+    assert bad.exit_code != 0 and "neighbour_ranks must be >= 1" in bad.output and "Traceback" not in bad.output
