@@ -161,3 +161,28 @@ def test_one_run_compares_prompt_modes_per_model(tmp_path):
     run_evaluation(cfg, progress=False, llms={"s1": base, "s2+mode=finetuned": tuned})
     assert "The actions available to you are" in base.prompts[-1]
     assert "The actions available to you are" not in tuned.prompts[-1]
+
+
+def test_a_model_whose_example_pool_holds_the_evaluated_items_is_refused(tmp_path, caplog):
+    """Evaluating a split the model's pool contains (dev inside train) scores copying the answer: refused
+    before any model loads, with the way out; a few items in both (duplicates in the data) only warn."""
+    from cas.errors import BadInputError
+    from cas.llm.scripted import ScriptedLLM
+
+    path, items = _jsonl(tmp_path, 6)
+    db = str(tmp_path / "e.db")
+    spec = f"smollm2+examples={path}"
+    with pytest.raises(BadInputError, match=r"holds 6 of the 6 items.*copying the answer.*train-fit"):
+        run_evaluation(EvalConfig(dataset=str(path), models=[spec], run="r", db_path=db), progress=False,
+                       llms={spec: ScriptedLLM(lambda prompt: "move_to(kitchen)\n")})
+    assert RunStore(db).get_run("r") is None  # nothing stored
+
+    pool = tmp_path / "pool.jsonl"  # one evaluated item among other programs
+    other = load_dataset("virtualhome-home", split="train", limit=5)
+    pool.write_text("\n".join(json.dumps(i.to_dict()) for i in [*other, items[0]]) + "\n")
+    spec = f"smollm2+examples={pool}"
+    with caplog.at_level("WARNING", logger="cas.evaluate.runner"):
+        summary = run_evaluation(EvalConfig(dataset=str(path), models=[spec], run="ok", db_path=db, limit=2),
+                                 progress=False, llms={spec: ScriptedLLM(lambda prompt: "move_to(kitchen)\n")})
+    assert summary.added > 0
+    assert "1 of the 2 items are also in the example pool" in caplog.text

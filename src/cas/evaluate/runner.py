@@ -212,6 +212,40 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
     return row
 
 
+def pool_answers(spec: str, items: list) -> int:
+    """How many evaluated items a model's example pool holds as they are (the same first command and
+    program). Such a pool hands the pipeline the reference itself: the nearest neighbour is the answer,
+    and the scores measure copying, not translation. The usual cause is evaluating a split the pool
+    contains (`+examples=virtualhome-eup@train` on `--split dev`, which is part of train)."""
+    if is_anchor(spec) or not items:
+        return 0
+    from cas.datasets.pools import example_pool
+    from cas.domain.load import load_domain
+    from cas.llm.registry import spec_options
+    from cas.pipeline.pipeline import resolve_default
+
+    resolved = resolve_default(spec, load_domain(items[0].domain)) if spec.partition("+")[0] == "default" else spec
+    pool_spec = spec_options(resolved)[1].get("examples")
+    if not pool_spec:
+        return 0
+    pool = {(ex.command, tuple(ex.actions)) for ex in example_pool(pool_spec)}
+    return sum(1 for item in items if item.commands and (item.commands[0], tuple(item.reference)) in pool)
+
+
+def refuse_pool_with_answers(spec: str, items: list, cfg: EvalConfig) -> None:
+    """Refuse a run whose model retrieves from a pool that contains most of the evaluated items (the split
+    is inside the pool); a few items in both are duplicates the data itself holds (VirtualHome has the
+    same description and program in its train and validation splits a few times) and are only logged."""
+    found = pool_answers(spec, items)
+    if 0 < found <= len(items) // 2:
+        log.warning("%d of the %d items are also in the example pool of '%s' (duplicates in the data)", found, len(items), spec)
+    elif found:
+        where = f"split '{cfg.split}' of " if cfg.split else ""
+        raise BadInputError(f"model '{spec}' retrieves from an example pool that holds {found} of the {len(items)} items of "
+                            f"{where}'{cfg.dataset}' with their reference programs: its scores would measure copying "
+                            "the answer. Give it a pool without them (e.g. +examples=DATASET@train-fit to evaluate on dev)")
+
+
 def run_evaluation(cfg: EvalConfig, progress: bool = True, on_row: Callable[[dict], None] | None = None,
                    llms: dict | None = None) -> RunSummary:
     """Run (or resume) an evaluation; every finished row is committed before the next is counted.
@@ -238,6 +272,8 @@ def run_evaluation(cfg: EvalConfig, progress: bool = True, on_row: Callable[[dic
         problem = conflict(settings_of(existing), wanted)
         if problem:
             raise refusal(name, problem)
+    for spec in cfg.models:
+        refuse_pool_with_answers(spec, items, cfg)
     models = [_Model(spec, cfg, items, (llms or {}).get(spec)) for spec in cfg.models]
     info = {"command": cfg.command_line, "code_version": code_version(), "models": [m.describe() for m in models],
             "dataset": cfg.dataset, "split": cfg.split, "limit": cfg.limit, "items": len(items), "mode": cfg.mode,
