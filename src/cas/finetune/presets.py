@@ -150,16 +150,6 @@ PRESETS: dict[str, Preset] = {
                         device="cpu", prompt="edit", neighbours=1, eval_every=50),
         ),
         Preset(
-            "smollm2-cpu-home-edit-ranks",
-            "As smollm2-cpu-home-edit, but each pair is trained with each of its three nearest neighbours in "
-            "turn (neighbour_ranks=3), as the home default's three edits show them.",
-            TrainConfig(base="smollm2", dataset="virtualhome-home,home-examples", train_split="train",
-                        validation_split="validation", steps=400, batch_size=4, learning_rate=3e-4,
-                        warmup_steps=20, lora_r=16, lora_alpha=32, lora_layers=10, dtype="auto", max_length=320,
-                        max_validation_examples=64, checkpoint_every=50, keep_checkpoints=2, log_every=10,
-                        device="cpu", prompt="edit", neighbours=1, neighbour_ranks=3, eval_every=50),
-        ),
-        Preset(
             "mistral-7b-qlora",
             "The paper's M_t: QLoRA (4-bit NF4) on Mistral 7B, 1000 steps. GPU only.",
             TrainConfig(base="mistralai/Mistral-7B-v0.3", steps=1000, batch_size=4, grad_accum=4,
