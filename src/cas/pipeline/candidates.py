@@ -97,7 +97,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     for clause in clauses(command):
         words = _WORD.findall(clause.lower())
         mentions = resolver.mentions(clause)
-        length, forms = 0, list[str]()
+        forms: list[str] = []
+        length = 0
         for start in range(len(words)):
             length, forms = post.keywords_at(words, start)
             if forms:
