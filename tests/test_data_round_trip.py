@@ -55,11 +55,15 @@ def test_corrections_export_finetune_evaluate_and_translate(tmp_path):
     script.write_text(json.dumps({"responses": {EXAMPLE: "vacuum(hallway)", ENTITY_PROMPT_MARKER: "hallway"},
                                   "default": "grab(soda)"}))
     summary = json.loads(_cas("evaluate", "--dataset", str(corrections), "--model", "anchor:retrieval",
-                              "--model", f"scripted:{script}+examples={corrections}", "--run", "mine",
+                              "--model", f"scripted:{script}", "--run", "mine",
                               "--db", str(tmp_path / "eval.db"), "--json", "--no-progress", env=env).stdout)
     assert summary["total"] == 6 and summary["errors"] == 0 and summary["added"] == 6
-    assert {m: v["items"] for m, v in summary["per_model"].items()} == {
-        "anchor:retrieval": 3, f"scripted:{script}+examples={corrections}": 3}
+    assert {m: v["items"] for m, v in summary["per_model"].items()} == {"anchor:retrieval": 3, f"scripted:{script}": 3}
+    # the file as its own pool would hand each command its own answer: refused, with the way out
+    refused = subprocess.run([sys.executable, "-m", "cas", "evaluate", "--dataset", str(corrections), "--model",
+                              f"scripted:{script}+examples={corrections}", "--run", "self", "--db", str(tmp_path / "eval.db"),
+                              "--no-progress"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 2 and "holds 3 of the 3 items" in refused.stderr and "Traceback" not in refused.stderr
 
     def translate(*options):
         out = _cas("translate", "Vacuum the hallway rug", "--model", f"scripted:{script}", "--json", "--no-cache",
@@ -73,6 +77,6 @@ def test_corrections_export_finetune_evaluate_and_translate(tmp_path):
 def test_docs_give_these_commands():
     docs = (ROOT / "docs" / "data.md").read_text(encoding="utf-8")
     for line in ("cas data export edits --out corrections.jsonl", "cas finetune --dataset corrections.jsonl --dry-run",
-                 "cas evaluate --dataset corrections.jsonl --model anchor:retrieval --model default+examples=corrections.jsonl",
+                 "cas evaluate --dataset corrections.jsonl --model anchor:retrieval --model default --run mine",
                  'cas translate --examples corrections.jsonl "Vacuum the hallway rug"', '"format": "cas-items/1"'):
         assert line in docs, line
