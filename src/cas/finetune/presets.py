@@ -101,6 +101,13 @@ class Preset:
     config: TrainConfig = field(default_factory=TrainConfig)
 
 
+# The edit-prompt recipe on VirtualHome EUP programs; the ranks preset differs from it only where it says.
+EDIT_CPU = TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
+                        steps=1000, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
+                        lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
+                        checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
+                        neighbours=1, eval_every=100)
+
 PRESETS: dict[str, Preset] = {
     p.name: p
     for p in (
@@ -119,11 +126,7 @@ PRESETS: dict[str, Preset] = {
             "training program: the edit prompt (one retrieved neighbour, the command's entities), VirtualHome "
             "EUP programs of the train-fit split (the dev split kept apart for choosing settings), 1000 steps of "
             "batch 4 (about 2 epochs), a validation-loss curve on dev every 100 steps (docs/finetuning.md).",
-            TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
-                        steps=1000, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
-                        lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
-                        checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
-                        neighbours=1, eval_every=100),
+            EDIT_CPU,
         ),
         Preset(
             "smollm2-cpu-edit-ranks",
@@ -131,11 +134,7 @@ PRESETS: dict[str, Preset] = {
             "(neighbour_ranks=3), found by the similarity the virtualhome default retrieves with (words): the "
             "pipeline edits the three nearest, and the model trained on the nearest alone never saw the other two. "
             "1200 steps of batch 4 (about one pass over the three-fold examples).",
-            TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
-                        steps=1200, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
-                        lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
-                        checkpoint_every=50, keep_checkpoints=2, log_every=10, device="cpu", prompt="edit",
-                        neighbours=1, neighbour_ranks=3, similarity="words", eval_every=100),
+            replace(EDIT_CPU, steps=1200, neighbour_ranks=3, similarity="words"),
         ),
         Preset(
             "smollm2-cpu-home-edit",
