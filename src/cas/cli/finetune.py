@@ -45,6 +45,9 @@ def finetune(
     max_validation: Annotated[Optional[int], typer.Option("--max-validation", help="Validation loss over the first N pairs.")] = None,
     neighbour_ranks: Annotated[Optional[int], typer.Option("--neighbour-ranks", help="Edit prompt: train each pair once with each "
                                                           "of its N nearest neighbours, as the pipeline's N edits show them.")] = None,
+    copy_neighbours: Annotated[bool, typer.Option("--copy-neighbours", help="Edit prompt: also train each pair once with the "
+                                                  "training program nearest to its own shown, so the model learns to keep "
+                                                  "a neighbour that fits.")] = False,
     dry_run: Annotated[bool, typer.Option("--dry-run", help="Print the configuration (LoRA with the layers it adapts, quantization, "
                                                             "whether the base model is here) and the training data it would read "
                                                             "(counts, the first example), without loading weights.")] = False,
@@ -59,7 +62,7 @@ def finetune(
     config = get_preset(preset).config.override(
         base=base, dataset=dataset, steps=steps, qlora=True if qlora else None, learning_rate=learning_rate,
         batch_size=batch_size, seed=seed, max_train_examples=max_train, max_validation_examples=max_validation,
-        neighbour_ranks=neighbour_ranks)
+        neighbour_ranks=neighbour_ranks, copy_neighbours=True if copy_neighbours else None)
     if dry_run:
         from cas.finetune.train import plan
 

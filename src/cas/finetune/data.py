@@ -136,7 +136,7 @@ def load_training_pairs(datasets: str, split: str, training: bool, required: boo
 
 def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
                    pool: list[ProgramPair] | None = None, neighbours: int = 1, ranks: int = 1,
-                   similarity: str = "stems") -> list[TrainingExample]:
+                   similarity: str = "stems", copy_neighbours: bool = False) -> list[TrainingExample]:
     """The training prompt of each pair, exactly as the pipeline builds it at inference.
 
     - `finetuned` (the paper's): the task and the program's objects (sorted), no action list.
@@ -146,6 +146,10 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
       sees at training what it will see at inference (no oracle entity list). `ranks` > 1: each pair once
       per rank r (ids `ID`, `ID@2`, ...), showing the `neighbours` nearest from the r-th on, as the
       pipeline's r-th edit does; `similarity` is the retrieval's (cas.pipeline.examples).
+      `copy_neighbours`: each pair also once (id `ID@copy`) with the pool program nearest to its own
+      program shown as the nearest neighbour, when it is at most half the target's length of edits away
+      (`near_program`). Retrieval by command rarely shows a program that already fits, so a model
+      trained on it alone learns to change what it is shown; these examples teach it to keep what fits.
     """
     from cas.domain.load import load_domain
     from cas.domain.model import Example
@@ -155,7 +159,7 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
     if prompt not in PROMPTS:
         raise BadInputError(f"unknown training prompt '{prompt}': use {' or '.join(PROMPTS)}")
     domains: dict[str, Domain] = {}
-    indexes: dict[str, tuple[ExampleIndex, dict[int, Example]]] = {}
+    indexes: dict[str, tuple[ExampleIndex, dict[int, Example], list[ProgramPair]]] = {}
     source = pairs if pool is None else pool
     out = []
     for pair in pairs:
@@ -171,8 +175,8 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
             if pair.domain not in indexes:
                 own = [p for p in source if p.domain == pair.domain]
                 examples = {id(p): Example(p.command, p.actions) for p in own}
-                indexes[pair.domain] = (ExampleIndex(domain, list(examples.values()), similarity), examples)
-            index, by_pair = indexes[pair.domain]
+                indexes[pair.domain] = (ExampleIndex(domain, list(examples.values()), similarity), examples, own)
+            index, by_pair, own_pairs = indexes[pair.domain]
             entities = command_entities(domain, pair.command)
             for rank in range(1, ranks + 1):
                 # nearest() puts the nearest last, so the first `neighbours` of the k are those from the rank-th on
@@ -182,9 +186,32 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
                 text = translation_prompt(domain, pair.command, entities, mode="edit", examples=shown)
                 out.append(TrainingExample(pair.id if rank == 1 else f"{pair.id}@{rank}", text,
                                            target_text(pair.actions)))
+            near = near_program(pair, own_pairs) if copy_neighbours else None
+            if near is not None:
+                others = index.nearest(pair.command, neighbours, skip=by_pair.get(id(pair)))
+                shown = [e for e in others if e.actions != near.actions][-(neighbours - 1):] if neighbours > 1 else []
+                text = translation_prompt(domain, pair.command, entities, mode="edit",
+                                          examples=shown + [by_pair[id(near)]])
+                out.append(TrainingExample(f"{pair.id}@copy", text, target_text(pair.actions)))
             continue
         out.append(TrainingExample(pair.id, text, target_text(pair.actions)))
     return out
+
+
+def near_program(pair: ProgramPair, pool: list[ProgramPair]) -> ProgramPair | None:
+    """The pair of `pool` (the pair itself left out) whose program is nearest to `pair`'s, by Levenshtein
+    distance over whole actions, if at most half the target's length away (ties: the first); else None."""
+    from cas.evaluate.metrics import levenshtein
+
+    bound = len(pair.actions) // 2
+    best, best_distance = None, bound + 1
+    for other in pool:
+        if other is pair or other.domain != pair.domain or abs(len(other.actions) - len(pair.actions)) >= best_distance:
+            continue
+        distance = levenshtein(pair.actions, other.actions)
+        if distance < best_distance:
+            best, best_distance = other, distance
+    return best
 
 
 def command_entities(domain, command: str) -> list[str]:

@@ -54,6 +54,9 @@ class TrainConfig:
     # r-th nearest on. The pipeline's edits show the 1st, 2nd, ... nearest (`+candidates=N`); a model trained
     # on the nearest alone never sees the farther neighbours it is asked to edit. Validation stays at rank 1.
     neighbour_ranks: int = 1
+    # Edit prompt: each pair also once with the training program nearest to its own shown as its neighbour
+    # (cas.finetune.data.near_program), so the model learns to keep a neighbour that already fits.
+    copy_neighbours: bool = False
     similarity: str = "stems"  # the example retrieval's similarity (cas.pipeline.examples), as the pipeline's spec sets it
     eval_every: int = 0  # validation loss every N steps (learning curve), with an adapter snapshot in OUT/curve/
     device: str = "auto"  # auto | cpu | cuda
@@ -135,6 +138,14 @@ PRESETS: dict[str, Preset] = {
             "pipeline edits the three nearest, and the model trained on the nearest alone never saw the other two. "
             "1200 steps of batch 4 (about one pass over the three-fold examples).",
             replace(EDIT_CPU, steps=1200, neighbour_ranks=3, similarity="words"),
+        ),
+        Preset(
+            "smollm2-cpu-edit-copy",
+            "As smollm2-cpu-edit, but each pair is also trained once with the training program nearest to its own "
+            "shown as its neighbour, where one is within half the program's length of edits (copy_neighbours): "
+            "shown its own program, the shipped edit model still changed it, and these examples teach it to keep "
+            "what fits. 1200 steps of batch 4 (about 1.5 passes over the larger set).",
+            replace(EDIT_CPU, steps=1200, copy_neighbours=True),
         ),
         Preset(
             "smollm2-cpu-home-edit",

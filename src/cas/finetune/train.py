@@ -34,7 +34,7 @@ STATE_NAME = "state.pt"
 # Fields that must not change between a run and its resumption (the rest, e.g. steps, may).
 _RESUME_FIXED = ("base", "dataset", "train_split", "batch_size", "grad_accum", "lora_r", "lora_alpha", "target_modules",
                  "qlora", "seed", "max_length", "max_train_examples", "chat", "prompt", "neighbours",
-                 "neighbour_ranks", "similarity")
+                 "neighbour_ranks", "similarity", "copy_neighbours")
 
 
 class TrainingInterrupted(CasError):
@@ -314,7 +314,8 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
     model, tokenizer, source, dtype = _load_model(config, device)
     # Validation prompts retrieve their neighbours from the training pairs, as inference does.
     train_examples = build_examples(train_pairs, config.prompt, neighbours=config.neighbours,
-                                    ranks=config.neighbour_ranks, similarity=config.similarity)
+                                    ranks=config.neighbour_ranks, similarity=config.similarity,
+                                    copy_neighbours=config.copy_neighbours)
     val_examples = build_examples(val_pairs, config.prompt, pool=train_pairs, neighbours=config.neighbours,
                                   similarity=config.similarity)
     train_data, dropped = tokenize_examples(tokenizer, train_examples, config.chat, config.max_length)
@@ -452,6 +453,7 @@ def train(config: TrainConfig, out_dir: str | Path, resume: bool = False, progre
               "prompt": f"translation_prompt(mode='{config.prompt}')" + (f", {config.neighbours} retrieved neighbour(s)"
                         f" by {config.similarity} similarity" + (f", each pair once per rank 1..{config.neighbour_ranks}"
                                                                  if config.neighbour_ranks > 1 else "")
+                        + (", each pair also once with the program nearest its own" if config.copy_neighbours else "")
                         if config.prompt == "edit" else "") + (" through the chat template" if config.chat else ", raw")},
         steps=step,
         resumed_at=resumed_at,
