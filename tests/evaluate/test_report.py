@@ -18,6 +18,7 @@ from cas.evaluate.runner import EvalConfig, run_evaluation
 from cas.evaluate.stats import analyse
 from cas.evaluate.store import RunStore
 from cas.llm.scripted import ScriptedLLM
+from tests.tools import load_tool
 
 ANCHORS = ["anchor:human", "anchor:retrieval", "anchor:empty"]
 SCRIPTED = "scripted+mode=finetuned"  # a scripted stand-in beside the anchors: the summary tests it against them
@@ -208,13 +209,7 @@ def test_cas_report_label_option_and_warning(report, tmp_path):
 
 
 def test_results_summary_block_has_effect_sizes_and_the_warning(report):
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[2] / "tools" / "results_summary.py"
-    spec = importlib.util.spec_from_file_location("results_summary", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_tool("results_summary")
     block = module.summary_block("small", report[2])
     assert block.startswith("<!-- summary:small -->\n| model | items | Plan difference ↓ |")
     assert block.endswith("<!-- /summary:small -->")
@@ -225,13 +220,10 @@ def test_results_summary_block_has_effect_sizes_and_the_warning(report):
 
 
 def test_learning_curve_figure_from_the_shipped_manifest(tmp_path):
-    import importlib.util
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
-    spec = importlib.util.spec_from_file_location("finetune_curve", root / "tools" / "finetune_curve.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = load_tool("finetune_curve")
     manifest = json.loads((root / "src/cas/llm/adapters/smollm2-virtualhome-edit/manifest.json").read_text())
     fig = module.build_curve_figure(manifest)
     ax = fig.axes[0]

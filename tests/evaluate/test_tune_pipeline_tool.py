@@ -1,18 +1,14 @@
 """tools/tune_pipeline.py rewrites its own table in docs/pipeline-settings.md and nothing else."""
 
-import importlib.util
 from pathlib import Path
 
 import pytest
 
-TOOL = Path(__file__).resolve().parents[2] / "tools" / "tune_pipeline.py"
+from tests.tools import load_tool
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("tune_pipeline", TOOL)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("tune_pipeline")
 
 
 def test_the_block_is_replaced_and_the_rest_of_the_document_kept(tmp_path):

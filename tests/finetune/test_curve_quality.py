@@ -1,23 +1,17 @@
 """tools/curve_quality.py: the curve's points, and its table computed from a real run's stored rows."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 from cas.datasets.registry import load_dataset
 from cas.evaluate.runner import EvalConfig, run_evaluation
 from cas.evaluate.stats import recall_and_exact
 from cas.evaluate.store import RunStore
 from cas.llm.scripted import ScriptedLLM
-
-TOOL = Path(__file__).resolve().parents[2] / "tools" / "curve_quality.py"
+from tests.tools import load_tool
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("curve_quality", TOOL)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("curve_quality")
 
 
 def test_curve_points_are_the_snapshots_then_the_final_adapter(tmp_path):

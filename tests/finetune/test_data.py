@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from cas.actions import Action
+from cas.actions import Action, parse_sequence
 from cas.errors import DatasetError
 from cas.finetune.data import ProgramPair, Tokenized, build_examples, collate, load_pairs, program_entities, target_text, tokenize_examples
 
@@ -187,3 +187,38 @@ def test_a_dataset_list_concatenates_and_a_pool_without_splits_only_trains():
     assert validation == load_pairs("virtualhome-home", "validation")  # the pool is training data only
     with pytest.raises(DatasetError, match="bad dataset list"):
         load_training_pairs("virtualhome-home,,home-examples", "train", training=True)
+
+
+def _pair(i: int, command: str, program: list[str]) -> ProgramPair:
+    return ProgramPair(f"p{i}", command, tuple(parse_sequence(" ".join(program))), "virtualhome")
+
+
+def test_near_program_is_the_nearest_other_program_within_half_the_targets_length():
+    from cas.finetune.data import near_program
+
+    target = _pair(0, "watch tv", ["walk(living_room)", "switch_on(television)", "sit(sofa)", "look_at(television)"])
+    one_off = _pair(1, "relax", ["walk(living_room)", "switch_on(television)", "sit(sofa)"])
+    same = _pair(2, "see the news", ["walk(living_room)", "switch_on(television)", "sit(sofa)", "look_at(television)"])
+    far = _pair(3, "make coffee", ["walk(kitchen)", "switch_on(coffe_maker)", "grab(cup)"])
+    assert near_program(target, [target, far, one_off, same]) is same  # the item itself is left out
+    assert near_program(target, [target, far, one_off]) is one_off
+    assert near_program(target, [target, far]) is None  # 4 edits away from a 4-step program: nothing fits
+    short = _pair(4, "sit", ["sit(sofa)"])
+    assert near_program(short, [short, _pair(5, "rest", ["sit(chair)"])]) is None  # half of 1 step: only a copy
+
+
+def test_copy_neighbours_add_one_example_showing_the_nearest_program(fixture_path):
+    from cas.finetune.data import near_program
+
+    train = load_pairs(fixture_path, "train")
+    plain = build_examples(train, "edit")
+    copies = build_examples(train, "edit", copy_neighbours=True)
+    assert [ex for ex in copies if not ex.id.endswith("@copy")] == plain
+    added = {ex.id: ex for ex in copies if ex.id.endswith("@copy")}
+    expected = {p.id: near_program(p, train) for p in train}
+    assert set(added) == {f"{i}@copy" for i, near in expected.items() if near is not None}
+    assert added  # the fixture has programs near each other
+    for pair_id, ex in added.items():
+        near = expected[pair_id.removesuffix("@copy")]
+        assert ex.prompt.startswith(f'Task: "{near.command}"\n' + target_text(near.actions).rstrip("\n"))
+        assert ex.target == target_text(next(p for p in train if p.id == ex.id.removesuffix("@copy")).actions)

@@ -119,13 +119,7 @@ class _Model:
     def __init__(self, spec: str, cfg: EvalConfig, items: list, llm=None):
         self.spec = spec
         self.cfg = cfg
-        # `default` means the dataset's domain's default model where the domain names one
-        self.resolved = spec
-        if items and not is_anchor(spec) and spec.partition("+")[0] == "default":
-            from cas.domain.load import load_domain
-            from cas.pipeline.pipeline import resolve_default
-
-            self.resolved = resolve_default(spec, load_domain(items[0].domain))
+        self.resolved = resolved_spec(spec, items)  # `default`: the dataset's domain's default model
         self.anchor = make_anchor(spec, cfg.dataset, cfg.split, items) if is_anchor(spec) else None
         self.llm = None
         self.lock: threading.Lock | None = None
@@ -212,6 +206,17 @@ def evaluate_one(model: _Model, item, index: int, command: str) -> dict:
     return row
 
 
+def resolved_spec(spec: str, items: list) -> str:
+    """The spec the model runs as: `default` is the evaluated domain's own default model, with the
+    spec's options on top (cas.pipeline.pipeline.resolve_default); any other spec is itself."""
+    if not items or is_anchor(spec) or spec.partition("+")[0] != "default":
+        return spec
+    from cas.domain.load import load_domain
+    from cas.pipeline.pipeline import resolve_default
+
+    return resolve_default(spec, load_domain(items[0].domain))
+
+
 def pool_answers(spec: str, items: list) -> int:
     """How many evaluated items a model's example pool holds as they are (the same first command and
     program). Such a pool hands the pipeline the reference itself: the nearest neighbour is the answer,
@@ -220,12 +225,9 @@ def pool_answers(spec: str, items: list) -> int:
     if is_anchor(spec) or not items:
         return 0
     from cas.datasets.pools import example_pool
-    from cas.domain.load import load_domain
     from cas.llm.registry import spec_options
-    from cas.pipeline.pipeline import resolve_default
 
-    resolved = resolve_default(spec, load_domain(items[0].domain)) if spec.partition("+")[0] == "default" else spec
-    pool_spec = spec_options(resolved)[1].get("examples")
+    pool_spec = spec_options(resolved_spec(spec, items))[1].get("examples")
     if not pool_spec:
         return 0
     pool = {(ex.command, tuple(ex.actions)) for ex in example_pool(pool_spec)}

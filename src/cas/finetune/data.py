@@ -171,6 +171,7 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
         domain = domains[pair.domain]
         if prompt == "finetuned":
             text = translation_prompt(domain, pair.command, program_entities(pair.actions), mode="finetuned")
+            out.append(TrainingExample(pair.id, text, target_text(pair.actions)))
         else:
             if pair.domain not in indexes:
                 own = [p for p in source if p.domain == pair.domain]
@@ -193,8 +194,6 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
                 text = translation_prompt(domain, pair.command, entities, mode="edit",
                                           examples=shown + [by_pair[id(near)]])
                 out.append(TrainingExample(f"{pair.id}@copy", text, target_text(pair.actions)))
-            continue
-        out.append(TrainingExample(pair.id, text, target_text(pair.actions)))
     return out
 
 
