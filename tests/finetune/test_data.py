@@ -222,3 +222,14 @@ def test_copy_neighbours_add_one_example_showing_the_nearest_program(fixture_pat
         near = expected[pair_id.removesuffix("@copy")]
         assert ex.prompt.startswith(f'Task: "{near.command}"\n' + target_text(near.actions).rstrip("\n"))
         assert ex.target == target_text(next(p for p in train if p.id == ex.id.removesuffix("@copy")).actions)
+
+
+def test_the_training_pool_spec_names_the_pairs_an_edit_adapter_was_trained_on(fixture_path):
+    from cas.datasets.pools import example_pool
+    from cas.finetune.data import load_training_pairs, training_pool_spec
+
+    for datasets, split in ((fixture_path, "train"), ("virtualhome-home,home-examples", "train")):
+        spec = training_pool_spec(datasets, split)
+        trained = load_training_pairs(datasets, split, training=True)
+        assert [ex.command for ex in example_pool(spec)] == [p.command for p in trained]
+    assert training_pool_spec("virtualhome-home,home-examples", "train") == "virtualhome-home@train,home-examples"

@@ -55,7 +55,7 @@ def finetune(
     as_json: JsonFlag = False,
 ) -> None:
     """Fine-tune a model with LoRA on description -> program pairs; writes the peft adapter, its llama.cpp
-    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`;
+    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`, or `--mode edit` with its pool;
     `--json`: the result as one object)."""
     from cas.finetune.presets import get_preset
 
@@ -93,9 +93,14 @@ def finetune(
     typer.echo(f"trained {result.steps} steps in {result.seconds / 60:.1f} min: train loss {_fmt(result.train_loss)}, "
                f"validation loss {_fmt(result.validation_loss_initial)} -> {_fmt(result.validation_loss)}")
     typer.echo(f"adapter:  {result.out_dir}  (manifest.json beside it)")
+    # an edit adapter needs the prompt it was trained on: its neighbours from the pool it was trained on
+    from cas.finetune.data import training_pool_spec
+
+    prompt = (f"--mode edit --examples {training_pool_spec(config.dataset, config.train_split)}" if config.prompt == "edit"
+              else "--mode finetuned")
     if result.gguf_path:
-        typer.echo(f"use it:   cas translate --model {config.base} --adapter {result.gguf_path} --mode finetuned \"...\"")
-    typer.echo(f"      or: cas translate --model hf:{config.base} --adapter {result.out_dir} --mode finetuned \"...\"")
+        typer.echo(f"use it:   cas translate --model {config.base} --adapter {result.gguf_path} {prompt} \"...\"")
+    typer.echo(f"      or: cas translate --model hf:{config.base} --adapter {result.out_dir} {prompt} \"...\"")
 
 
 def finetune_export(

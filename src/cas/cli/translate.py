@@ -29,7 +29,8 @@ def translate(
     adapter: Annotated[Optional[str], typer.Option(
         "--adapter", help="LoRA adapter (GGUF for llama.cpp, peft dir for hf).")] = None,
     mode: Annotated[str, typer.Option(
-        "--mode", help="pretrained (actions listed in the prompt) or finetuned.")] = "pretrained",
+        "--mode", help="pretrained (actions listed in the prompt), finetuned (the paper's fine-tuned prompt) or edit "
+                  "(the nearest --examples shown, to copy and edit).")] = "pretrained",
     constrained: Annotated[bool, typer.Option(
         "--constrained/--free", help="Grammar-constrained decoding from the domain.")] = True,
     shots: Annotated[int, typer.Option(

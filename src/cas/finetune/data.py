@@ -134,6 +134,17 @@ def load_training_pairs(datasets: str, split: str, training: bool, required: boo
     return out
 
 
+def training_pool_spec(datasets: str, split: str) -> str:
+    """The example-pool spec (cas.datasets.pools) of what `load_training_pairs` trains on: `NAME@SPLIT`
+    for a dataset with splits, the whole of one without (`virtualhome-home@train,home-examples`), so an
+    edit adapter can be shown neighbours from the very pairs it was trained on."""
+    from cas.datasets.jsonl import is_items_file
+    from cas.datasets.registry import has_splits
+
+    names = [n.strip() for n in datasets.split(",")]
+    return ",".join(f"{n}@{split}" if split and (is_items_file(n) or has_splits(n)) else n for n in names)
+
+
 def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
                    pool: list[ProgramPair] | None = None, neighbours: int = 1, ranks: int = 1,
                    similarity: str = "stems", copy_neighbours: bool = False) -> list[TrainingExample]:
