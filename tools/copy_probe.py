@@ -24,6 +24,7 @@ from pathlib import Path
 from cas.datasets.registry import load_dataset
 from cas.domain.load import load_domain
 from cas.domain.model import Example
+from cas.errors import BadInputError
 from cas.evaluate.metrics import levenshtein
 from cas.llm.registry import get_llm, spec_options
 from cas.pipeline.pipeline import Pipeline, config_from_options
@@ -35,23 +36,27 @@ def probe(spec: str, items: list, domain) -> dict:
     options.pop("examples", None)
     llm = get_llm(spec)
     config = config_from_options(options, None)
-    exact, distances, growth = 0, [], []
+    exact, distances, growth, refused = 0, [], [], 0
     for item in items:
         reference = list(item.reference)
         pipeline = Pipeline(domain, llm, config, examples=[Example(item.commands[0], tuple(reference))])
-        actions = pipeline.translate(item.commands[0]).actions
+        try:
+            actions = pipeline.translate(item.commands[0]).actions
+        except BadInputError:  # a command the pipeline refuses (too long), as `cas evaluate` records it
+            refused += 1
+            continue
         exact += actions == reference
         distances.append(levenshtein(actions, reference))
         growth.append(len(actions) - len(reference))
-    return {"items": len(items), "exact": exact, "levenshtein": statistics.mean(distances),
+    return {"items": len(distances), "refused": refused, "exact": exact, "levenshtein": statistics.mean(distances),
             "length_change": statistics.mean(growth)}
 
 
 def table(rows: dict[str, dict], command: str) -> str:
-    lines = [f"`{command}`", "", "| model | items | exact copies | Levenshtein to the program shown | length change |",
+    lines = [f"`{command}`", "", "| model | items (refused) | exact copies | Levenshtein to the program shown | length change |",
              "|---|---|---|---|---|"]
     for spec, r in rows.items():
-        lines.append(f"| `{spec}` | {r['items']} | {r['exact']} ({r['exact'] / r['items']:.1%}) | {r['levenshtein']:.3f} "
+        lines.append(f"| `{spec}` | {r['items']} ({r['refused']}) | {r['exact']} ({r['exact'] / r['items']:.1%}) | {r['levenshtein']:.3f} "
                      f"| {r['length_change']:+.3f} |")
     return "\n".join(lines) + "\n"
 
