@@ -55,8 +55,8 @@ def finetune(
     as_json: JsonFlag = False,
 ) -> None:
     """Fine-tune a model with LoRA on description -> program pairs; writes the peft adapter, its llama.cpp
-    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`, or `--mode edit` with its pool;
-    `--json`: the result as one object)."""
+    LoRA GGUF and a manifest, then tells how to use them (`cas translate --adapter ... --mode finetuned`, or
+    `--mode edit` with the pool it was trained on; `--json`: the result as one object)."""
     from cas.finetune.presets import get_preset
 
     config = get_preset(preset).config.override(

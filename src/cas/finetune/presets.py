@@ -144,7 +144,7 @@ PRESETS: dict[str, Preset] = {
             "As smollm2-cpu-edit, but each pair is also trained once with the training program nearest to its own "
             "shown as its neighbour, where one is within half the program's length of edits (copy_neighbours): "
             "shown its own program, the shipped edit model still changed it, and these examples teach it to keep "
-            "what fits. 1200 steps of batch 4 (about 1.5 passes over the larger set).",
+            "what fits. 1200 steps of batch 4 (about 1.7 passes over the larger set).",
             replace(EDIT_CPU, steps=1200, copy_neighbours=True),
         ),
         Preset(
