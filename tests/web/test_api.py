@@ -470,3 +470,16 @@ def test_unexpected_failures_are_logged_with_their_traceback(client, monkeypatch
         assert client.get("/api/programs").status_code == 500
     [record] = [r for r in caplog.records if r.name == "cas.web.app"]
     assert "GET /api/programs" in record.getMessage() and record.exc_info[0] is RuntimeError
+
+
+def test_a_saved_program_of_another_domain_exports_in_its_own_domain(client, db_path):
+    from cas.web import store
+
+    walk = [{"name": "walk", "args": ["kitchen"]}]
+    other = store.create_program("Walk to the kitchen", "virtualhome", walk, walk, db_path=db_path)["id"]
+    pddl = client.get(f"/api/programs/{other}/export/pddl")
+    assert pddl.status_code == 200 and "(walk kitchen)" in pddl.text
+    assert client.get(f"/api/programs/{other}/export/isl").text.startswith("# virtualhome program exported by CAS")
+    gone = store.create_program("Do it", "no-such-domain", walk, walk, db_path=db_path)["id"]
+    r = client.get(f"/api/programs/{gone}/export/json")
+    assert r.status_code == 400 and "belongs to the domain 'no-such-domain', not 'home'" in _detail(r)

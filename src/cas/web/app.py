@@ -38,7 +38,7 @@ from pydantic import BaseModel, ConfigDict, Field, StringConstraints
 from cas.actions import Action
 from cas.domain.load import load_domain
 from cas.domain.model import ANY, Domain, Parameter
-from cas.errors import BackendError, CasError, DatabaseError
+from cas.errors import BackendError, BadInputError, CasError, DatabaseError
 from cas.web import store
 from cas.web.checks import check_actions
 from cas.web.export import FORMATS, export_program
@@ -235,6 +235,18 @@ def entity_groups(domain: Domain, param: Parameter, candidates: list[str]) -> li
     return [{"type": t, "entities": names} for t, names in groups.items()]
 
 
+def _domain_of(saved: dict, served: Domain) -> Domain:
+    """The domain a saved program belongs to: the served one, or the built-in domain of that name, so a
+    program saved from another editor exports in its own actions and PDDL, never in the served domain's."""
+    if saved["domain"] == served.name:
+        return served
+    try:
+        return load_domain(saved["domain"])
+    except CasError:
+        raise BadInputError(f"program #{saved['id']} belongs to the domain '{saved['domain']}', not '{served.name}': "
+                            f"export it from an editor of that domain (cas serve --domain ...)") from None
+
+
 def create_app(domain: str | Domain = "home", model: str = "default", db_path=None, llm=None,
                allowed_hosts: Iterable[str] = (), token: str | None = None) -> FastAPI:
     """The editor app for one domain and one model; `llm` injects a ready backend (tests).
@@ -355,7 +367,7 @@ def create_app(domain: str | Domain = "home", model: str = "default", db_path=No
         """A saved program as a file download (the file name comes from the id, never from the client)."""
         saved = store.get_program(program_id, editor.db_path)
         actions = [Action.from_dict(a) for a in saved["actions"]]
-        text = export_program(editor.domain, actions, fmt, saved["command"], saved["name"])
+        text = export_program(_domain_of(saved, editor.domain), actions, fmt, saved["command"], saved["name"])
         media, ext = FORMATS[fmt]
         return Response(text, media_type=media + "; charset=utf-8",
                         headers={"Content-Disposition": f'attachment; filename="program-{program_id}.{ext}"'})
