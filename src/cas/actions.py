@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -69,6 +70,16 @@ def format_sequence(actions: list[Action], sep: str = "\n") -> str:
 
 _CALL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*\(((?:[^()\"]|\"(?:[^\"\\]|\\.)*\")*)\)\s*[,;]?")
 _ARG = re.compile(r"\s*(\"(?:[^\"\\]|\\.)*\"|[^,\"]+?)\s*(?:,|$)")
+
+
+def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
+    """Insertions, deletions and substitutions (of whole actions) turning one program into the other.
+
+    The evaluation's Levenshtein measure, kept here beside the actions so that training (which may not
+    import the evaluator) measures programs by the same rule."""
+    from rapidfuzz.distance import Levenshtein  # lazily: 20+ ms that no other command needs at start-up
+
+    return int(Levenshtein.distance([(x.name, *x.args) for x in a], [(x.name, *x.args) for x in b]))
 
 
 def parse_sequence(text: str) -> list[Action]:

@@ -19,9 +19,7 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any, Sequence
 
-from rapidfuzz.distance import Levenshtein
-
-from cas.actions import Action
+from cas.actions import Action, levenshtein
 from cas.domain.model import TEXT_PLACEHOLDER, Domain, erase_text  # noqa: F401  (erase_text: the measures' rule)
 from cas.errors import DomainError
 from cas.sim.measure import measured, state_similarity  # noqa: F401  (the measure's state rule lives with the simulator)
@@ -38,11 +36,6 @@ def plan_difference(a: Sequence[Action], b: Sequence[Action], multiset: bool = F
         return sum((ca - cb).values()) + sum((cb - ca).values())
     sa, sb = set(map(_key, a)), set(map(_key, b))
     return len(sa - sb) + len(sb - sa)
-
-
-def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
-    """Insertions, deletions and substitutions (of whole actions) turning one program into the other."""
-    return int(Levenshtein.distance([_key(x) for x in a], [_key(x) for x in b]))
 
 
 def length_discrepancy(a: Sequence[Action], b: Sequence[Action]) -> int:

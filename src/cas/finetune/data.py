@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cas.actions import Action, format_sequence
+from cas.actions import Action, format_sequence, levenshtein
 from cas.domain.model import Domain
 from cas.errors import BadInputError, CasError, DatasetError
 
@@ -211,11 +211,6 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
 def near_program(pair: ProgramPair, pool: list[ProgramPair]) -> ProgramPair | None:
     """The pair of `pool` (the pair itself left out) whose program is nearest to `pair`'s, by Levenshtein
     distance over whole actions, if at most half the target's length away (ties: the first); else None."""
-    from rapidfuzz.distance import Levenshtein  # the measure's library; cas.evaluate is a peer layer
-
-    def levenshtein(a: tuple[Action, ...], b: tuple[Action, ...]) -> int:
-        return int(Levenshtein.distance(list(a), list(b)))
-
     bound = len(pair.actions) // 2
     best, best_distance = None, bound + 1
     for other in pool:
