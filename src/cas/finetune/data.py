@@ -195,13 +195,14 @@ def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",
                 shown = index.nearest(pair.command, neighbours + rank - 1, skip=by_pair.get(id(pair)))[:neighbours]
                 if rank > 1 and len(shown) < neighbours:
                     break  # the pool has no neighbour this far out
+                if rank == 1:
+                    by_command = shown  # the copy example keeps these beside the program it shows
                 text = translation_prompt(domain, pair.command, entities, mode="edit", examples=shown)
                 out.append(TrainingExample(pair.id if rank == 1 else f"{pair.id}@{rank}", text,
                                            target_text(pair.actions)))
             near = near_program(pair, own_pairs) if copy_neighbours else None
             if near is not None:
-                others = index.nearest(pair.command, neighbours, skip=by_pair.get(id(pair)))
-                shown = [e for e in others if e.actions != near.actions][-(neighbours - 1):] if neighbours > 1 else []
+                shown = [e for e in by_command if e.actions != near.actions][-(neighbours - 1):] if neighbours > 1 else []
                 text = translation_prompt(domain, pair.command, entities, mode="edit",
                                           examples=shown + [by_pair[id(near)]])
                 out.append(TrainingExample(f"{pair.id}@copy", text, target_text(pair.actions)))
