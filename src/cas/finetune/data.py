@@ -113,19 +113,25 @@ def data_summary(config) -> dict:
 PROMPTS = ("finetuned", "edit")
 
 
+def _split_by_split(name: str) -> bool:
+    """Whether a dataset is read one split at a time (a JSONL file, or a registered dataset with splits);
+    one without splits (a pool such as `home-examples`) is training data as a whole."""
+    from cas.datasets.jsonl import is_items_file
+    from cas.datasets.registry import has_splits
+
+    return is_items_file(name) or has_splits(name)
+
+
 def load_training_pairs(datasets: str, split: str, training: bool, required: bool = True) -> list[ProgramPair]:
     """The pairs of one split of each dataset in a comma-separated list (`virtualhome-home,home-examples`),
     concatenated in order. A registered dataset without splits (a pool such as the maintainer-written
     `home-examples`) is training data only: all of it for the training split, none for validation.
     `required=False`: no pairs at all is an empty list, not an error (see `load_pairs`)."""
-    from cas.datasets.jsonl import is_items_file
-    from cas.datasets.registry import has_splits
-
     out: list[ProgramPair] = []
     for name in (n.strip() for n in datasets.split(",")):
         if not name:
             raise DatasetError(f"bad dataset list '{datasets}': use NAME[,NAME...]")
-        if is_items_file(name) or has_splits(name):
+        if _split_by_split(name):
             out += load_pairs(name, split, required=training and required)
         elif training:
             out += load_pairs(name, "")
@@ -138,11 +144,8 @@ def training_pool_spec(datasets: str, split: str) -> str:
     """The example-pool spec (cas.datasets.pools) of what `load_training_pairs` trains on: `NAME@SPLIT`
     for a dataset with splits, the whole of one without (`virtualhome-home@train,home-examples`), so an
     edit adapter can be shown neighbours from the very pairs it was trained on."""
-    from cas.datasets.jsonl import is_items_file
-    from cas.datasets.registry import has_splits
-
     names = [n.strip() for n in datasets.split(",")]
-    return ",".join(f"{n}@{split}" if split and (is_items_file(n) or has_splits(n)) else n for n in names)
+    return ",".join(f"{n}@{split}" if split and _split_by_split(n) else n for n in names)
 
 
 def build_examples(pairs: list[ProgramPair], prompt: str = "finetuned",

@@ -104,7 +104,7 @@ class Preset:
     config: TrainConfig = field(default_factory=TrainConfig)
 
 
-# The edit-prompt recipe on VirtualHome EUP programs; the ranks preset differs from it only where it says.
+# The edit-prompt recipe on VirtualHome EUP programs; the presets built on it differ only where they say.
 EDIT_CPU = TrainConfig(base="smollm2", dataset="virtualhome-eup", train_split="train-fit", validation_split="dev",
                         steps=1000, batch_size=4, learning_rate=3e-4, warmup_steps=30, lora_r=16, lora_alpha=32,
                         lora_layers=10, dtype="auto", max_length=320, max_validation_examples=64,
