@@ -82,9 +82,31 @@ PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "thes
 _WORD = re.compile(r"[A-Za-z']+")
 
 
+def clause_spans(command: str) -> list[tuple[int, int]]:
+    """The (start, end) character spans of the command's clauses: cut at punctuation and connectives
+    ("turn off the lamp and vacuum the room"), surrounding spaces trimmed, empty parts left out."""
+    spans, start = [], 0
+    for cut in [*_CLAUSE_BREAK.finditer(command), None]:
+        end = cut.start() if cut else len(command)
+        text = command[start:end]
+        if text.strip():
+            lead = len(text) - len(text.lstrip())
+            spans.append((start + lead, start + len(text.rstrip())))
+        start = cut.end() if cut else end
+    return spans
+
+
 def clauses(command: str) -> list[str]:
-    """The command cut at punctuation and connectives ("turn off the lamp and vacuum the room")."""
-    return [c.strip() for c in _CLAUSE_BREAK.split(command) if c and c.strip()]
+    """The command's clauses as text (`clause_spans`)."""
+    return [command[a:b] for a, b in clause_spans(command)]
+
+
+def keyword_actions(domain: Domain, text: str) -> set[str]:
+    """The names of the actions whose keywords occur in `text` (lower-cased words, every start)."""
+    post = postprocessor_for(domain)
+    words = _WORD.findall(text.lower())
+    return {s.name for start in range(len(words)) for form in post.keywords_at(words, start)[1]
+            for s in post.by_keyword[form]}
 
 
 def keyword_candidate(domain: Domain, command: str) -> Candidate:

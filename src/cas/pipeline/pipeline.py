@@ -20,6 +20,7 @@ from cas.llm.base import LLM, load_seconds
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination
+from cas.pipeline.coverage import cover_clauses
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
@@ -82,6 +83,9 @@ class PipelineConfig:
     # Add the steps a majority of the voters share and the chosen program lacks, where they reach a fact
     # most of the voters reach (cas.pipeline.completion; measured: docs/pipeline-settings.md).
     completion: bool = False
+    # Translate on its own each clause the program leaves out ("... and open the door") and put its
+    # steps in (cas.pipeline.coverage; measured: docs/pipeline-settings.md).
+    clauses: bool = False
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -156,6 +160,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["voters"] = int(options["voters"])
         if "complete" in options:
             changes["completion"] = _switch(options["complete"], "complete")
+        if "clauses" in options:
+            changes["clauses"] = _switch(options["clauses"], "clauses")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -200,6 +206,7 @@ class PipelineResult:
     chosen: str = "model"  # the source of the returned program
     coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
+    clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
@@ -222,6 +229,7 @@ class PipelineResult:
             "candidates": self.candidates,
             "coordinated": [a.to_dict() for a in self.coordinated],
             "completed": [a.to_dict() for a in self.completed],
+            "clauses_added": [a.to_dict() for a in self.clauses_added],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
         }
@@ -260,6 +268,7 @@ class Pipeline:
         self.entity_llm = entity_llm or llm
         self.config = config or PipelineConfig()
         self._via: Pipeline | None = None  # the source domain's pipeline of the transfer route, built once
+        self._clause: Pipeline | None = None  # this pipeline without `clauses`, for the clauses it leaves out
 
     def translate(self, command: str) -> PipelineResult:
         command = clean_command(command)
@@ -308,6 +317,13 @@ class Pipeline:
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
+        clauses_added: list[Action] = []
+        clause_raw: dict[str, str] = {}
+        if cfg.clauses and actions:
+            actions, clauses_added, sent = cover_clauses(
+                self.domain, command, inference.mentions, actions, limit, self._clause_steps,
+                [(r.start, r.end) for r in inference.reports])
+            clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
@@ -323,7 +339,8 @@ class Pipeline:
             removed=list(best.removed),
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
-                 **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {})},
+                 **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),
+                 **clause_raw},
             unresolved_entities=inference.unresolved,
             entity_sources={**inference.sources, **{e: "implied" for e in implied}},
             implied_entities=implied,
@@ -335,6 +352,7 @@ class Pipeline:
             chosen=best.source,
             coordinated=coordinated,
             completed=completions_added,
+            clauses_added=clauses_added,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
         )
@@ -362,6 +380,19 @@ class Pipeline:
         return replace(inner, domain=self.domain.name, entities=list(dict.fromkeys(entity_args(self.domain, actions))), actions=actions,
                        removed=earlier + removed, raw=raw, timings=timings,
                        provenance=provenance_of(resolver_for(self.domain).mentions(command), actions))
+
+    def _clause_steps(self, clause: str) -> list[Action]:
+        """The steps of one left-out clause: the clause translated by this pipeline with `clauses` off
+        (so a clause is never split again). A clause the pipeline refuses gives no steps."""
+        from dataclasses import replace
+
+        if self._clause is None:
+            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False),
+                                    entity_llm=self.entity_llm, examples=self.examples)
+        try:
+            return self._clause.translate(clause).actions
+        except BadInputError:
+            return []
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the

@@ -1,0 +1,133 @@
+"""Clauses the program leaves out, and the steps that do them (`PipelineConfig.clauses`).
+
+A small editor often does the first part of a command and drops the rest: "Turn on the lamp in the
+master bedroom and open the door" gives `activate(master_bedroom_lamp)` alone, because the neighbour it
+edits has one step. The command itself says what is missing, clause by clause:
+
+- The command is cut into clauses as the `keywords` generator cuts it (punctuation, "and", "then"...).
+- A clause **asks for an action** when a keyword of a domain action that is not extraneous occurs in it,
+  outside the entities it names ("open", "put", "vacuum"; not `wait`'s "wait", not the "clean" of
+  "the clean dishes"). A clause without one ("the back door" of "close the
+  front door and the back door", "it's probably in the kitchen") asks for nothing: coordination and the
+  entities cover those.
+- It is **left out** when the program has none of the actions it asks for and uses none of the
+  entities it names. Both must fail, so a clause the program does in other words (`place` for "put
+  them away", or its entity moved by another action) stays covered. A clause inside reported speech
+  ("tell them to close the door") and one that goes on from the clause before ("... to come down") are
+  never left out: they are not steps of their own.
+
+A left-out clause is translated on its own, by the same pipeline with this setting off, after its
+pronouns ("them", "it") are replaced by what the clause before named last ("bring them to me" after
+"grab my keys" becomes "bring keys to me"). Its steps, less those the program has already, go in
+before the first step that belongs to a later clause (an entity first named after it), so the program
+keeps the command's order. The steps added are reported (`PipelineResult.clauses_added`) and the
+program keeps the step limit.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.pipeline.candidates import PRONOUNS, clause_spans, entity_args, keyword_actions
+from cas.pipeline.resolve import Mention
+
+_WORD = re.compile(r"[A-Za-z']+")
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One clause of the command: its span, its text, the entities it names and its words outside
+    their mentions (where its verbs are: "clean" in "the clean dishes" is no verb)."""
+
+    start: int
+    end: int
+    text: str
+    entities: tuple[str, ...]
+    verbs_text: str
+
+
+def command_clauses(command: str, mentions: Sequence[Mention]) -> list[Clause]:
+    """The command's clauses, each with the entities of the mentions inside it."""
+    blanked = list(command)
+    for m in mentions:
+        blanked[m.start:m.end] = " " * (m.end - m.start)
+    plain = "".join(blanked)
+    return [Clause(a, b, command[a:b], tuple(dict.fromkeys(m.entity for m in mentions if a <= m.start < b)), plain[a:b])
+            for a, b in clause_spans(command)]
+
+
+def asked_actions(domain: Domain, text: str) -> set[str]:
+    """The actions a clause asks for: those of its keywords, extraneous actions left out."""
+    return {name for name in keyword_actions(domain, text) if not domain.actions[name].extraneous}
+
+
+def left_out(domain: Domain, clauses: Sequence[Clause], actions: Sequence[Action],
+             reported: Sequence[tuple[int, int]] = ()) -> list[int]:
+    """The indexes of the clauses (of two or more) the program leaves out (module docstring)."""
+    if len(clauses) < 2:
+        return []
+    names = {a.name for a in actions}
+    used = set(entity_args(domain, actions))
+    out = []
+    for i, clause in enumerate(clauses):
+        words = _WORD.findall(clause.text.lower())
+        if not words or words[0] == "to" or any(a <= clause.start and clause.end <= b for a, b in reported):
+            continue
+        asked = asked_actions(domain, clause.verbs_text)
+        if asked and not asked & names and not used & set(clause.entities):
+            out.append(i)
+    return out
+
+
+def standalone(clauses: Sequence[Clause], i: int, mentions: Sequence[Mention]) -> str:
+    """Clause `i` as a command of its own: each pronoun replaced by the words of the last mention
+    before the clause (kept as it is when there is none)."""
+    clause = clauses[i]
+    before = [m for m in mentions if m.end <= clause.start]
+    if not before:
+        return clause.text
+    antecedent = before[-1].text
+    return _WORD.sub(lambda w: antecedent if w.group().lower() in PRONOUNS else w.group(), clause.text)
+
+
+def insert_at(domain: Domain, actions: Sequence[Action], clauses: Sequence[Clause], i: int) -> int:
+    """Where clause `i`'s steps go: before the first step whose entities are all first named in a later
+    clause (the steps of a later part of the command), else at the end."""
+    first: dict[str, int] = {}
+    for k, clause in enumerate(clauses):
+        for e in clause.entities:
+            first.setdefault(e, k)
+    for at, action in enumerate(actions):
+        args = entity_args(domain, [action])
+        if args and all(first.get(a, -1) > i for a in args):
+            return at
+    return len(actions)
+
+
+def cover_clauses(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action], limit: int,
+                  translate: Callable[[str], Sequence[Action]], reported: Sequence[tuple[int, int]] = ()
+                  ) -> tuple[list[Action], list[Action], list[str]]:
+    """The program with the steps of every left-out clause put in (`translate` turns a clause into
+    steps), the steps added, and the clauses translated as they were sent."""
+    clauses = command_clauses(command, mentions)
+    missing = left_out(domain, clauses, actions, reported)
+    program, added, sent = list(actions), [], []
+    for i in missing:
+        text = standalone(clauses, i, mentions)
+        sent.append(text)
+        steps = [s for s in translate(text) if s not in program]
+        room = max(0, limit - len(program))
+        steps = steps[:room]
+        if not steps:
+            continue
+        at = insert_at(domain, program, clauses, i)
+        program[at:at] = steps
+        added.extend(steps)
+    return program, added, sent
+
+
+__all__ = ["Clause", "asked_actions", "command_clauses", "cover_clauses", "insert_at", "left_out", "standalone"]
