@@ -11,14 +11,18 @@ edits has one step. The command itself says what is missing, clause by clause:
   front door and the back door", "it's probably in the kitchen") asks for nothing: coordination and the
   entities cover those.
 - It is **left out** when the program has none of the actions it asks for and uses none of the
-  entities it names. Both must fail, so a clause the program does in other words (`place` for "put
-  them away", or its entity moved by another action) stays covered. A clause inside reported speech
-  ("tell them to close the door") and one that goes on from the clause before ("... to come down") are
-  never left out: they are not steps of their own.
+  entities it names. A clause that asks only for navigation (actions of `role: navigation`) is not
+  left out when a later clause asks for something else: "walk to the kitchen, open the fridge" is the
+  way to the fridge, and people leave it out of their programs of key actions. Both must fail, so a clause the program does in other words (`place` for "put
+  them away", or its entity moved by another action) stays covered. The words of reported speech ask
+  for nothing ("tell my roommate to switch off the lamp" asks for speech, not `deactivate`), and a
+  clause that goes on from the one before ("... and to come down") is never left out: it is no step of
+  its own.
 
 A left-out clause is translated on its own, by the same pipeline with this setting off, after its
 pronouns ("them", "it") are replaced by what the clause before named last ("bring them to me" after
-"grab my keys" becomes "bring keys to me"). Its steps, less those the program has already, go in
+"grab my keys" becomes "bring keys to me"). Of its steps, those that do what the clause asks (an
+action it asks for, or one on an entity it names) and that the program does not have already go in
 before the first step that belongs to a later clause (an entity first named after it), so the program
 keeps the command's order. The steps added are reported (`PipelineResult.clauses_added`) and the
 program keeps the step limit.
@@ -33,15 +37,16 @@ from dataclasses import dataclass
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import PRONOUNS, clause_spans, entity_args, keyword_actions
-from cas.pipeline.resolve import Mention
+from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[A-Za-z']+")
 
 
 @dataclass(frozen=True)
 class Clause:
-    """One clause of the command: its span, its text, the entities it names and its words outside
-    their mentions (where its verbs are: "clean" in "the clean dishes" is no verb)."""
+    """One clause of the command: its span, its text, the entities it names and its words outside their
+    mentions and outside reported speech (where its verbs are: "clean" in "the clean dishes" is no
+    verb, nor "switch off" in "tell my roommate to switch off the lamp")."""
 
     start: int
     end: int
@@ -50,11 +55,12 @@ class Clause:
     verbs_text: str
 
 
-def command_clauses(command: str, mentions: Sequence[Mention]) -> list[Clause]:
-    """The command's clauses, each with the entities of the mentions inside it."""
+def command_clauses(command: str, mentions: Sequence[Mention], reported: Sequence[tuple[int, int]] = ()) -> list[Clause]:
+    """The command's clauses, each with the entities of the mentions inside it; `reported`: the spans
+    of reported speech (cas.pipeline.reported)."""
     blanked = list(command)
-    for m in mentions:
-        blanked[m.start:m.end] = " " * (m.end - m.start)
+    for a, b in [(m.start, m.end) for m in mentions] + list(reported):
+        blanked[a:b] = " " * (b - a)
     plain = "".join(blanked)
     return [Clause(a, b, command[a:b], tuple(dict.fromkeys(m.entity for m in mentions if a <= m.start < b)), plain[a:b])
             for a, b in clause_spans(command)]
@@ -65,22 +71,35 @@ def asked_actions(domain: Domain, text: str) -> set[str]:
     return {name for name in keyword_actions(domain, text) if not domain.actions[name].extraneous}
 
 
-def left_out(domain: Domain, clauses: Sequence[Clause], actions: Sequence[Action],
-             reported: Sequence[tuple[int, int]] = ()) -> list[int]:
+def left_out(domain: Domain, clauses: Sequence[Clause], actions: Sequence[Action]) -> list[int]:
     """The indexes of the clauses (of two or more) the program leaves out (module docstring)."""
     if len(clauses) < 2:
         return []
     names = {a.name for a in actions}
     used = set(entity_args(domain, actions))
+    asked = [asked_actions(domain, clause.verbs_text) for clause in clauses]
     out = []
     for i, clause in enumerate(clauses):
         words = _WORD.findall(clause.text.lower())
-        if not words or words[0] == "to" or any(a <= clause.start and clause.end <= b for a, b in reported):
+        if not words or words[0] == "to" or not asked[i] or asked[i] & names or used & set(clause.entities):
             continue
-        asked = asked_actions(domain, clause.verbs_text)
-        if asked and not asked & names and not used & set(clause.entities):
-            out.append(i)
+        if all(_navigation(domain, a) for a in asked[i]) and any(
+                not _navigation(domain, a) for later in asked[i + 1:] for a in later):
+            continue  # "walk to the kitchen, open the fridge": the way to what is done there
+        out.append(i)
     return out
+
+
+def _navigation(domain: Domain, name: str) -> bool:
+    return domain.actions[name].role == "navigation"
+
+
+def doing(domain: Domain, steps: Sequence[Action], verbs_text: str, entities: Sequence[str]) -> list[Action]:
+    """The steps of a clause's own translation that do what it asks: an action it asks for (a keyword
+    of `verbs_text`), or one on an entity it names. The rest (a lamp switched on for "walk to the
+    kitchen") is the small model's guess, not the clause."""
+    asked = asked_actions(domain, verbs_text)
+    return [s for s in steps if s.name in asked or set(entity_args(domain, [s])) & set(entities)]
 
 
 def standalone(clauses: Sequence[Clause], i: int, mentions: Sequence[Mention]) -> str:
@@ -113,13 +132,15 @@ def cover_clauses(domain: Domain, command: str, mentions: Sequence[Mention], act
                   ) -> tuple[list[Action], list[Action], list[str]]:
     """The program with the steps of every left-out clause put in (`translate` turns a clause into
     steps), the steps added, and the clauses translated as they were sent."""
-    clauses = command_clauses(command, mentions)
-    missing = left_out(domain, clauses, actions, reported)
+    clauses = command_clauses(command, mentions, reported)
+    missing = left_out(domain, clauses, actions)
     program, added, sent = list(actions), [], []
     for i in missing:
         text = standalone(clauses, i, mentions)
         sent.append(text)
-        steps = [s for s in translate(text) if s not in program]
+        found = resolver_for(domain).mentions(text)
+        verbs = " ".join(c.verbs_text for c in command_clauses(text, found))
+        steps = [s for s in doing(domain, translate(text), verbs, [m.entity for m in found]) if s not in program]
         room = max(0, limit - len(program))
         steps = steps[:room]
         if not steps:
@@ -130,4 +151,4 @@ def cover_clauses(domain: Domain, command: str, mentions: Sequence[Mention], act
     return program, added, sent
 
 
-__all__ = ["Clause", "asked_actions", "command_clauses", "cover_clauses", "insert_at", "left_out", "standalone"]
+__all__ = ["Clause", "asked_actions", "command_clauses", "cover_clauses", "doing", "insert_at", "left_out", "standalone"]

@@ -1,0 +1,149 @@
+"""Clause coverage (cas.pipeline.coverage): a clause the program leaves out is translated on its own and
+its steps put in, in the command's order; a clause the program does, in any words, is left alone."""
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.model import Example
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.coverage import command_clauses, cover_clauses, left_out, standalone
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.resolve import resolver_for
+
+
+def acts(text):
+    return list(parse_sequence(text))
+
+
+def clauses_of(domain, command):
+    mentions = resolver_for(domain).mentions(command)
+    return command_clauses(command, mentions), mentions
+
+
+def test_a_clause_with_neither_its_action_nor_its_entity_is_left_out(home_domain):
+    command = "Turn on the bedroom lamp and open the front door"
+    clauses, _ = clauses_of(home_domain, command)
+    assert [c.text for c in clauses] == ["Turn on the bedroom lamp", "open the front door"]
+    assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]
+    # done in the program's own words: its action, or its entity under another action
+    assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(refrigerator)")) == []
+    assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) close(front_door)")) == []
+    assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(front_door)")) == []
+
+
+def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_domain):
+    for command in ("Close the front door and the back door",  # "the back door": no verb of its own
+                    "Find my phone, it's probably in the kitchen",
+                    "Wait for the guests, then greet them"):  # `wait` is extraneous
+        clauses, _ = clauses_of(home_domain, command)
+        assert left_out(home_domain, clauses, acts("close(front_door) find(phone) say(\"hello\")")) == [], command
+    clauses, _ = clauses_of(home_domain, "Vacuum the kitchen")
+    assert left_out(home_domain, clauses, []) == []  # one clause: the model's own job
+    command = "Tell my roommate that dinner is ready and to come down"
+    clauses, _ = clauses_of(home_domain, command)
+    assert [c.text for c in clauses][-1] == "to come down"
+    assert left_out(home_domain, clauses, acts('approach(roommate) say("Dinner is ready.")')) == []  # it goes on
+
+
+
+def test_what_is_to_be_said_asks_for_no_action(home_domain):
+    command = "Tell my roommate to switch off the lamp and vacuum the kitchen"
+    mentions = resolver_for(home_domain).mentions(command)
+    report = (command.index("to switch"), command.index(" and"))
+    program = acts("deactivate(bedroom_lamp) vacuum(kitchen)")
+    assert left_out(home_domain, command_clauses(command, mentions, [report]), program) == [0]  # no speech
+    assert left_out(home_domain, command_clauses(command, mentions), program) == []  # "switch off" read as a verb
+
+
+def test_an_entity_name_is_no_verb(home_domain):
+    """"the clean dishes" names an entity: its "clean" does not ask for `wipe`."""
+    command = "Wipe the countertop and then put the clean dishes in the kitchen cabinets"
+    clauses, _ = clauses_of(home_domain, command)
+    assert left_out(home_domain, clauses, acts("wipe(countertop)")) == [1]
+
+
+def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
+    command = "Pick up the keys and bring them to me"
+    clauses, mentions = clauses_of(home_domain, command)
+    assert standalone(clauses, 1, mentions) == "bring keys to me"
+    assert standalone(clauses, 0, mentions) == "Pick up the keys"
+
+
+def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
+    command = "Turn on the bedroom lamp, open the front door and vacuum the kitchen"
+    clauses, mentions = clauses_of(home_domain, command)
+    sent = []
+
+    def translate(text):
+        sent.append(text)
+        return acts("open(front_door)")
+
+    program, added, texts = cover_clauses(home_domain, command, mentions,
+                                          acts("activate(bedroom_lamp) vacuum(kitchen)"), 8, translate)
+    assert [str(a) for a in program] == ["activate(bedroom_lamp)", "open(front_door)", "vacuum(kitchen)"]
+    assert [str(a) for a in added] == ["open(front_door)"] and texts == sent == ["open the front door"]
+    full = cover_clauses(home_domain, command, mentions, acts("activate(bedroom_lamp) vacuum(kitchen)"), 2, translate)
+    assert full[1] == []  # no room under the step limit
+    again = cover_clauses(home_domain, command, mentions, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
+                          lambda text: acts("activate(bedroom_lamp)"))
+    assert again[1] == []  # what the program already has is not added twice
+
+
+POOL = [Example("Turn on the bedroom lamp", tuple(acts("activate(bedroom_lamp)"))),
+        Example("Open the front door", tuple(acts("open(front_door)")))]
+
+
+def test_the_pipeline_translates_the_left_out_clause_and_reports_it(home_domain):
+    command = "Turn on the bedroom lamp and open the front door"
+    for switch, expected in (("off", ["activate(bedroom_lamp)"]), ("on", ["activate(bedroom_lamp)", "open(front_door)"])):
+        llm = ScriptedLLM(["activate(bedroom_lamp)", "open(front_door)"])
+        cfg = config_from_options({"mode": "edit", "clauses": switch})
+        result = Pipeline(home_domain, llm, cfg, examples=POOL).translate(command)
+        assert [str(a) for a in result.actions] == expected
+        assert [str(a) for a in result.clauses_added] == expected[1:]
+        assert len(llm.prompts) == len(expected)  # one call for the command, one for the clause
+        if switch == "on":
+            assert result.raw["clause@1"] == "open the front door"
+            assert result.to_dict()["clauses_added"] == [{"name": "open", "args": ["front_door"]}]
+
+
+def test_the_setting_is_off_by_default_and_a_bad_value_is_refused(home_domain):
+    from cas.errors import BadInputError
+
+    assert PipelineConfig().clauses is False
+    with pytest.raises(BadInputError, match="clauses"):
+        config_from_options({"clauses": "maybe"})
+
+
+@pytest.mark.model
+def test_real_model_gets_the_part_it_dropped(home_domain):
+    """The shipped home editor drops the second part of this command (its neighbour has one step); with
+    `clauses` it is translated on its own, through the real model and grammar."""
+    from cas.domain.load import load_domain
+    from cas.llm.registry import get_llm
+    from cas.pipeline.pipeline import resolve_default
+    from cas.datasets.pools import pipeline_from_spec
+
+    domain = load_domain("home")
+    spec = resolve_default("default+clauses=on", domain)
+    pipeline = pipeline_from_spec(domain, spec, llm=get_llm(spec, use_cache=False))
+    result = pipeline.translate("Turn on the lamp in the master bedroom and open the front door")
+    names = [str(a) for a in result.actions]
+    assert "activate(master_bedroom_lamp)" in names and "open(front_door)" in names, names
+    assert names.index("activate(master_bedroom_lamp)") < names.index("open(front_door)")
+
+
+def test_the_way_to_a_later_step_is_not_a_left_out_clause(home_domain):
+    """People's programs of key actions leave out "walk to the kitchen" before what is done there."""
+    command = "Walk to the kitchen, open the fridge and go to the bedroom"
+    clauses, _ = clauses_of(home_domain, command)
+    assert left_out(home_domain, clauses, acts("open(refrigerator)")) == [2]  # the last walk leads to nothing
+
+
+def test_only_the_steps_that_do_the_clause_are_added(home_domain):
+    from cas.pipeline.coverage import doing
+
+    steps = acts("activate(living_room_lamp) move_to(kitchen) grab(phone)")
+    assert [str(s) for s in doing(home_domain, steps, "walk to the kitchen", ["kitchen"])] == ["move_to(kitchen)"]
+    assert [str(s) for s in doing(home_domain, steps, "pick up", [])] == ["grab(phone)"]
+    assert doing(home_domain, acts("activate(living_room_lamp)"), "walk to the", []) == []
