@@ -119,10 +119,10 @@ def test_the_setting_is_off_by_default_and_a_bad_value_is_refused(home_domain):
 def test_real_model_gets_the_part_it_dropped(home_domain):
     """The shipped home editor drops the second part of this command (its neighbour has one step); with
     `clauses` it is translated on its own, through the real model and grammar."""
+    from cas.datasets.pools import pipeline_from_spec
     from cas.domain.load import load_domain
     from cas.llm.registry import get_llm
     from cas.pipeline.pipeline import resolve_default
-    from cas.datasets.pools import pipeline_from_spec
 
     domain = load_domain("home")
     spec = resolve_default("default+clauses=on", domain)

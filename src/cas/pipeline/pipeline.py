@@ -24,6 +24,7 @@ from cas.pipeline.coverage import cover_clauses
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
+from cas.pipeline.opposites import turned_round
 from cas.pipeline.parse import parse_output
 from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
@@ -86,6 +87,9 @@ class PipelineConfig:
     # Translate on its own each clause the program leaves out ("... and open the door") and put its
     # steps in (cas.pipeline.coverage; measured: docs/pipeline-settings.md).
     clauses: bool = False
+    # Turn a step round where the command plainly asks for its opposite ("turn off" -> `deactivate`
+    # where the program activates; cas.pipeline.opposites; measured: docs/pipeline-settings.md).
+    opposites: bool = False
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -162,6 +166,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["completion"] = _switch(options["complete"], "complete")
         if "clauses" in options:
             changes["clauses"] = _switch(options["clauses"], "clauses")
+        if "opposites" in options:
+            changes["opposites"] = _switch(options["opposites"], "opposites")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -207,6 +213,7 @@ class PipelineResult:
     coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
+    turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
@@ -230,6 +237,7 @@ class PipelineResult:
             "coordinated": [a.to_dict() for a in self.coordinated],
             "completed": [a.to_dict() for a in self.completed],
             "clauses_added": [a.to_dict() for a in self.clauses_added],
+            "turned": [a.to_dict() for a in self.turned],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
         }
@@ -313,6 +321,10 @@ class Pipeline:
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)
         limit = cfg.max_steps or self.domain.max_steps
+        spoken = [(r.start, r.end) for r in inference.reports]
+        turned: list[Action] = []
+        if cfg.opposites and actions:
+            actions, turned = turned_round(self.domain, command, inference.mentions, actions, spoken)
         completions_added: list[Action] = []
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
@@ -320,9 +332,8 @@ class Pipeline:
         clauses_added: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
-            actions, clauses_added, sent = cover_clauses(
-                self.domain, command, inference.mentions, actions, limit, self._clause_steps,
-                [(r.start, r.end) for r in inference.reports])
+            actions, clauses_added, sent = cover_clauses(self.domain, command, inference.mentions, actions, limit,
+                                                         self._clause_steps, spoken)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
         coordinated: list[Action] = []
         if cfg.coordination:
@@ -353,6 +364,7 @@ class Pipeline:
             coordinated=coordinated,
             completed=completions_added,
             clauses_added=clauses_added,
+            turned=turned,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
         )

@@ -1,0 +1,50 @@
+"""The opposite verb put right (cas.pipeline.opposites): a step is turned round only where the command
+plainly asks for its opposite, names its entity, and the step is the program's last on it."""
+
+from cas.actions import parse_sequence
+from cas.domain.model import Example
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.opposites import turned_round
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.resolve import resolver_for
+
+
+def turn(domain, command, program, reported=()):
+    mentions = resolver_for(domain).mentions(command)
+    actions, turned = turned_round(domain, command, mentions, list(parse_sequence(program)), reported)
+    return [str(a) for a in actions], [str(a) for a in turned]
+
+
+def test_the_step_the_command_asks_the_opposite_of_is_turned_round(home_domain):
+    assert turn(home_domain, "Turn off the bedroom lamp", "activate(bedroom_lamp)") == (
+        ["deactivate(bedroom_lamp)"], ["deactivate(bedroom_lamp)"])
+    program, turned = turn(home_domain, "Lock the front door, then turn off the living room lamp and the bedroom lamp",
+                           "close(front_door) activate(living_room_lamp) activate(bedroom_lamp)")
+    assert program == ["close(front_door)", "deactivate(living_room_lamp)", "deactivate(bedroom_lamp)"]
+
+
+def test_nothing_is_turned_where_the_command_is_not_plain(home_domain):
+    # the opposite is already there, or both verbs are asked for
+    assert turn(home_domain, "Turn off the bedroom lamp", "activate(bedroom_lamp) deactivate(bedroom_lamp)")[1] == []
+    assert turn(home_domain, "Turn on the bedroom lamp and turn off the living room lamp",
+                "activate(bedroom_lamp) activate(living_room_lamp)")[1] == []
+    # the way in, not the end: open before putting something inside
+    assert turn(home_domain, "Put the groceries in the refrigerator and close it",
+                "grab(groceries) open(refrigerator) place(groceries, refrigerator)")[1] == []
+    # an entity the command does not name
+    assert turn(home_domain, "Turn off the bedroom lamp", "activate(living_room_lamp)")[1] == []
+    # "light" inside the entity's name is no verb; what is to be said asks for nothing
+    command = "Tell my roommate to turn off the bedroom lamp"
+    report = (command.index("to turn"), len(command))
+    assert turn(home_domain, command, "approach(roommate) activate(bedroom_lamp)", [report])[1] == []
+
+
+def test_the_pipeline_turns_round_and_reports_it(home_domain):
+    pool = [Example("Turn on the bedroom lamp", tuple(parse_sequence("activate(bedroom_lamp)")))]
+    assert PipelineConfig().opposites is False
+    for switch, expected in (("off", ["activate(bedroom_lamp)"]), ("on", ["deactivate(bedroom_lamp)"])):
+        cfg = config_from_options({"mode": "edit", "opposites": switch})
+        result = Pipeline(home_domain, ScriptedLLM(["activate(bedroom_lamp)"]), cfg, examples=pool).translate(
+            "Turn off the bedroom lamp")
+        assert [str(a) for a in result.actions] == expected
+        assert [str(a) for a in result.turned] == expected[len(expected) - (switch == "on"):]
