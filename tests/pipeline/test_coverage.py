@@ -64,9 +64,12 @@ def test_an_entity_name_is_no_verb(home_domain):
 
 def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
     command = "Pick up the keys and bring them to me"
-    clauses, mentions = clauses_of(home_domain, command)
-    assert standalone(clauses, 1, mentions) == "bring keys to me"
-    assert standalone(clauses, 0, mentions) == "Pick up the keys"
+    clauses, _ = clauses_of(home_domain, command)
+    assert standalone(clauses[1]) == "bring keys to me"
+    assert standalone(clauses[0]) == "Pick up the keys"
+    # the pronoun's antecedent is what the clause names: "find them" is done by grabbing the keys
+    clauses, _ = clauses_of(home_domain, "Grab my keys and find them")
+    assert left_out(home_domain, clauses, acts("grab(keys)")) == []
 
 
 def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
@@ -144,6 +147,11 @@ def test_only_the_steps_that_do_the_clause_are_added(home_domain):
     from cas.pipeline.coverage import doing
 
     steps = acts("activate(living_room_lamp) move_to(kitchen) grab(phone)")
-    assert [str(s) for s in doing(home_domain, steps, "walk to the kitchen", ["kitchen"])] == ["move_to(kitchen)"]
-    assert [str(s) for s in doing(home_domain, steps, "pick up", [])] == ["grab(phone)"]
+    assert [str(s) for s in doing(home_domain, steps, "walk to the", ["kitchen"])] == ["move_to(kitchen)"]
+    assert doing(home_domain, steps, "take the parcel", []) == []  # the phone is a guess: no word names it
     assert doing(home_domain, acts("activate(living_room_lamp)"), "walk to the", []) == []
+    door = acts("open(front_door) close(front_door) grab(popcorn)")
+    assert [str(s) for s in doing(home_domain, door, "get the", ["front_door"])] == ["open(front_door)"]
+    dishes = acts("open(kitchen_cabinets) grab(clean_dishes) place(clean_dishes, kitchen_cabinets) close(kitchen_cabinets)")
+    assert [str(s) for s in doing(home_domain, dishes, "put the in the", ["clean_dishes", "kitchen_cabinets"])] == [
+        "open(kitchen_cabinets)", "grab(clean_dishes)", "place(clean_dishes, kitchen_cabinets)"]

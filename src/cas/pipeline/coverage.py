@@ -11,7 +11,8 @@ edits has one step. The command itself says what is missing, clause by clause:
   front door and the back door", "it's probably in the kitchen") asks for nothing: coordination and the
   entities cover those.
 - It is **left out** when the program has none of the actions it asks for and uses none of the
-  entities it names. A clause that asks only for navigation (actions of `role: navigation`) is not
+  entities it names (a pronoun names what the clause before named last: "find them" after "my
+  roommate's keys" is done by `grab(keys)`). A clause that asks only for navigation (actions of `role: navigation`) is not
   left out when a later clause asks for something else: "walk to the kitchen, open the fridge" is the
   way to the fridge, and people leave it out of their programs of key actions. Both must fail, so a clause the program does in other words (`place` for "put
   them away", or its entity moved by another action) stays covered. The words of reported speech ask
@@ -22,7 +23,8 @@ edits has one step. The command itself says what is missing, clause by clause:
 A left-out clause is translated on its own, by the same pipeline with this setting off, after its
 pronouns ("them", "it") are replaced by what the clause before named last ("bring them to me" after
 "grab my keys" becomes "bring keys to me"). Of its steps, those that do what the clause asks (an
-action it asks for, or one on an entity it names) and that the program does not have already go in
+action it asks for on entities it names, and the first step on each entity it names: `doing`) and that
+the program does not have already go in
 before the first step that belongs to a later clause (an entity first named after it), so the program
 keeps the command's order. The steps added are reported (`PipelineResult.clauses_added`) and the
 program keeps the step limit.
@@ -36,10 +38,11 @@ from dataclasses import dataclass
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.candidates import PRONOUNS, clause_spans, entity_args, keyword_actions
+from cas.pipeline.candidates import clause_spans, entity_args, keyword_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[A-Za-z']+")
+OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
 
 
 @dataclass(frozen=True)
@@ -53,6 +56,7 @@ class Clause:
     text: str
     entities: tuple[str, ...]
     verbs_text: str
+    antecedent: Mention | None = None  # what its pronoun stands for: the last mention before it
 
 
 def command_clauses(command: str, mentions: Sequence[Mention], reported: Sequence[tuple[int, int]] = ()) -> list[Clause]:
@@ -62,8 +66,13 @@ def command_clauses(command: str, mentions: Sequence[Mention], reported: Sequenc
     for a, b in [(m.start, m.end) for m in mentions] + list(reported):
         blanked[a:b] = " " * (b - a)
     plain = "".join(blanked)
-    return [Clause(a, b, command[a:b], tuple(dict.fromkeys(m.entity for m in mentions if a <= m.start < b)), plain[a:b])
-            for a, b in clause_spans(command)]
+    out = []
+    for a, b in clause_spans(command):
+        before = [m for m in mentions if m.end <= a]
+        pronoun = any(w.lower() in OBJECT_PRONOUNS for w in _WORD.findall(plain[a:b]))
+        out.append(Clause(a, b, command[a:b], tuple(dict.fromkeys(m.entity for m in mentions if a <= m.start < b)),
+                          plain[a:b], before[-1] if pronoun and before else None))
+    return out
 
 
 def asked_actions(domain: Domain, text: str) -> set[str]:
@@ -81,7 +90,8 @@ def left_out(domain: Domain, clauses: Sequence[Clause], actions: Sequence[Action
     out = []
     for i, clause in enumerate(clauses):
         words = _WORD.findall(clause.text.lower())
-        if not words or words[0] == "to" or not asked[i] or asked[i] & names or used & set(clause.entities):
+        named = set(clause.entities) | ({clause.antecedent.entity} if clause.antecedent else set())
+        if not words or words[0] == "to" or not asked[i] or asked[i] & names or used & named:
             continue
         if all(_navigation(domain, a) for a in asked[i]) and any(
                 not _navigation(domain, a) for later in asked[i + 1:] for a in later):
@@ -96,21 +106,28 @@ def _navigation(domain: Domain, name: str) -> bool:
 
 def doing(domain: Domain, steps: Sequence[Action], verbs_text: str, entities: Sequence[str]) -> list[Action]:
     """The steps of a clause's own translation that do what it asks: an action it asks for (a keyword
-    of `verbs_text`), or one on an entity it names. The rest (a lamp switched on for "walk to the
-    kitchen") is the small model's guess, not the clause."""
+    of `verbs_text`) on entities it names (or none), and the first step on each entity it names (the
+    fridge opened for "put the dishes in the fridge"). The rest is the small model's guess, not the
+    clause: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the parcel" (a word
+    the domain does not know), the door closed again after "get the door"."""
     asked = asked_actions(domain, verbs_text)
-    return [s for s in steps if s.name in asked or set(entity_args(domain, [s])) & set(entities)]
+    named = set(entities)
+    kept, touched = [], set()
+    for step in steps:
+        args = set(entity_args(domain, [step]))
+        if (step.name in asked and args <= named) or (args & named) - touched:
+            kept.append(step)
+            touched |= args & named
+    return kept
 
 
-def standalone(clauses: Sequence[Clause], i: int, mentions: Sequence[Mention]) -> str:
-    """Clause `i` as a command of its own: each pronoun replaced by the words of the last mention
-    before the clause (kept as it is when there is none)."""
-    clause = clauses[i]
-    before = [m for m in mentions if m.end <= clause.start]
-    if not before:
+def standalone(clause: Clause) -> str:
+    """A clause as a command of its own: each object pronoun replaced by the words of its antecedent
+    (kept as it is when there is none)."""
+    if clause.antecedent is None:
         return clause.text
-    antecedent = before[-1].text
-    return _WORD.sub(lambda w: antecedent if w.group().lower() in PRONOUNS else w.group(), clause.text)
+    words = clause.antecedent.text
+    return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), clause.text)
 
 
 def insert_at(domain: Domain, actions: Sequence[Action], clauses: Sequence[Clause], i: int) -> int:
@@ -136,7 +153,7 @@ def cover_clauses(domain: Domain, command: str, mentions: Sequence[Mention], act
     missing = left_out(domain, clauses, actions)
     program, added, sent = list(actions), [], []
     for i in missing:
-        text = standalone(clauses, i, mentions)
+        text = standalone(clauses[i])
         sent.append(text)
         found = resolver_for(domain).mentions(text)
         verbs = " ".join(c.verbs_text for c in command_clauses(text, found))
