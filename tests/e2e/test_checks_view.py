@@ -27,7 +27,10 @@ def page(tmp_path_factory):
 
     tmp = tmp_path_factory.mktemp("checks-view")
     llm = ScriptedLLM(by_fragment({ENTITY_PROMPT_MARKER: "soda, lamp", **PROGRAMS}))
-    with serve(create_app(llm=llm, db_path=tmp / "e.db")) as url, browser_page(tmp / "profile") as p:
+    # the repairs of the home default would mend these programs (the lamp turned off, the dropped
+    # clause translated); the panel must be seen with the wrong ones
+    model = "default+clauses=off+opposites=off"
+    with serve(create_app(model=model, llm=llm, db_path=tmp / "e.db")) as url, browser_page(tmp / "profile") as p:
         p.goto(url + "/")
         p.wait_for_selector("body[data-ready=true]", timeout=30_000)
         yield p

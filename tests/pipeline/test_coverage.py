@@ -6,18 +6,17 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import command_clauses, cover_clauses, left_out, standalone
+from cas.pipeline.coverage import cover_clauses, left_out, standalone
+from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
-from cas.pipeline.resolve import resolver_for
 
 
 def acts(text):
     return list(parse_sequence(text))
 
 
-def clauses_of(domain, command):
-    mentions = resolver_for(domain).mentions(command)
-    return command_clauses(command, mentions), mentions
+def clauses_of(domain, command, reported=()):
+    return command_parts(domain, command, reported), None
 
 
 def test_a_clause_with_neither_its_action_nor_its_entity_is_left_out(home_domain):
@@ -25,8 +24,10 @@ def test_a_clause_with_neither_its_action_nor_its_entity_is_left_out(home_domain
     clauses, _ = clauses_of(home_domain, command)
     assert [c.text for c in clauses] == ["Turn on the bedroom lamp", "open the front door"]
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]
-    # done in the program's own words: its action, or its entity under another action
+    # done in the program's own words: its action, its kin, or its entity under another action
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(refrigerator)")) == []
+    greet, _ = clauses_of(home_domain, "Turn on the bedroom lamp and greet my roommate")
+    assert left_out(home_domain, greet, acts('activate(bedroom_lamp) ask("how are you?")')) == []  # speech's kin
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) close(front_door)")) == []
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(front_door)")) == []
 
@@ -37,6 +38,8 @@ def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_d
                     "Wait for the guests, then greet them"):  # `wait` is extraneous
         clauses, _ = clauses_of(home_domain, command)
         assert left_out(home_domain, clauses, acts("close(front_door) find(phone) say(\"hello\")")) == [], command
+    clauses, _ = clauses_of(home_domain, "Turn on the bedroom lamp and vacuum the hallway")
+    assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]  # "vacuum" stands where a verb does
     clauses, _ = clauses_of(home_domain, "Vacuum the kitchen")
     assert left_out(home_domain, clauses, []) == []  # one clause: the model's own job
     command = "Tell my roommate that dinner is ready and to come down"
@@ -48,11 +51,10 @@ def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_d
 
 def test_what_is_to_be_said_asks_for_no_action(home_domain):
     command = "Tell my roommate to switch off the lamp and vacuum the kitchen"
-    mentions = resolver_for(home_domain).mentions(command)
     report = (command.index("to switch"), command.index(" and"))
     program = acts("deactivate(bedroom_lamp) vacuum(kitchen)")
-    assert left_out(home_domain, command_clauses(command, mentions, [report]), program) == [0]  # no speech
-    assert left_out(home_domain, command_clauses(command, mentions), program) == []  # "switch off" read as a verb
+    assert left_out(home_domain, command_parts(home_domain, command, [report]), program) == [0]  # no speech
+    assert left_out(home_domain, command_parts(home_domain, command), program) == []  # "switch off" read as a verb
 
 
 def test_an_entity_name_is_no_verb(home_domain):
@@ -74,20 +76,18 @@ def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
 
 def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
     command = "Turn on the bedroom lamp, open the front door and vacuum the kitchen"
-    clauses, mentions = clauses_of(home_domain, command)
     sent = []
 
     def translate(text):
         sent.append(text)
         return acts("open(front_door)")
 
-    program, added, texts = cover_clauses(home_domain, command, mentions,
-                                          acts("activate(bedroom_lamp) vacuum(kitchen)"), 8, translate)
+    program, added, texts = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8, translate)
     assert [str(a) for a in program] == ["activate(bedroom_lamp)", "open(front_door)", "vacuum(kitchen)"]
     assert [str(a) for a in added] == ["open(front_door)"] and texts == sent == ["open the front door"]
-    full = cover_clauses(home_domain, command, mentions, acts("activate(bedroom_lamp) vacuum(kitchen)"), 2, translate)
+    full = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 2, translate)
     assert full[1] == []  # no room under the step limit
-    again = cover_clauses(home_domain, command, mentions, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
+    again = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
                           lambda text: acts("activate(bedroom_lamp)"))
     assert again[1] == []  # what the program already has is not added twice
 
@@ -147,11 +147,11 @@ def test_only_the_steps_that_do_the_clause_are_added(home_domain):
     from cas.pipeline.coverage import doing
 
     steps = acts("activate(living_room_lamp) move_to(kitchen) grab(phone)")
-    assert [str(s) for s in doing(home_domain, steps, "walk to the", ["kitchen"])] == ["move_to(kitchen)"]
-    assert doing(home_domain, steps, "take the parcel", []) == []  # the phone is a guess: no word names it
-    assert doing(home_domain, acts("activate(living_room_lamp)"), "walk to the", []) == []
+    assert [str(s) for s in doing(home_domain, steps, {"move_to"}, ["kitchen"])] == ["move_to(kitchen)"]
+    assert doing(home_domain, steps, {"grab"}, []) == []  # "take the parcel": the phone is a guess
+    assert doing(home_domain, acts("activate(living_room_lamp)"), {"move_to"}, []) == []
     door = acts("open(front_door) close(front_door) grab(popcorn)")
-    assert [str(s) for s in doing(home_domain, door, "get the", ["front_door"])] == ["open(front_door)"]
+    assert [str(s) for s in doing(home_domain, door, {"grab"}, ["front_door"])] == ["open(front_door)"]
     dishes = acts("open(kitchen_cabinets) grab(clean_dishes) place(clean_dishes, kitchen_cabinets) close(kitchen_cabinets)")
-    assert [str(s) for s in doing(home_domain, dishes, "put the in the", ["clean_dishes", "kitchen_cabinets"])] == [
+    assert [str(s) for s in doing(home_domain, dishes, {"place"}, ["clean_dishes", "kitchen_cabinets"])] == [
         "open(kitchen_cabinets)", "grab(clean_dishes)", "place(clean_dishes, kitchen_cabinets)"]

@@ -155,7 +155,10 @@ def test_no_states_without_pddl_semantics(home_domain, monkeypatch):
 def api(db_path):
     from cas.web.app import create_app
 
-    with local_client(create_app("home", llm=scripted_llm("activate(living_room_lamp)"), db_path=db_path)) as c:
+    # without the home default's repairs, which would mend this scripted program (the lamp turned off,
+    # the dropped part translated): the flags must be seen on a wrong one
+    model = "default+clauses=off+opposites=off"
+    with local_client(create_app("home", model=model, llm=scripted_llm("activate(living_room_lamp)"), db_path=db_path)) as c:
         yield c
 
 

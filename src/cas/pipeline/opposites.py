@@ -4,10 +4,11 @@ A small editor copies its neighbour's verb: "Lock the front door, then turn off 
 neighbour that turns lamps on gives `activate(living_room_lamp)`. The command says which of the two it
 wants, so where it is plain the step is turned round:
 
-- The command **asks for** an action when one of its keywords occurs outside the entities it names and
-  outside reported speech (as `cas.pipeline.coverage` reads it: "light" in "the living room light" is no
-  verb). An action is **ruled out** when its opposite (cas.pipeline.verifiers.opposite: the same
-  parameters, descriptions that differ by on/off, open/close...) is asked for and it is not.
+- The command **asks for** the actions its parts ask for, read as the editor's flags read them
+  (`cas.pipeline.parts`: keywords outside the entities it names and outside reported speech, so
+  "light" in "the living room light" is no verb). An action is **ruled out** when its opposite
+  (cas.pipeline.verifiers.opposite: the same parameters, descriptions that differ by on/off,
+  open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
   program has no step of that opposite at all, (2) the command names the step's entity, and (3) it is
   the program's last step on that entity. So `open(refrigerator)` before `place(groceries,
@@ -21,7 +22,8 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.coverage import asked_actions, command_clauses
+from cas.pipeline.coverage import asked
+from cas.pipeline.parts import command_parts
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
 
@@ -29,22 +31,20 @@ from cas.pipeline.verifiers import opposite
 def turned_round(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
                  reported: Sequence[tuple[int, int]] = ()) -> tuple[list[Action], list[Action]]:
     """The program with each plainly opposite step turned round (module docstring), and the new steps."""
-    asked: set[str] = set()
-    for clause in command_clauses(command, mentions, reported):
-        asked |= asked_actions(domain, clause.verbs_text)
+    wanted = set().union(*(asked(domain, p) for p in command_parts(domain, command, reported)))
     names = {a.name for a in actions}
     named = {m.entity for m in mentions}
     program, turned = list(actions), []
     for i, step in enumerate(actions):
-        if step.name in asked:
+        if step.name in wanted:
             continue
-        wanted = [a for a in asked if a not in names and opposite(domain, a, step.name)]
+        turn = [a for a in wanted if a not in names and opposite(domain, a, step.name)]
         args = entity_args(domain, [step])
-        if len(wanted) != 1 or not args or not set(args) <= named:
+        if len(turn) != 1 or not args or not set(args) <= named:
             continue
         if any(set(entity_args(domain, [later])) & set(args) for later in actions[i + 1:]):
             continue  # not its last step on the entity: the way to something else
-        program[i] = Action(wanted[0], step.args)
+        program[i] = Action(turn[0], step.args)
         turned.append(program[i])
     return program, turned
 

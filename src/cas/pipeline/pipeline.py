@@ -332,8 +332,7 @@ class Pipeline:
         clauses_added: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
-            actions, clauses_added, sent = cover_clauses(self.domain, command, inference.mentions, actions, limit,
-                                                         self._clause_steps, spoken)
+            actions, clauses_added, sent = cover_clauses(self.domain, command, actions, limit, self._clause_steps, spoken)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
         coordinated: list[Action] = []
         if cfg.coordination:

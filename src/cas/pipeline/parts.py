@@ -1,0 +1,127 @@
+"""The parts of a command and what each asks for: one reading, shared by the editor's flags
+(cas.web.flags: "nothing does 'vacuum the living room'") and the pipeline's repairs of a program
+(cas.pipeline.coverage, cas.pipeline.opposites), so what the editor calls wrong is what the pipeline mends.
+
+- A command's **parts** are its clauses (`cas.pipeline.candidates.clauses`: punctuation, "and", "then"...).
+- What a part **asks for** is the verifiers' evidence (`command_evidence`) read from the part with the
+  words that name entities blanked, unless they stand where a verb does ("turn off the light": `light`
+  is the lamp here, not the keyword of turning something on; but "vacuum the hallway"), and with the
+  domain's multi-word keywords found with words between their parts ("turn the lamp off").
+- A part with a pronoun ("take them", "bring them to me") also names what the last part before it that
+  named anything named.
+- Words of **reported speech** (cas.pipeline.reported), when given, ask for nothing: "tell my roommate
+  to switch off the lamp" asks for speech, not `deactivate`.
+- **Kindred actions** do what an asked one does, as far as the domain file says: the same `role`
+  (moving to a room, approaching a person and finding something all navigate) and, for speech, any
+  action with a text parameter ("ask how you can help" is often a `say`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from cas.domain.model import Domain
+from cas.domain.names import ARTICLES
+from cas.pipeline.candidates import PRONOUNS, clause_spans
+from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.resolve import resolver_for
+from cas.pipeline.verifiers import Evidence, command_evidence
+
+_WORD = re.compile(r"[a-z']+")
+_GAP = 3  # words a particle verb may have between its parts ("turn the lamp off")
+
+
+@dataclass(frozen=True)
+class Part:
+    """One part of a command: where it is, its words, and what it asks for and names."""
+
+    start: int
+    end: int
+    text: str
+    evidence: Evidence  # its asked actions (`verb_actions`), their opposites, the entities it names
+    antecedents: tuple[str, ...] = ()  # what its pronoun names: the entities of the last part that named any
+
+
+def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
+    """The domain's multi-word keywords that occur with words between their parts ("turn ... off",
+    "take ... from"), which the verifiers' contiguous reading misses."""
+    found = []
+    for keyword in postprocessor_for(domain).by_keyword:
+        parts = keyword.split()
+        if len(parts) < 2:
+            continue
+        for start, word in enumerate(words):
+            if word != parts[0]:
+                continue
+            at, ok = start, True
+            for piece in parts[1:]:
+                window = words[at + 1:at + 2 + _GAP]
+                if piece not in window:
+                    ok = False
+                    break
+                at += 1 + window.index(piece)
+            if ok and at - start >= len(parts):  # not contiguous: the verifiers read those already
+                found.append(keyword)
+                break
+    return found
+
+
+def part_evidence(domain: Domain, part: str) -> Evidence:
+    """The verifiers' evidence for one part of a command, with the words that name entities blanked
+    (unless they stand where a verb does) and particle verbs closed up."""
+    mentions = resolver_for(domain).mentions(part)
+    text = part.lower()
+    for m in reversed(mentions):
+        if not _verb_position(text, m.start, m.end):
+            text = text[:m.start] + " " * (m.end - m.start) + text[m.end:]
+    extra = _split_keywords(domain, _WORD.findall(text))
+    return command_evidence(domain, "; ".join([text, *extra]), list(dict.fromkeys(m.entity for m in mentions)))
+
+
+def _verb_position(text: str, start: int, end: int) -> bool:
+    """Whether a word that names an entity stands where a verb would: no article before it, and an
+    article, a pronoun or nothing after it ("vacuum the hallway", "light the candles"; not "the light")."""
+    before = _WORD.findall(text[:start])[-1:]
+    after = _WORD.findall(text[end:])[:1]
+    return not (before and before[0] in ARTICLES) and (not after or after[0] in ARTICLES | PRONOUNS)
+
+
+def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, int]] = ()) -> list[Part]:
+    """The command's parts with their evidence (module docstring); `reported`: the character spans of
+    reported speech, whose words ask for nothing."""
+    read = command
+    for a, b in reported:
+        read = read[:a] + " " * (b - a) + read[b:]
+    out: list[Part] = []
+    recent: list[str] = []
+    for a, b in clause_spans(command):
+        ev = part_evidence(domain, read[a:b])
+        own = list(ev.entities)
+        antecedents: tuple[str, ...] = ()
+        if set(_WORD.findall(command[a:b].lower())) & PRONOUNS and recent:
+            antecedents = tuple(e for e in recent if e not in own)
+            named = tuple(own) + antecedents
+            ev = replace(ev, entities=named, allowed=ev.allowed | frozenset(named))
+        out.append(Part(a, b, command[a:b], ev, antecedents))
+        recent = own or recent
+    return out
+
+
+def kin(domain: Domain, names: frozenset[str] | set[str]) -> set[str]:
+    """The actions that do what these do, as far as the domain file says (module docstring)."""
+    def kind(name: str) -> set[str]:
+        schema = domain.actions[name]
+        return ({"speech"} if any(p.is_text for p in schema.params) else set()) | ({schema.role} if schema.role else set())
+
+    wanted = set().union(*(kind(n) for n in names)) if names else set()
+    return set(names) | {n for n in domain.actions if kind(n) & wanted}
+
+
+def stem(entity: str) -> str:
+    """An entity without its instance number: `guest_3` and `guest_1` are both guests."""
+    return re.sub(r"_\d+$", "", entity)
+
+
+__all__ = ["Part", "command_parts", "kin", "part_evidence", "stem"]
