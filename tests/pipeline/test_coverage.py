@@ -155,3 +155,18 @@ def test_only_the_steps_that_do_the_clause_are_added(home_domain):
     dishes = acts("open(kitchen_cabinets) grab(clean_dishes) place(clean_dishes, kitchen_cabinets) close(kitchen_cabinets)")
     assert [str(s) for s in doing(home_domain, dishes, {"place"}, ["clean_dishes", "kitchen_cabinets"])] == [
         "open(kitchen_cabinets)", "grab(clean_dishes)", "place(clean_dishes, kitchen_cabinets)"]
+
+
+def test_a_part_keeps_what_its_words_meant_in_the_whole_command(home_domain):
+    """"the lamp" of "go to the bedroom, ..., turn the lamp off" is the bedroom's (the pipeline's
+    reading of the whole command); read alone it would be another lamp."""
+    from cas.pipeline.resolve import Mention
+
+    command = "Go to the bedroom, then turn the lamp off"
+    lamp = command.index("lamp")
+    bedroom = command.index("bedroom")
+    mentions = [Mention("bedroom", bedroom, bedroom + 7, "bedroom"), Mention("bedroom_lamp", lamp, lamp + 4, "lamp")]
+    parts = command_parts(home_domain, command, (), mentions)
+    assert parts[1].evidence.entities == ("bedroom_lamp",) and "deactivate" in parts[1].evidence.verb_actions
+    assert standalone(parts[1], mentions) == "turn the bedroom lamp off"
+    assert left_out(home_domain, parts, acts("move_to(bedroom) deactivate(bedroom_lamp)")) == []

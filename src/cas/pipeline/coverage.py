@@ -17,8 +17,10 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   out of their programs of key actions. And one that goes on from the part before ("... and to come
   down"): it is no step of its own.
 
-A left-out part is translated on its own, by the same pipeline with this setting off, its pronouns
-replaced by their antecedent ("bring them to me" after "grab my keys" becomes "bring keys to me"). Of
+A left-out part is translated on its own, by the same pipeline with this setting off, each mention
+replaced by the name of the entity it meant in the whole command ("turn the lamp off" after "go to the
+bedroom" becomes "turn the bedroom lamp off") and each pronoun by its antecedent ("bring them to me"
+after "grab my keys" becomes "bring keys to me"). Of
 its steps, only those that do what the part asks go in (`doing`): the asked actions on the entities it
 names, and the first step on each entity it names (the fridge opened for "put the dishes in the
 fridge"). A step the program has already is left out. The steps go in before the first step that
@@ -35,6 +37,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.parts import Part, command_parts, kin, stem
+from cas.pipeline.resolve import Mention
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
@@ -86,12 +89,17 @@ def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: S
     return kept
 
 
-def standalone(part: Part) -> str:
-    """A part as a command of its own: each object pronoun replaced by the words of what it stands for."""
+def standalone(part: Part, mentions: Sequence[Mention] = ()) -> str:
+    """A part as a command of its own: each of the command's `mentions` in it replaced by its entity's
+    name (what it meant in the whole command: "the lamp" of the bedroom is `bedroom lamp`), and each
+    object pronoun by the names of what it stands for."""
+    text = part.text
+    for m in sorted((m for m in mentions if part.start <= m.start and m.end <= part.end), key=lambda m: -m.start):
+        text = text[:m.start - part.start] + m.entity.replace("_", " ") + text[m.end - part.start:]
     if not part.antecedents:
-        return part.text
+        return text
     words = " and ".join(e.replace("_", " ") for e in part.antecedents)
-    return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), part.text)
+    return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
 
 
 def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], i: int) -> int:
@@ -109,14 +117,15 @@ def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], 
 
 
 def cover_clauses(domain: Domain, command: str, actions: list[Action], limit: int,
-                  translate: Callable[[str], Sequence[Action]], reported: Sequence[tuple[int, int]] = ()
-                  ) -> tuple[list[Action], list[Action], list[str]]:
+                  translate: Callable[[str], Sequence[Action]], reported: Sequence[tuple[int, int]] = (),
+                  mentions: Sequence[Mention] | None = None) -> tuple[list[Action], list[Action], list[str]]:
     """The program with the steps of every left-out part put in (`translate` turns a part into steps),
-    the steps added, and the parts as they were sent. `reported`: the spans of reported speech."""
-    parts = command_parts(domain, command, reported)
+    the steps added, and the parts as they were sent. `reported`: the spans of reported speech;
+    `mentions`: the command's mentions as the pipeline read them (`command_parts`)."""
+    parts = command_parts(domain, command, reported, mentions)
     program, added, sent = list(actions), [], []
     for i in left_out(domain, parts, actions):
-        text = standalone(parts[i])
+        text = standalone(parts[i], mentions or ())
         sent.append(text)
         own = command_parts(domain, text)
         wanted = set().union(*(asked(domain, p) for p in own))

@@ -31,7 +31,7 @@ from cas.pipeline.verifiers import opposite
 def turned_round(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
                  reported: Sequence[tuple[int, int]] = ()) -> tuple[list[Action], list[Action]]:
     """The program with each plainly opposite step turned round (module docstring), and the new steps."""
-    wanted = set().union(*(asked(domain, p) for p in command_parts(domain, command, reported)))
+    wanted = set().union(*(asked(domain, p) for p in command_parts(domain, command, reported, mentions)))
     names = {a.name for a in actions}
     named = {m.entity for m in mentions}
     program, turned = list(actions), []

@@ -26,7 +26,7 @@ from cas.domain.model import Domain
 from cas.domain.names import ARTICLES
 from cas.pipeline.candidates import PRONOUNS, clause_spans
 from cas.pipeline.postprocess import postprocessor_for
-from cas.pipeline.resolve import resolver_for
+from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.verifiers import Evidence, command_evidence
 
 _WORD = re.compile(r"[a-z']+")
@@ -68,10 +68,12 @@ def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
     return found
 
 
-def part_evidence(domain: Domain, part: str) -> Evidence:
+def part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None = None) -> Evidence:
     """The verifiers' evidence for one part of a command, with the words that name entities blanked
-    (unless they stand where a verb does) and particle verbs closed up."""
-    mentions = resolver_for(domain).mentions(part)
+    (unless they stand where a verb does) and particle verbs closed up. `mentions`: the part's own, at
+    offsets in `part` (by default the resolver's reading of the part alone)."""
+    if mentions is None:
+        mentions = resolver_for(domain).mentions(part)
     text = part.lower()
     for m in reversed(mentions):
         if not _verb_position(text, m.start, m.end):
@@ -88,16 +90,21 @@ def _verb_position(text: str, start: int, end: int) -> bool:
     return not (before and before[0] in ARTICLES) and (not after or after[0] in ARTICLES | PRONOUNS)
 
 
-def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, int]] = ()) -> list[Part]:
+def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, int]] = (),
+                  mentions: Sequence[Mention] | None = None) -> list[Part]:
     """The command's parts with their evidence (module docstring); `reported`: the character spans of
-    reported speech, whose words ask for nothing."""
+    reported speech, whose words ask for nothing; `mentions`: the command's mentions as the pipeline
+    read them (with the whole command's context: "the lamp" of "go to the bedroom, ... turn the lamp
+    off" is the bedroom's), else each part is read alone."""
     read = command
     for a, b in reported:
         read = read[:a] + " " * (b - a) + read[b:]
     out: list[Part] = []
     recent: list[str] = []
     for a, b in clause_spans(command):
-        ev = part_evidence(domain, read[a:b])
+        own_mentions = None if mentions is None else [
+            replace(m, start=m.start - a, end=m.end - a) for m in mentions if a <= m.start and m.end <= b]
+        ev = part_evidence(domain, read[a:b], own_mentions)
         own = list(ev.entities)
         antecedents: tuple[str, ...] = ()
         if set(_WORD.findall(command[a:b].lower())) & PRONOUNS and recent:

@@ -332,7 +332,8 @@ class Pipeline:
         clauses_added: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
-            actions, clauses_added, sent = cover_clauses(self.domain, command, actions, limit, self._clause_steps, spoken)
+            actions, clauses_added, sent = cover_clauses(self.domain, command, actions, limit, self._clause_steps, spoken,
+                                                         inference.mentions)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
         coordinated: list[Action] = []
         if cfg.coordination:
