@@ -20,10 +20,10 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
 A left-out part is translated on its own, by the same pipeline with this setting off, each mention
 replaced by the name of the entity it meant in the whole command ("turn the lamp off" after "go to the
 bedroom" becomes "turn the bedroom lamp off") and each pronoun by its antecedent ("bring them to me"
-after "grab my keys" becomes "bring keys to me"). Of
-its steps, only those that do what the part asks go in (`doing`): the asked actions on the entities it
-names, and the first step on each entity it names (the fridge opened for "put the dishes in the
-fridge"). A step the program has already is left out. The steps go in before the first step that
+after "grab my keys" becomes "bring keys to me"). Of its steps, only those that do what the part asks
+go in (`doing`): the asked actions on the entities it names, and the first step on each entity it
+names (the fridge opened for "put the dishes in the fridge"). A step the program has already is left
+out. The steps go in before the first step that
 belongs to a later part (an entity first named after it), so the program keeps the command's order.
 The steps added are reported (`PipelineResult.clauses_added`), and the program keeps the step limit.
 """
@@ -36,16 +36,11 @@ from collections.abc import Callable, Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.parts import Part, command_parts, kin, stem
+from cas.pipeline.parts import Part, asked, command_parts, kin, stem
 from cas.pipeline.resolve import Mention
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
-
-
-def asked(domain: Domain, part: Part) -> set[str]:
-    """The actions a part asks for, extraneous actions left out."""
-    return {name for name in part.evidence.verb_actions if not domain.actions[name].extraneous}
 
 
 def _navigation(domain: Domain, name: str) -> bool:
@@ -139,4 +134,4 @@ def cover_clauses(domain: Domain, command: str, actions: list[Action], limit: in
     return program, added, sent
 
 
-__all__ = ["asked", "cover_clauses", "doing", "insert_at", "left_out", "standalone"]
+__all__ = ["cover_clauses", "doing", "insert_at", "left_out", "standalone"]

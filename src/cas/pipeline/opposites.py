@@ -22,8 +22,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.coverage import asked
-from cas.pipeline.parts import command_parts
+from cas.pipeline.parts import asked, command_parts
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
 

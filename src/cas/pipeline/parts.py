@@ -116,6 +116,11 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
     return out
 
 
+def asked(domain: Domain, part: Part) -> set[str]:
+    """The actions a part asks for that are steps of a program (extraneous actions, `wait`, left out)."""
+    return {name for name in part.evidence.verb_actions if not domain.actions[name].extraneous}
+
+
 def kin(domain: Domain, names: frozenset[str] | set[str]) -> set[str]:
     """The actions that do what these do, as far as the domain file says (module docstring)."""
     def kind(name: str) -> set[str]:
@@ -131,4 +136,4 @@ def stem(entity: str) -> str:
     return re.sub(r"_\d+$", "", entity)
 
 
-__all__ = ["Part", "command_parts", "kin", "part_evidence", "stem"]
+__all__ = ["Part", "asked", "command_parts", "kin", "part_evidence", "stem"]
