@@ -129,7 +129,7 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
 # Editors with a YAML language server complete and check the file against the format's JSON Schema.
 SCHEMA_LINE = "# yaml-language-server: $schema=domain.schema.json"
 DEFAULT_MODEL = ("smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words"
-                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on")
+                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on")
 
 
 def render() -> str:
@@ -144,7 +144,8 @@ def render() -> str:
     w('description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): ')
     w(f'{len(arities)} actions over {len(objects)} household objects and rooms."\n')
     w("# `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on\n")
-    w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split.\n")
+    w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;\n")
+    w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on).\n")
     w(f"default_model: {DEFAULT_MODEL}\n\n")
     w("types:\n  object: null\n  room: object\n\n")
     w("entities:\n  room:\n")
