@@ -37,6 +37,12 @@ def home():
     # the report without its "that": a noun phrase and a finite verb after the addressee
     ("Tell my roommate the pizza has arrived and bring me a soda.", ["the pizza has arrived"]),
     ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),
+    # "let ... know", with the addressee between
+    ("Let my roommate know their mother is on the phone.", ["their mother is on the phone"]),
+    ("Let both of my roommates know that dinner is ready.", ["dinner is ready"]),
+    ("Find my keys and let me know where they were.", ["where they were"]),
+    ("Let my friend in at the front door.", []),  # no "know": no speech
+    ("Find my nephew and let him know.", []),  # nothing after "know"
     # no report: what follows the verb is its object, an addressee and a story, a time, or a place
     ("Tell my nephew the story of the three little pigs.", []),
     ("Tell the story to the guest.", []),  # no addressee before the noun phrase: its object

@@ -10,7 +10,9 @@ taken as the command's entities (unless the entity is named outside them too).
 Where reported speech is, from the domain and English function words only:
 
 - **The speech verbs** are the keywords of the domain's actions whose parameters are all text (`say`,
-  `ask`: "tell", "remind", "ask", "inform"...).
+  `ask`: "tell", "remind", "ask", "inform"...), and, in a domain that has such an action, English's
+  "let ... know": "let my roommate know their mother is on the phone" (the words between are the
+  addressee, at most `LET_KNOW_GAP` of them in one clause).
 - After a speech verb, an optional **addressee**: `to`, then an entity the resolver found (after
   determiners, ordinals and counts: "my second roommate"; any type, since types say nothing of who
   hears) or an object pronoun ("them", "everyone"), and optionally a place
@@ -59,6 +61,7 @@ FINITE_VERBS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't
                           "may", "might", "does", "doesn't", "did", "didn't", "needs", "wants", "looks", "seems",
                           "says", "called", "arrived", "left", "finished"})
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
+LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[.;!?,]")
 
@@ -150,6 +153,15 @@ def _finite_verb_follows(tokens: list[tuple[str, int, int]], k: int) -> bool:
     return any(tokens[m][0] in FINITE_VERBS for m in range(k, _clause_end(tokens, k)))
 
 
+def _let_know(tokens: list[tuple[str, int, int]], i: int) -> int | None:
+    """The index of the "know" of a "let ... know" that begins at token `i`, or None: "know" within
+    `LET_KNOW_GAP` words of "let", before the clause ends, with an addressee between ("let me know")."""
+    if tokens[i][0] != "let":
+        return None
+    end = min(_clause_end(tokens, i + 1), i + 2 + LET_KNOW_GAP)
+    return next((k for k in range(i + 2, end) if tokens[k][0] == "know"), None)
+
+
 def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[Report]:
     """The stretches of `command` that a speech action is to report (module docstring)."""
     verbs = speech_verbs(domain)
@@ -160,14 +172,21 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
     reports: list[Report] = []
     i = 0
     while i < len(tokens):
+        know = _let_know(tokens, i)
         verb = next((v for v in verbs if tuple(words[i:i + len(v)]) == v), None)
-        if verb is None:
+        if verb is None and know is None:
             i += 1
             continue
-        j = _after_addressee(tokens, i + len(verb), mentions)
-        begin = _report_start(tokens, j, mentions, addressed=j > i + len(verb))
+        if know is not None:  # "let <addressee> know": the report begins after "know"
+            j, length = know + 1, know + 1 - i
+            begin = _report_start(tokens, j, mentions, addressed=True)
+        else:
+            assert verb is not None
+            length = len(verb)
+            j = _after_addressee(tokens, i + length, mentions)
+            begin = _report_start(tokens, j, mentions, addressed=j > i + length)
         if begin is None or begin >= len(tokens):
-            i += len(verb)
+            i += length
             continue
         end = _clause_end(tokens, begin)
         if end > begin:
