@@ -15,18 +15,18 @@ def acts(text):
     return list(parse_sequence(text))
 
 
-def clauses_of(domain, command, reported=()):
-    return command_parts(domain, command, reported), None
+def clauses_of(domain, command):
+    return command_parts(domain, command)
 
 
 def test_a_clause_with_neither_its_action_nor_its_entity_is_left_out(home_domain):
     command = "Turn on the bedroom lamp and open the front door"
-    clauses, _ = clauses_of(home_domain, command)
+    clauses = clauses_of(home_domain, command)
     assert [c.text for c in clauses] == ["Turn on the bedroom lamp", "open the front door"]
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]
     # done in the program's own words: its action, its kin, or its entity under another action
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(refrigerator)")) == []
-    greet, _ = clauses_of(home_domain, "Turn on the bedroom lamp and greet my roommate")
+    greet = clauses_of(home_domain, "Turn on the bedroom lamp and greet my roommate")
     assert left_out(home_domain, greet, acts('activate(bedroom_lamp) ask("how are you?")')) == []  # speech's kin
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) close(front_door)")) == []
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(front_door)")) == []
@@ -36,14 +36,14 @@ def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_d
     for command in ("Close the front door and the back door",  # "the back door": no verb of its own
                     "Find my phone, it's probably in the kitchen",
                     "Wait for the guests, then greet them"):  # `wait` is extraneous
-        clauses, _ = clauses_of(home_domain, command)
+        clauses = clauses_of(home_domain, command)
         assert left_out(home_domain, clauses, acts("close(front_door) find(phone) say(\"hello\")")) == [], command
-    clauses, _ = clauses_of(home_domain, "Turn on the bedroom lamp and vacuum the hallway")
+    clauses = clauses_of(home_domain, "Turn on the bedroom lamp and vacuum the hallway")
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]  # "vacuum" stands where a verb does
-    clauses, _ = clauses_of(home_domain, "Vacuum the kitchen")
+    clauses = clauses_of(home_domain, "Vacuum the kitchen")
     assert left_out(home_domain, clauses, []) == []  # one clause: the model's own job
     command = "Tell my roommate that dinner is ready and to come down"
-    clauses, _ = clauses_of(home_domain, command)
+    clauses = clauses_of(home_domain, command)
     assert [c.text for c in clauses][-1] == "to come down"
     assert left_out(home_domain, clauses, acts('approach(roommate) say("Dinner is ready.")')) == []  # it goes on
 
@@ -60,17 +60,17 @@ def test_what_is_to_be_said_asks_for_no_action(home_domain):
 def test_an_entity_name_is_no_verb(home_domain):
     """"the clean dishes" names an entity: its "clean" does not ask for `wipe`."""
     command = "Wipe the countertop and then put the clean dishes in the kitchen cabinets"
-    clauses, _ = clauses_of(home_domain, command)
+    clauses = clauses_of(home_domain, command)
     assert left_out(home_domain, clauses, acts("wipe(countertop)")) == [1]
 
 
 def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
     command = "Pick up the keys and bring them to me"
-    clauses, _ = clauses_of(home_domain, command)
+    clauses = clauses_of(home_domain, command)
     assert standalone(clauses[1]) == "bring keys to me"
     assert standalone(clauses[0]) == "Pick up the keys"
     # the pronoun's antecedent is what the clause names: "find them" is done by grabbing the keys
-    clauses, _ = clauses_of(home_domain, "Grab my keys and find them")
+    clauses = clauses_of(home_domain, "Grab my keys and find them")
     assert left_out(home_domain, clauses, acts("grab(keys)")) == []
 
 
@@ -82,12 +82,12 @@ def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
         sent.append(text)
         return acts("open(front_door)")
 
-    program, added, texts = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8, translate)
+    program, added, texts = cover_clauses(home_domain, command_parts(home_domain, command), acts("activate(bedroom_lamp) vacuum(kitchen)"), 8, translate)
     assert [str(a) for a in program] == ["activate(bedroom_lamp)", "open(front_door)", "vacuum(kitchen)"]
     assert [str(a) for a in added] == ["open(front_door)"] and texts == sent == ["open the front door"]
-    full = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 2, translate)
+    full = cover_clauses(home_domain, command_parts(home_domain, command), acts("activate(bedroom_lamp) vacuum(kitchen)"), 2, translate)
     assert full[1] == []  # no room under the step limit
-    again = cover_clauses(home_domain, command, acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
+    again = cover_clauses(home_domain, command_parts(home_domain, command), acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
                           lambda text: acts("activate(bedroom_lamp)"))
     assert again[1] == []  # what the program already has is not added twice
 
@@ -139,7 +139,7 @@ def test_real_model_gets_the_part_it_dropped(home_domain):
 def test_the_way_to_a_later_step_is_not_a_left_out_clause(home_domain):
     """People's programs of key actions leave out "walk to the kitchen" before what is done there."""
     command = "Walk to the kitchen, open the fridge and go to the bedroom"
-    clauses, _ = clauses_of(home_domain, command)
+    clauses = clauses_of(home_domain, command)
     assert left_out(home_domain, clauses, acts("open(refrigerator)")) == [2]  # the last walk leads to nothing
 
 

@@ -5,13 +5,15 @@ from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.opposites import turned_round
+from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.resolve import resolver_for
 
 
 def turn(domain, command, program, reported=()):
     mentions = resolver_for(domain).mentions(command)
-    actions, turned = turned_round(domain, command, mentions, list(parse_sequence(program)), reported)
+    parts = command_parts(domain, command, reported, mentions)
+    actions, turned = turned_round(domain, parts, mentions, list(parse_sequence(program)))
     return [str(a) for a in actions], [str(a) for a in turned]
 
 

@@ -111,16 +111,15 @@ def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], 
     return len(actions)
 
 
-def cover_clauses(domain: Domain, command: str, actions: list[Action], limit: int,
-                  translate: Callable[[str], Sequence[Action]], reported: Sequence[tuple[int, int]] = (),
-                  mentions: Sequence[Mention] | None = None) -> tuple[list[Action], list[Action], list[str]]:
+def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], limit: int,
+                  translate: Callable[[str], Sequence[Action]], mentions: Sequence[Mention] = ()
+                  ) -> tuple[list[Action], list[Action], list[str]]:
     """The program with the steps of every left-out part put in (`translate` turns a part into steps),
-    the steps added, and the parts as they were sent. `reported`: the spans of reported speech;
-    `mentions`: the command's mentions as the pipeline read them (`command_parts`)."""
-    parts = command_parts(domain, command, reported, mentions)
+    the steps added, and the parts as they were sent. `parts`: the command's (`command_parts`, with
+    reported speech and the pipeline's `mentions`, whose entities the parts are sent as)."""
     program, added, sent = list(actions), [], []
     for i in left_out(domain, parts, actions):
-        text = standalone(parts[i], mentions or ())
+        text = standalone(parts[i], mentions)
         sent.append(text)
         own = command_parts(domain, text)
         wanted = set().union(*(asked(domain, p) for p in own))

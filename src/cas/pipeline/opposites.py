@@ -22,15 +22,16 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.parts import asked, command_parts
+from cas.pipeline.parts import Part, asked
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
 
 
-def turned_round(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
-                 reported: Sequence[tuple[int, int]] = ()) -> tuple[list[Action], list[Action]]:
-    """The program with each plainly opposite step turned round (module docstring), and the new steps."""
-    wanted = set().union(*(asked(domain, p) for p in command_parts(domain, command, reported, mentions)))
+def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Mention], actions: Sequence[Action]
+                 ) -> tuple[list[Action], list[Action]]:
+    """The program with each plainly opposite step turned round (module docstring), and the new steps.
+    `parts`: the command's (`command_parts`, with reported speech); `mentions`: the entities it names."""
+    wanted = set().union(*(asked(domain, p) for p in parts))
     names = {a.name for a in actions}
     named = {m.entity for m in mentions}
     program, turned = list(actions), []

@@ -26,6 +26,7 @@ from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.opposites import turned_round
 from cas.pipeline.parse import parse_output
+from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import speech_words
@@ -321,10 +322,12 @@ class Pipeline:
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)
         limit = cfg.max_steps or self.domain.max_steps
-        spoken = [(r.start, r.end) for r in inference.reports]
+        # the command's parts, read once for both repairs (what each asks for and names)
+        parts = command_parts(self.domain, command, [(r.start, r.end) for r in inference.reports], inference.mentions) \
+            if (cfg.opposites or cfg.clauses) and actions else []
         turned: list[Action] = []
         if cfg.opposites and actions:
-            actions, turned = turned_round(self.domain, command, inference.mentions, actions, spoken)
+            actions, turned = turned_round(self.domain, parts, inference.mentions, actions)
         completions_added: list[Action] = []
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
@@ -332,7 +335,7 @@ class Pipeline:
         clauses_added: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
-            actions, clauses_added, sent = cover_clauses(self.domain, command, actions, limit, self._clause_steps, spoken,
+            actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
         coordinated: list[Action] = []
