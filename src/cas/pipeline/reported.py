@@ -174,17 +174,16 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
     while i < len(tokens):
         know = _let_know(tokens, i)
         verb = next((v for v in verbs if tuple(words[i:i + len(v)]) == v), None)
-        if verb is None and know is None:
-            i += 1
-            continue
         if know is not None:  # "let <addressee> know": the report begins after "know"
-            j, length = know + 1, know + 1 - i
-            begin = _report_start(tokens, j, mentions, addressed=True)
-        else:
-            assert verb is not None
+            length = know + 1 - i
+            begin = _report_start(tokens, know + 1, mentions, addressed=True)
+        elif verb is not None:
             length = len(verb)
             j = _after_addressee(tokens, i + length, mentions)
             begin = _report_start(tokens, j, mentions, addressed=j > i + length)
+        else:
+            i += 1
+            continue
         if begin is None or begin >= len(tokens):
             i += length
             continue
