@@ -21,11 +21,11 @@ import statistics
 import sys
 from pathlib import Path
 
+from cas.actions import levenshtein
 from cas.datasets.registry import load_dataset
 from cas.domain.load import load_domain
 from cas.domain.model import Example
 from cas.errors import BadInputError
-from cas.evaluate.metrics import levenshtein
 from cas.llm.registry import get_llm, spec_options
 from cas.pipeline.pipeline import Pipeline, config_from_options
 

@@ -72,6 +72,12 @@ _CALL = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*\(((?:[^()\"]|\"(?:[^\"\\]|\\
 _ARG = re.compile(r"\s*(\"(?:[^\"\\]|\\.)*\"|[^,\"]+?)\s*(?:,|$)")
 
 
+def action_key(action: Action) -> tuple:
+    """An action as the measures compare it: its name and arguments (free text as given; callers that
+    compare free text as equal erase it first)."""
+    return (action.name, *action.args)
+
+
 def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
     """Insertions, deletions and substitutions (of whole actions) turning one program into the other.
 
@@ -79,7 +85,7 @@ def levenshtein(a: Sequence[Action], b: Sequence[Action]) -> int:
     import the evaluator) measures programs by the same rule."""
     from rapidfuzz.distance import Levenshtein  # lazily: 20+ ms that no other command needs at start-up
 
-    return int(Levenshtein.distance([(x.name, *x.args) for x in a], [(x.name, *x.args) for x in b]))
+    return int(Levenshtein.distance([action_key(x) for x in a], [action_key(x) for x in b]))
 
 
 def parse_sequence(text: str) -> list[Action]:

@@ -19,22 +19,18 @@ from __future__ import annotations
 from collections import Counter
 from typing import Any, Sequence
 
-from cas.actions import Action, levenshtein
+from cas.actions import Action, action_key, levenshtein
 from cas.domain.model import TEXT_PLACEHOLDER, Domain, erase_text  # noqa: F401  (erase_text: the measures' rule)
 from cas.errors import DomainError
 from cas.sim.measure import measured, state_similarity  # noqa: F401  (the measure's state rule lives with the simulator)
 
 
-def _key(action: Action) -> tuple:
-    return (action.name, *action.args)
-
-
 def plan_difference(a: Sequence[Action], b: Sequence[Action], multiset: bool = False) -> int:
     """|A-B| + |B-A|: actions in one program but not the other, order ignored."""
     if multiset:
-        ca, cb = Counter(map(_key, a)), Counter(map(_key, b))
+        ca, cb = Counter(map(action_key, a)), Counter(map(action_key, b))
         return sum((ca - cb).values()) + sum((cb - ca).values())
-    sa, sb = set(map(_key, a)), set(map(_key, b))
+    sa, sb = set(map(action_key, a)), set(map(action_key, b))
     return len(sa - sb) + len(sb - sa)
 
 
