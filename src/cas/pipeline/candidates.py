@@ -101,14 +101,6 @@ def clauses(command: str) -> list[str]:
     return [command[a:b] for a, b in clause_spans(command)]
 
 
-def keyword_actions(domain: Domain, text: str) -> set[str]:
-    """The names of the actions whose keywords occur in `text` (lower-cased words, every start)."""
-    post = postprocessor_for(domain)
-    words = _WORD.findall(text.lower())
-    return {s.name for start in range(len(words)) for form in post.keywords_at(words, start)[1]
-            for s in post.by_keyword[form]}
-
-
 def keyword_candidate(domain: Domain, command: str) -> Candidate:
     """Each clause's first keyword, bound to the entities the clause names (by type), to a pronoun's
     antecedent from an earlier clause, or, for speech, to the clause's remaining words."""

@@ -68,7 +68,7 @@ def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
     return found
 
 
-def part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None = None) -> Evidence:
+def _part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None = None) -> Evidence:
     """The verifiers' evidence for one part of a command, with the words that name entities blanked
     (unless they stand where a verb does) and particle verbs closed up. `mentions`: the part's own, at
     offsets in `part` (by default the resolver's reading of the part alone)."""
@@ -104,7 +104,7 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
     for a, b in clause_spans(command):
         own_mentions = None if mentions is None else [
             replace(m, start=m.start - a, end=m.end - a) for m in mentions if a <= m.start and m.end <= b]
-        ev = part_evidence(domain, read[a:b], own_mentions)
+        ev = _part_evidence(domain, read[a:b], own_mentions)
         own = list(ev.entities)
         antecedents: tuple[str, ...] = ()
         if set(_WORD.findall(command[a:b].lower())) & PRONOUNS and recent:
@@ -136,4 +136,4 @@ def stem(entity: str) -> str:
     return re.sub(r"_\d+$", "", entity)
 
 
-__all__ = ["Part", "asked", "command_parts", "kin", "part_evidence", "stem"]
+__all__ = ["Part", "asked", "command_parts", "kin", "stem"]

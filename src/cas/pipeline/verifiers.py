@@ -44,7 +44,8 @@ from dataclasses import dataclass
 from cas.actions import Action
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
-from cas.pipeline.candidates import Candidate, clauses, entity_args, keyword_actions
+from cas.pipeline.candidates import Candidate, clauses, entity_args
+from cas.pipeline.postprocess import postprocessor_for
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
@@ -66,9 +67,12 @@ class Evidence:
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
                      voters: Sequence[tuple[Action, ...]] = ()) -> Evidence:
+    post = postprocessor_for(domain)
     hits: set[str] = set()
     for clause in clauses(command.lower()):
-        hits |= keyword_actions(domain, clause)
+        clause_words = _WORD.findall(clause)
+        for start in range(len(clause_words)):
+            hits.update(s.name for form in post.keywords_at(clause_words, start)[1] for s in post.by_keyword[form])
     opposed = set()
     for name in hits:
         for other in domain.actions.values():
