@@ -34,6 +34,7 @@ from cas.pipeline.resolve import resolver_for
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
+from cas.sim.repair import made_runnable, writes_every_step
 
 MAX_COMMAND_CHARS = 500
 
@@ -53,6 +54,16 @@ def as_implied(value: str) -> tuple[str, ...]:
         raise BadInputError(f"unknown implied-entity source(s) {', '.join(unknown)}: use {', '.join(IMPLIED_SOURCES)} "
                             "(comma-separated) or none")
     return sources
+
+
+RUNNABLE = ("auto", "on", "fill", "off")  # fill: runnable step by step, detours kept
+
+
+def as_runnable(value: str) -> str:
+    """`+runnable=auto|on|fill|off` checked (one message for the library and the CLI)."""
+    if value not in RUNNABLE:
+        raise BadInputError(f"+runnable={value}: use {', '.join(RUNNABLE)}")
+    return value
 
 
 @dataclass(frozen=True)
@@ -91,6 +102,10 @@ class PipelineConfig:
     # Turn a step round where the command plainly asks for its opposite ("turn off" -> `deactivate`
     # where the program activates; cas.pipeline.opposites; measured: docs/pipeline-settings.md).
     opposites: bool = False
+    # Make every step runnable where it stands and take detours out (cas.sim.repair): on, fill (detours
+    # kept), off, or auto, which is on where the domain's people write every step (its worked examples,
+    # or the pool, run with nothing filled in).
+    runnable: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -99,6 +114,7 @@ class PipelineConfig:
         as_mode(self.mode)  # a library caller's typo fails here, with the CLI's message
         as_source(self.entities)
         as_similarity(self.similarity)
+        as_runnable(self.runnable)
         if self.shots < 0 or (self.max_steps is not None and self.max_steps < 1):
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
         unknown = [g for g in self.generators if g not in GENERATORS]
@@ -169,6 +185,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["clauses"] = _switch(options["clauses"], "clauses")
         if "opposites" in options:
             changes["opposites"] = _switch(options["opposites"], "opposites")
+        if "runnable" in options:
+            changes["runnable"] = as_runnable(options["runnable"])
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -215,6 +233,7 @@ class PipelineResult:
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
     turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
+    runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
@@ -239,6 +258,7 @@ class PipelineResult:
             "completed": [a.to_dict() for a in self.completed],
             "clauses_added": [a.to_dict() for a in self.clauses_added],
             "turned": [a.to_dict() for a in self.turned],
+            "runnable": self.runnable,
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
         }
@@ -278,6 +298,7 @@ class Pipeline:
         self.config = config or PipelineConfig()
         self._via: Pipeline | None = None  # the source domain's pipeline of the transfer route, built once
         self._clause: Pipeline | None = None  # this pipeline without `clauses`, for the clauses it leaves out
+        self._every_step: bool | None = None  # whether `runnable=auto` is on here, read once
 
     def translate(self, command: str) -> PipelineResult:
         command = clean_command(command)
@@ -342,6 +363,10 @@ class Pipeline:
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
                                                        limit, cfg.constrained and cfg.statics)
+        runnable: list[dict] = []
+        if actions and self.repairs_runs():
+            repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
+            actions, runnable = repaired.actions, repaired.changes
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -368,6 +393,7 @@ class Pipeline:
             completed=completions_added,
             clauses_added=clauses_added,
             turned=turned,
+            runnable=runnable,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
         )
@@ -402,12 +428,21 @@ class Pipeline:
         from dataclasses import replace
 
         if self._clause is None:
-            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False),
+            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off"),
                                     entity_llm=self.entity_llm, examples=self.examples)
         try:
             return self._clause.translate(clause).actions
         except BadInputError:
             return []
+
+    def repairs_runs(self) -> bool:
+        """Whether programs are made runnable step by step (`runnable`; auto: where the domain's people
+        write every step, read once from the pool or the domain's examples)."""
+        if self.config.runnable != "auto":
+            return self.config.runnable != "off"
+        if self._every_step is None:
+            self._every_step = writes_every_step(self.domain, self.examples)
+        return self._every_step
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the

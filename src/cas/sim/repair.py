@@ -1,0 +1,152 @@
+"""Make a program runnable step by step, the way people write it in a domain where they write every step.
+
+In some domains people write the whole plan (a tabletop arm: `unstack(red_block, blue_block)
+put_down(red_block)` and never `put_down(red_block)` alone); in others they leave the obvious steps out
+(a household robot: `grab(soda)` without opening the fridge, which the simulator fills in). In the first
+kind a small model's typical slip is a step that cannot run where it stands: the operator of the right
+intent on the wrong situation (`pick_up(red_block)` while the red block stands on the blue one, where
+`unstack` is the way to hold it), or a step whose preconditions nothing before it made true.
+
+`made_runnable` walks the program from the initial state. A step that runs stays. A step that cannot
+run is replaced by the shortest of:
+
+- the step itself after the steps a planner finds for its precondition (the simulator's filling-in);
+- another action on the same entity (the same first argument) that brings about what the step was for,
+  after the steps its own precondition needs. What a step is for: the facts it makes true that are about
+  that entity and are not true yet (`holding red_block` for `pick_up(red_block)`).
+
+Ties go to the step itself, then to the earlier action in the domain's order. A step that nothing can
+make runnable (`grab(car)`, unknown names) is left out, as the simulator skips it.
+
+Then detours go (`without_detours`): a run of up to `DETOUR_STEPS` steps whose removal leaves every step
+runnable and the same final state (`pick_up(green_block) put_down(green_block)` before picking the same
+block up again), the earliest and shortest first, until none is left. A person writing every step writes
+the shortest way; a program that ends where it began is left as it is (a round trip asked for). Whether a domain is
+of the first kind is read from its own worked examples (`writes_every_step`): every example runs with no
+step filled in or skipped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from cas.actions import Action
+from cas.domain.model import Domain, Example
+from cas.domain.pddl import pddl_args
+from cas.sim.grounding import TRUE, GroundedProblem, PlanCache
+from cas.sim.state import Simulator, simulator_for
+
+DETOUR_STEPS = 4  # the longest run of steps `without_detours` tries to take out
+EXAMPLES_READ = 100  # `writes_every_step` reads at most this many examples (a large pool is a dataset split)
+
+
+@dataclass
+class RunnableProgram:
+    actions: list[Action]
+    changes: list[dict] = field(default_factory=list)  # per changed step: index, was, now (the steps put in its place), why
+
+
+def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), detours: bool = False) -> RunnableProgram:
+    """The program with every step runnable where it stands and (unless `detours`) without detours
+    (module docstring); unchanged where it is already so."""
+    sim = simulator_for(domain)
+    actions = list(actions)
+    facts, _ = sim.initial_facts(initial_state)
+    out: list[Action] = []
+    changes: list[dict] = []
+    with sim._lock:  # the grounded problem learns atoms as it meets them: one program at a time
+        g, cache = sim.grounded(facts, sim.scope_for(actions, facts))
+        s = g.state_of(facts)
+        for index, action in enumerate(actions):
+            check, t, run = sim._step(g, cache, index, action, s)
+            if check.status != "ok":
+                better = _for_the_same_end(sim, g, cache, action, s)
+                if better is not None and (check.status == "impossible" or len(better[1]) < len(run)):
+                    t, run = better
+            if run != [action]:
+                changes.append({"index": index, "was": str(action), "now": [str(a) for a in run],
+                                "why": check.reason or check.status})
+            out.extend(run)
+            s = t
+    shorter = out if detours else without_detours(domain, out, initial_state)
+    if len(shorter) < len(out):
+        changes.append({"index": None, "was": " ".join(map(str, out)), "now": [str(a) for a in shorter],
+                        "why": "a detour: the same final state without these steps"})
+    return RunnableProgram(shorter, changes)
+
+
+def without_detours(domain: Domain, actions: Sequence[Action], initial_state=()) -> list[Action]:
+    """The program without runs of steps that change nothing in the end (module docstring)."""
+    sim = simulator_for(domain)
+    program = list(actions)
+    run = sim.simulate(program, initial_state)
+    if run.final == run.initial or any(step.status != "ok" for step in run.steps):
+        return program
+    changed = True
+    while changed:
+        changed = False
+        for size in range(1, DETOUR_STEPS + 1):
+            for start in range(len(program) - size + 1):
+                shorter = program[:start] + program[start + size:]
+                if not shorter:
+                    continue
+                other = sim.simulate(shorter, initial_state)
+                if other.final == run.final and all(step.status == "ok" for step in other.steps):
+                    program, changed = shorter, True
+                    break
+            if changed:
+                break
+    return program
+
+
+def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, action: Action,
+                      s: int) -> tuple[int, list[Action]] | None:
+    """(the state after, the steps) of the shortest way another action on the step's first entity brings
+    about what the step was for; None when there is no such action or the step is for nothing new."""
+    args = pddl_args(sim.sem, action)
+    i = g.index.get((action.name, args)) if args else None
+    if i is None or not args:
+        return None
+    entity = args[0]
+    adds = 0
+    for cond, add, _ in g.actions[i].effects:
+        if cond is TRUE:
+            adds |= add
+    wanted = sum(1 << k for k, fact in enumerate(g.atoms) if adds >> k & 1 and entity in fact[1:]) & ~s
+    if not wanted:
+        return None
+    best: tuple[int, list[Action]] | None = None
+    for j, other in enumerate(g.actions):
+        if j == i or not other.args or other.args[0] != entity:
+            continue
+        if not any(cond is TRUE and add & wanted == wanted for cond, add, _ in other.effects):
+            continue
+        plan = () if g.applicable(j, s) else sim._plan(g, cache, j, s).plan
+        if plan is None or (best is not None and len(plan) + 1 >= len(best[1])):
+            continue
+        steps = [sim._to_action(g, k) for k in (*plan, j)]
+        if any(a in ("?", "...") for step in steps for a in step.args):
+            continue
+        t = s
+        for k in (*plan, j):
+            t = g.apply(k, t)
+        best = (t, steps)
+    return best
+
+
+def writes_every_step(domain: Domain, examples: Sequence[Example] | None = None) -> bool:
+    """Whether the domain's people write every step: its worked examples (or `examples`, a pool), the
+    first `EXAMPLES_READ` of them, each run from the initial state with no step filled in or skipped, and
+    at least one step with PDDL semantics among them. False for a domain without PDDL or examples."""
+    pool = list(domain.examples if examples is None else examples)[:EXAMPLES_READ]
+    if not domain.pddl or not pool:
+        return False
+    sim = simulator_for(domain)
+    tracked = False
+    for example in pool:
+        steps = sim.simulate(list(example.actions)).steps
+        if any(step.status != "ok" for step in steps):
+            return False
+        tracked = tracked or any(step.cause != "untracked" for step in steps)
+    return tracked

@@ -1,0 +1,92 @@
+"""Programs made runnable step by step (cas.sim.repair, `+runnable=`), with the real planner on the
+tabletop example domain (red on blue, white on yellow, green alone) and the home domain."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.load import load_domain
+from cas.domain.model import Example
+from cas.errors import BadInputError
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.sim.repair import made_runnable, without_detours, writes_every_step
+from cas.sim.state import check_program
+
+TABLETOP = Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml"
+
+
+@pytest.fixture(scope="module")
+def tabletop():
+    return load_domain(TABLETOP)
+
+
+def repaired(domain, program: str, detours: bool = False) -> str:
+    return " ".join(map(str, made_runnable(domain, parse_sequence(program), detours=detours).actions))
+
+
+def test_the_operator_for_the_same_end_replaces_one_that_cannot_run(tabletop):
+    # the red block stands on the blue one: holding it is unstacking it, not picking it up from the table
+    assert repaired(tabletop, "pick_up(red_block)") == "unstack(red_block, blue_block)"
+    assert repaired(tabletop, "unstack(green_block, yellow_block)") == "pick_up(green_block)"
+    assert repaired(tabletop, "unstack(red_block, yellow_block) put_down(red_block)") == \
+        "unstack(red_block, blue_block) put_down(red_block)"
+
+
+def test_a_step_gets_the_steps_its_precondition_needs_when_that_is_shorter(tabletop):
+    assert repaired(tabletop, "put_down(white_block)") == "unstack(white_block, yellow_block) put_down(white_block)"
+    assert repaired(tabletop, "stack(red_block, green_block)") == "unstack(red_block, blue_block) stack(red_block, green_block)"
+    assert repaired(tabletop, "pick_up(yellow_block)") == \
+        "unstack(white_block, yellow_block) put_down(white_block) pick_up(yellow_block)"
+
+
+def test_what_runs_stays_and_what_nothing_can_run_goes(tabletop):
+    program = "unstack(red_block, blue_block) put_down(red_block) pick_up(blue_block) stack(blue_block, red_block)"
+    result = made_runnable(tabletop, parse_sequence(program))
+    assert " ".join(map(str, result.actions)) == program and result.changes == []
+    assert repaired(tabletop, "stack(green_block, green_block)") == ""
+    for program in ("pick_up(red_block) stack(red_block, white_block)", "put_down(blue_block) pick_up(green_block)"):
+        out = made_runnable(tabletop, parse_sequence(program)).actions
+        assert all(step.status == "ok" for step in check_program(tabletop, out)), program
+
+
+def test_detours_go_but_a_round_trip_asked_for_stays(tabletop):
+    assert repaired(tabletop, "pick_up(green_block) put_down(green_block) pick_up(green_block)") == "pick_up(green_block)"
+    assert repaired(tabletop, "unstack(red_block, blue_block) put_down(red_block) pick_up(red_block) stack(red_block, white_block)") == \
+        "unstack(red_block, blue_block) stack(red_block, white_block)"
+    assert repaired(tabletop, "pick_up(green_block) put_down(green_block)") == "pick_up(green_block) put_down(green_block)"
+    kept = "pick_up(green_block) put_down(green_block) pick_up(green_block)"
+    assert repaired(tabletop, kept, detours=True) == kept
+    assert [str(a) for a in without_detours(tabletop, parse_sequence(kept))] == ["pick_up(green_block)"]
+
+
+def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, home_domain):
+    assert writes_every_step(tabletop)
+    assert not writes_every_step(home_domain)  # grab(soda) without opening the fridge: people leave steps out
+    assert not writes_every_step(load_domain("virtualhome"))
+    half_written = [Example("Stack the blue block on the green one", tuple(parse_sequence("stack(blue_block, green_block)")))]
+    assert not writes_every_step(tabletop, half_written)
+
+
+def test_the_pipeline_repairs_where_auto_says_so_and_reports_it(tabletop, home_domain):
+    pool = [Example("Pick up the green block", tuple(parse_sequence("pick_up(green_block)")))]
+    assert PipelineConfig().runnable == "auto"
+    answers = {"auto": ["unstack(red_block, blue_block)"], "on": ["unstack(red_block, blue_block)"],
+               "off": ["pick_up(red_block)"]}
+    for switch, expected in answers.items():
+        cfg = config_from_options({"mode": "edit", "runnable": switch})
+        result = Pipeline(tabletop, ScriptedLLM(["pick_up(red_block)"]), cfg, examples=pool).translate("Pick up the red block")
+        assert [str(a) for a in result.actions] == expected, switch
+        assert bool(result.runnable) == (switch != "off")
+        assert result.to_dict()["runnable"] == result.runnable
+    # the home's people leave steps out: auto changes nothing there
+    home_pool = [Example("Bring me a soda", tuple(parse_sequence("grab(soda) deliver(soda, user)")))]
+    result = Pipeline(home_domain, ScriptedLLM(["grab(soda) deliver(soda, user)"]), config_from_options({"mode": "edit"}),
+                      examples=home_pool).translate("Bring me a soda")
+    assert [str(a) for a in result.actions] == ["grab(soda)", "deliver(soda, user)"] and result.runnable == []
+
+
+def test_a_bad_value_is_named():
+    with pytest.raises(BadInputError, match=r"\+runnable=maybe: use auto, on, fill, off"):
+        config_from_options({"runnable": "maybe"})
