@@ -1,6 +1,7 @@
 """Programs made runnable step by step (cas.sim.repair, `+runnable=`), with the real planner on the
 tabletop example domain (red on blue, white on yellow, green alone) and the home domain."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -65,8 +66,12 @@ def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, 
     assert writes_every_step(tabletop)
     assert not writes_every_step(home_domain)  # grab(soda) without opening the fridge: people leave steps out
     assert not writes_every_step(load_domain("virtualhome"))
+    # the domain file says so (`plan_style: every_step`); without that, its examples say it
+    assert tabletop.plan_style == "every_step"
+    undeclared = replace(tabletop, plan_style="key_steps")
+    assert writes_every_step(undeclared)
     half_written = [Example("Stack the blue block on the green one", tuple(parse_sequence("stack(blue_block, green_block)")))]
-    assert not writes_every_step(tabletop, half_written)
+    assert not writes_every_step(undeclared, half_written) and writes_every_step(tabletop, half_written)
 
 
 def test_the_pipeline_repairs_where_auto_says_so_and_reports_it(tabletop, home_domain):
@@ -90,3 +95,22 @@ def test_the_pipeline_repairs_where_auto_says_so_and_reports_it(tabletop, home_d
 def test_a_bad_value_is_named():
     with pytest.raises(BadInputError, match=r"\+runnable=maybe: use auto, on, fill, off"):
         config_from_options({"runnable": "maybe"})
+
+
+@pytest.mark.model
+def test_the_embedded_model_in_the_tabletop_domain_gives_steps_that_each_run(tabletop):
+    """Through the real default model: every step of each answer runs where it stands, and each
+    change the repair made is listed."""
+    from cas.datasets.jsonl import read_items
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(tabletop, "default", use_cache=False)
+    unrepaired = pipeline_from_spec(tabletop, "default+runnable=off", use_cache=False)
+    changed = 0
+    for item in read_items(TABLETOP.parent / "dev.jsonl")[:6]:
+        result = pipeline.translate(item.command)
+        assert result.actions and [s.status for s in check_program(tabletop, result.actions)] == ["ok"] * len(result.actions)
+        before = unrepaired.translate(item.command).actions
+        assert (result.actions != before) == bool(result.runnable), item.command
+        changed += bool(result.runnable)
+    assert changed  # the unrepaired answers have steps that cannot run, which the repair changes

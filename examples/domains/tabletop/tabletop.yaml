@@ -20,6 +20,7 @@ entities:
     - {name: white_block, aliases: [white, white one, white cube]}
 
 kinds: [taking, placing]    # the editor's palette categories, in this order
+plan_style: every_step      # people write every move here: the prompt asks for it, and steps that cannot run are repaired (+runnable=auto)
 actions:
   pick_up:
     description: pick up a block that stands on the table, with nothing on it

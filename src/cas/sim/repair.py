@@ -8,22 +8,23 @@ intent on the wrong situation (`pick_up(red_block)` while the red block stands o
 `unstack` is the way to hold it), or a step whose preconditions nothing before it made true.
 
 `made_runnable` walks the program from the initial state. A step that runs stays. A step that cannot
-run is replaced by the shortest of:
+run where it stands, but could after other steps, is replaced by the shortest of:
 
 - the step itself after the steps a planner finds for its precondition (the simulator's filling-in);
 - another action on the same entity (the same first argument) that brings about what the step was for,
   after the steps its own precondition needs. What a step is for: the facts it makes true that are about
   that entity and are not true yet (`holding red_block` for `pick_up(red_block)`).
 
-Ties go to the step itself, then to the earlier action in the domain's order. A step that nothing can
-make runnable (`grab(car)`, unknown names) is left out, as the simulator skips it.
+Ties go to the step itself, then to the earlier action in the domain's order. A step that cannot run
+at all (no plan reaches its precondition: `stack(red_block, red_block)`, `grab(car)`, unknown names) is
+left out, as the simulator skips it: what it was for is no guide.
 
 Then detours go (`without_detours`): a run of up to `DETOUR_STEPS` steps whose removal leaves every step
 runnable and the same final state (`pick_up(green_block) put_down(green_block)` before picking the same
 block up again), the earliest and shortest first, until none is left. A person writing every step writes
 the shortest way; a program that ends where it began is left as it is (a round trip asked for). Whether a domain is
 of the first kind is read from its own worked examples (`writes_every_step`): every example runs with no
-step filled in or skipped.
+step filled in or skipped, or its `plan_style` says so (`every_step`).
 """
 
 from __future__ import annotations
@@ -60,9 +61,9 @@ def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), d
         s = g.state_of(facts)
         for index, action in enumerate(actions):
             check, t, run = sim._step(g, cache, index, action, s)
-            if check.status != "ok":
+            if check.status == "needs_steps":
                 better = _for_the_same_end(sim, g, cache, action, s)
-                if better is not None and (check.status == "impossible" or len(better[1]) < len(run)):
+                if better is not None and len(better[1]) < len(run):
                     t, run = better
             if run != [action]:
                 changes.append({"index": index, "was": str(action), "now": [str(a) for a in run],
@@ -136,11 +137,16 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
 
 
 def writes_every_step(domain: Domain, examples: Sequence[Example] | None = None) -> bool:
-    """Whether the domain's people write every step: its worked examples (or `examples`, a pool), the
-    first `EXAMPLES_READ` of them, each run from the initial state with no step filled in or skipped, and
-    at least one step with PDDL semantics among them. False for a domain without PDDL or examples."""
+    """Whether the domain's people write every step: its `plan_style` is `every_step`, or its worked
+    examples (or `examples`, a pool), the first `EXAMPLES_READ` of them, each run from the initial state
+    with no step filled in or skipped, with at least one step with PDDL semantics among them. False for
+    a domain without PDDL."""
+    if not domain.pddl:
+        return False
+    if domain.plan_style == "every_step":
+        return True
     pool = list(domain.examples if examples is None else examples)[:EXAMPLES_READ]
-    if not domain.pddl or not pool:
+    if not pool:
         return False
     sim = simulator_for(domain)
     tracked = False
