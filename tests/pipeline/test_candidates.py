@@ -5,6 +5,7 @@ import pytest
 
 from cas.domain.model import Example
 from cas.errors import BadInputError
+from cas.llm.registry import spec_options
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.candidates import Candidate, clauses, keyword_candidate, substitute_entities
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
@@ -143,6 +144,12 @@ actions:
     assert resolve_default("default", domain) == "smollm2+mode=edit+examples=home-examples"
     assert resolve_default("default+shots=2", domain).endswith("+shots=2")
     assert resolve_default("gemma3-270m", domain) == "gemma3-270m"
+    # a domain that names none: the embedded default with the generic repairs, the spec's options winning
+    bare = parse_domain(text.replace("default_model: smollm2+mode=edit+examples=home-examples\n", ""))
+    assert bare.default_model is None
+    assert resolve_default("default", bare) == "default+clauses=on+opposites=on"
+    assert config_from_options(spec_options(resolve_default("default+clauses=off", bare))[1]).clauses is False
+    assert resolve_default("smollm2", bare) == "smollm2"
     with pytest.raises(DomainError, match="default_model"):
         parse_domain(text.replace("default_model: smollm2+mode=edit+examples=home-examples", "default_model: 5"))
 

@@ -103,8 +103,9 @@ class PipelineConfig:
     # where the program activates; cas.pipeline.opposites; measured: docs/pipeline-settings.md).
     opposites: bool = False
     # Make every step runnable where it stands and take detours out (cas.sim.repair): on, fill (detours
-    # kept), off, or auto, which is on where the domain's people write every step (its worked examples,
-    # or the pool, run with nothing filled in).
+    # kept), off, or auto, which is on where the domain's people write every step (its `plan_style` is
+    # every_step, or its worked examples, or the pool, run with nothing filled in; measured:
+    # docs/pipeline-settings.md).
     runnable: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
@@ -203,12 +204,22 @@ def _switch(value: str, name: str) -> bool:
     raise BadInputError(f"+{name}={value}: use on or off")
 
 
+# What `default` adds in a domain whose file names no `default_model` (a robot of the user's own): the
+# repairs that read only the command and the domain, chosen on the home development set with the base
+# model and checked on the tabletop one (docs/pipeline-settings.md, "A domain of your own").
+GENERIC_DEFAULT_OPTIONS = "+clauses=on+opposites=on"
+
+
 def resolve_default(spec: str, domain: Domain) -> str:
     """`default[+OPTIONS]` -> the domain's `default_model` (OPTIONS appended) when it names one, so a
-    domain can ship the adapter and pool that did best on it; any other spec stays as it is."""
+    domain can ship the adapter and pool that did best on it; in a domain that names none, `default`
+    with `GENERIC_DEFAULT_OPTIONS` before OPTIONS (which win), the model itself still `CAS_DEFAULT_MODEL`'s
+    (cas.llm.registry); any other spec stays as it is."""
     base, plus, options = spec.partition("+")
-    if base != "default" or not domain.default_model:
+    if base != "default":
         return spec
+    if not domain.default_model:
+        return f"default{GENERIC_DEFAULT_OPTIONS}{plus}{options}"
     return f"{domain.default_model}{plus}{options}"  # `default+` keeps its '+', so the bad option is reported
 
 

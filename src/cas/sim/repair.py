@@ -22,9 +22,13 @@ left out, as the simulator skips it: what it was for is no guide.
 Then detours go (`without_detours`): a run of up to `DETOUR_STEPS` steps whose removal leaves every step
 runnable and the same final state (`pick_up(green_block) put_down(green_block)` before picking the same
 block up again), the earliest and shortest first, until none is left. A person writing every step writes
-the shortest way; a program that ends where it began is left as it is (a round trip asked for). Whether a domain is
-of the first kind is read from its own worked examples (`writes_every_step`): every example runs with no
-step filled in or skipped, or its `plan_style` says so (`every_step`).
+the shortest way; a program that ends where it began is left as it is (a round trip asked for).
+
+Whether a domain is of the first kind (`writes_every_step`): its file says so (`plan_style:
+every_step`), or else every one of its worked examples runs with no step filled in or skipped.
+
+The walk uses the simulator's own step, planner and plan cache (`Simulator._step`, `_plan`), so a step
+counts as runnable here exactly when the evaluation's simulator runs it.
 """
 
 from __future__ import annotations
@@ -107,7 +111,7 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
     about what the step was for; None when there is no such action or the step is for nothing new."""
     args = pddl_args(sim.sem, action)
     i = g.index.get((action.name, args)) if args else None
-    if i is None or not args:
+    if i is None or args is None:
         return None
     entity = args[0]
     adds = 0
