@@ -25,7 +25,8 @@ block up again), the earliest and shortest first, until none is left. A person w
 the shortest way; a program that ends where it began is left as it is (a round trip asked for).
 
 Whether a domain is of the first kind (`writes_every_step`): its file says so (`plan_style:
-every_step`), or else every one of its worked examples runs with no step filled in or skipped.
+every_step`), or else every one of its worked examples runs with no step filled in or skipped, and some
+example writes a step that a later one needs.
 
 The walk uses the simulator's own step, planner and plan cache (`Simulator._step`, `_plan`), so a step
 counts as runnable here exactly when the evaluation's simulator runs it.
@@ -143,20 +144,19 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
 def writes_every_step(domain: Domain, examples: Sequence[Example] | None = None) -> bool:
     """Whether the domain's people write every step: its `plan_style` is `every_step`, or its worked
     examples (or `examples`, a pool), the first `EXAMPLES_READ` of them, each run from the initial state
-    with no step filled in or skipped, with at least one step with PDDL semantics among them. False for
-    a domain without PDDL."""
+    with no step filled in or skipped, and at least one of them writes a step that another needs (a step
+    that, run alone from the initial state, would need steps filled in). Examples of one step each say
+    nothing either way, so they do not count as evidence. False for a domain without PDDL."""
     if not domain.pddl:
         return False
     if domain.plan_style == "every_step":
         return True
     pool = list(domain.examples if examples is None else examples)[:EXAMPLES_READ]
-    if not pool:
-        return False
     sim = simulator_for(domain)
-    tracked = False
+    prepared = False
     for example in pool:
         steps = sim.simulate(list(example.actions)).steps
         if any(step.status != "ok" for step in steps):
             return False
-        tracked = tracked or any(step.cause != "untracked" for step in steps)
-    return tracked
+        prepared = prepared or any(sim.simulate([step.action]).steps[0].status == "needs_steps" for step in steps[1:])
+    return prepared
