@@ -70,12 +70,12 @@ def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, 
     assert tabletop.plan_style == "every_step"
     undeclared = replace(tabletop, plan_style="key_steps")
     assert writes_every_step(undeclared)
-    half_written = [Example("Stack the blue block on the green one", tuple(parse_sequence("stack(blue_block, green_block)")))]
-    assert not writes_every_step(undeclared, half_written) and writes_every_step(tabletop, half_written)
+    half_written = (Example("Stack the blue block on the green one", tuple(parse_sequence("stack(blue_block, green_block)"))),)
+    assert not writes_every_step(replace(undeclared, examples=undeclared.examples + half_written))
     # one-step examples run with nothing filled in, but show no step written for another's sake
-    one_step = [Example("Grab the green block", tuple(parse_sequence("pick_up(green_block)"))),
-                Example("Take the red one", tuple(parse_sequence("unstack(red_block, blue_block)")))]
-    assert not writes_every_step(undeclared, one_step)
+    one_step = (Example("Grab the green block", tuple(parse_sequence("pick_up(green_block)"))),
+                Example("Take the red one", tuple(parse_sequence("unstack(red_block, blue_block)"))))
+    assert not writes_every_step(replace(undeclared, examples=one_step))
 
 
 def test_the_pipeline_repairs_where_auto_says_so_and_reports_it(tabletop, home_domain):

@@ -104,8 +104,7 @@ class PipelineConfig:
     opposites: bool = False
     # Make every step runnable where it stands and take detours out (cas.sim.repair): on, fill (detours
     # kept), off, or auto, which is on where the domain's people write every step (its `plan_style` is
-    # every_step, or its worked examples, or the pool, run with nothing filled in; measured:
-    # docs/pipeline-settings.md).
+    # every_step, or its worked examples run with nothing filled in; measured: docs/pipeline-settings.md).
     runnable: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
@@ -448,11 +447,11 @@ class Pipeline:
 
     def repairs_runs(self) -> bool:
         """Whether programs are made runnable step by step (`runnable`; auto: where the domain's people
-        write every step, read once from the pool or the domain's examples)."""
+        write every step, read once from the domain file: its `plan_style` or its worked examples)."""
         if self.config.runnable != "auto":
             return self.config.runnable != "off"
         if self._every_step is None:
-            self._every_step = writes_every_step(self.domain, self.examples)
+            self._every_step = writes_every_step(self.domain)
         return self._every_step
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:

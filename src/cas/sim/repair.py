@@ -38,13 +38,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from cas.actions import Action
-from cas.domain.model import Domain, Example
+from cas.domain.model import Domain
 from cas.domain.pddl import pddl_args
 from cas.sim.grounding import TRUE, GroundedProblem, PlanCache
 from cas.sim.state import Simulator, simulator_for
 
 DETOUR_STEPS = 4  # the longest run of steps `without_detours` tries to take out
-EXAMPLES_READ = 100  # `writes_every_step` reads at most this many examples (a large pool is a dataset split)
+EXAMPLES_READ = 100  # `writes_every_step` reads at most this many of a domain's worked examples
 
 
 @dataclass
@@ -141,17 +141,19 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
     return best
 
 
-def writes_every_step(domain: Domain, examples: Sequence[Example] | None = None) -> bool:
+def writes_every_step(domain: Domain) -> bool:
     """Whether the domain's people write every step: its `plan_style` is `every_step`, or its worked
-    examples (or `examples`, a pool), the first `EXAMPLES_READ` of them, each run from the initial state
-    with no step filled in or skipped, and at least one of them writes a step that another needs (a step
-    that, run alone from the initial state, would need steps filled in). Examples of one step each say
-    nothing either way, so they do not count as evidence. False for a domain without PDDL."""
+    examples (the first `EXAMPLES_READ`) each run from the initial state with no step filled in or
+    skipped, and at least one of them writes a step that another needs (a step that, run alone from the
+    initial state, would need steps filled in). Examples of one step each say nothing either way, so they
+    do not count as evidence. False for a domain without PDDL. It reads the domain file only, not a run's
+    example pool, so a domain means one thing whatever pool it is given (a pool of one item, as
+    tools/copy_probe.py gives, would decide by that item alone)."""
     if not domain.pddl:
         return False
     if domain.plan_style == "every_step":
         return True
-    pool = list(domain.examples if examples is None else examples)[:EXAMPLES_READ]
+    pool = list(domain.examples)[:EXAMPLES_READ]
     sim = simulator_for(domain)
     prepared = False
     for example in pool:
