@@ -31,6 +31,7 @@ from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import speech_words
 from cas.pipeline.resolve import resolver_for
+from cas.pipeline.roles import put_in_their_roles
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
@@ -106,6 +107,10 @@ class PipelineConfig:
     # kept), off, or auto, which is on where the domain's people write every step (its `plan_style` is
     # every_step, or its worked examples run with nothing filled in; measured: docs/pipeline-settings.md).
     runnable: str = "auto"
+    # Two entities the command puts the other way round ("the green block on the white block" for
+    # `stack(white_block, green_block)`) exchanged, where the domain names the parameter after its
+    # preposition (`onto`; cas.pipeline.roles). Changes nothing in a domain without such names.
+    roles: bool = True
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -187,6 +192,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["opposites"] = _switch(options["opposites"], "opposites")
         if "runnable" in options:
             changes["runnable"] = as_runnable(options["runnable"])
+        if "roles" in options:
+            changes["roles"] = _switch(options["roles"], "roles")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -243,6 +250,7 @@ class PipelineResult:
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
     turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
+    swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles (cas.pipeline.roles)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
@@ -268,6 +276,7 @@ class PipelineResult:
             "completed": [a.to_dict() for a in self.completed],
             "clauses_added": [a.to_dict() for a in self.clauses_added],
             "turned": [a.to_dict() for a in self.turned],
+            "swapped": [a.to_dict() for a in self.swapped],
             "runnable": self.runnable,
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
@@ -373,6 +382,9 @@ class Pipeline:
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
                                                        limit, cfg.constrained and cfg.statics)
+        swapped: list[Action] = []
+        if cfg.roles and actions:
+            actions, swapped = put_in_their_roles(self.domain, command, inference.mentions, actions)
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
@@ -403,6 +415,7 @@ class Pipeline:
             completed=completions_added,
             clauses_added=clauses_added,
             turned=turned,
+            swapped=swapped,
             runnable=runnable,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,

@@ -1,0 +1,63 @@
+"""Two entities the other way round, put right by a parameter named after its preposition
+(cas.pipeline.roles, `+roles=`), on the tabletop example domain (`stack(block, onto)`, `unstack(block, from)`)."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.load import load_domain
+from cas.domain.model import Example
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.resolve import resolver_for
+from cas.pipeline.roles import PREPOSITIONS, put_in_their_roles
+
+TABLETOP = Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml"
+
+
+@pytest.fixture(scope="module")
+def tabletop():
+    return load_domain(TABLETOP)
+
+
+def roles(domain, command: str, program: str) -> tuple[str, list[str]]:
+    actions, swapped = put_in_their_roles(domain, command, resolver_for(domain).mentions(command), parse_sequence(program))
+    return " ".join(map(str, actions)), [str(a) for a in swapped]
+
+
+def test_the_entity_after_the_preposition_goes_in_the_parameter_named_after_it(tabletop):
+    assert roles(tabletop, "Put the green block on the white block.", "pick_up(green_block) stack(white_block, green_block)") == (
+        "pick_up(green_block) stack(green_block, white_block)", ["stack(green_block, white_block)"])
+    assert roles(tabletop, "Take the red block off the blue one.", "unstack(blue_block, red_block)")[0] == "unstack(red_block, blue_block)"
+    # a particle and articles may stand between; "on top of" is "on"
+    assert roles(tabletop, "Put the green cube down on top of the blue cube.", "stack(blue_block, green_block)")[0] == \
+        "stack(green_block, blue_block)"
+
+
+def test_nothing_is_exchanged_where_the_command_does_not_say_so(tabletop):
+    kept = "unstack(red_block, blue_block) put_down(red_block) pick_up(blue_block) stack(blue_block, red_block)"
+    assert roles(tabletop, "Swap the red and blue blocks.", kept) == (kept, [])  # "and" is no preposition
+    assert roles(tabletop, "Put the green block on the white block.", "stack(green_block, white_block)")[1] == []
+    # the exchanged step is there already
+    program = "stack(white_block, green_block) stack(green_block, white_block)"
+    assert roles(tabletop, "Put the green block on the white block.", program) == (program, [])
+
+
+def test_home_and_virtualhome_name_no_parameter_after_a_preposition(home_domain):
+    """So the setting, on by default, changes nothing in either."""
+    for domain in (home_domain, load_domain("virtualhome")):
+        named = [(a.name, p.name) for a in domain.actions.values() for p in a.params[1:] if p.name.lower() in PREPOSITIONS]
+        assert named == [], domain.name
+
+
+def test_the_pipeline_exchanges_and_reports_it(tabletop):
+    pool = [Example("Put the green block on the red block", tuple(parse_sequence("pick_up(green_block) stack(green_block, red_block)")))]
+    assert PipelineConfig().roles is True
+    answer = ["pick_up(green_block) stack(white_block, green_block)"]
+    for switch, expected in (("on", "stack(green_block, white_block)"), ("off", "stack(white_block, green_block)")):
+        cfg = config_from_options({"mode": "edit", "roles": switch, "runnable": "off"})
+        result = Pipeline(tabletop, ScriptedLLM(answer), cfg, examples=pool).translate("Put the green block on the white block")
+        assert str(result.actions[-1]) == expected
+        assert [str(a) for a in result.swapped] == ([expected] if switch == "on" else [])
+        assert result.to_dict()["swapped"] == [a.to_dict() for a in result.swapped]
