@@ -53,7 +53,8 @@ def put_in_their_roles(domain: Domain, command: str, mentions: Sequence[Mention]
     """The program with each step whose two entities the command puts the other way round exchanged
     (module docstring), and the new steps."""
     relations = _relations(command, mentions)
-    program, swapped = list(actions), []
+    program: list[Action] = list(actions)
+    swapped: list[Action] = []
     if not relations:
         return program, swapped
     for i, step in enumerate(actions):
