@@ -51,17 +51,6 @@ def test_what_is_said_after_approaching_comes_along(office):
     assert added == 'greet(visitor_2) say("Welcome!")'
 
 
-def test_the_steps_that_go_on_with_it_come_along(office):
-    """The steps after the first that name it again, and no other coordinated entity, are its too."""
-    command = "Take the folder and the stapler to the lab."
-    program, added = expand(office, command, "bring(blue_folder) take_to(blue_folder, lab) go_to(hall)")
-    assert program == "bring(blue_folder) take_to(blue_folder, lab) bring(stapler) take_to(stapler, lab) go_to(hall)"
-    assert added == "bring(stapler) take_to(stapler, lab)"
-    # a step that names other entities and not it ends the run
-    assert expand(office, "Switch on the hall light and the ceiling light.", "switch_on(hall_light) go_to(lab)")[0] == \
-        "switch_on(hall_light) switch_on(ceiling_light) go_to(lab)"
-
-
 def test_pairs_are_done_alike(office):
     command = "Take the folder to the lab and the stapler to the hall."
     program, added = expand(office, command, "bring(blue_folder) take_to(blue_folder, lab)")

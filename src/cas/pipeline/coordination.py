@@ -99,14 +99,11 @@ def _pair_block(domain: Domain, actions: list[Action], keys: dict[str, str]) -> 
     return start, block + _block(domain, actions, end)[1:]
 
 
-def _block(domain: Domain, actions: list[Action], start: int, group: Sequence[str] = ()) -> list[Action]:
-    """The step at `start` and the steps right after it that name no entity or go on with its entity:
-    they name it again and no other of the coordinated `group` (`pick(gloves) drop(gloves, bin)`)."""
-    anchor = {arg for arg in actions[start].args if arg in group}
+def _block(domain: Domain, actions: list[Action], start: int) -> list[Action]:
+    """The step at `start` and the entity-free steps right after it."""
     block = [actions[start]]
     for action in actions[start + 1:]:
-        named = {arg for arg in action.args if domain.entity(arg) is not None}
-        if named and not (anchor and anchor & named and not (named & set(group)) - anchor):
+        if any(domain.entity(arg) is not None for arg in action.args):
             break
         block.append(action)
     return block
@@ -135,7 +132,7 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
             continue
         for missing in (e for e in group if e not in used):
             start = next(i for i, a in enumerate(program) if anchor in a.args)
-            block = _block(domain, program, start, group)
+            block = _block(domain, program, start)
             copies = _fitted(domain, [Action(a.name, tuple(missing if arg == anchor else arg for arg in a.args))
                                       for a in block], {missing}, statics)
             if copies is None or len(program) + len(copies) > max_steps:
