@@ -146,7 +146,8 @@ def render() -> str:
     w("# `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on\n")
     w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;\n")
     w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on).\n")
-    w(f"default_model: {DEFAULT_MODEL}\n\n")
+    w(f"default_model: {DEFAULT_MODEL}\n")
+    w("plan_style: key_steps   # people write the key steps and leave the obvious ones out\n\n")
     w("types:\n  object: null\n  room: object\n\n")
     w("entities:\n  room:\n")
     for name in sorted(rooms):

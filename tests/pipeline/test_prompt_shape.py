@@ -31,10 +31,13 @@ EVERY_STEP = "every step the robot must take"
 
 
 def home_with(extra: str):
-    """The shipped home domain with `extra` top-level keys (its PDDL found beside the real file)."""
+    """The shipped home domain with `extra` top-level keys in place of its own (its PDDL found beside the
+    real file)."""
     real = load_domain("home")
     assert real.source is not None
-    return parse_domain(extra + "\n" + real.source.read_text(encoding="utf-8"), real.source)
+    keys = {line.split(":", 1)[0] for line in extra.splitlines() if ":" in line}
+    own = [line for line in real.source.read_text(encoding="utf-8").splitlines() if line.split(":", 1)[0] not in keys]
+    return parse_domain(extra + "\n" + "\n".join(own) + "\n", real.source)
 
 
 def test_pretrained_prompt_lists_each_action_with_its_description():

@@ -64,12 +64,15 @@ def test_detours_go_but_a_round_trip_asked_for_stays(tabletop):
 
 def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, home_domain):
     assert writes_every_step(tabletop)
-    assert not writes_every_step(home_domain)  # grab(soda) without opening the fridge: people leave steps out
-    assert not writes_every_step(load_domain("virtualhome"))
-    # the domain file says so (`plan_style: every_step`); without that, its examples say it
+    # the shipped files say `plan_style: key_steps`, and their examples agree: grab(soda) without opening
+    # the fridge, people leave steps out
+    for domain in (home_domain, load_domain("virtualhome")):
+        assert domain.plan_style == "key_steps" and not writes_every_step(domain)
+        assert not writes_every_step(replace(domain, plan_style=None))
+    # the tabletop file says `every_step`; without that, its examples say it; a file's `key_steps` wins
     assert tabletop.plan_style == "every_step"
-    undeclared = replace(tabletop, plan_style="key_steps")
-    assert writes_every_step(undeclared)
+    undeclared = replace(tabletop, plan_style=None)
+    assert writes_every_step(undeclared) and not writes_every_step(replace(tabletop, plan_style="key_steps"))
     half_written = (Example("Stack the blue block on the green one", tuple(parse_sequence("stack(blue_block, green_block)"))),)
     assert not writes_every_step(replace(undeclared, examples=undeclared.examples + half_written))
     # one-step examples run with nothing filled in, but show no step written for another's sake

@@ -113,7 +113,7 @@ class Domain:
     default_model: str | None = None
     # How the pretrained prompt asks for a plan: "key_steps" (the few a person writes) or "every_step"
     # (each step, as a planner writes them); and how many steps a plan may have (the grammar's limit).
-    plan_style: str = "key_steps"
+    plan_style: str | None = None  # key_steps | every_step; None: not said (the prompt asks for key steps)
     max_steps: int = 8
     # How the editor says things in plain words (optional `phrases` of the file): `types` (type ->
     # "something the robot can pick up"), `facts` (PDDL predicate -> "the robot is at {1}"), `entities`

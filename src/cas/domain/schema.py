@@ -330,8 +330,9 @@ DOMAIN = Obj({
     "name": Str(description="The domain's name."),
     "description": Str(description="One line about the robot and the place."),
     "default_model": Str(description="What `--model default` means in this domain (a model spec)."),
-    "plan_style": Str(enum=PLAN_STYLES, description="How the pretrained prompt asks for a plan: `key_steps` "
-                      "(the few a person writes; the default) or `every_step` (each step, as a planner writes them)."),
+    "plan_style": Str(enum=PLAN_STYLES, description="How people write plans here, and so how the pretrained prompt "
+                      "asks for one: `key_steps` (the few a person writes; the prompt's default) or `every_step` (each "
+                      "step, as a planner writes them; steps that cannot run are then repaired, `+runnable=auto`)."),
     "max_steps": Int(minimum=1, description="The most steps a plan may have (default 8); `--max-steps` overrides it."),
     "types": optional(Map(optional(Str(name=True)), description="Each type and its parent type (null for a root).")),
     "entities": Map(optional(List(ENTITY)), description="The entities, grouped by (primary) type."),

@@ -46,7 +46,7 @@ def translation_prompt(domain: Domain, command: str, entities: list[str], mode: 
         return render("translate_edit", examples=shots.lstrip("\n"), entities=entity_text, command=command)
     actions = "\n".join(f"{a.signature()}: {a.description}" if a.description else a.signature()
                          for a in domain.actions.values())
-    return render("translate_pretrained", actions=actions, style=render(f"style_{domain.plan_style}"),
+    return render("translate_pretrained", actions=actions, style=render(f"style_{domain.plan_style or 'key_steps'}"),
                   examples=shots, entities=entity_text, command=command)
 
 

@@ -24,9 +24,9 @@ runnable and the same final state (`pick_up(green_block) put_down(green_block)` 
 block up again), the earliest and shortest first, until none is left. A person writing every step writes
 the shortest way; a program that ends where it began is left as it is (a round trip asked for).
 
-Whether a domain is of the first kind (`writes_every_step`): its file says so (`plan_style:
-every_step`), or else every one of its worked examples runs with no step filled in or skipped, and some
-example writes a step that a later one needs.
+Whether a domain is of the first kind (`writes_every_step`): its file says (`plan_style: every_step`
+or `key_steps`), or, where it says nothing, every one of its worked examples runs with no step filled in
+or skipped, and some example writes a step that a later one needs.
 
 The walk uses the simulator's own step, planner and plan cache (`Simulator._step`, `_plan`), so a step
 counts as runnable here exactly when the evaluation's simulator runs it.
@@ -142,8 +142,8 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
 
 
 def writes_every_step(domain: Domain) -> bool:
-    """Whether the domain's people write every step: its `plan_style` is `every_step`, or its worked
-    examples (the first `EXAMPLES_READ`) each run from the initial state with no step filled in or
+    """Whether the domain's people write every step: its `plan_style` says so (`every_step`) or not
+    (`key_steps`); where it says nothing, its worked examples (the first `EXAMPLES_READ`) each run from the initial state with no step filled in or
     skipped, and at least one of them writes a step that another needs (a step that, run alone from the
     initial state, would need steps filled in). Examples of one step each say nothing either way, so they
     do not count as evidence. False for a domain without PDDL. It reads the domain file only, not a run's
@@ -151,8 +151,8 @@ def writes_every_step(domain: Domain) -> bool:
     tools/copy_probe.py gives, would decide by that item alone)."""
     if not domain.pddl:
         return False
-    if domain.plan_style == "every_step":
-        return True
+    if domain.plan_style is not None:
+        return domain.plan_style == "every_step"
     pool = list(domain.examples)[:EXAMPLES_READ]
     sim = simulator_for(domain)
     prepared = False

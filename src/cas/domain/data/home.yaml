@@ -13,6 +13,7 @@ description: A household robot in the Task Traces home, with the 17 Task Traces 
 # and a clause the chosen edit leaves out is translated on its own. Chosen on development splits,
 # docs/pipeline-settings.md.
 default_model: smollm2+adapter=smollm2-home-edit+mode=edit+examples=virtualhome-home@train,home-examples+candidates=3+verifiers=consensus=1,neighbours=1,speech=1+settle=on+opposites=on+clauses=on
+plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
 types:
   location: null

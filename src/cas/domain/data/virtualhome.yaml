@@ -8,6 +8,7 @@ description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 201
 # the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;
 # a sentence the chosen edit leaves out is translated on its own (+clauses=on).
 default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on
+plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
 types:
   object: null
