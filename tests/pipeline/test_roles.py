@@ -61,3 +61,21 @@ def test_the_pipeline_exchanges_and_reports_it(tabletop):
         assert str(result.actions[-1]) == expected
         assert [str(a) for a in result.swapped] == ([expected] if switch == "on" else [])
         assert result.to_dict()["swapped"] == [a.to_dict() for a in result.swapped]
+
+
+@pytest.mark.model
+def test_through_the_embedded_model_the_blocks_of_a_command_s_on_are_exchanged_into_their_roles(tabletop):
+    """Through the real default model: where the command says "<A> on <B>", each exchanged step stacks A
+    on B, and some answer of the model's needs it."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(tabletop, "default", use_cache=False)
+    commands = {"Put the green block on the white block.": ("green_block", "white_block"),
+                "Put the yellow block on the red block.": ("yellow_block", "red_block"),
+                "Move the green cube onto the yellow cube.": ("green_block", "yellow_block")}
+    exchanged = 0
+    for command, (a, b) in commands.items():
+        result = pipeline.translate(command)
+        assert all(str(s) == f"stack({a}, {b})" for s in result.swapped), command
+        exchanged += len(result.swapped)
+    assert exchanged  # the model writes some of them the other way round, which the setting puts right
