@@ -89,21 +89,23 @@ def without_detours(domain: Domain, actions: Sequence[Action], initial_state=())
     run = sim.simulate(program, initial_state)
     if run.final == run.initial or any(step.status != "ok" for step in run.steps):
         return program
-    changed = True
-    while changed:
-        changed = False
-        for size in range(1, DETOUR_STEPS + 1):
-            for start in range(len(program) - size + 1):
-                shorter = program[:start] + program[start + size:]
-                if not shorter:
-                    continue
-                other = sim.simulate(shorter, initial_state)
-                if other.final == run.final and all(step.status == "ok" for step in other.steps):
-                    program, changed = shorter, True
-                    break
-            if changed:
-                break
+    while (shorter := _one_detour_out(sim, program, run.final, initial_state)) is not None:
+        program = shorter
     return program
+
+
+def _one_detour_out(sim: Simulator, program: list[Action], final, initial_state) -> list[Action] | None:
+    """The program without its earliest shortest detour (every step still runnable, `final` still
+    reached), or None when it has none."""
+    for size in range(1, DETOUR_STEPS + 1):
+        for start in range(len(program) - size + 1):
+            shorter = program[:start] + program[start + size:]
+            if not shorter:
+                continue
+            other = sim.simulate(shorter, initial_state)
+            if other.final == final and all(step.status == "ok" for step in other.steps):
+                return shorter
+    return None
 
 
 def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, action: Action,
