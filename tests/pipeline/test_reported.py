@@ -37,6 +37,8 @@ def home():
     # the report without its "that": a noun phrase and a finite verb after the addressee
     ("Tell my roommate the pizza has arrived and bring me a soda.", ["the pizza has arrived"]),
     ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),
+    ("Tell my roommate the bus leaves at noon.", ["the bus leaves at noon"]),
+    ("Tell the guests the movie starts in the living room at eight.", ["the movie starts in the living room at eight"]),
     # "let ... know", with the addressee between
     ("Let my roommate know their mother is on the phone.", ["their mother is on the phone"]),
     ("Let both of my roommates know that dinner is ready.", ["dinner is ready"]),

@@ -55,11 +55,13 @@ PRE_NOUN = frozenset(ORDINALS) | frozenset(COUNTS) | EVERY | OTHER
 PLACE_PREPOSITIONS = frozenset({"in", "at", "on", "upstairs", "downstairs"})
 CLAUSE_ENDS = frozenset({"and", "then", "but"})
 # finite verbs that make "the patient in ward A needs water" a clause after an addressee, where "the
-# story" is only an object: auxiliaries and the commonest verbs of what one person tells another
+# story" is only an object: auxiliaries, the commonest verbs of what one person tells another, and the
+# present tense of a timetable ("the bus leaves at noon")
 FINITE_VERBS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't", "weren't", "has", "have", "had",
                           "hasn't", "haven't", "will", "won't", "would", "can", "can't", "could", "should", "must",
                           "may", "might", "does", "doesn't", "did", "didn't", "needs", "wants", "looks", "seems",
-                          "says", "called", "arrived", "left", "finished"})
+                          "says", "called", "arrived", "left", "finished", "leaves", "arrives", "starts", "begins",
+                          "ends", "opens", "closes"})
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
 LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
