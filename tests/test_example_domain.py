@@ -6,7 +6,6 @@ its own `python -m cas` process, a scripted model in place of the real one)."""
 
 import json
 import os
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -14,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from cas.actions import parse_sequence
+from cas.datasets.base import command_key
 from cas.pipeline.scripted import ENTITY_PROMPT_MARKER
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -21,11 +21,6 @@ FOLDER = "examples/domains/tabletop"
 DOMAIN = f"{FOLDER}/tabletop.yaml"
 POOL = f"{FOLDER}/examples.jsonl"
 REFERENCE = f"{FOLDER}/reference.jsonl"
-
-
-def norm(text: str) -> str:
-    """Case- and punctuation-insensitive form of a command."""
-    return " ".join(re.findall(r"[a-z0-9]+", text.lower()))
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +70,7 @@ def test_records_are_maintainer_written_and_name_the_domain_file():
         for item in items:
             assert item.domain == str(ROOT / DOMAIN) and len(item.commands) == 1 and item.reference  # read from the file's folder
             assert item.meta["source"] == "maintainer", item.id
-        assert len({norm(i.command) for i in items}) == len(items), f"a command twice in {path}"
+        assert len({command_key(i.command) for i in items}) == len(items), f"a command twice in {path}"
 
 
 def test_every_action_is_used_by_pool_and_reference(domain):
@@ -107,8 +102,8 @@ def test_the_model_check_can_fail(domain):
 
 
 def test_reference_commands_are_neither_in_the_pool_nor_worked_examples(domain):
-    pool = {norm(i.command) for i in _items(POOL)} | {norm(e.command) for e in domain.examples}
-    clash = [i.id for i in _items(REFERENCE) if norm(i.command) in pool]
+    pool = {command_key(i.command) for i in _items(POOL)} | {command_key(e.command) for e in domain.examples}
+    clash = [i.id for i in _items(REFERENCE) if command_key(i.command) in pool]
     assert not clash, clash
 
 

@@ -1,23 +1,18 @@
 """The home example pool (`home-examples`): maintainer-written, broad, admissible, executable, and
 kept apart from the evaluation data (the home reference set) and the domain's own worked examples."""
 
-import re
 from collections import Counter
 
 import pytest
 
 from cas.datasets import eup, load_dataset
+from cas.datasets.base import command_key
 from cas.datasets.home_examples import AUTHORED_BY, load_home_examples, validate
 from cas.datasets.home_reference import categories
 from cas.errors import DatasetError
 
 # Examples allowed an impossible step in the home PDDL model, each with the reason. Empty: none needs one.
 IMPOSSIBLE_ALLOWED: dict[str, str] = {}
-
-
-def norm(text: str) -> str:
-    """Case- and punctuation-insensitive form of a command."""
-    return " ".join(re.findall(r"[a-z0-9]+", text.lower()))
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +29,7 @@ def test_loads_as_home_items_written_by_the_maintainers(items):
         assert item.meta["authored_by"] == AUTHORED_BY and "not crowdsourced" in AUTHORED_BY
         assert item.meta["category"] == item.title
     assert len({i.id for i in items}) == len(items)
-    assert len({norm(i.command) for i in items}) == len(items)
+    assert len({command_key(i.command) for i in items}) == len(items)
 
 
 def test_every_category_and_every_action_several_times(items, home_domain):
@@ -56,7 +51,7 @@ def test_speech_is_not_the_command_repeated(items):
     for item in items:
         for action in item.reference:
             if action.name in ("say", "ask"):
-                assert norm(action.args[0]) != norm(item.command), item.id
+                assert command_key(action.args[0]) != command_key(item.command), item.id
 
 
 def test_no_impossible_step_in_the_pddl_model(items, home_domain):
@@ -71,10 +66,10 @@ def test_no_impossible_step_in_the_pddl_model(items, home_domain):
 
 
 def test_no_command_of_the_reference_set_or_of_the_worked_examples(items, home_domain):
-    reference = {norm(c) for i in load_dataset("home-reference") for c in i.commands}
-    worked = {norm(e.command) for e in home_domain.examples}
+    reference = {command_key(c) for i in load_dataset("home-reference") for c in i.commands}
+    worked = {command_key(e.command) for e in home_domain.examples}
     assert reference and worked
-    clash = [i.id for i in items if norm(i.command) in reference | worked]
+    clash = [i.id for i in items if command_key(i.command) in reference | worked]
     assert not clash, f"commands also in the home reference set or home.yaml's examples: {clash}"
 
 

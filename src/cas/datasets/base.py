@@ -7,6 +7,7 @@ imports) differs only in where its fields come from.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from cas.actions import Action
@@ -40,3 +41,10 @@ class DatasetItem:
         from cas.datasets.jsonl import item_record
 
         return item_record(self)
+
+
+def command_key(command: str) -> str:
+    """A command without case and punctuation: the form in which the data sets compare commands, so that
+    "Turn on the lamp." in one set and "turn on the lamp" in another count as the same command (a pool
+    that holds the command twice, or an evaluation set that shares it with a pool)."""
+    return " ".join(re.findall(r"[a-z0-9]+", command.lower()))

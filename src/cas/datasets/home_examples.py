@@ -10,13 +10,12 @@ that no command of one is a command of the other. No splits: the whole set is on
 
 from __future__ import annotations
 
-import re
 from functools import lru_cache
 
 import yaml
 
 from cas.actions import parse_sequence
-from cas.datasets.base import DatasetItem
+from cas.datasets.base import DatasetItem, command_key
 from cas.datasets.home_reference import categories, check_header, data_path
 from cas.errors import CasError, DatasetError
 
@@ -52,7 +51,7 @@ def validate(data: dict, source: str = FILE) -> tuple[dict, ...]:
         command = str(ex.get("command") or "").strip()
         if not command:
             raise DatasetError(f"{where}: no command")
-        key = " ".join(re.findall(r"[a-z0-9]+", command.lower()))
+        key = command_key(command)
         if key in commands:
             raise DatasetError(f"{where}: the command is already in the pool")
         commands.add(key)
