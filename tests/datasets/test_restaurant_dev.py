@@ -1,0 +1,22 @@
+"""The restaurant example domain (examples/domains/restaurant: a YAML file with no PDDL) and its
+development set: every reference action one the domain admits, maintainer-written, and no command a
+worked example of the file (settings of the generic default are chosen on it)."""
+
+from pathlib import Path
+
+from cas.datasets import load_dataset
+from cas.datasets.base import command_key
+from cas.domain.load import load_domain
+
+FOLDER = Path(__file__).resolve().parents[2] / "examples" / "domains" / "restaurant"
+
+
+def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example():
+    items = load_dataset(str(FOLDER / "dev.jsonl"))
+    assert len(items) >= 20 and all(i.meta.get("source") == "maintainer" and len(i.commands) == 1 for i in items)
+    domain = load_domain(str(FOLDER / "restaurant.yaml"))
+    assert not domain.pddl and {i.domain for i in items} == {str(FOLDER / "restaurant.yaml")}
+    for item in items:
+        assert item.reference and all(domain.check(a) is None for a in item.reference), item.id
+    mine = {command_key(c) for i in items for c in i.commands}
+    assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
