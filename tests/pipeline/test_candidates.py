@@ -36,6 +36,14 @@ def test_keyword_reading_resolves_a_pronoun_to_an_earlier_entity(home_domain):
     assert cand.actions == acts("grab(phone)", "deliver(phone, roommate)")
 
 
+def test_keyword_reading_says_what_the_speech_verb_reports(home_domain):
+    """The report is what is said, after its addressee, and what it names is not acted on."""
+    cand = keyword_candidate(home_domain, "Find your roommate and tell them they have a phone call")
+    assert [str(a) for a in cand.actions] == ["find(roommate)", 'say("they have a phone call")']
+    cand = keyword_candidate(home_domain, "Tell my roommate that the soda is in the fridge")
+    assert [str(a) for a in cand.actions] == ['say("the soda is in the fridge")']
+
+
 def test_substitution_swaps_entities_of_the_same_type_only(home_domain):
     neighbour = acts("move_to(kitchen)", "grab(phone)", 'say("hi")')
     out = substitute_entities(home_domain, neighbour, ["bathroom", "roommate"])

@@ -9,7 +9,8 @@ clause, speech that repeats the command). So the pipeline can produce several ca
   command's where the types agree (a neighbour that makes coffee in the kitchen, for a command naming
   the living room, moves to the living room).
 - `keywords`: the command read clause by clause against the domain's action keywords and entity names,
-  with no model at all: the paper's keyword post-processing applied to the command itself.
+  with no model at all: the paper's keyword post-processing applied to the command itself. What a
+  speech verb reports (`cas.pipeline.reported`) is what its step says, and names no entity to act on.
 
 Every generator returns domain actions only (grounded through the same post-processor as the model's
 output), so any of them can be chosen without further checks.
@@ -23,6 +24,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.reported import Report, reported_speech
 from cas.pipeline.resolve import Mention, resolver_for
 
 GENERATORS = ("model", "retrieval", "keywords")
@@ -103,14 +105,19 @@ def clauses(command: str) -> list[str]:
 
 def keyword_candidate(domain: Domain, command: str) -> Candidate:
     """Each clause's first keyword, bound to the entities the clause names (by type), to a pronoun's
-    antecedent from an earlier clause, or, for speech, to the clause's remaining words."""
+    antecedent from an earlier clause, or, for speech, to what the clause reports ("tell the chef that
+    table two wants a salad": `say("table two wants a salad")`), else to its remaining words."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
+    reports = reported_speech(domain, command, resolver.mentions(command))
     actions: list[Action] = []
     recent: list[str] = []  # entities named so far, most recent last (pronoun antecedents)
-    for clause in clauses(command):
+    for start_at, end_at in clause_spans(command):
+        clause = command[start_at:end_at]
         words = _WORD.findall(clause.lower())
-        mentions = resolver.mentions(clause)
+        said = _report_in(reports, start_at, end_at)
+        mentions = [m for m in resolver.mentions(clause)
+                    if said is None or not said.start <= start_at + m.start < said.end]
         forms: list[str] = []
         length = 0
         for start in range(len(words)):
@@ -122,14 +129,21 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             continue
         form = forms[0]
         tail = " ".join(words[start + length:])
-        action = _bind_clause(domain, post.candidates(form), mentions, tail, recent)
+        speech = " ".join(_WORD.findall(said.text.lower())) if said is not None else _speech(tail)
+        action = _bind_clause(domain, post.candidates(form), mentions, tail, recent, speech)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)
     return Candidate("keywords", tuple(actions), raw=command)
 
 
-def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str]) -> Action | None:
+def _report_in(reports: list[Report], start: int, end: int) -> Report | None:
+    """The first report that begins inside the clause spanning [start, end) of the command."""
+    return next((r for r in reports if start <= r.start < end), None)
+
+
+def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str],
+                 speech: str) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
     entities used, then the narrowest parameter types (as post-processing chooses)."""
     pronoun = any(w in PRONOUNS for w in tail.split())
@@ -141,7 +155,7 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
         ok = True
         for param in schema.params:
             if param.is_text:
-                text = _speech(tail)
+                text = speech
                 if not text:
                     ok = param.optional
                     break
