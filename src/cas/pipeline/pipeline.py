@@ -211,9 +211,11 @@ def _switch(value: str, name: str) -> bool:
 
 
 # What `default` adds in a domain whose file names no `default_model` (a robot of the user's own): the
-# repairs that read only the command and the domain, chosen on the home development set with the base
-# model and checked on the tabletop one (docs/pipeline-settings.md, "A domain of your own").
-GENERIC_DEFAULT_OPTIONS = "+clauses=on+opposites=on"
+# repairs that read only the command and the domain, and the command's own keyword reading as a second
+# candidate beside the model's, for the verifiers to choose between (a bare model in a new domain often
+# drops the verb the command names). Chosen on three development sets with the base model: the home
+# commands, the tabletop and the restaurant (docs/pipeline-settings.md, "A domain of your own").
+GENERIC_DEFAULT_OPTIONS = "+clauses=on+opposites=on+generators=model,keywords"
 
 
 def resolve_default(spec: str, domain: Domain) -> str:
