@@ -114,3 +114,6 @@ def test_analyse_warns_per_measure_when_items_are_too_few():
     result = analyse(_rows(few), list(few), ("levenshtein",))
     assert "5 items are too few" in result["tests"]["levenshtein"]["warning"]
     assert analyse(_rows(DATA), list(DATA), ("levenshtein",))["tests"]["levenshtein"]["warning"] is None
+    # a measure that no item has (final-state similarity in a domain without PDDL) is not "0 items too few"
+    none = analyse(_rows(DATA), list(DATA), ("levenshtein", "final_state_similarity"))["tests"]
+    assert none["final_state_similarity"]["items"] == 0 and none["final_state_similarity"]["warning"] is None

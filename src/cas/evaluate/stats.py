@@ -196,7 +196,8 @@ def analyse(rows: list[dict], models: list[str] | None = None, measures=REPORTED
         tests[m] = {"items": len(items), "friedman": friedman(data),
                     "pairwise": pairwise(data, models) if len(models) > 1 and len(items) else [],
                     "lower_is_better": BY_NAME[m].lower_is_better if m in BY_NAME else True,
-                    "warning": too_few(len(items), pairs) if pairs else None}
+                    # no item at all is not "too few": the measure does not apply (a domain without PDDL)
+                    "warning": too_few(len(items), pairs) if pairs and items else None}
     for fss in ("final_state_similarity", "final_state_similarity_symmetric"):
         one_sampled[fss] = {
             model: one_sample([v[fss] for v in table.get(model, {}).values() if fss in v]) for model in models}
