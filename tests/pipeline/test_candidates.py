@@ -31,6 +31,16 @@ def test_keyword_reading_follows_every_clause(home_domain, command, expected):
     assert [str(a) for a in keyword_candidate(home_domain, command).actions] == expected
 
 
+def test_a_keyword_phrase_matches_with_its_last_word_plural(home_domain):
+    """ "tell stories" is the keyword "tell story"; a word alone is not read in the singular ("lights")."""
+    from cas.pipeline.postprocess import postprocessor_for
+
+    post = postprocessor_for(home_domain)
+    assert post.keywords_at(["tell", "stories"], 0) == (2, ["tell story", "tellstory"])
+    assert post.keywords_at(["lights"], 0) == (0, [])
+    assert post.keywords_at(["light"], 0) == (1, ["light"])
+
+
 def test_keyword_reading_resolves_a_pronoun_to_an_earlier_entity(home_domain):
     cand = keyword_candidate(home_domain, "Grab the phone and give it to my roommate")
     assert cand.actions == acts("grab(phone)", "deliver(phone, roommate)")

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain
+from cas.domain.names import singular_word
 from cas.pipeline.parse import ParsedOutput, RawAction
 from cas.pipeline.resolve import EntityResolver, resolver_for
 
@@ -57,9 +58,14 @@ class PostProcessor:
         keywords), or (0, []) when none does. The one reading of "which keyword is here" that the keyword
         candidate and the command's evidence share."""
         for n in range(min(self.max_keyword_words, len(words) - start), 0, -1):
-            forms = [f for f in verb_forms(" ".join(words[start:start + n])) if f in self.by_keyword]
-            if forms:
-                return n, forms
+            window = words[start:start + n]
+            # a phrase's last word also in the singular: "take the orders" is the keyword "take the order"
+            # (not a word alone: "lights" is no verb "light")
+            singular = [" ".join([*window[:-1], singular_word(window[-1])])] if n > 1 else []
+            for phrase in dict.fromkeys([" ".join(window), *singular]):
+                forms = [f for f in verb_forms(phrase) if f in self.by_keyword]
+                if forms:
+                    return n, forms
         return 0, []
 
     # --- mapping -----------------------------------------------------------------------------
