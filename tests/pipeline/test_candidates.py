@@ -52,6 +52,11 @@ def test_keyword_reading_says_what_the_speech_verb_reports(home_domain):
     assert [str(a) for a in cand.actions] == ["find(roommate)", 'say("they have a phone call")']
     cand = keyword_candidate(home_domain, "Tell my roommate that the soda is in the fridge")
     assert [str(a) for a in cand.actions] == ['say("the soda is in the fridge")']
+    cand = keyword_candidate(home_domain, "Let my roommate know the taxi arrives in 10 minutes")
+    assert [str(a) for a in cand.actions] == ['say("the taxi arrives in 10 minutes")']
+    # a keyword inside what is said is not the clause's verb
+    cand = keyword_candidate(home_domain, "Tell my roommate that I will close the door")
+    assert [str(a) for a in cand.actions] == ['say("i will close the door")']
 
 
 def test_substitution_swaps_entities_of_the_same_type_only(home_domain):

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.pipeline.postprocess import postprocessor_for
-from cas.pipeline.reported import Report, reported_speech
+from cas.pipeline.reported import Report, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
 GENERATORS = ("model", "retrieval", "keywords")
@@ -82,6 +82,7 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 _CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named
 _WORD = re.compile(r"[A-Za-z']+")
+_SAID = re.compile(r"[A-Za-z0-9']+")  # what a report says keeps its numbers ("in 10 minutes")
 
 
 def clause_spans(command: str) -> list[tuple[int, int]]:
@@ -114,8 +115,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     recent: list[str] = []  # entities named so far, most recent last (pronoun antecedents)
     for start_at, end_at in clause_spans(command):
         clause = command[start_at:end_at]
-        words = _WORD.findall(clause.lower())
         said = _report_in(reports, start_at, end_at)
+        # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
+        words = [m.group().lower() for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]
         mentions = [m for m in resolver.mentions(clause)
                     if said is None or not said.start <= start_at + m.start < said.end]
         forms: list[str] = []
@@ -124,13 +126,14 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             length, forms = post.keywords_at(words, start)
             if forms:
                 break
-        if not forms:
+        if not forms and said is None:
             recent.extend(m.entity for m in mentions)
             continue
-        form = forms[0]
-        tail = " ".join(words[start + length:])
-        speech = " ".join(_WORD.findall(said.text.lower())) if said is not None else _speech(tail)
-        action = _bind_clause(domain, post.candidates(form), mentions, tail, recent, speech)
+        # a report with no keyword before it is the domain's first speech action ("let them know ...")
+        schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
+        tail = " ".join(words[start + length:]) if forms else ""
+        speech = " ".join(_SAID.findall(said.text.lower())) if said is not None else _speech(tail)
+        action = _bind_clause(domain, schemas, mentions, tail, recent, speech)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)

@@ -77,12 +77,16 @@ class Report:
     text: str
 
 
+def speech_actions(domain: Domain) -> list[str]:
+    """The domain's speech actions, in its order: those whose parameters are all text (`say`, `ask`)."""
+    return [name for name, schema in domain.actions.items() if schema.params and all(p.is_text for p in schema.params)]
+
+
 def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:
-    """The keywords (as word tuples, longest first) of the domain's actions whose parameters are all
-    text; read once per domain, since every command is searched for them."""
+    """The keywords (as word tuples, longest first) of the domain's speech actions; read once per
+    domain, since every command is searched for them."""
     def build() -> list[tuple[str, ...]]:
-        verbs = {tuple(k.lower().split()) for schema in domain.actions.values()
-                 if schema.params and all(p.is_text for p in schema.params) for k in schema.keywords}
+        verbs = {tuple(k.lower().split()) for name in speech_actions(domain) for k in domain.actions[name].keywords}
         return sorted(verbs, key=len, reverse=True)
 
     return domain.derived("speech-verbs", build)
