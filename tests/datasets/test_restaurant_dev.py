@@ -20,3 +20,16 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
         assert item.reference and all(domain.check(a) is None for a in item.reference), item.id
     mine = {command_key(c) for i in items for c in i.commands}
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
+
+
+def test_the_generic_default_has_the_keyword_reading_through_the_real_model():
+    """Through the real embedded model, `default` in this domain (no `default_model`) proposes the
+    command's keyword reading beside the model's translation, and the verbs the command names are done."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(load_domain(str(FOLDER / "restaurant.yaml")), "default", use_cache=False)
+    result = pipeline.translate("Take the order at the window table.")
+    assert {c["source"] for c in result.candidates} == {"model", "keywords"}
+    assert "take_order(window_table)" in [str(a) for a in result.actions]
+    said = pipeline.translate("Tell the chef that table two wants another salad.")
+    assert 'say("table two wants another salad")' in [str(a) for a in said.actions]
