@@ -4,6 +4,8 @@ worked example of the file (settings of the generic default are chosen on it).""
 
 from pathlib import Path
 
+import pytest
+
 from cas.datasets import load_dataset
 from cas.datasets.base import command_key
 from cas.domain.load import load_domain
@@ -22,6 +24,7 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
 
 
+@pytest.mark.model
 def test_the_generic_default_has_the_keyword_reading_through_the_real_model():
     """Through the real embedded model, `default` in this domain (no `default_model`) proposes the
     command's keyword reading beside the model's translation, and the verbs the command names are done."""

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import Domain, Example
 from cas.pipeline.postprocess import postprocessor_for
-from cas.pipeline.reported import Report, reported_speech, speech_actions
+from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
 GENERATORS = ("model", "retrieval", "keywords")
@@ -82,7 +82,6 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 _CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named
 _WORD = re.compile(r"[A-Za-z']+")
-_SAID = re.compile(r"[A-Za-z0-9']+")  # what a report says keeps its numbers ("in 10 minutes")
 
 
 def clause_spans(command: str) -> list[tuple[int, int]]:
@@ -132,7 +131,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         # a report with no keyword before it is the domain's first speech action ("let them know ...")
         schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
         tail = " ".join(words[start + length:]) if forms else ""
-        speech = " ".join(_SAID.findall(said.text.lower())) if said is not None else _speech(tail)
+        speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
         action = _bind_clause(domain, schemas, mentions, tail, recent, speech)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)

@@ -209,12 +209,18 @@ def outside_reports(mentions: Sequence[Mention], reports: Sequence[Report]) -> l
     return [m for m in mentions if not inside(m) or m.entity in named_outside]
 
 
+def report_words(report: Report) -> list[str]:
+    """The words of what a report says, as written (numbers kept: "in 10 minutes")."""
+    return re.findall(r"[\w']+", report.text)
+
+
 def speech_words(reports: Sequence[Report]) -> list[str] | None:
     """The words the robot may say: the reports' own and `LISTENER_WORDS`; None when nothing is reported."""
     if not reports:
         return None
-    words = [w for r in reports for w in re.findall(r"[\w']+", r.text)]
+    words = [w for r in reports for w in report_words(r)]
     return list(dict.fromkeys(words + [w for w in LISTENER_WORDS if w not in words]))
 
 
-__all__ = ["Report", "outside_reports", "reported_speech", "speech_verbs", "speech_words"]
+__all__ = ["Report", "outside_reports", "report_words", "reported_speech", "speech_actions", "speech_verbs",
+           "speech_words"]
