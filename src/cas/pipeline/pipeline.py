@@ -17,6 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
+from cas.pipeline.arrival import arrived, as_arrive, navigation_action
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination
@@ -29,7 +30,7 @@ from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground
 from cas.pipeline.references import other_instances
-from cas.pipeline.reported import speech_words
+from cas.pipeline.reported import report_words, speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.roles import put_in_their_roles
 from cas.pipeline.transfer import map_program
@@ -111,6 +112,10 @@ class PipelineConfig:
     # `stack(white_block, green_block)`) exchanged, where the domain names the parameter after its
     # preposition (`onto`; cas.pipeline.roles). Changes nothing in a domain without such names.
     roles: bool = True
+    # The way to each place put in where the program leaves it out (cas.pipeline.arrival): on, off, or
+    # auto, which is on in a domain with no PDDL model (whose planner would say where the robot must be)
+    # that has a navigation action (measured: docs/pipeline-settings.md).
+    arrive: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -120,6 +125,7 @@ class PipelineConfig:
         as_source(self.entities)
         as_similarity(self.similarity)
         as_runnable(self.runnable)
+        as_arrive(self.arrive)
         if self.shots < 0 or (self.max_steps is not None and self.max_steps < 1):
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
         unknown = [g for g in self.generators if g not in GENERATORS]
@@ -194,6 +200,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["runnable"] = as_runnable(options["runnable"])
         if "roles" in options:
             changes["roles"] = _switch(options["roles"], "roles")
+        if "arrive" in options:
+            changes["arrive"] = as_arrive(options["arrive"])
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -254,6 +262,7 @@ class PipelineResult:
     turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
     swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles (cas.pipeline.roles)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
+    arrived: list[Action] = field(default_factory=list)  # the way to a place, put in (cas.pipeline.arrival)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
 
@@ -280,6 +289,7 @@ class PipelineResult:
             "turned": [a.to_dict() for a in self.turned],
             "swapped": [a.to_dict() for a in self.swapped],
             "runnable": self.runnable,
+            "arrived": [a.to_dict() for a in self.arrived],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
         }
@@ -359,7 +369,8 @@ class Pipeline:
         votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
-            evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes)
+            evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes,
+                                        [report_words(r) for r in inference.reports])
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)
@@ -387,6 +398,9 @@ class Pipeline:
         swapped: list[Action] = []
         if cfg.roles and actions:
             actions, swapped = put_in_their_roles(self.domain, command, inference.mentions, actions)
+        arrivals: list[Action] = []
+        if actions and self.arrives():
+            actions, arrivals = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
@@ -419,6 +433,7 @@ class Pipeline:
             turned=turned,
             swapped=swapped,
             runnable=runnable,
+            arrived=arrivals,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
         )
@@ -453,7 +468,7 @@ class Pipeline:
         from dataclasses import replace
 
         if self._clause is None:
-            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off"),
+            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off", arrive="off"),
                                     entity_llm=self.entity_llm, examples=self.examples)
         try:
             return self._clause.translate(clause).actions
@@ -468,6 +483,13 @@ class Pipeline:
         if self._every_step is None:
             self._every_step = writes_every_step(self.domain)
         return self._every_step
+
+    def arrives(self) -> bool:
+        """Whether the way to each place is put in (`arrive`; auto: in a domain with no PDDL model that
+        has a navigation action)."""
+        if self.config.arrive != "auto":
+            return self.config.arrive == "on"
+        return not self.domain.pddl and navigation_action(self.domain) is not None
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the

@@ -15,6 +15,10 @@ split (docs/pipeline-settings.md).
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
 - `speech`: 0 when a say/ask merely repeats the command, else 1.
+- `reports`: how fully the program says what the command reports (cas.pipeline.reported: "tell him
+  the patient in room 101 is awake"): per report, the best word F1 of a speech step's text with it,
+  averaged; 0 for a program that says nothing, 1 where nothing is reported. A small model shortens
+  what it is told to say ("the patient is awake") or says one word of it.
 - `repeats`: the share of steps that are not repeats of an earlier identical step.
 - `nonempty`: 1 for a program with at least one action.
 - `consensus` (off by default): the candidate's mean agreement with the other candidates (F1 of their
@@ -47,10 +51,12 @@ from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "repeats", "nonempty", "consensus", "neighbours", "states")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "reports", "repeats", "nonempty", "consensus",
+             "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
-                                     "speech": 1.0, "repeats": 0.5, "nonempty": 2.0}
+                                     "speech": 1.0, "reports": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
+_SAID = re.compile(r"[\w']+")  # the words of speech, numbers kept as `report_words` keeps them
 
 
 @dataclass(frozen=True)
@@ -63,10 +69,11 @@ class Evidence:
     verb_actions: frozenset[str]  # actions whose keywords occur in the command
     opposed: frozenset[str]  # actions the command's keywords rule out (the other action of the same device)
     voters: tuple[tuple[Action, ...], ...] = ()  # the retrieved neighbours' programs (`neighbours`)
+    reports: tuple[tuple[str, ...], ...] = ()  # the words of what the command reports, lower case (`reports`)
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
-                     voters: Sequence[tuple[Action, ...]] = ()) -> Evidence:
+                     voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = ()) -> Evidence:
     post = postprocessor_for(domain)
     hits: set[str] = set()
     for clause in clauses(command.lower()):
@@ -79,7 +86,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
-                    tuple(tuple(v) for v in voters))
+                    tuple(tuple(v) for v in voters), tuple(tuple(w.lower() for w in r) for r in reports if r))
 
 
 def opposite(domain: Domain, a: str, b: str) -> bool:
@@ -154,6 +161,14 @@ def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return 1.0
 
 
+def score_reports(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not ev.reports:
+        return 1.0
+    said = [Counter(_SAID.findall(arg.lower())) for action in cand.actions if action.name in domain.actions
+            for param, arg in zip(domain.actions[action.name].params, action.args) if param.is_text]
+    return sum(max((_f1(Counter(report), words) for words in said), default=0.0) for report in ev.reports) / len(ev.reports)
+
+
 def score_repeats(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not cand.actions:
         return 1.0
@@ -173,7 +188,7 @@ def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 
 # consensus and states are computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
-           "speech": score_speech, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
+           "speech": score_speech, "reports": score_reports, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
 
 
 def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, float]) -> dict[str, float]:

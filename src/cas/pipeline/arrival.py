@@ -1,0 +1,204 @@
+"""Going where each step happens, in a domain with no PDDL model (`PipelineConfig.arrive`).
+
+A person writing a program for a robot that moves writes the way there: "Get the pasta from the
+kitchen and serve it at the window table" is `go_to(kitchen) pick_up(pasta) go_to(window_table)
+serve(pasta, window_table)`. A domain with a PDDL model gets those steps from its planner where its
+people write them (`+runnable`, cas.sim.repair); a domain written as YAML alone has no model of where
+the robot is, and a small model leaves the way out. Two readings put it in, from the domain file and
+the command only:
+
+- **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
+  is `pick_up(pasta) ...`): the robot goes there. After "to", "into", "towards" or "for" it goes there
+  after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
+  word ("from", "at", "in", or none) before them. A clause with no step of its own ("..., then come back
+  to the front desk") goes at the end. A place named only inside what is to be said ("tell the chef
+  that table two wants a salad") is not one.
+- **A step at a place the robot is not at** (`serve(pasta, window_table)` right after `pick_up(pasta)`):
+  the robot goes there first, where the domain's worked examples write the way so (an example that
+  goes to a place right before a step there). An action the examples show at a place more often
+  without the way than with it (`seat(guest, window_table)` right after greeting at the door) keeps
+  without it.
+
+A *place* is an entity the navigation action accepts: the action with `role: navigation`, or, in a
+file that gives no action that role, the action the command "go to ..." reads as (its keywords), when it
+takes one entity of declared types (not `any`, under which every entity would be a place).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from cas.actions import Action
+from cas.domain.model import ANY, ActionSchema, Domain
+from cas.pipeline.candidates import clause_spans
+from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.reported import Report
+from cas.pipeline.resolve import Mention
+
+ARRIVE = ("auto", "on", "off")
+# a place after one of these is where the robot ends up, so it goes there after the clause's steps
+TOWARDS = frozenset({"to", "into", "towards", "toward", "for", "onto"})
+_SKIPPED = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "back", "over"})
+_WORD = re.compile(r"[a-z']+")
+
+
+@dataclass(frozen=True)
+class Arrivals:
+    """What a domain's worked examples say of the way to a place (`arrivals_of`)."""
+
+    before_steps: bool  # an example goes to a place right before a step there
+    without: frozenset[str]  # actions the examples show at a place more often without the way than with it
+
+
+def as_arrive(value: str) -> str:
+    """`+arrive=auto|on|off` checked (one message for the library and the CLI)."""
+    from cas.errors import BadInputError
+
+    if value not in ARRIVE:
+        raise BadInputError(f"+arrive={value}: use {', '.join(ARRIVE)}")
+    return value
+
+
+def navigation_action(domain: Domain) -> ActionSchema | None:
+    """The action that takes the robot to a place: the file's `role: navigation` one, else what "go to"
+    reads as through the keywords; None where it takes no one entity of declared types."""
+    def place_taking(schema: ActionSchema | None) -> bool:
+        entity_params = [p for p in schema.params if not p.is_text] if schema else []
+        return bool(schema) and len(entity_params) == 1 and ANY not in entity_params[0].types
+
+    def build() -> ActionSchema | None:
+        declared = [s for s in domain.actions.values() if s.role == "navigation"]
+        if declared:
+            return declared[0] if place_taking(declared[0]) else None
+        post = postprocessor_for(domain)
+        for phrase in (["go", "to"], ["go"]):
+            _, forms = post.keywords_at(phrase, 0)
+            read = next((s for f in forms for s in post.candidates(f) if place_taking(s)), None)
+            if read is not None:
+                return read
+        return None
+
+    return domain.derived("navigation_action", build)
+
+
+def places(domain: Domain) -> frozenset[str]:
+    """The entities the navigation action accepts (empty where there is none)."""
+    nav = navigation_action(domain)
+    if nav is None:
+        return frozenset()
+    param = next(p for p in nav.params if not p.is_text)
+    return frozenset(domain.candidates(param))
+
+
+def _first_place(domain: Domain, action: Action, where: frozenset[str]) -> str | None:
+    return next((a for a in action.args if a in where), None)
+
+
+def arrivals_of(domain: Domain) -> Arrivals:
+    """Read from the worked examples, once: whether they write the way to a place before a step there,
+    and the actions they show at a place more often without it."""
+    def build() -> Arrivals:
+        nav, where = navigation_action(domain), places(domain)
+        if nav is None:
+            return Arrivals(False, frozenset())
+        counts: dict[str, list[int]] = {}  # action -> [with the way, without]
+        for example in domain.examples:
+            here: str | None = None
+            previous: Action | None = None
+            for step in example.actions:
+                if step.name == nav.name:
+                    here = _first_place(domain, step, where)
+                else:
+                    place = _first_place(domain, step, where)
+                    if place is not None:
+                        went = previous is not None and previous.name == nav.name and here == place
+                        if went or here != place:
+                            counts.setdefault(step.name, [0, 0])[0 if went else 1] += 1
+                previous = step
+        return Arrivals(any(w for w, _ in counts.values()),
+                        frozenset(name for name, (w, wo) in counts.items() if wo > w))
+
+    return domain.derived("arrivals", build)
+
+
+def _preposition_before(command: str, mention: Mention) -> str:
+    """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
+    words = _WORD.findall(command[:mention.start].lower())
+    while words and words[-1] in _SKIPPED:
+        words.pop()
+    return words[-1] if words else ""
+
+
+def _clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
+    """The index of the clause a character position falls in (the last one starting at or before it)."""
+    index = 0
+    for i, (start, _) in enumerate(spans):
+        if start <= position:
+            index = i
+    return index
+
+
+def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report],
+            actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
+    """`actions` with the way to each place put in (the module's two readings), at most `limit` steps;
+    and the steps added."""
+    nav = navigation_action(domain)
+    where = places(domain)
+    if nav is None or not actions:
+        return list(actions), []
+    out = list(actions)
+    added: list[Action] = []
+    spans = clause_spans(command)
+    outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
+    first_clause: dict[str, int] = {}
+    for m in outside:
+        first_clause.setdefault(m.entity, _clause_index(spans, m.start))
+
+    # a place the command names and the program leaves out
+    used = {arg for step in out for arg in step.args}
+    for mention in outside:
+        place = mention.entity
+        if place not in where or place in used or len(out) >= limit:
+            continue
+        clause = _clause_index(spans, mention.start)
+        step_clauses = _step_clauses(out, first_clause)
+        after = _preposition_before(command, mention) in TOWARDS
+        if after:
+            at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
+        else:
+            at = next((i for i, c in enumerate(step_clauses) if c >= clause), len(out))
+        step = Action(nav.name, (place,))
+        out.insert(at, step)
+        added.append(step)
+        used.add(place)
+
+    # a step at a place the robot is not at, where the examples write the way there
+    arrivals = arrivals_of(domain)
+    if arrivals.before_steps:
+        here: str | None = None
+        i = 0
+        while i < len(out):
+            step = out[i]
+            place = _first_place(domain, step, where)
+            if step.name == nav.name:
+                here = place
+            elif place is not None and place != here and step.name not in arrivals.without and len(out) < limit:
+                way = Action(nav.name, (place,))
+                out.insert(i, way)
+                added.append(way)
+                here = place
+                i += 1
+            i += 1
+    return out, added
+
+
+def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int]) -> list[int]:
+    """Per step, the clause it comes from: the latest clause that first names one of its entities
+    ("hand them to the nurse" is the nurse's clause); a step naming none (speech) follows the one before."""
+    out: list[int] = []
+    for step in actions:
+        named = [first_clause[a] for a in step.args if a in first_clause]
+        out.append(max(named) if named else (out[-1] if out else 0))
+    return out
