@@ -181,14 +181,14 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         i = 0
         while i < len(out):
             step = out[i]
-            place = _first_place(domain, step, where)
+            target = _first_place(domain, step, where)
             if step.name == nav.name:
-                here = place
-            elif place is not None and place != here and step.name not in arrivals.without and len(out) < limit:
-                way = Action(nav.name, (place,))
+                here = target
+            elif target is not None and target != here and step.name not in arrivals.without and len(out) < limit:
+                way = Action(nav.name, (target,))
                 out.insert(i, way)
                 added.append(way)
-                here = place
+                here = target
                 i += 1
             i += 1
     return out, added
