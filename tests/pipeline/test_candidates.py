@@ -85,6 +85,23 @@ def test_speech_verifier_flags_an_echo_of_the_command(home_domain):
     assert score(home_domain, ev, other, DEFAULT_WEIGHTS)["speech"] == 1.0
 
 
+def test_reports_verifier_scores_how_fully_the_report_is_said(home_domain):
+    """What the command reports, said in full, beats it shortened or said by one word; a program that
+    says nothing scores 0 and a command that reports nothing leaves every program at 1."""
+    command = "Tell my roommate the package in room 101 has arrived"
+    ev = command_evidence(home_domain, command, ["roommate"], reports=[["the", "package", "in", "room", "101", "has", "arrived"]])
+    weights = {"reports": 1.0}
+    full = score(home_domain, ev, Candidate("a", acts("approach(roommate)", 'say("the package in room 101 has arrived")')), weights)
+    short = score(home_domain, ev, Candidate("b", acts('say("the package has arrived")')), weights)
+    word = score(home_domain, ev, Candidate("c", acts('say("arrived")')), weights)
+    mute = score(home_domain, ev, Candidate("d", acts("approach(roommate)")), weights)
+    assert full["reports"] == 1.0 > short["reports"] > word["reports"] > mute["reports"] == 0.0
+    plain = command_evidence(home_domain, "Vacuum the kitchen", ["kitchen"])
+    assert score(home_domain, plain, Candidate("e", acts("vacuum(kitchen)")), weights)["reports"] == 1.0
+    assert DEFAULT_WEIGHTS["reports"] > 0  # on where a spec names no weights (the generic default)
+    assert parse_weights("speech=1")["reports"] == 0  # off where a domain's default names its own
+
+
 def test_entities_and_repeats_verifiers(home_domain):
     ev = evidence(home_domain, "Turn off the bedroom lamp and vacuum the living room", ["bedroom_lamp", "living_room"])
     half = score(home_domain, ev, Candidate("a", acts("deactivate(bedroom_lamp)", "deactivate(bedroom_lamp)")), DEFAULT_WEIGHTS)

@@ -1,0 +1,55 @@
+"""The example domains written as a YAML file with no PDDL (examples/domains/restaurant and
+examples/domains/ward) and their development sets: every reference action one the domain admits,
+maintainer-written, and no command a worked example of the file (settings of the generic default are
+chosen on them)."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.datasets import load_dataset
+from cas.datasets.base import command_key
+from cas.domain.load import load_domain
+
+DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
+FOLDER = DOMAINS / "restaurant"
+
+
+@pytest.mark.parametrize("name", ["restaurant", "ward"])
+def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example(name):
+    folder = DOMAINS / name
+    items = load_dataset(str(folder / "dev.jsonl"))
+    assert len(items) >= 20 and all(i.meta.get("source") == "maintainer" and len(i.commands) == 1 for i in items)
+    domain = load_domain(str(folder / f"{name}.yaml"))
+    assert not domain.pddl and {i.domain for i in items} == {str(folder / f"{name}.yaml")}
+    for item in items:
+        assert item.reference and all(domain.check(a) is None for a in item.reference), item.id
+    mine = {command_key(c) for i in items for c in i.commands}
+    assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
+
+
+@pytest.mark.model
+def test_the_generic_default_has_the_keyword_reading_through_the_real_model():
+    """Through the real embedded model, `default` in this domain (no `default_model`) proposes the
+    command's keyword reading beside the model's translation, and the verbs the command names are done."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(load_domain(str(FOLDER / "restaurant.yaml")), "default", use_cache=False)
+    result = pipeline.translate("Take the order at the window table.")
+    assert {c["source"] for c in result.candidates} == {"model", "keywords"}
+    assert "take_order(window_table)" in [str(a) for a in result.actions]
+    said = pipeline.translate("Tell the chef that table two wants another salad.")
+    assert 'say("table two wants another salad")' in [str(a) for a in said.actions]
+
+
+@pytest.mark.model
+def test_the_generic_default_goes_where_the_command_says_through_the_real_model():
+    """Through the real embedded model, `default` in the ward domain (no PDDL, no `default_model`) goes
+    to the place the command fetches from before anything is taken there (cas.pipeline.arrival)."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(load_domain(str(DOMAINS / "ward" / "ward.yaml")), "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Bring a blanket from the supply room to room 102.").actions]
+    assert "navigate(supply_room)" in steps
+    taken = [i for i, s in enumerate(steps) if s.startswith("pick(")]
+    assert all(steps.index("navigate(supply_room)") < i for i in taken), steps

@@ -1,0 +1,99 @@
+"""The way to each place, put in where a domain with no PDDL model leaves it out (cas.pipeline.arrival,
+`+arrive=`), on the restaurant example domain (YAML only, `go_to(place)`) and domains written here."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.load import load_domain
+from cas.errors import BadInputError
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.arrival import arrivals_of, arrived, navigation_action, places
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.reported import reported_speech
+from cas.pipeline.resolve import resolver_for
+
+DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
+
+
+@pytest.fixture(scope="module")
+def restaurant():
+    return load_domain(DOMAINS / "restaurant" / "restaurant.yaml")
+
+
+def arrive(domain, command: str, program: str, limit: int = 8) -> tuple[str, list[str]]:
+    mentions = resolver_for(domain).mentions(command)
+    actions, added = arrived(domain, command, mentions, reported_speech(domain, command, mentions),
+                             parse_sequence(program), limit)
+    return " ".join(map(str, actions)), [str(a) for a in added]
+
+
+def test_the_navigation_action_is_read_from_the_keywords_or_the_role(restaurant, home_domain, tmp_path):
+    assert navigation_action(restaurant).name == "go_to"  # no role: what "go to" reads as
+    assert places(restaurant) == {"kitchen", "bar", "entrance", "table_1", "table_2", "window_table"}
+    assert navigation_action(home_domain) is None  # home's move_to takes `any`: every entity would be a place
+    assert navigation_action(load_domain(DOMAINS / "tabletop" / "tabletop.yaml")) is None  # an arm does not drive
+    path = tmp_path / "rover.yaml"
+    path.write_text("""name: rover
+types: {site: null, rock: null}
+entities: {site: [crater, ridge], rock: [basalt]}
+actions:
+  go_to: {params: [{name: to, types: [rock]}], keywords: [go to]}
+  drive: {params: [{name: site, types: [site]}], keywords: [travel], role: navigation}
+  sample: {params: [{name: rock, types: [rock]}], keywords: [sample]}
+""")
+    assert navigation_action(load_domain(path)).name == "drive"  # the declared role wins over the keywords
+
+
+def test_the_examples_say_which_steps_get_the_way(restaurant):
+    # `go_to(table_1) serve(soup, table_1)` writes the way; `seat(guest, window_table)` right after the
+    # greeting at the entrance does not
+    assert arrivals_of(restaurant).before_steps is True
+    assert arrivals_of(restaurant).without == {"seat"}
+
+
+def test_a_place_the_program_leaves_out_is_gone_to_before_or_after_its_clause(restaurant):
+    # "from": before the clause's step
+    assert arrive(restaurant, "Get the pasta from the kitchen and serve it at the window table.",
+                  "pick_up(pasta) serve(pasta, window_table)") == (
+        "go_to(kitchen) pick_up(pasta) go_to(window_table) serve(pasta, window_table)",
+        ["go_to(kitchen)", "go_to(window_table)"])
+    # "for": after the clause's steps
+    assert arrive(restaurant, "Go to the bar and fetch the wine for the window table.", "go_to(bar) pick_up(wine)")[0] == \
+        "go_to(bar) pick_up(wine) go_to(window_table)"
+    # a clause with no step of its own: at the end
+    assert arrive(restaurant, "Clear the window table, then go back to the kitchen.", "go_to(window_table) clear(window_table)")[0] == \
+        "go_to(window_table) clear(window_table) go_to(kitchen)"
+
+
+def test_a_step_at_a_place_gets_the_way_unless_the_examples_show_it_without(restaurant):
+    assert arrive(restaurant, "Take the order at table two.", "take_order(table_2)") == (
+        "go_to(table_2) take_order(table_2)", ["go_to(table_2)"])
+    assert arrive(restaurant, "Seat the customer at table two.", "seat(guest, table_2)") == ("seat(guest, table_2)", [])
+    # already there: nothing added
+    kept = "go_to(table_1) clear(table_1) take_order(table_1)"
+    assert arrive(restaurant, "Clear table one and take the order.", kept) == (kept, [])
+
+
+def test_nothing_is_added_for_what_is_to_be_said_or_beyond_the_limit(restaurant):
+    assert arrive(restaurant, "Tell the chef that table two wants another salad.", 'say("table two wants another salad")')[1] == []
+    assert arrive(restaurant, "Bring the soup from the kitchen to table one.", "pick_up(soup) serve(soup, table_1)", limit=2) == (
+        "pick_up(soup) serve(soup, table_1)", [])
+
+
+def test_auto_is_on_only_without_pddl_and_the_pipeline_reports_what_it_added(restaurant, home_domain):
+    assert PipelineConfig().arrive == "auto"
+    answer = ["pick_up(soup)\nserve(soup, table_1)"]
+    command = "Bring the soup from the kitchen to table one."
+    for switch, expected in (("auto", "go_to(kitchen) pick_up(soup) go_to(table_1) serve(soup, table_1)"),
+                             ("off", "pick_up(soup) serve(soup, table_1)")):
+        result = Pipeline(restaurant, ScriptedLLM(answer), config_from_options({"arrive": switch})).translate(command)
+        assert " ".join(map(str, result.actions)) == expected
+        assert [str(a) for a in result.arrived] == ([] if switch == "off" else ["go_to(kitchen)", "go_to(table_1)"])
+        assert "arrived" in result.to_dict()
+    # a domain with a PDDL model (home, the tabletop, VirtualHome) keeps `auto` off: its planner says where to be
+    for domain in (home_domain, load_domain(DOMAINS / "tabletop" / "tabletop.yaml"), load_domain("virtualhome")):
+        assert domain.pddl and not Pipeline(domain, ScriptedLLM([""]), PipelineConfig()).arrives(), domain.name
+    with pytest.raises(BadInputError, match=r"\+arrive=maybe: use auto, on, off"):
+        config_from_options({"arrive": "maybe"})
