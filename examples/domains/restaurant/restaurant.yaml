@@ -21,17 +21,17 @@ entities:
     - {name: table_2, aliases: [table two, second table]}
     - {name: window_table, aliases: [window table, table by the window]}
   person:
-    - {name: chef, aliases: [cook]}
+    - {name: chef, aliases: [cook], location: kitchen}
     - {name: guest, aliases: [customer, guests, customers]}
     - {name: manager, aliases: [boss]}
   dish:
-    - {name: soup}
-    - {name: salad}
-    - {name: pasta}
+    - {name: soup, location: kitchen}
+    - {name: salad, location: kitchen}
+    - {name: pasta, location: kitchen}
   drink:
-    - {name: water, aliases: [glass of water]}
-    - {name: coffee}
-    - {name: wine, aliases: [glass of wine]}
+    - {name: water, aliases: [glass of water], location: bar}
+    - {name: coffee, location: bar}
+    - {name: wine, aliases: [glass of wine], location: bar}
 actions:
   go_to:
     description: move to a place or a table
