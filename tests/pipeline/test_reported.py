@@ -39,6 +39,9 @@ def home():
     ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),
     ("Tell my roommate the bus leaves at noon.", ["the bus leaves at noon"]),
     ("Tell the guests the movie starts in the living room at eight.", ["the movie starts in the living room at eight"]),
+    # "that" right after the verb opens the report, though an entity follows ("that the kitchen ...")
+    ("Say that the kitchen is closed.", ["the kitchen is closed"]),
+    ("Tell them that the bathroom is free.", ["the bathroom is free"]),
     # "let ... know", with the addressee between
     ("Let my roommate know their mother is on the phone.", ["their mother is on the phone"]),
     ("Let both of my roommates know that dinner is ready.", ["dinner is ready"]),

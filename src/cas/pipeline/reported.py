@@ -110,6 +110,8 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
     k = j + 1 if j < len(tokens) and tokens[j][0] == "to" else j
     if k < len(tokens) and tokens[k][0] in ADDRESSEES:
         return k + 1
+    if k == j and j < len(tokens) and tokens[j][0] == "that":  # "announce that the kitchen closes": no addressee
+        return j
     d = k
     while d < len(tokens) and (tokens[d][0] in DETERMINERS or tokens[d][0] in PRE_NOUN):
         d += 1
