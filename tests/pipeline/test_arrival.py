@@ -7,7 +7,7 @@ import pytest
 
 from cas.actions import parse_sequence
 from cas.domain.load import load_domain
-from cas.errors import BadInputError
+from cas.errors import BadInputError, DomainError
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.arrival import arrivals_of, arrived, navigation_action, places
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
@@ -24,7 +24,7 @@ def restaurant():
 
 def arrive(domain, command: str, program: str, limit: int = 8) -> tuple[str, list[str]]:
     mentions = resolver_for(domain).mentions(command)
-    actions, added = arrived(domain, command, mentions, reported_speech(domain, command, mentions),
+    actions, added, _ = arrived(domain, command, mentions, reported_speech(domain, command, mentions),
                              parse_sequence(program), limit)
     return " ".join(map(str, actions)), [str(a) for a in added]
 
@@ -77,15 +77,49 @@ def test_a_step_at_a_place_gets_the_way_unless_the_examples_show_it_without(rest
 
 
 def test_nothing_is_added_for_what_is_to_be_said_or_beyond_the_limit(restaurant):
-    assert arrive(restaurant, "Tell the chef that table two wants another salad.", 'say("table two wants another salad")')[1] == []
+    # the chef is found in the kitchen (`location`); table two is only what is to be said
+    assert arrive(restaurant, "Tell the chef that table two wants another salad.", 'say("table two wants another salad")') == (
+        'go_to(kitchen) say("table two wants another salad")', ["go_to(kitchen)"])
     assert arrive(restaurant, "Bring the soup from the kitchen to table one.", "pick_up(soup) serve(soup, table_1)", limit=2) == (
         "pick_up(soup) serve(soup, table_1)", [])
+
+
+def test_a_thing_is_fetched_from_where_the_file_says_it_is_found(restaurant, tmp_path):
+    assert arrivals_of(restaurant).fetch == "pick_up"  # `go_to(kitchen) pick_up(soup)` in a worked example
+    assert arrive(restaurant, "Serve the soup to table two.", "serve(soup, table_2)") == (
+        "go_to(kitchen) pick_up(soup) go_to(table_2) serve(soup, table_2)",
+        ["go_to(kitchen)", "pick_up(soup)", "go_to(table_2)"])
+    # once taken, it is with the robot: the second step on it needs no fetching
+    assert arrive(restaurant, "Take the wine to table one.", "pick_up(wine) go_to(table_1) serve(wine, table_1)")[0] == \
+        "go_to(bar) pick_up(wine) go_to(table_1) serve(wine, table_1)"
+    # a move after which nothing is done there is the program's own detour: taken out and reported
+    mentions = resolver_for(restaurant).mentions("Bring coffee to table one.")
+    actions, added, dropped = arrived(restaurant, "Bring coffee to table one.", mentions, [],
+                                      parse_sequence("go_to(table_1) pick_up(coffee) go_to(table_1) serve(coffee, table_1)"), 8)
+    assert " ".join(map(str, actions)) == "go_to(bar) pick_up(coffee) go_to(table_1) serve(coffee, table_1)"
+    assert [str(a) for a in dropped] == ["go_to(table_1)"] and [str(a) for a in added] == ["go_to(bar)"]
+
+
+def test_a_location_must_be_another_entity(tmp_path):
+    path = tmp_path / "shop.yaml"
+    path.write_text("""name: shop
+types: {place: null, thing: null}
+entities:
+  place: [counter]
+  thing: [{name: bread, location: bakery}, {name: milk, location: milk}]
+actions:
+  go_to: {params: [{name: place, types: [place]}], keywords: [go to]}
+""")
+    with pytest.raises(DomainError) as info:
+        load_domain(path)
+    assert "entities.thing[0].location: entity 'bread' has location 'bakery', which is not an entity" in str(info.value)
+    assert "entities.thing[1].location: entity 'milk' has location itself" in str(info.value)
 
 
 def test_auto_is_on_only_without_pddl_and_the_pipeline_reports_what_it_added(restaurant, home_domain):
     assert PipelineConfig().arrive == "auto"
     answer = ["pick_up(soup)\nserve(soup, table_1)"]
-    command = "Bring the soup from the kitchen to table one."
+    command = "Bring the soup from the kitchen to table one."  # the soup is found in the kitchen too
     for switch, expected in (("auto", "go_to(kitchen) pick_up(soup) go_to(table_1) serve(soup, table_1)"),
                              ("off", "pick_up(soup) serve(soup, table_1)")):
         result = Pipeline(restaurant, ScriptedLLM(answer), config_from_options({"arrive": switch})).translate(command)

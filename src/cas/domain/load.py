@@ -205,11 +205,13 @@ def _parse_entities(raw: Any, types: dict[str, str | None], report: _Report) -> 
             aliases: tuple[str, ...]
             extra: tuple[str, ...]
             plurals: tuple[str, ...]
+            location: str | None = None
             if isinstance(item, str):
                 name, aliases, extra, plurals = item, (), (), ()
             elif isinstance(item, dict) and isinstance(item.get("name"), str):
                 name, aliases = item["name"], _strings(item.get("aliases"))
                 extra, plurals = _strings(item.get("types")), _strings(item.get("plural"))
+                location = item["location"] if isinstance(item.get("location"), str) else None
             else:
                 continue  # the shape check said why
             for t in extra:
@@ -220,10 +222,15 @@ def _parse_entities(raw: Any, types: dict[str, str | None], report: _Report) -> 
                 report.add(path, f"entity '{name}' is defined twice (first at line {report.line(first)} under "
                                  f"'{first[1]}'); for several types write {{name: {name}, types: [{first[1]}, {group}]}}")
                 continue
-            entities[name] = Entity(name=name, types=tuple(dict.fromkeys((group, *extra))), aliases=aliases, plurals=plurals)
+            entities[name] = Entity(name=name, types=tuple(dict.fromkeys((group, *extra))), aliases=aliases, plurals=plurals,
+                                    location=location)
             places[name] = path
     if not entities and isinstance(raw, dict):
         report.add(("entities",), "a domain needs at least one entity")
+    for name, entity in entities.items():
+        if entity.location is not None and (entity.location not in entities or entity.location == name):
+            what = "itself" if entity.location == name else f"'{entity.location}', which is not an entity"
+            report.add((*places[name], "location"), f"entity '{name}' has location {what}")
     return entities, places
 
 

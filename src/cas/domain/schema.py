@@ -279,8 +279,10 @@ ENTITY = OneOf((
                                                   "(a cup under `item` with `types: [container]` is both)."),
         "plural": OneOf((Str(), _STRINGS), description="The plural of its name where the English rules "
                                                        "(-s, -es, -ies, common irregulars) get it wrong."),
-    }, required=("name",), description="An entity with aliases, further types or a plural."),
-), description="An entity: its name, or a mapping {name, aliases, types, plural}.")
+        "location": Str(name=True, description="Where it is found (another entity, a place): in a domain with "
+                                               "no PDDL the robot goes there before acting on it."),
+    }, required=("name",), description="An entity with aliases, further types, a plural or a location."),
+), description="An entity: its name, or a mapping {name, aliases, types, plural, location}.")
 
 PARAM = Obj({
     "name": Str(description="The parameter's name, as the action's signature shows it."),

@@ -50,6 +50,7 @@ class Arrivals:
 
     before_steps: bool  # an example goes to a place right before a step there
     without: frozenset[str]  # actions the examples show at a place more often without the way than with it
+    fetch: str | None = None  # what the examples do first to a thing where the file says it is found (`pick_up`)
 
 
 def as_arrive(value: str) -> str:
@@ -104,7 +105,13 @@ def arrivals_of(domain: Domain) -> Arrivals:
         if nav is None:
             return Arrivals(False, frozenset())
         counts: dict[str, list[int]] = {}  # action -> [with the way, without]
+        fetches: dict[str, int] = {}  # a one-entity action done first to a thing right where it is found
         for example in domain.examples:
+            for before, step in zip(example.actions, example.actions[1:]):
+                things = [a for a in step.args if a in domain.entities and a not in where]
+                if before.name == nav.name and len(things) == 1 and len(step.args) == 1 \
+                        and _location(domain, things[0], where) in before.args:
+                    fetches[step.name] = fetches.get(step.name, 0) + 1
             here: str | None = None
             previous: Action | None = None
             for step in example.actions:
@@ -118,7 +125,8 @@ def arrivals_of(domain: Domain) -> Arrivals:
                             counts.setdefault(step.name, [0, 0])[0 if went else 1] += 1
                 previous = step
         return Arrivals(any(w for w, _ in counts.values()),
-                        frozenset(name for name, (w, wo) in counts.items() if wo > w))
+                        frozenset(name for name, (w, wo) in counts.items() if wo > w),
+                        max(fetches, key=lambda name: fetches[name]) if fetches else None)
 
     return domain.derived("arrivals", build)
 
@@ -141,13 +149,13 @@ def _clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
 
 
 def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report],
-            actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
-    """`actions` with the way to each place put in (the module's two readings), at most `limit` steps;
-    and the steps added."""
+            actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action], list[Action]]:
+    """`actions` with the way to each place put in (the module's readings), at most `limit` steps; the
+    steps added; and the program's own moves taken out, each one to where the robot went on from at once."""
     nav = navigation_action(domain)
     where = places(domain)
     if nav is None or not actions:
-        return list(actions), []
+        return list(actions), [], []
     out = list(actions)
     added: list[Action] = []
     spans = clause_spans(command)
@@ -156,15 +164,19 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, _clause_index(spans, m.start))
 
-    # a place the command names and the program leaves out
+    # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
     for mention in outside:
-        place = mention.entity
-        if place not in where or place in used or len(out) >= limit:
+        if mention.entity in used or len(out) >= limit:
             continue
+        place: str | None = mention.entity
+        after = _preposition_before(command, mention) in TOWARDS
+        if place not in where:
+            place, after = _location(domain, mention.entity, where), False
+            if place is None or place in used:
+                continue
         clause = _clause_index(spans, mention.start)
         step_clauses = _step_clauses(out, first_clause)
-        after = _preposition_before(command, mention) in TOWARDS
         if after:
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
         else:
@@ -172,26 +184,84 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         step = Action(nav.name, (place,))
         out.insert(at, step)
         added.append(step)
-        used.add(place)
+        used.update((place, mention.entity))
 
-    # a step at a place the robot is not at, where the examples write the way there
+    # a step at a place the robot is not at, or on a thing where it is found, where the examples write the way
     arrivals = arrivals_of(domain)
-    if arrivals.before_steps:
-        here: str | None = None
-        i = 0
-        while i < len(out):
-            step = out[i]
-            target = _first_place(domain, step, where)
-            if step.name == nav.name:
-                here = target
-            elif target is not None and target != here and step.name not in arrivals.without and len(out) < limit:
-                way = Action(nav.name, (target,))
-                out.insert(i, way)
-                added.append(way)
-                here = target
-                i += 1
-            i += 1
-    return out, added
+    if not arrivals.before_steps:
+        return out, added, []
+    dropped: list[Action] = []
+    steps: list[Action] = []
+    ways_added: list[Action] = []
+    here: str | None = None
+    came_from: str | None = None  # where the robot was before the last step that moved it
+    seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
+    for step in out:
+        target = _first_place(domain, step, where)
+        if step.name == nav.name:
+            steps.append(step)
+            came_from, here = here, target
+            continue
+        thing = next((a for a in step.args if a not in seen and a not in where and _location(domain, a, where)), None)
+        ways: list[tuple[str, Action | None]] = []  # (where to go, the step to take there first)
+        if thing is not None:
+            fetch = arrivals.fetch
+            taking = Action(fetch, (thing,)) if fetch and fetch != step.name and domain.check(Action(fetch, (thing,))) is None \
+                else None
+            ways.append((_location(domain, thing, where) or "", taking))
+        if target is not None and step.name not in arrivals.without:
+            ways.append((target, None))
+        for place, first in ways:
+            earlier = _departure(steps, nav.name, place) if place != here else None
+            if first is not None and earlier is not None:  # taken on the robot's earlier visit there, with what it took then
+                steps.insert(earlier, first)
+                ways_added.append(first)
+                seen.update(first.args)
+                continue
+            if place != here:
+                if steps and steps[-1].name == nav.name:  # it went there for nothing: it goes on from where it was
+                    idle = steps.pop()
+                    if not _forget(added, idle) and not _forget(ways_added, idle):
+                        dropped.append(idle)  # the program's own
+                    here = came_from
+                if place != here:
+                    way = Action(nav.name, (place,))
+                    steps.append(way)
+                    ways_added.append(way)
+                    came_from, here = here, place
+            if first is not None:
+                steps.append(first)
+                ways_added.append(first)
+                seen.update(first.args)
+        steps.append(step)
+        seen.update(step.args)
+    if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
+        return out, added, []
+    return steps, added + ways_added, dropped
+
+
+def _departure(steps: Sequence[Action], nav: str, place: str) -> int | None:
+    """Where the robot last left `place` in `steps`: the index of the move after its last move there
+    (None where it never went there, or is there still)."""
+    arrivals = [i for i, s in enumerate(steps) if s.name == nav and place in s.args]
+    if not arrivals:
+        return None
+    return next((i for i in range(arrivals[-1] + 1, len(steps)) if steps[i].name == nav), None)
+
+
+def _forget(steps: list[Action], step: Action) -> bool:
+    """Take this very step (not an equal one) out of a list of added steps; whether it was there."""
+    for i, x in enumerate(steps):
+        if x is step:
+            del steps[i]
+            return True
+    return False
+
+
+def _location(domain: Domain, name: str, where: frozenset[str]) -> str | None:
+    """Where the domain file says an entity is found (`location`), when that is a place."""
+    entity = domain.entities.get(name)
+    return entity.location if entity is not None and entity.location in where else None
 
 
 def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int]) -> list[int]:

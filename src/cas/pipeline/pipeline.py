@@ -399,8 +399,10 @@ class Pipeline:
         if cfg.roles and actions:
             actions, swapped = put_in_their_roles(self.domain, command, inference.mentions, actions)
         arrivals: list[Action] = []
+        idle: list[Removal] = []
         if actions and self.arrives():
-            actions, arrivals = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
+            actions, arrivals, went_on = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
+            idle = [Removal(format_sequence([a]), "the robot goes on elsewhere before doing anything there", a) for a in went_on]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
@@ -413,7 +415,7 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed),
+            removed=list(best.removed) + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),
