@@ -1,7 +1,7 @@
 """The example domains written as a YAML file with no PDDL (examples/domains/restaurant and
-examples/domains/ward) and their development sets: every reference action one the domain admits,
-maintainer-written, and no command a worked example of the file (settings of the generic default are
-chosen on them)."""
+examples/domains/ward), their development sets and the restaurant's held-out reference set: every
+reference action one the domain admits, maintainer-written, and no command a worked example of the
+file or in both of the restaurant's sets (settings of the generic default are chosen on the dev sets)."""
 
 from pathlib import Path
 
@@ -15,10 +15,10 @@ DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
 FOLDER = DOMAINS / "restaurant"
 
 
-@pytest.mark.parametrize("name", ["restaurant", "ward"])
-def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example(name):
+@pytest.mark.parametrize("name, records", [("restaurant", "dev"), ("restaurant", "reference"), ("ward", "dev")])
+def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example(name, records):
     folder = DOMAINS / name
-    items = load_dataset(str(folder / "dev.jsonl"))
+    items = load_dataset(str(folder / f"{records}.jsonl"))
     assert len(items) >= 20 and all(i.meta.get("source") == "maintainer" and len(i.commands) == 1 for i in items)
     domain = load_domain(str(folder / f"{name}.yaml"))
     assert not domain.pddl and {i.domain for i in items} == {str(folder / f"{name}.yaml")}
@@ -26,6 +26,12 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
         assert item.reference and all(domain.check(a) is None for a in item.reference), item.id
     mine = {command_key(c) for i in items for c in i.commands}
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
+
+
+def test_the_restaurant_reference_set_shares_no_command_with_its_dev_set():
+    keys = [{command_key(c) for i in load_dataset(str(FOLDER / f"{name}.jsonl")) for c in i.commands}
+            for name in ("dev", "reference")]
+    assert not keys[0] & keys[1]
 
 
 @pytest.mark.model
@@ -53,3 +59,18 @@ def test_the_generic_default_goes_where_the_command_says_through_the_real_model(
     assert "navigate(supply_room)" in steps
     taken = [i for i, s in enumerate(steps) if s.startswith("pick(")]
     assert all(steps.index("navigate(supply_room)") < i for i in taken), steps
+
+
+@pytest.mark.model
+def test_the_restaurant_transcript_in_the_docs_is_what_the_real_model_gives():
+    """docs/examples.md shows the way to the kitchen and to the table for a command that names
+    neither the kitchen nor a fetch: the real default gives those lines."""
+    import re
+
+    from cas.datasets.pools import pipeline_from_spec
+
+    doc = (DOMAINS.parents[1] / "docs" / "examples.md").read_text(encoding="utf-8")
+    shown = re.search(r'\$ cas translate --domain examples/domains/restaurant/restaurant.yaml "([^"]+)"\n(.*?)\n```', doc, re.S)
+    assert shown is not None
+    pipeline = pipeline_from_spec(load_domain(str(FOLDER / "restaurant.yaml")), "default", use_cache=False)
+    assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")
