@@ -26,6 +26,9 @@ def test_clauses_cut_at_connectives_and_punctuation():
     ("Turn off the bedroom lamp and vacuum the living room", ["deactivate(bedroom_lamp)", "vacuum(living_room)"]),
     ("Please switch on the living room lamp", ["activate(living_room_lamp)"]),
     ("Open the fridge, grab the soda and put it on the table", ["open(refrigerator)", "grab(soda)", "place(soda, table)"]),
+    # a particle verb with its object between its parts, where the clause has no keyword of its own
+    ("Vacuum the hallway and turn the bedroom lamp off", ["vacuum(hallway)", "deactivate(bedroom_lamp)"]),
+    ("Switch the living room lamp on", ["activate(living_room_lamp)"]),
 ])
 def test_keyword_reading_follows_every_clause(home_domain, command, expected):
     assert [str(a) for a in keyword_candidate(home_domain, command).actions] == expected

@@ -82,6 +82,9 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 _CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named
 _WORD = re.compile(r"[A-Za-z']+")
+# words that may stand between a particle verb's parts in one clause ("turn the living room lamp off"); the
+# editor's reading of parts keeps to 3 (cas.pipeline.parts), since it reads a part beside the program's steps
+PARTICLE_GAP = 5
 
 
 def clause_spans(command: str) -> list[tuple[int, int]]:
@@ -104,7 +107,8 @@ def clauses(command: str) -> list[str]:
 
 
 def keyword_candidate(domain: Domain, command: str) -> Candidate:
-    """Each clause's first keyword, bound to the entities the clause names (by type), to a pronoun's
+    """Each clause's first keyword (or, where it has none, its first keyword of several words with its
+    object between them: "turn the lights off"), bound to the entities the clause names (by type), to a pronoun's
     antecedent from an earlier clause, or, for speech, to what the clause reports ("tell the chef that
     table two wants a salad": `say("table two wants a salad")`), else to its remaining words."""
     post = postprocessor_for(domain)
@@ -125,6 +129,11 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             length, forms = post.keywords_at(words, start)
             if forms:
                 break
+        if not forms and said is None:  # a particle verb with its object between ("turn the lights off")
+            split = post.split_keywords(words, PARTICLE_GAP)
+            if split:
+                start, end, keyword = split[0]
+                length, forms = end - start, [keyword]
         if not forms and said is None:
             recent.extend(m.entity for m in mentions)
             continue

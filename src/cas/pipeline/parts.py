@@ -47,25 +47,7 @@ class Part:
 def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
     """The domain's multi-word keywords that occur with words between their parts ("turn ... off",
     "take ... from"), which the verifiers' contiguous reading misses."""
-    found = []
-    for keyword in postprocessor_for(domain).by_keyword:
-        parts = keyword.split()
-        if len(parts) < 2:
-            continue
-        for start, word in enumerate(words):
-            if word != parts[0]:
-                continue
-            at, ok = start, True
-            for piece in parts[1:]:
-                window = words[at + 1:at + 2 + _GAP]
-                if piece not in window:
-                    ok = False
-                    break
-                at += 1 + window.index(piece)
-            if ok and at - start >= len(parts):  # not contiguous: the verifiers read those already
-                found.append(keyword)
-                break
-    return found
+    return [keyword for _, _, keyword in postprocessor_for(domain).split_keywords(words, _GAP)]
 
 
 def _part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None = None) -> Evidence:

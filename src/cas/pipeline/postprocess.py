@@ -68,6 +68,30 @@ class PostProcessor:
                     return n, forms
         return 0, []
 
+    def split_keywords(self, words: list[str], gap: int = 3) -> list[tuple[int, int, str]]:
+        """The keywords of several words that occur with words between their parts ("turn the lamp
+        off", at most `gap` words between two parts), as (the first part's index, the index after the
+        last part, the keyword), by position; contiguous ones are `keywords_at`'s."""
+        found = []
+        for keyword in self.by_keyword:
+            parts = keyword.split()
+            if len(parts) < 2:
+                continue
+            for start, word in enumerate(words):
+                if word != parts[0]:
+                    continue
+                at, ok = start, True
+                for piece in parts[1:]:
+                    window = words[at + 1:at + 2 + gap]
+                    if piece not in window:
+                        ok = False
+                        break
+                    at += 1 + window.index(piece)
+                if ok and at - start >= len(parts):  # not contiguous
+                    found.append((start, at + 1, keyword))
+                    break
+        return sorted(found)
+
     # --- mapping -----------------------------------------------------------------------------
     def candidates(self, verb: str) -> list[ActionSchema]:
         """Actions a verb may mean: the action of that name first, then those listing it as a keyword."""
