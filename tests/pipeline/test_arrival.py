@@ -131,3 +131,34 @@ def test_auto_is_on_only_without_pddl_and_the_pipeline_reports_what_it_added(res
         assert domain.pddl and not Pipeline(domain, ScriptedLLM([""]), PipelineConfig()).arrives(), domain.name
     with pytest.raises(BadInputError, match=r"\+arrive=maybe: use auto, on, off"):
         config_from_options({"arrive": "maybe"})
+
+
+def test_cas_domain_says_what_the_way_to_places_reads(tmp_path):
+    """`cas domain` shows the navigation action, what the examples say, the locations, and warns of a
+    location that is no place; `--json` has the same under `arrival` (None for a domain with PDDL)."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from cas.cli import app
+
+    runner = CliRunner()
+    text = runner.invoke(app, ["domain", str(DOMAINS / "restaurant" / "restaurant.yaml")]).stdout
+    assert "the way to places (+arrive): go_to, before steps at a place (not seat); things fetched with pick_up" in text
+    assert "  found at bar: water, coffee, wine" in text
+    data = json.loads(runner.invoke(app, ["domain", str(DOMAINS / "restaurant" / "restaurant.yaml"), "--json"]).stdout)
+    assert data["arrival"]["navigation"] == "go_to" and data["entities"]["soup"]["location"] == "kitchen"
+    assert json.loads(runner.invoke(app, ["domain", "home", "--json"]).stdout)["arrival"] is None
+    path = tmp_path / "shop.yaml"
+    path.write_text("""name: shop
+types: {place: null, thing: null, person: null}
+entities:
+  place: [counter]
+  person: [clerk]
+  thing: [{name: bread, location: clerk}]
+actions:
+  go_to: {params: [{name: place, types: [place]}], keywords: [go to]}
+""")
+    shown = runner.invoke(app, ["domain", str(path)])
+    assert shown.exit_code == 0
+    assert "warning: the location of bread (clerk) is not a place go_to takes; it is not gone to" in shown.stdout

@@ -34,6 +34,7 @@ def domain_info(
     from cas.domain.load import load_domain
     from cas.domain.pddl import semantics
     from cas.domain.schema import json_schema_text
+    from cas.pipeline.arrival import arrival_summary
 
     if schema:
         sys.stdout.write(json_schema_text())
@@ -51,8 +52,10 @@ def domain_info(
                          "keywords": list(a.keywords), "extraneous": a.extraneous, "role": a.role,
                          "kind": a.palette_kind}
                         for a in d.actions.values()],
-            "entities": {e.name: {"types": list(e.types), "aliases": list(e.aliases)} for e in d.entities.values()},
+            "entities": {e.name: {"types": list(e.types), "aliases": list(e.aliases),
+                                  **({"location": e.location} if e.location else {})} for e in d.entities.values()},
             "pddl": "checked" if has_pddl else None,
+            "arrival": None if has_pddl else arrival_summary(d),
         })
         return
     pddl = f"; PDDL {d.pddl.get('domain', 'inline')} checked" if has_pddl else "; no PDDL semantics"
@@ -74,3 +77,22 @@ def domain_info(
     for t, names in by_type.items():
         typer.echo(textwrap.fill(", ".join(names), width=110, initial_indent=f"  {t} ({len(names)}): ",
                                  subsequent_indent="    "))
+    way = None if has_pddl else arrival_summary(d)
+    if way is not None:
+        _echo_arrival(way)
+
+
+def _echo_arrival(way: dict) -> None:
+    """The lines of `cas domain` that say what `+arrive` reads from a file without PDDL."""
+    steps = "before steps at a place" + (f" (not {', '.join(way['without'])})" if way["without"] else "") \
+        if way["before_steps"] else "only to the places a command names (no worked example goes to a place right before a step there)"
+    typer.echo(f"the way to places (+arrive): {way['navigation']}, {steps}"
+               + (f"; things fetched with {way['fetch']}" if way["fetch"] else ""))
+    by_place: dict[str, list[str]] = {}
+    for name, place in way["locations"].items():
+        by_place.setdefault(place, []).append(name)
+    for place, names in by_place.items():
+        typer.echo(textwrap.fill(", ".join(names), width=110, initial_indent=f"  found at {place}: ",
+                                 subsequent_indent="    "))
+    for name, place in way["unused_locations"].items():
+        typer.echo(f"  warning: the location of {name} ({place}) is not a place {way['navigation']} takes; it is not gone to")

@@ -131,6 +131,22 @@ def arrivals_of(domain: Domain) -> Arrivals:
     return domain.derived("arrivals", build)
 
 
+def arrival_summary(domain: Domain) -> dict | None:
+    """What `+arrive` reads from this domain file, for `cas domain` to show: the navigation action, its
+    places, what the worked examples say, each location, and the locations it cannot use (not a place
+    the navigation action takes); None where there is no navigation action."""
+    nav = navigation_action(domain)
+    if nav is None:
+        return None
+    where = places(domain)
+    found = {e.name: e.location for e in domain.entities.values() if e.location is not None}
+    arrivals = arrivals_of(domain)
+    return {"navigation": nav.name, "places": sorted(where), "before_steps": arrivals.before_steps,
+            "without": sorted(arrivals.without), "fetch": arrivals.fetch,
+            "locations": {n: loc for n, loc in found.items() if loc in where},
+            "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
+
+
 def _preposition_before(command: str, mention: Mention) -> str:
     """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
     words = _WORD.findall(command[:mention.start].lower())
