@@ -4,7 +4,7 @@ A person writing a program for a robot that moves writes the way there: "Get the
 kitchen and serve it at the window table" is `go_to(kitchen) pick_up(pasta) go_to(window_table)
 serve(pasta, window_table)`. A domain with a PDDL model gets those steps from its planner where its
 people write them (`+runnable`, cas.sim.repair); a domain written as YAML alone has no model of where
-the robot is, and a small model leaves the way out. Two readings put it in, from the domain file and
+the robot is, and a small model leaves the way out. Three readings put it in, from the domain file and
 the command only:
 
 - **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
@@ -18,6 +18,15 @@ the command only:
   goes to a place right before a step there). An action the examples show at a place more often
   without the way than with it (`seat(guest, window_table)` right after greeting at the door) keeps
   without it.
+- **A thing where the file says it is found** (an entity's `location`: the soup in the kitchen): before
+  the first step on it the robot goes there and takes it with the fetch step, the action the worked
+  examples do first to a thing right where it is found (`go_to(kitchen) pick_up(soup)`), unless that
+  first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
+  salad"), and a person with a `location` whom the command addresses ("tell the chef that ...") is
+  gone to as a place the command names. This reading also goes with the examples' way of writing.
+
+A move of the program's own after which nothing is done there (the robot goes on elsewhere at once)
+is taken out, and reported with the steps added.
 
 A *place* is an entity the navigation action accepts: the action with `role: navigation`, or, in a
 file that gives no action that role, the action the command "go to ..." reads as (its keywords), when it
@@ -99,7 +108,7 @@ def _first_place(domain: Domain, action: Action, where: frozenset[str]) -> str |
 
 def arrivals_of(domain: Domain) -> Arrivals:
     """Read from the worked examples, once: whether they write the way to a place before a step there,
-    and the actions they show at a place more often without it."""
+    the actions they show at a place more often without it, and their fetch step."""
     def build() -> Arrivals:
         nav, where = navigation_action(domain), places(domain)
         if nav is None:
