@@ -162,3 +162,28 @@ actions:
     shown = runner.invoke(app, ["domain", str(path)])
     assert shown.exit_code == 0
     assert "warning: the location of bread (clerk) is not a place go_to takes; it is not gone to" in shown.stdout
+
+
+def test_a_file_whose_examples_never_move_the_robot_gets_no_way(tmp_path):
+    """Its people write key actions only: no place is gone to, and `cas domain` says why."""
+    from typer.testing import CliRunner
+
+    from cas.cli import app
+
+    path = tmp_path / "quiet.yaml"
+    path.write_text("""name: quiet
+types: {place: null, thing: null}
+entities: {place: [kitchen, hall], thing: [{name: soup, location: kitchen}]}
+actions:
+  go_to: {params: [{name: place, types: [place]}], keywords: [go to]}
+  pick_up: {params: [{name: thing, types: [thing]}], keywords: [get, pick up]}
+  drop: {params: [{name: thing, types: [thing]}, {name: place, types: [place]}], keywords: [leave]}
+examples:
+  - {command: Leave the soup in the hall., actions: 'pick_up(soup) drop(soup, hall)'}
+""")
+    domain = load_domain(path)
+    assert navigation_action(domain).name == "go_to" and arrivals_of(domain).writes_way is False
+    assert arrive(domain, "Get the soup from the kitchen and leave it in the hall.", "pick_up(soup) drop(soup, hall)") == (
+        "pick_up(soup) drop(soup, hall)", [])
+    shown = CliRunner().invoke(app, ["domain", str(path)]).stdout
+    assert "the way to places (+arrive): none (no worked example uses go_to)" in shown

@@ -84,6 +84,9 @@ def domain_info(
 
 def _echo_arrival(way: dict) -> None:
     """The lines of `cas domain` that say what `+arrive` reads from a file without PDDL."""
+    if not way["writes_way"]:
+        typer.echo(f"the way to places (+arrive): none (no worked example uses {way['navigation']})")
+        return
     steps = "before steps at a place" + (f" (not {', '.join(way['without'])})" if way["without"] else "") \
         if way["before_steps"] else "only to the places a command names (no worked example goes to a place right before a step there)"
     typer.echo(f"the way to places (+arrive): {way['navigation']}, {steps}"

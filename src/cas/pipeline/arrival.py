@@ -28,6 +28,9 @@ the command only:
 A move of the program's own after which nothing is done there (the robot goes on elsewhere at once)
 is taken out, and reported with the steps added.
 
+Where the file has worked examples and none of them moves the robot, its people do not write the way,
+and nothing is put in.
+
 A *place* is an entity the navigation action accepts: the action with `role: navigation`, or, in a
 file that gives no action that role, the action the command "go to ..." reads as (its keywords), when it
 takes one entity of declared types (not `any`, under which every entity would be a place).
@@ -57,6 +60,7 @@ _WORD = re.compile(r"[a-z']+")
 class Arrivals:
     """What a domain's worked examples say of the way to a place (`arrivals_of`)."""
 
+    writes_way: bool  # the examples use the navigation action at all (or there are none to say otherwise)
     before_steps: bool  # an example goes to a place right before a step there
     without: frozenset[str]  # actions the examples show at a place more often without the way than with it
     fetch: str | None = None  # what the examples do first to a thing where the file says it is found (`pick_up`)
@@ -112,7 +116,7 @@ def arrivals_of(domain: Domain) -> Arrivals:
     def build() -> Arrivals:
         nav, where = navigation_action(domain), places(domain)
         if nav is None:
-            return Arrivals(False, frozenset())
+            return Arrivals(False, False, frozenset())
         counts: dict[str, list[int]] = {}  # action -> [with the way, without]
         fetches: dict[str, int] = {}  # a one-entity action done first to a thing right where it is found
         for example in domain.examples:
@@ -133,7 +137,8 @@ def arrivals_of(domain: Domain) -> Arrivals:
                         if went or here != place:
                             counts.setdefault(step.name, [0, 0])[0 if went else 1] += 1
                 previous = step
-        return Arrivals(any(w for w, _ in counts.values()),
+        writes_way = not domain.examples or any(step.name == nav.name for ex in domain.examples for step in ex.actions)
+        return Arrivals(writes_way, any(w for w, _ in counts.values()),
                         frozenset(name for name, (w, wo) in counts.items() if wo > w),
                         max(fetches, key=lambda name: fetches[name]) if fetches else None)
 
@@ -150,7 +155,8 @@ def arrival_summary(domain: Domain) -> dict | None:
     where = places(domain)
     found = {e.name: e.location for e in domain.entities.values() if e.location is not None}
     arrivals = arrivals_of(domain)
-    return {"navigation": nav.name, "places": sorted(where), "before_steps": arrivals.before_steps,
+    return {"navigation": nav.name, "places": sorted(where), "writes_way": arrivals.writes_way,
+            "before_steps": arrivals.before_steps,
             "without": sorted(arrivals.without), "fetch": arrivals.fetch,
             "locations": {n: loc for n, loc in found.items() if loc in where},
             "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
@@ -179,7 +185,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     steps added; and the program's own moves taken out, each one to where the robot went on from at once."""
     nav = navigation_action(domain)
     where = places(domain)
-    if nav is None or not actions:
+    if nav is None or not actions or not arrivals_of(domain).writes_way:
         return list(actions), [], []
     out = list(actions)
     added: list[Action] = []
