@@ -185,7 +185,8 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     steps added; and the program's own moves taken out, each one to where the robot went on from at once."""
     nav = navigation_action(domain)
     where = places(domain)
-    if nav is None or not actions or not arrivals_of(domain).writes_way:
+    arrivals = arrivals_of(domain)
+    if nav is None or not actions or not arrivals.writes_way:
         return list(actions), [], []
     out = list(actions)
     added: list[Action] = []
@@ -218,7 +219,6 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         used.update((place, mention.entity))
 
     # a step at a place the robot is not at, or on a thing where it is found, where the examples write the way
-    arrivals = arrivals_of(domain)
     if not arrivals.before_steps:
         return out, added, []
     dropped: list[Action] = []

@@ -37,6 +37,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from cas.domain.grammar import command_words
 from cas.domain.model import Domain
 from cas.pipeline.references import COUNTS, EVERY, ORDINALS, OTHER
 from cas.pipeline.resolve import Mention
@@ -212,8 +213,9 @@ def outside_reports(mentions: Sequence[Mention], reports: Sequence[Report]) -> l
 
 
 def report_words(report: Report) -> list[str]:
-    """The words of what a report says, as written (numbers kept: "in 10 minutes")."""
-    return re.findall(r"[\w']+", report.text)
+    """The words of what a report says, as written (numbers kept: "in 10 minutes"), read as the grammar
+    reads the words a `say` may use."""
+    return command_words(report.text)
 
 
 def speech_words(reports: Sequence[Report]) -> list[str] | None:

@@ -46,6 +46,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cas.actions import Action
+from cas.domain.grammar import command_words
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
@@ -56,7 +57,6 @@ VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "reports", "r
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
                                      "speech": 1.0, "reports": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
-_SAID = re.compile(r"[\w']+")  # the words of speech, numbers kept as `report_words` keeps them
 
 
 @dataclass(frozen=True)
@@ -147,25 +147,25 @@ def score_executable(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return sum(1 for s in steps if s.status != "impossible") / len(steps)
 
 
+def spoken(domain: Domain, actions: Sequence[Action]) -> list[str]:
+    """The free-text arguments of a program's steps, in order: what it says."""
+    return [arg for action in actions if action.name in domain.actions
+            for param, arg in zip(domain.actions[action.name].params, action.args) if param.is_text]
+
+
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     command = set(_WORD.findall(ev.command.lower()))
-    for action in cand.actions:
-        schema = domain.actions.get(action.name)
-        if schema is None:
-            continue
-        for param, arg in zip(schema.params, action.args):
-            if param.is_text:
-                said = set(_WORD.findall(arg.lower()))
-                if said and command and len(said & command) / len(said | command) >= 0.8:
-                    return 0.0
+    for text in spoken(domain, cand.actions):
+        said = set(_WORD.findall(text.lower()))
+        if said and command and len(said & command) / len(said | command) >= 0.8:
+            return 0.0
     return 1.0
 
 
 def score_reports(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not ev.reports:
         return 1.0
-    said = [Counter(_SAID.findall(arg.lower())) for action in cand.actions if action.name in domain.actions
-            for param, arg in zip(domain.actions[action.name].params, action.args) if param.is_text]
+    said = [Counter(command_words(text.lower())) for text in spoken(domain, cand.actions)]
     return sum(max((_f1(Counter(report), words) for words in said), default=0.0) for report in ev.reports) / len(ev.reports)
 
 
