@@ -13,9 +13,10 @@ from cas.errors import BadInputError
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.sim.repair import made_runnable, without_detours, writes_every_step
-from cas.sim.state import check_program
+from cas.sim.state import check_program, simulator_for
 
 TABLETOP = Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml"
+LAB = TABLETOP.parents[1] / "lab" / "lab.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +61,38 @@ def test_detours_go_but_a_round_trip_asked_for_stays(tabletop):
     kept = "pick_up(green_block) put_down(green_block) pick_up(green_block)"
     assert repaired(tabletop, kept, detours=True) == kept
     assert [str(a) for a in without_detours(tabletop, parse_sequence(kept))] == ["pick_up(green_block)"]
+
+
+def test_a_step_the_pddl_does_not_track_is_no_detour(tmp_path):
+    # speech the PDDL leaves out changes no state; taking it out as a detour would drop what was asked
+    text = TABLETOP.read_text().replace("actions:\n", "actions:\n  say:\n    description: say something\n"
+                                        "    params: [{name: speech, types: [text]}]\n    keywords: [say, tell]\n", 1)
+    text = text.replace("domain: tabletop.pddl", f"domain: {TABLETOP.with_suffix('.pddl')}")
+    path = tmp_path / "talking_tabletop.yaml"
+    path.write_text(text)
+    talking = load_domain(path)
+    assert not simulator_for(talking).sem.has_action("say")
+    assert repaired(talking, 'pick_up(green_block) say("done")') == "pick_up(green_block) say(done)"
+    # the detour around it still goes
+    assert repaired(talking, 'say("here it goes") pick_up(green_block) put_down(green_block) pick_up(green_block)') == \
+        'say("here it goes") pick_up(green_block)'
+
+
+def test_in_the_lab_the_way_is_filled_in_and_what_was_asked_stays():
+    # the lab's PDDL ties every step to its thing's room; the robot starts at the dock
+    lab = load_domain(LAB)
+    assert writes_every_step(lab)
+    assert repaired(lab, "pick(gloves) hand_over(gloves, technician)") == \
+        "go_to(storage_room) pick(gloves) go_to(bench_room) hand_over(gloves, technician)"
+    # a repeat of what holds already goes, rather than being undone and done again
+    result = made_runnable(lab, parse_sequence("go_to(office) pick(notebook) pick(notebook)"))
+    assert " ".join(map(str, result.actions)) == "go_to(office) pick(notebook)"
+    assert result.changes[0]["index"] == 2 and result.changes[0]["now"] == []
+    # stopping what the initial state has off changes nothing, and the command asked for it
+    assert repaired(lab, "go_to(bench_room) stop(incubator)") == "go_to(bench_room) stop(incubator)"
+    # a second move to where the robot is changes nothing and repeats: it goes, and the order stays
+    assert repaired(lab, "go_to(storage_room) pick(gloves) go_to(storage_room) go_to(bench_room) hand_over(gloves, student)") == \
+        "go_to(storage_room) pick(gloves) go_to(bench_room) hand_over(gloves, student)"
 
 
 def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, home_domain):

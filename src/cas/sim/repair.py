@@ -17,12 +17,21 @@ run where it stands, but could after other steps, is replaced by the shortest of
 
 Ties go to the step itself, then to the earlier action in the domain's order. A step that cannot run
 at all (no plan reaches its precondition: `stack(red_block, red_block)`, `grab(car)`, unknown names) is
-left out, as the simulator skips it: what it was for is no guide.
+left out, as the simulator skips it: what it was for is no guide. A step that cannot run where it
+stands and whose every sure effect holds already (`pick(notebook)` while holding the notebook: a
+repeat) is left out too, where filling in its precondition would undo what it is for and do it again.
 
 Then detours go (`without_detours`): a run of up to `DETOUR_STEPS` steps whose removal leaves every step
 runnable and the same final state (`pick_up(green_block) put_down(green_block)` before picking the same
-block up again), the earliest and shortest first, until none is left. A person writing every step writes
-the shortest way; a program that ends where it began is left as it is (a round trip asked for).
+block up again), the shortest first and, of those, the latest, until none is left: where a step
+repeats an earlier one that still holds (`go_to(store) pick(gloves) go_to(store)`), the repeat goes and
+the order the program gave stays. A person writing every step writes
+the shortest way; a program that ends where it began is left as it is (a round trip asked for). A run
+with a step the PDDL does not track (an action without PDDL semantics, such as speech in a domain whose
+PDDL leaves it out, or a step without its optional arguments) is no detour: that it changes no state says
+nothing about whether the command asked for it. Nor is a run with a step that changes nothing where it
+stands and is the first of its kind (`stop(incubator)` where the file's initial state has it off): the
+command asked for it.
 
 Whether a domain is of the first kind (`writes_every_step`): its file says (`plan_style: every_step`
 or `key_steps`), or, where it says nothing, every one of its worked examples runs with no step filled in
@@ -66,6 +75,10 @@ def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), d
         s = g.state_of(facts)
         for index, action in enumerate(actions):
             check, t, run = sim._step(g, cache, index, action, s)
+            if check.status == "needs_steps" and _done_already(sim, g, action, s):
+                changes.append({"index": index, "was": str(action), "now": [],
+                                "why": "done already: what it makes true holds"})
+                continue
             if check.status == "needs_steps":
                 better = _for_the_same_end(sim, g, cache, action, s)
                 if better is not None and len(better[1]) < len(run):
@@ -95,17 +108,49 @@ def without_detours(domain: Domain, actions: Sequence[Action], initial_state=())
 
 
 def _one_detour_out(sim: Simulator, program: list[Action], final, initial_state) -> list[Action] | None:
-    """The program without its earliest shortest detour (every step still runnable, `final` still
-    reached), or None when it has none."""
+    """The program without its latest shortest detour (every step still runnable, `final` still
+    reached), or None when it has none. The latest first: where a step repeats an earlier one
+    (`go_to(store) pick(gloves) go_to(store)`), the repeat is the detour, and the order stays."""
+    kept = _asked_for(sim, program, initial_state)
     for size in range(1, DETOUR_STEPS + 1):
-        for start in range(len(program) - size + 1):
+        for start in reversed(range(len(program) - size + 1)):
             shorter = program[:start] + program[start + size:]
-            if not shorter:
+            if not shorter or any(kept[start:start + size]):
                 continue
             other = sim.simulate(shorter, initial_state)
             if other.final == final and all(step.status == "ok" for step in other.steps):
                 return shorter
     return None
+
+
+def _asked_for(sim: Simulator, program: Sequence[Action], initial_state) -> list[bool]:
+    """Per step, whether no detour may take it out: a step the state does not follow (`_tracked`), or
+    the first of its kind that changes nothing where it stands (`stop(incubator)` where nothing said it
+    ran: the command asked for it, and the initial state is the file's guess). A repeat that changes
+    nothing (`go_to(store)` where the robot is) may go."""
+    run = sim.simulate(list(program), initial_state)
+    before = [run.initial, *run.states[:-1]]
+    return [not _tracked(sim, action) or (after == was and action not in program[:i])
+            for i, (action, was, after) in enumerate(zip(program, before, run.states))]
+
+
+def _tracked(sim: Simulator, action: Action) -> bool:
+    """Whether the state follows the step: its action has PDDL semantics and it has the arguments they take."""
+    return sim.sem.has_action(action.name) and pddl_args(sim.sem, action) is not None
+
+
+def _done_already(sim: Simulator, g: GroundedProblem, action: Action, s: int) -> bool:
+    """Whether a step that cannot run where it stands is for nothing: every fact it surely makes true
+    holds already (`pick(notebook)` while holding it). Filling in steps to run it would undo and redo."""
+    args = pddl_args(sim.sem, action)
+    i = g.index.get((action.name, args)) if args else None
+    if i is None:
+        return False
+    adds = 0
+    for cond, add, _ in g.actions[i].effects:
+        if cond is TRUE:
+            adds |= add
+    return adds != 0 and adds & ~s == 0
 
 
 def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, action: Action,
