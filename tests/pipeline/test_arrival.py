@@ -9,7 +9,7 @@ from cas.actions import parse_sequence
 from cas.domain.load import load_domain
 from cas.errors import BadInputError, DomainError
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.arrival import arrivals_of, arrived, navigation_action, places
+from cas.pipeline.arrival import arrivals_of, arrived, locations, navigation_action, places
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
 from cas.pipeline.resolve import resolver_for
@@ -116,7 +116,8 @@ actions:
     assert "entities.thing[1].location: entity 'milk' has location itself" in str(info.value)
 
 
-def test_auto_is_on_only_without_pddl_and_the_pipeline_reports_what_it_added(restaurant, home_domain):
+def test_auto_is_on_without_pddl_or_where_people_write_every_step_and_the_pipeline_reports_what_it_added(
+        restaurant, home_domain):
     assert PipelineConfig().arrive == "auto"
     answer = ["pick_up(soup)\nserve(soup, table_1)"]
     command = "Bring the soup from the kitchen to table one."  # the soup is found in the kitchen too
@@ -126,16 +127,18 @@ def test_auto_is_on_only_without_pddl_and_the_pipeline_reports_what_it_added(res
         assert " ".join(map(str, result.actions)) == expected
         assert [str(a) for a in result.arrived] == ([] if switch == "off" else ["go_to(kitchen)", "go_to(table_1)"])
         assert "arrived" in result.to_dict()
-    # a domain with a PDDL model (home, the tabletop, VirtualHome) keeps `auto` off: its planner says where to be
+    # with a PDDL model: off where people write key steps (home, VirtualHome: the way is no key step) or
+    # the robot does not move (the tabletop); on in the lab, whose people write every step
     for domain in (home_domain, load_domain(DOMAINS / "tabletop" / "tabletop.yaml"), load_domain("virtualhome")):
         assert domain.pddl and not Pipeline(domain, ScriptedLLM([""]), PipelineConfig()).arrives(), domain.name
+    assert Pipeline(load_domain(DOMAINS / "lab" / "lab.yaml"), ScriptedLLM([""]), PipelineConfig()).arrives()
     with pytest.raises(BadInputError, match=r"\+arrive=maybe: use auto, on, off"):
         config_from_options({"arrive": "maybe"})
 
 
 def test_cas_domain_says_what_the_way_to_places_reads(tmp_path):
     """`cas domain` shows the navigation action, what the examples say, the locations, and warns of a
-    location that is no place; `--json` has the same under `arrival` (None for a domain with PDDL)."""
+    location that is no place; `--json` has the same under `arrival` (None where `auto` leaves it off)."""
     import json
 
     from typer.testing import CliRunner
@@ -149,6 +152,9 @@ def test_cas_domain_says_what_the_way_to_places_reads(tmp_path):
     data = json.loads(runner.invoke(app, ["domain", str(DOMAINS / "restaurant" / "restaurant.yaml"), "--json"]).stdout)
     assert data["arrival"]["navigation"] == "go_to" and data["entities"]["soup"]["location"] == "kitchen"
     assert json.loads(runner.invoke(app, ["domain", "home", "--json"]).stdout)["arrival"] is None
+    # a domain with PDDL whose people write every step: where things are comes from its initial state
+    lab = runner.invoke(app, ["domain", str(DOMAINS / "lab" / "lab.yaml")]).stdout
+    assert "the way to places (+arrive): go_to" in lab and "  found at office: notebook, professor" in lab
     path = tmp_path / "shop.yaml"
     path.write_text("""name: shop
 types: {place: null, thing: null, person: null}
@@ -187,3 +193,24 @@ examples:
         "pick_up(soup) drop(soup, hall)", [])
     shown = CliRunner().invoke(app, ["domain", str(path)]).stdout
     assert "the way to places (+arrive): none (no worked example uses go_to)" in shown
+
+
+def test_in_a_domain_with_pddl_the_initial_state_says_where_things_are():
+    lab = load_domain(DOMAINS / "lab" / "lab.yaml")
+    found = locations(lab)
+    assert found["gloves"] == "storage_room" and found["professor"] == "office" and found["freezer"] == "cold_room"
+    assert not set(found) & places(lab)  # a room is nowhere
+    # the person the command addresses is gone to before what is said to them, in the report's clause
+    assert arrive(lab, "Run the centrifuge, then let the professor know it has started.",
+                  'go_to(bench_room) start(centrifuge) tell("it has started")')[0] == \
+        'go_to(bench_room) start(centrifuge) go_to(office) tell("it has started")'
+
+
+def test_an_entity_the_initial_state_puts_in_two_places_has_no_location(tmp_path):
+    text = (DOMAINS / "lab" / "lab.yaml").read_text().replace("    - item_in buffer bench_room\n",
+                                                                "    - item_in buffer bench_room\n    - item_in buffer cold_room\n")
+    text = text.replace("domain: lab.pddl", f"domain: {DOMAINS / 'lab' / 'lab.pddl'}")
+    path = tmp_path / "lab.yaml"
+    path.write_text(text)
+    found = locations(load_domain(path))
+    assert "buffer" not in found and found["gloves"] == "storage_room"

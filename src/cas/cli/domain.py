@@ -34,7 +34,7 @@ def domain_info(
     from cas.domain.load import load_domain
     from cas.domain.pddl import semantics
     from cas.domain.schema import json_schema_text
-    from cas.pipeline.arrival import arrival_summary
+    from cas.pipeline.arrival import arrival_summary, arrives_by_default
 
     if schema:
         sys.stdout.write(json_schema_text())
@@ -55,7 +55,7 @@ def domain_info(
             "entities": {e.name: {"types": list(e.types), "aliases": list(e.aliases),
                                   **({"location": e.location} if e.location else {})} for e in d.entities.values()},
             "pddl": "checked" if has_pddl else None,
-            "arrival": None if has_pddl else arrival_summary(d),
+            "arrival": arrival_summary(d) if arrives_by_default(d) else None,
         })
         return
     pddl = f"; PDDL {d.pddl.get('domain', 'inline')} checked" if has_pddl else "; no PDDL semantics"
@@ -77,13 +77,13 @@ def domain_info(
     for t, names in by_type.items():
         typer.echo(textwrap.fill(", ".join(names), width=110, initial_indent=f"  {t} ({len(names)}): ",
                                  subsequent_indent="    "))
-    way = None if has_pddl else arrival_summary(d)
+    way = arrival_summary(d) if arrives_by_default(d) else None
     if way is not None:
         _echo_arrival(way)
 
 
 def _echo_arrival(way: dict) -> None:
-    """The lines of `cas domain` that say what `+arrive` reads from a file without PDDL."""
+    """The lines of `cas domain` that say what `+arrive` reads, in a file where it is on by default."""
     if not way["writes_way"]:
         typer.echo(f"the way to places (+arrive): none (no worked example uses {way['navigation']})")
         return

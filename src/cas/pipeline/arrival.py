@@ -1,16 +1,21 @@
-"""Going where each step happens, in a domain with no PDDL model (`PipelineConfig.arrive`).
+"""Going where each step happens (`PipelineConfig.arrive`).
 
 A person writing a program for a robot that moves writes the way there: "Get the pasta from the
 kitchen and serve it at the window table" is `go_to(kitchen) pick_up(pasta) go_to(window_table)
-serve(pasta, window_table)`. A domain with a PDDL model gets those steps from its planner where its
-people write them (`+runnable`, cas.sim.repair); a domain written as YAML alone has no model of where
-the robot is, and a small model leaves the way out. Three readings put it in, from the domain file and
-the command only:
+serve(pasta, window_table)`. A domain written as YAML alone has no model of where the robot is, and a
+small model leaves the way out. A domain with a PDDL model whose people write every step gets the way
+from its planner where a step's precondition needs it (`+runnable`, cas.sim.repair), but not where
+the PDDL cannot say: speech to a person in another room, a place the command names for its own sake.
+So `auto` is on in a domain with a navigation action and either no PDDL model or one whose people
+write every step (`writes_every_step`); it is off where they write key steps only, as in the home,
+where the way to a place is no key step. Three readings put the way in, from the domain file and the
+command only:
 
 - **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
   is `pick_up(pasta) ...`): the robot goes there. After "to", "into", "towards" or "for" it goes there
   after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
-  word ("from", "at", "in", or none) before them. A clause with no step of its own ("..., then come back
+  word ("from", "at", "in", or none) before them. A step that says what the command reports belongs
+  to the report's clause ("..., then let the professor know it has started"). A clause with no step of its own ("..., then come back
   to the front desk") goes at the end. A place named only inside what is to be said ("tell the chef
   that table two wants a salad") is not one.
 - **A step at a place the robot is not at** (`serve(pasta, window_table)` right after `pick_up(pasta)`):
@@ -18,7 +23,8 @@ the command only:
   goes to a place right before a step there). An action the examples show at a place more often
   without the way than with it (`seat(guest, window_table)` right after greeting at the door) keeps
   without it.
-- **A thing where the file says it is found** (an entity's `location`: the soup in the kitchen): before
+- **A thing where the file says it is found** (an entity's `location`: the soup in the kitchen; in a
+  domain with PDDL, the one place an initial fact ties it to, `person_in professor office`): before
   the first step on it the robot goes there and takes it with the fetch step, the action the worked
   examples do first to a thing right where it is found (`go_to(kitchen) pick_up(soup)`), unless that
   first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
@@ -97,6 +103,20 @@ def navigation_action(domain: Domain) -> ActionSchema | None:
     return domain.derived("navigation_action", build)
 
 
+def arrives_by_default(domain: Domain) -> bool:
+    """Whether `+arrive=auto` puts the way in: the domain has a navigation action, and either no PDDL
+    model or one whose people write every step (`writes_every_step`). Where they write key steps only,
+    as in the home, the way to a place is no key step."""
+    def build() -> bool:
+        if navigation_action(domain) is None:
+            return False
+        from cas.sim.repair import writes_every_step  # the planner only where the domain has PDDL
+
+        return not domain.pddl or writes_every_step(domain)
+
+    return domain.derived("arrives_by_default", build)
+
+
 def places(domain: Domain) -> frozenset[str]:
     """The entities the navigation action accepts (empty where there is none)."""
     nav = navigation_action(domain)
@@ -153,7 +173,7 @@ def arrival_summary(domain: Domain) -> dict | None:
     if nav is None:
         return None
     where = places(domain)
-    found = {e.name: e.location for e in domain.entities.values() if e.location is not None}
+    found = locations(domain)
     arrivals = arrivals_of(domain)
     return {"navigation": nav.name, "places": sorted(where), "writes_way": arrivals.writes_way,
             "before_steps": arrivals.before_steps,
@@ -195,6 +215,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     first_clause: dict[str, int] = {}
     for m in outside:
         first_clause.setdefault(m.entity, _clause_index(spans, m.start))
+    said = {r.text.lower().strip(): _clause_index(spans, r.start) for r in reports}
 
     # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
@@ -208,7 +229,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             if place is None or place in used:
                 continue
         clause = _clause_index(spans, mention.start)
-        step_clauses = _step_clauses(out, first_clause)
+        step_clauses = _step_clauses(out, first_clause, said)
         if after:
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
         else:
@@ -289,17 +310,44 @@ def _forget(steps: list[Action], step: Action) -> bool:
     return False
 
 
+def locations(domain: Domain) -> dict[str, str]:
+    """Where each entity is found, by name: its `location` in the file; else, in a domain with PDDL, the
+    one place an initial fact ties it to (`item_in gloves storage_room`, `person_in professor office`).
+    An entity two initial facts put in two places has none: which one a step needs is the planner's call."""
+    def build() -> dict[str, str]:
+        where = places(domain)
+        found: dict[str, set[str]] = {}
+        if domain.pddl:
+            from cas.domain.pddl import init_facts
+
+            for fact in init_facts(domain)[0]:
+                if len(fact) == 3 and fact[2] in where and fact[1] in domain.entities and fact[1] not in where:
+                    found.setdefault(fact[1], set()).add(fact[2])
+        out = {}
+        for entity in domain.entities.values():  # in the file's order
+            if entity.location is not None:
+                out[entity.name] = entity.location
+            elif len(found.get(entity.name, ())) == 1:
+                out[entity.name] = next(iter(found[entity.name]))
+        return out
+
+    return domain.derived("locations", build)
+
+
 def _location(domain: Domain, name: str, where: frozenset[str]) -> str | None:
-    """Where the domain file says an entity is found (`location`), when that is a place."""
-    entity = domain.entities.get(name)
-    return entity.location if entity is not None and entity.location in where else None
+    """Where an entity is found (`locations`), when that is a place."""
+    found = locations(domain).get(name)
+    return found if found in where else None
 
 
-def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int]) -> list[int]:
+def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int], said: dict[str, int]) -> list[int]:
     """Per step, the clause it comes from: the latest clause that first names one of its entities
-    ("hand them to the nurse" is the nurse's clause); a step naming none (speech) follows the one before."""
+    ("hand them to the nurse" is the nurse's clause); a step that says what the command reports, the
+    report's clause ("..., then let the professor know it has started"); any other step naming none
+    follows the one before."""
     out: list[int] = []
     for step in actions:
         named = [first_clause[a] for a in step.args if a in first_clause]
+        named += [said[a.lower().strip()] for a in step.args if a.lower().strip() in said]
         out.append(max(named) if named else (out[-1] if out else 0))
     return out

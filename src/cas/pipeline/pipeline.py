@@ -17,7 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
-from cas.pipeline.arrival import arrived, as_arrive, navigation_action
+from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination
@@ -487,11 +487,11 @@ class Pipeline:
         return self._every_step
 
     def arrives(self) -> bool:
-        """Whether the way to each place is put in (`arrive`; auto: in a domain with no PDDL model that
-        has a navigation action)."""
+        """Whether the way to each place is put in (`arrive`; auto: `arrives_by_default`, in a domain
+        with a navigation action and either no PDDL model or one whose people write every step)."""
         if self.config.arrive != "auto":
             return self.config.arrive == "on"
-        return not self.domain.pddl and navigation_action(self.domain) is not None
+        return arrives_by_default(self.domain)
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the
