@@ -104,3 +104,16 @@ def test_the_home_default_model_turns_on_the_named_rooms_lamp():
     assert [str(a) for a in result.actions if a.name == "activate"] == ["activate(bedroom_lamp)"], result.raw
     off = pipeline_from_spec(home, "default+references=off", use_cache=False).translate("Turn on the bedroom light.")
     assert "living_room_lamp" in off.entities  # the resolver alone reads `light` as the alias says
+
+
+def test_what_is_to_be_said_relates_no_mention():
+    # in the lab, the freezer stands in the cold room, and "the main lab" is the bench room's alias: the
+    # freezer inside the report must not turn the room the robot announces in into the freezer's
+    from pathlib import Path
+
+    lab = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml")
+    inference = infer_entities(lab, "Announce in the main lab that the freezer door is open.", None, source="command")
+    assert inference.entities == ["bench_room"] and inference.reported_only == ["freezer"]
+    # without the reading of reported speech, the freezer counts, and relates
+    assert infer_entities(lab, "Announce in the main lab that the freezer door is open.", None, source="command",
+                          reported=False).entities == ["cold_room", "freezer"]

@@ -79,7 +79,8 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
     unresolved: list[str] = []
     mentions = resolver.mentions(command)
     if references:
-        mentions = refine_mentions(domain, command, mentions)
+        said = [(r.start, r.end) for r in reported_speech(domain, command, mentions)] if reported else []
+        mentions = refine_mentions(domain, command, mentions, said)
     reports = reported_speech(domain, command, mentions) if reported else []
     kept = outside_reports(mentions, reports)
     reported_only = list(dict.fromkeys(m.entity for m in mentions if m not in kept))

@@ -33,6 +33,7 @@ with the same span. `PipelineConfig.references` turns all of this off for an abl
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cas.domain.model import Domain
@@ -164,19 +165,25 @@ def _count(words: list[str]) -> int | str | None:
     return None
 
 
-def refine_mentions(domain: Domain, command: str, mentions: list[Mention]) -> list[Mention]:
+def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
+                    said: Sequence[tuple[int, int]] = ()) -> list[Mention]:
     """`mentions` (the resolver's, left to right) with counted, ordinal and generic ones read as the
     entities they mean (see the module's docstring), and unclaimed head nouns added. Two passes: what
     the first reads ("both bedrooms": the bedroom and the master bedroom) is what the second relates
-    the other mentions to ("the lamps" in them)."""
+    the other mentions to ("the lamps" in them). A mention inside `said` (character spans of reported
+    speech) relates nothing: in "announce in the main lab that the freezer door is open" the freezer
+    is what is said, and does not make "the main lab" the freezer's room."""
     index = reference_index(domain)
     words = _Words.of(command)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
     out.sort(key=lambda m: m.start)
-    named = {m.entity for m in out if m.entity}
+    def relating(found: list[Mention]) -> set[str]:
+        return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
+
+    named = relating(out)
     for _ in range(2):
         refined = [r for mention in out for r in _by_relation(index, words, mention, named)]
-        named = {m.entity for m in refined}
+        named = relating(refined)
     return list(dict.fromkeys(refined))
 
 
