@@ -1,7 +1,7 @@
 """The lab example domain (examples/domains/lab): a YAML file with its own PDDL, whose navigation action
 takes rooms and whose PDDL ties every step to its thing's room. Its development and held-out reference
 sets are maintainer-written; every reference runs from the file's initial state with nothing filled in,
-and no command is a worked example or in both sets."""
+and no command is a worked example (that none is in both sets: tests/datasets/test_yaml_only_dev_sets.py)."""
 
 from pathlib import Path
 
@@ -32,12 +32,6 @@ def test_every_reference_runs_as_written_and_no_command_is_a_worked_example(lab,
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in lab.examples}
 
 
-def test_the_reference_set_shares_no_command_with_the_dev_set():
-    keys = [{command_key(c) for i in load_dataset(str(FOLDER / f"{name}.jsonl")) for c in i.commands}
-            for name in ("dev", "reference")]
-    assert not keys[0] & keys[1]
-
-
 @pytest.mark.model
 def test_the_default_writes_every_step_and_the_way_to_whom_it_tells_through_the_real_model(lab):
     """Through the real embedded model and planner, `default` in the lab (a domain with PDDL whose people
@@ -53,3 +47,18 @@ def test_the_default_writes_every_step_and_the_way_to_whom_it_tells_through_the_
     steps = [str(a) for a in told.actions]
     assert steps[-2:] == ["go_to(office)", 'tell("it has started")'], steps
     assert "start(centrifuge)" in steps and steps.index("start(centrifuge)") < steps.index("go_to(office)")
+
+
+@pytest.mark.model
+def test_the_lab_transcript_in_the_docs_is_what_the_real_model_gives(lab):
+    """docs/examples.md shows the way to the machine's room and to the person told: the real default
+    gives those lines."""
+    import re
+
+    from cas.datasets.pools import pipeline_from_spec
+
+    doc = (FOLDER.parents[2] / "docs" / "examples.md").read_text(encoding="utf-8")
+    shown = re.search(r'\$ cas translate --domain examples/domains/lab/lab.yaml "([^"]+)"\n(.*?)\n```', doc, re.S)
+    assert shown is not None
+    pipeline = pipeline_from_spec(lab, "default", use_cache=False)
+    assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")

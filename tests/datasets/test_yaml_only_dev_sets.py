@@ -28,9 +28,10 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
 
 
-def test_the_restaurant_reference_set_shares_no_command_with_its_dev_set():
-    keys = [{command_key(c) for i in load_dataset(str(FOLDER / f"{name}.jsonl")) for c in i.commands}
-            for name in ("dev", "reference")]
+@pytest.mark.parametrize("name", ["restaurant", "lab"])  # the lab has PDDL: tests/datasets/test_lab_domain.py
+def test_a_held_out_reference_set_shares_no_command_with_its_dev_set(name):
+    keys = [{command_key(c) for i in load_dataset(str(DOMAINS / name / f"{records}.jsonl")) for c in i.commands}
+            for records in ("dev", "reference")]
     assert not keys[0] & keys[1]
 
 

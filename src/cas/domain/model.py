@@ -35,8 +35,8 @@ class Entity:
     types: tuple[str, ...]  # the primary type first
     aliases: tuple[str, ...] = ()
     plurals: tuple[str, ...] = ()  # the domain file's own plural(s) of the name, where the rules fall short
-    # where it is found, in a domain with no PDDL model: the place the robot goes to before acting on it
-    # (cas.pipeline.arrival); a domain with PDDL says where things are in its initial state instead
+    # where it is found: the place the robot goes to before acting on it (cas.pipeline.arrival); a
+    # domain with PDDL says it in its initial state, which this key overrides where given
     location: str | None = None
 
     @property

@@ -177,6 +177,7 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     words = _Words.of(command)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
     out.sort(key=lambda m: m.start)
+
     def relating(found: list[Mention]) -> set[str]:
         return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
 

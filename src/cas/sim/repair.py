@@ -146,11 +146,17 @@ def _done_already(sim: Simulator, g: GroundedProblem, action: Action, s: int) ->
     i = g.index.get((action.name, args)) if args else None
     if i is None:
         return False
+    adds = _sure_adds(g, i)
+    return adds != 0 and adds & ~s == 0
+
+
+def _sure_adds(g: GroundedProblem, i: int) -> int:
+    """The facts (a bit set over `g.atoms`) that grounded action `i` makes true whatever the state."""
     adds = 0
     for cond, add, _ in g.actions[i].effects:
         if cond is TRUE:
             adds |= add
-    return adds != 0 and adds & ~s == 0
+    return adds
 
 
 def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, action: Action,
@@ -162,10 +168,7 @@ def _for_the_same_end(sim: Simulator, g: GroundedProblem, cache: PlanCache, acti
     if i is None or args is None:
         return None
     entity = args[0]
-    adds = 0
-    for cond, add, _ in g.actions[i].effects:
-        if cond is TRUE:
-            adds |= add
+    adds = _sure_adds(g, i)
     wanted = sum(1 << k for k, fact in enumerate(g.atoms) if adds >> k & 1 and entity in fact[1:]) & ~s
     if not wanted:
         return None
