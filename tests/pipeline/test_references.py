@@ -107,13 +107,16 @@ def test_the_home_default_model_turns_on_the_named_rooms_lamp():
 
 
 def test_what_is_to_be_said_relates_no_mention():
-    # in the lab, the freezer stands in the cold room, and "the main lab" is the bench room's alias: the
+    # in the lab, the freezer stands in the cold room, and "bench" is the bench room's one-word alias: the
     # freezer inside the report must not turn the room the robot announces in into the freezer's
     from pathlib import Path
 
     lab = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml")
-    inference = infer_entities(lab, "Announce in the main lab that the freezer door is open.", None, source="command")
+    command = "Announce at the bench that the freezer door is open."
+    inference = infer_entities(lab, command, None, source="command")
     assert inference.entities == ["bench_room"] and inference.reported_only == ["freezer"]
     # without the reading of reported speech, the freezer counts, and relates
-    assert infer_entities(lab, "Announce in the main lab that the freezer door is open.", None, source="command",
-                          reported=False).entities == ["cold_room", "freezer"]
+    assert infer_entities(lab, command, None, source="command", reported=False).entities == ["cold_room", "freezer"]
+    # an alias of several words is a name, whatever else the command names
+    assert named(lab, "Go to the main lab and stop the freezer.") == ["bench_room", "freezer"]
+    assert named(lab, "Go to the bench and stop the freezer.") == ["cold_room", "freezer"]

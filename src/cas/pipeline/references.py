@@ -12,7 +12,8 @@ are derived from the domain's names and initial facts; none is written for a par
   ("both", "two": the first n; "each", "every", "all": every one).
 - **Siblings** (entities whose names end in the same head noun: `bedroom_lamp`, `living_room_lamp`;
   `table`, `coffee_table`). Take a mention that does not spell out its entity's own name, in a command
-  that also names an entity *related* to some siblings and not to the resolved one. A fact of the
+  that also names an entity *related* to some siblings and not to the resolved one. An alias of several
+  words ("the main lab", "my bedroom") spells a name of its own and is never reread. A fact of the
   domain's initial state relates two entities (`in_room bedroom_lamp bedroom`), and so does a name
   that begins with another's (`kitchen_cabinets`, `kitchen`). Such a mention means those siblings:
   all of them for a plural or quantified mention, else the first. A quantified plural with no such
@@ -241,6 +242,9 @@ def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: 
     # A mention that spells its entity's name means that entity, unless the name is a single word that
     # other names end in and the mention is plural ("the living room tables").
     if text in (own, plural(own), singular(own)) and not (mention.entity in index.one_word and many):
+        return [mention]
+    # An alias of several words ("the main lab", "my bedroom") is a name too, not a generic mention.
+    if " " in text and not many:
         return [mention]
     others = named - set(group)
     related = [s for s in group if index.related.get(s, frozenset()) & others]
