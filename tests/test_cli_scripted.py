@@ -33,6 +33,15 @@ def test_translate_prints_actions_then_reads_them_from_the_cache(script, cas_hom
     assert [r["reason"] for r in data["removed"]] == ["extraneous: wait does nothing"]
 
 
+def test_translate_warns_of_what_the_domain_has_no_entity_for(script, cas_home):
+    out = runner.invoke(app, ["translate", "Bring me a soda and the newspaper", "--model", f"scripted:{script}"])
+    assert out.exit_code == 0, out.output
+    assert out.stdout.splitlines() == ["move_to(kitchen)", "grab(soda)", "deliver(soda, user)"]
+    assert "cas: warning: the home domain has no entity for 'newspaper'" in out.stderr
+    quiet = runner.invoke(app, ["translate", "Bring me a soda from the kitchen", "--model", f"scripted:{script}"])
+    assert "warning" not in quiet.stderr
+
+
 def test_translate_file_gives_json_lines_with_an_error_record(script, tmp_path):
     commands = tmp_path / "commands.txt"
     commands.write_text("Bring me a soda\n\n" + "y" * 600 + "\n")

@@ -15,8 +15,10 @@ pytestmark = pytest.mark.skipif(_missing is not None, reason=_missing or "")
 
 MISMATCH = "Turn off the lamp and vacuum the living room"
 FETCH = "Fetch the soda please"
+UNKNOWN = "Fetch the soda and the newspaper"
 PROGRAMS = {MISMATCH: "activate(living_room_lamp)",
-            FETCH: 'open(table)\ndeliver(soda, user)\nsay("Here you are")'}
+            FETCH: 'open(table)\ndeliver(soda, user)\nsay("Here you are")',
+            UNKNOWN: "grab(soda)\ndeliver(soda, user)"}
 
 
 @pytest.fixture(scope="module")
@@ -43,6 +45,14 @@ def _make_blocks(page, command: str, steps: int) -> None:
         "([c, n]) => document.getElementById('command-shown').textContent === c"
         " && document.querySelectorAll('#checks li[data-status]').length === n"
         " && document.getElementById('checking').hidden", arg=[command, steps], timeout=60_000)
+
+
+def test_a_command_about_what_the_domain_lacks_says_so_under_the_command(page):
+    _make_blocks(page, UNKNOWN, 2)
+    notice = page.locator("#unknown")
+    assert notice.is_visible() and "has no entity for 'newspaper'" in notice.inner_text()
+    _make_blocks(page, FETCH, 3)
+    assert not notice.is_visible()
 
 
 def test_a_program_that_does_not_do_what_was_asked_is_not_shown_as_fine(page):

@@ -119,6 +119,11 @@ def test_translate_returns_blocks_removed_provenance_and_check(client, monkeypat
     assert data["removed"][0]["action"] == {"name": "wait", "args": []}
     assert data["check"]["engine"] == "domain"
     assert [s["status"] for s in data["check"]["steps"]] == ["ok", "ok", "ok"]
+    assert data["unknown_words"] == [] and data["unknown_warning"] == ""
+    # a command about something the home has no entity for gets a line that says so
+    r = client.post("/api/translate", json={"command": "Bring me a soda and water the plants"})
+    assert r.json()["unknown_words"] == ["plants"]
+    assert r.json()["unknown_warning"].startswith("the home domain has no entity for 'plants'")
 
 
 def test_translate_loads_the_model_once_and_reuses_it(monkeypatch, db_path):

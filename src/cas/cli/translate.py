@@ -61,6 +61,7 @@ def translate(
     from cas.pipeline.entities import as_source
     from cas.pipeline.pipeline import PipelineConfig
     from cas.pipeline.translate import as_mode
+    from cas.pipeline.unknown import unknown_warning
 
     if command_text is None and file is None and not sys.stdin.isatty():
         command_text = _one_command_from_stdin()  # `echo "Bring me a soda" | cas translate`
@@ -79,6 +80,8 @@ def translate(
             print_json(result.to_dict())
         elif result.actions:
             typer.echo(format_sequence(result.actions))
+        if result.unknown_words:
+            typer.echo(f"cas: warning: {unknown_warning(pipeline.domain.name, result.unknown_words)}", err=True)
         if not result.actions:
             raise CasError(f"no action could be produced for this command: {why_empty(result)}")
         return

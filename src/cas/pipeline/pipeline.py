@@ -35,6 +35,7 @@ from cas.pipeline.resolve import resolver_for
 from cas.pipeline.roles import put_in_their_roles
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
+from cas.pipeline.unknown import unknown_words
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
 from cas.sim.repair import made_runnable, writes_every_step
 
@@ -265,6 +266,7 @@ class PipelineResult:
     arrived: list[Action] = field(default_factory=list)  # the way to a place, put in (cas.pipeline.arrival)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
+    unknown_words: list[str] = field(default_factory=list)  # things the command names that no entity is (cas.pipeline.unknown)
 
     def to_dict(self) -> dict:
         return {
@@ -292,6 +294,7 @@ class PipelineResult:
             "arrived": [a.to_dict() for a in self.arrived],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
+            "unknown_words": self.unknown_words,
         }
 
 
@@ -438,6 +441,7 @@ class Pipeline:
             arrived=arrivals,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
+            unknown_words=unknown_words(self.domain, command, inference.mentions, inference.reports),
         )
 
     def _translate_via(self, command: str) -> PipelineResult:
@@ -460,9 +464,10 @@ class Pipeline:
         raw = {**inner.raw, "via": f"{cfg.via}: {format_sequence(inner.actions)}"}
         timings = {**inner.timings, "transfer": time.perf_counter() - t0}
         timings["total"] = timings.get("total", 0.0) + timings["transfer"]
+        mentions = resolver_for(self.domain).mentions(command)
         return replace(inner, domain=self.domain.name, entities=list(dict.fromkeys(entity_args(self.domain, actions))), actions=actions,
-                       removed=earlier + removed, raw=raw, timings=timings,
-                       provenance=provenance_of(resolver_for(self.domain).mentions(command), actions))
+                       removed=earlier + removed, raw=raw, timings=timings, provenance=provenance_of(mentions, actions),
+                       unknown_words=unknown_words(self.domain, command, mentions))
 
     def _clause_steps(self, clause: str) -> list[Action]:
         """The steps of one left-out clause: the clause translated by this pipeline with `clauses` off

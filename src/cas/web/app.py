@@ -39,6 +39,7 @@ from cas.actions import Action
 from cas.domain.load import load_domain
 from cas.domain.model import ANY, Domain, Parameter
 from cas.errors import BackendError, BadInputError, CasError, DatabaseError
+from cas.pipeline.unknown import unknown_warning
 from cas.web import store
 from cas.web.checks import check_actions
 from cas.web.export import FORMATS, export_program
@@ -189,6 +190,7 @@ class Editor:
             result = self.pipeline().translate(command)
         out = result.to_dict()
         out["check"] = self.check(result.actions, result.command)
+        out["unknown_warning"] = unknown_warning(self.domain.name, result.unknown_words) if result.unknown_words else ""
         return out
 
     def check(self, actions: list[Action], command: str = "") -> dict:

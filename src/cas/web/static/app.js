@@ -630,6 +630,12 @@ function showRemoved(removed) {
   });
 }
 
+// A line that says the command names things the domain has no entity for (empty: hidden).
+function showUnknown(text) {
+  $("unknown").textContent = text;
+  $("unknown").hidden = !text;
+}
+
 // The entities a command is about: those the pipeline resolved, then the arguments of its proposal.
 function mentionedEntities(entities, proposed, sources = {}) {
   const known = new Set(state.domain.entities.map((e) => e.name));
@@ -650,6 +656,7 @@ function showProgram(p) {
   state.mentioned = mentionedEntities(p.entities || [], state.proposed, p.entity_sources || {});
   state.edits = [];
   showConflict(false);
+  showUnknown("");
   $("command-shown").textContent = state.command || "(no command yet)";
   $("program-name").value = p.name || state.command;
   $("saved-note").textContent = p.id ? `saved as #${p.id}` : "not saved";
@@ -681,6 +688,7 @@ async function onTranslate(event) {
   try {
     const result = await api("POST", "/api/translate", { command });
     showProgram({ ...result, proposed: result.actions, name: result.command });
+    showUnknown(result.unknown_warning || "");
     $("raw").textContent = `entities: ${result.raw.entities || ""}\n\ntranslation:\n${result.raw.translation || ""}`;
   } catch (err) {
     showError(err.message);
