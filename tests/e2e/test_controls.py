@@ -69,10 +69,14 @@ def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
 
         # export shows the program as text
         page.click("button.export[data-format=pddl]")
-        page.wait_for_selector("#export-out:has-text('(deliver soda user)')")
+        try:  # a shared machine can be slow; if it never comes, say what the page shows instead
+            page.wait_for_selector("#export-out:has-text('(deliver soda user)')", timeout=60_000)
+        except Exception as exc:
+            raise AssertionError(f"no PDDL export shown; the page's error line: {page.inner_text('#error')!r}, "
+                                 f"the export box: {page.inner_text('#export-out')!r}") from exc
         assert '(say)  ; speech: "<img src=x onerror=window.__xss=1>"' in page.inner_text("#export-out")
         page.click("button.export[data-format=isl]")
-        page.wait_for_selector("#export-out:has-text('endmodule')")
+        page.wait_for_selector("#export-out:has-text('endmodule')", timeout=60_000)
 
         # save, then delete from the list
         page.click("#save")
