@@ -182,7 +182,7 @@ def arrival_summary(domain: Domain) -> dict | None:
             "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
 
 
-def _preposition_before(command: str, mention: Mention) -> str:
+def preposition_before(command: str, mention: Mention) -> str:
     """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
     words = _WORD.findall(command[:mention.start].lower())
     while words and words[-1] in _SKIPPED:
@@ -190,7 +190,7 @@ def _preposition_before(command: str, mention: Mention) -> str:
     return words[-1] if words else ""
 
 
-def _clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
+def clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
     """The index of the clause a character position falls in (the last one starting at or before it)."""
     index = 0
     for i, (start, _) in enumerate(spans):
@@ -214,8 +214,8 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
     first_clause: dict[str, int] = {}
     for m in outside:
-        first_clause.setdefault(m.entity, _clause_index(spans, m.start))
-    said = {r.text.lower().strip(): _clause_index(spans, r.start) for r in reports}
+        first_clause.setdefault(m.entity, clause_index(spans, m.start))
+    said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
 
     # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
@@ -223,12 +223,12 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         if mention.entity in used or len(out) >= limit:
             continue
         place: str | None = mention.entity
-        after = _preposition_before(command, mention) in TOWARDS
+        after = preposition_before(command, mention) in TOWARDS
         if place not in where:
             place, after = _location(domain, mention.entity, where), False
             if place is None or place in used:
                 continue
-        clause = _clause_index(spans, mention.start)
+        clause = clause_index(spans, mention.start)
         step_clauses = _step_clauses(out, first_clause, said)
         if after:
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)

@@ -29,6 +29,7 @@ from cas.pipeline.opposites import turned_round
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground
+from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
 from cas.pipeline.resolve import resolver_for
@@ -113,9 +114,13 @@ class PipelineConfig:
     # `stack(white_block, green_block)`) exchanged, where the domain names the parameter after its
     # preposition (`onto`; cas.pipeline.roles). Changes nothing in a domain without such names.
     roles: bool = True
+    # The step that gives a fetched thing to whom the command fetches it for ("fetch the notebook for
+    # the student": `hand_over(notebook, student)`; cas.pipeline.recipients; measured:
+    # docs/pipeline-settings.md).
+    recipients: bool = True
     # The way to each place put in where the program leaves it out (cas.pipeline.arrival): on, off, or
-    # auto, which is on in a domain with no PDDL model (whose planner would say where the robot must be)
-    # that has a navigation action (measured: docs/pipeline-settings.md).
+    # auto, which is on in a domain with a navigation action and either no PDDL model or one whose
+    # people write every step (measured: docs/pipeline-settings.md).
     arrive: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
@@ -201,6 +206,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["runnable"] = as_runnable(options["runnable"])
         if "roles" in options:
             changes["roles"] = _switch(options["roles"], "roles")
+        if "recipients" in options:
+            changes["recipients"] = _switch(options["recipients"], "recipients")
         if "arrive" in options:
             changes["arrive"] = as_arrive(options["arrive"])
         if "verifiers" in options:
@@ -263,6 +270,7 @@ class PipelineResult:
     turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
     swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles (cas.pipeline.roles)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
+    given: list[Action] = field(default_factory=list)  # steps giving a thing to whom it is for (cas.pipeline.recipients)
     arrived: list[Action] = field(default_factory=list)  # the way to a place, put in (cas.pipeline.arrival)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
@@ -291,6 +299,7 @@ class PipelineResult:
             "turned": [a.to_dict() for a in self.turned],
             "swapped": [a.to_dict() for a in self.swapped],
             "runnable": self.runnable,
+            "given": [a.to_dict() for a in self.given],
             "arrived": [a.to_dict() for a in self.arrived],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
@@ -401,6 +410,9 @@ class Pipeline:
         swapped: list[Action] = []
         if cfg.roles and actions:
             actions, swapped = put_in_their_roles(self.domain, command, inference.mentions, actions)
+        gave: list[Action] = []
+        if cfg.recipients and actions:
+            actions, gave = given(self.domain, command, inference.mentions, actions, limit)
         arrivals: list[Action] = []
         idle: list[Removal] = []
         if actions and self.arrives():
@@ -438,6 +450,7 @@ class Pipeline:
             turned=turned,
             swapped=swapped,
             runnable=runnable,
+            given=gave,
             arrived=arrivals,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
@@ -475,7 +488,7 @@ class Pipeline:
         from dataclasses import replace
 
         if self._clause is None:
-            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off", arrive="off"),
+            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off", arrive="off", recipients=False),
                                     entity_llm=self.entity_llm, examples=self.examples)
         try:
             return self._clause.translate(clause).actions

@@ -1,0 +1,81 @@
+"""The step that gives a fetched thing to whom the command fetches it for (cas.pipeline.recipients,
+`+recipients=`), on the example domains and the home, with the domain's own actions."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.load import load_domain
+from cas.errors import BadInputError
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.recipients import given
+from cas.pipeline.resolve import resolver_for
+
+DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
+
+
+@pytest.fixture(scope="module")
+def lab():
+    return load_domain(DOMAINS / "lab" / "lab.yaml")
+
+
+def give(domain, command: str, program: str, limit: int = 8) -> tuple[str, list[str]]:
+    actions, added = given(domain, command, resolver_for(domain).mentions(command), parse_sequence(program), limit)
+    return " ".join(map(str, actions)), [str(a) for a in added]
+
+
+def test_the_thing_is_given_with_the_one_action_that_takes_both(lab):
+    assert give(lab, "Fetch the notebook for the student.", "go_to(office) pick(notebook)") == (
+        "go_to(office) pick(notebook) hand_over(notebook, student)", ["hand_over(notebook, student)"])
+    # a place it is for: the restaurant serves at a table
+    restaurant = load_domain(DOMAINS / "restaurant" / "restaurant.yaml")
+    assert give(restaurant, "Fetch a coffee for the window table.", "go_to(bar) pick_up(coffee)")[0] == \
+        "go_to(bar) pick_up(coffee) serve(coffee, window_table)"
+
+
+def test_coordinated_things_are_all_given_after_the_last_step_on_them(home_domain):
+    assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda)")[0] == \
+        "grab(chips) grab(soda) deliver(chips, friend) deliver(soda, friend)"
+    # within the step limit
+    assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda)", limit=3)[0] == \
+        "grab(chips) grab(soda) deliver(chips, friend)"
+
+
+def test_nothing_is_added_without_a_thing_a_fit_or_a_recipient_left_out(lab, home_domain):
+    ward = load_domain(DOMAINS / "ward" / "ward.yaml")
+    for domain, command, program in (
+            (ward, "Wait for the nurse.", "wait()"),                         # nothing fetched
+            (ward, "Look for the doctor in the lab.", "navigate(lab) find(doctor)"),  # nothing before it
+            (lab, "Fetch the notebook for the student.", "go_to(office)"),   # the program fetches nothing
+            (lab, "Fetch the notebook for the student.",                     # already given
+             "pick(notebook) hand_over(notebook, student)"),
+            (lab, "Fetch the notebook and give it to the student.", "pick(notebook)"),  # not "for"
+            (home_domain, "Start the vacuum for the kitchen.", "activate(vacuum)")):  # no action gives the one to the other
+        assert give(domain, command, program)[1] == [], command
+
+
+def test_the_pipeline_option_and_what_it_reports(lab):
+    assert PipelineConfig().recipients is True
+    answer = ["go_to(office)\npick(notebook)"]
+    command = "Fetch the notebook for the student."
+    on = Pipeline(lab, ScriptedLLM(answer), config_from_options({"arrive": "off"})).translate(command)
+    off = Pipeline(lab, ScriptedLLM(answer), config_from_options({"arrive": "off", "recipients": "off"})).translate(command)
+    assert [str(a) for a in on.given] == ["hand_over(notebook, student)"] and on.to_dict()["given"]
+    # the repair of steps that cannot run then brings the robot to the student's room
+    assert [str(a) for a in on.actions] == ["go_to(office)", "pick(notebook)", "go_to(bench_room)", "hand_over(notebook, student)"]
+    assert [str(a) for a in off.actions] == ["go_to(office)", "pick(notebook)"] and off.given == []
+    with pytest.raises(BadInputError, match="recipients"):
+        config_from_options({"recipients": "maybe"})
+
+
+@pytest.mark.model
+def test_the_real_default_gives_what_it_fetches_for_someone(lab):
+    """Through the real embedded model and planner, the lab's default fetches the tips and brings them to
+    the professor's office."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(lab, "default", use_cache=False)
+             .translate("Get the pipette tips for the professor.").actions]
+    assert steps[:4] == ["go_to(storage_room)", "pick(pipette_tips)", "go_to(office)", "hand_over(pipette_tips, professor)"], steps
