@@ -5,10 +5,11 @@ model without a pool of the domain's programs writes the fetching (`go_to(office
 and stops. The entity after "for" is whom, or where, the thing is for. Where the chosen program acts
 on a thing the same clause names before it, never uses the entity after "for", and exactly one action
 of the domain takes the two (`hand_over(notebook, student)`, `serve(coffee, window_table)`), that step
-goes in after the program's last step on the thing; things joined to it by "and" ("some chips and a
-soda for my friend") are given too, after the last step on any of them. Where several actions take them, the worked
-examples' one is taken, if they use exactly one; else nothing. So "wait for the nurse" (no thing),
-"look for the keys" (nothing before them) and a thing the domain gives nobody add nothing.
+goes in after the program's last step on the thing. Things joined to it by "and" ("some chips and a
+soda for my friend") are given too, after the last step on any of them. Where several actions take
+the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
+nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
+nothing.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
