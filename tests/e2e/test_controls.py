@@ -60,12 +60,17 @@ def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
 
         # a selected block goes with the Delete key
         wait_id = page.evaluate("window.casEditor.blockIds()[2]")
-        box = page.evaluate("""(id) => { const r = window.casEditor.workspace.getBlockById(id).pathObject.svgPath
-            .getBoundingClientRect(); return {x: r.x + 8, y: r.y + r.height / 2}; }""", wait_id)
-        page.mouse.click(box["x"], box["y"])
+        for _ in range(10):  # the stack may still be moving after the restore: click until the wait block is the one selected
+            box = page.evaluate("""(id) => { const r = window.casEditor.workspace.getBlockById(id).pathObject.svgPath
+                .getBoundingClientRect(); return {x: r.x + 8, y: r.y + r.height / 2}; }""", wait_id)
+            page.mouse.click(box["x"], box["y"])
+            if page.evaluate("(id) => Blockly.common.getSelected()?.id === id", wait_id):
+                break
+            page.wait_for_timeout(300)
+        assert page.evaluate("(id) => Blockly.common.getSelected()?.id === id", wait_id)
         page.keyboard.press("Delete")
         page.wait_for_function("() => window.casEditor.actions().length === 3")
-        assert page.evaluate("window.casEditor.actions()")[-1]["name"] == "say"
+        assert [a["name"] for a in page.evaluate("window.casEditor.actions()")] == ["grab", "deliver", "say"]
 
         # export shows the program as text
         page.click("button.export[data-format=pddl]")
