@@ -49,7 +49,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
         if len(out) >= limit or mention.entity in used or preposition_before(command, mention) != FOR:
             continue
         clause = clause_index(spans, mention.start)
-        for thing in reversed(mentions[:i]):  # the nearest thing before it first
+        for k in reversed(range(i)):  # the nearest thing before it first
+            thing = mentions[k]
             if thing.entity not in used or thing.entity == mention.entity or clause_index(spans, thing.start) != clause:
                 continue
             fits = [s for s in _giving_actions(domain)
@@ -58,7 +59,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                 fits = [s for s in fits if s.name in in_examples]
             if len(fits) != 1:
                 continue
-            things = [t.entity for t in _coordinated(command, mentions, mentions.index(thing))
+            things = [t.entity for t in _coordinated(command, mentions, k)
                       if t.entity in used and domain.check(Action(fits[0].name, (t.entity, mention.entity))) is None]
             steps = [Action(fits[0].name, (t, mention.entity)) for t in dict.fromkeys(things)][:limit - len(out)]
             at = max(j for j, s in enumerate(out) if any(t in s.args for t in things)) + 1
