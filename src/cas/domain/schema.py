@@ -279,8 +279,9 @@ ENTITY = OneOf((
                                                   "(a cup under `item` with `types: [container]` is both)."),
         "plural": OneOf((Str(), _STRINGS), description="The plural of its name where the English rules "
                                                        "(-s, -es, -ies, common irregulars) get it wrong."),
-        "location": Str(name=True, description="Where it is found (another entity, a place): in a domain with "
-                                               "no PDDL the robot goes there before acting on it."),
+        "location": Str(name=True, description="Where it is found (another entity, a place): the robot goes "
+                                               "there before acting on it. With PDDL the initial state says "
+                                               "it too; this wins."),
     }, required=("name",), description="An entity with aliases, further types, a plural or a location."),
 ), description="An entity: its name, or a mapping {name, aliases, types, plural, location}.")
 
