@@ -9,7 +9,7 @@ from cas.actions import parse_sequence
 from cas.domain.load import load_domain
 from cas.errors import BadInputError, DomainError
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.arrival import arrivals_of, arrived, locations, navigation_action, places
+from cas.pipeline.arrival import arrivals_of, arrived, command_locations, locations, navigation_action, places
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
 from cas.pipeline.resolve import resolver_for
@@ -214,3 +214,55 @@ def test_an_entity_the_initial_state_puts_in_two_places_has_no_location(tmp_path
     path.write_text(text)
     found = locations(load_domain(path))
     assert "buffer" not in found and found["gloves"] == "storage_room"
+
+
+INN = """name: inn
+types: {place: null, room: place, item: null, person: null}
+entities:
+  place: [{name: front_desk, aliases: [front desk, lobby]}, laundry]
+  room: [{name: room_1, aliases: [room one]}, {name: room_2, aliases: [room two]}]
+  item: [{name: towels, location: laundry}, {name: key, location: front_desk}, {name: bags, aliases: [suitcases]}]
+  person: [guest, {name: clerk, location: front_desk}]
+actions:
+  navigate: {params: [{name: place, types: [place]}], keywords: [go, drive], role: navigation}
+  load: {params: [{name: item, types: [item]}], keywords: [take, get, pick up]}
+  unload: {params: [{name: item, types: [item]}, {name: recipient, types: [person]}], keywords: [give, hand]}
+  knock: {params: [{name: room, types: [room]}], keywords: [knock]}
+examples:
+  - {command: Bring towels to room two., actions: 'navigate(laundry) load(towels) navigate(room_2) knock(room_2) unload(towels, guest)'}
+"""
+
+
+@pytest.fixture
+def inn(tmp_path):
+    path = tmp_path / "inn.yaml"
+    path.write_text(INN)
+    return load_domain(path)
+
+
+def test_where_the_command_says_a_thing_or_person_is_wins_for_that_command(inn):
+    """"to the guest in room one", "the suitcases from the lobby": the place right after the entity says
+    where it is; a direct object's "in"/"at" says where it goes, and is left to the first reading."""
+    told = lambda command: command_locations(command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
+    assert told("Give the key to the guest in room one.") == {"guest": "room_1"}
+    assert told("Take the suitcases from the lobby to room two.") == {"bags": "front_desk"}
+    assert told("Leave the towels in room two.") == {}  # where they go
+    assert told("Give the key to the guest.") == {}
+    # the key is fetched where it is, then the robot goes where the guest is
+    assert arrive(inn, "Give the key to the guest in room one.", "unload(key, guest)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_1) unload(key, guest)"
+    # without the reading the room before the step would be a detour, taken out
+    assert arrive(inn, "Give the key to the guest in room one.", "navigate(room_1) unload(key, guest)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_1) unload(key, guest)"
+    # the program's move to the far place before the pick-up is no way to it: the robot fetches the bags first
+    assert arrive(inn, "Take the suitcases from the lobby to room two.", "navigate(room_2) load(bags) knock(room_2)")[0] == \
+        "navigate(front_desk) load(bags) navigate(room_2) knock(room_2)"
+
+
+def test_each_entity_of_a_step_is_gone_to_where_it_is(inn):
+    """A step on a thing and a person, each found somewhere: the thing is fetched, then the robot goes to
+    the person; a thing already taken is not fetched again."""
+    assert arrive(inn, "Give the towels to the clerk.", "unload(towels, clerk)")[0] == \
+        "navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"
+    assert arrive(inn, "Give the towels to the clerk.", "load(towels) unload(towels, clerk)")[0] == \
+        "navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"

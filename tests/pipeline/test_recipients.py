@@ -35,6 +35,19 @@ def test_the_thing_is_given_with_the_one_action_that_takes_both(lab):
         "go_to(bar) pick_up(coffee) serve(coffee, window_table)"
 
 
+def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home_domain):
+    assert give(lab, "Take the gloves to the professor.", "go_to(storage_room) pick(gloves)")[0] == \
+        "go_to(storage_room) pick(gloves) hand_over(gloves, professor)"
+    assert give(home_domain, "Take an apple to my friend.", "grab(apple)")[0] == "grab(apple) deliver(apple, friend)"
+    # a place after "to" is where the robot takes it (the way to places reads it): nothing is given
+    assert give(lab, "Take the gloves to the office.", "go_to(storage_room) pick(gloves)")[1] == []
+    restaurant = load_domain(DOMAINS / "restaurant" / "restaurant.yaml")
+    assert give(restaurant, "Take the wine to table one.", "go_to(bar) pick_up(wine)")[1] == []
+    # "to" of another clause, and speech to a person, give nothing
+    assert give(lab, "Fetch the notebook and give it to the student.", "pick(notebook)")[1] == []
+    assert give(lab, "Say hello to the professor.", 'tell("hello")')[1] == []
+
+
 def test_coordinated_things_are_all_given_after_the_last_step_on_them(home_domain):
     assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda)")[0] == \
         "grab(chips) grab(soda) deliver(chips, friend) deliver(soda, friend)"

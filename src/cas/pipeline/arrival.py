@@ -29,7 +29,14 @@ command only:
   examples do first to a thing right where it is found (`go_to(kitchen) pick_up(soup)`), unless that
   first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
   salad"), and a person with a `location` whom the command addresses ("tell the chef that ...") is
-  gone to as a place the command names. This reading also goes with the examples' way of writing.
+  gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
+  on is fetched, then the robot goes where the person it is given to is. This reading also goes with
+  the examples' way of writing.
+- **Where the command says a thing or person is** (`command_locations`), for that command only:
+  "the bags from the lobby", and "in", "at" or "inside" a place where a preposition comes before
+  the entity ("to the guest in room 205"). It wins over the file's `location`, and the place is gone to
+  for the step on the entity, not for its own sake. After a verb, "put the towels in room 101" says
+  where they go, so a direct object's "in" is left to the first reading.
 
 A move of the program's own after which nothing is done there (the robot goes on elsewhere at once)
 is taken out, and reported with the steps added.
@@ -60,6 +67,10 @@ ARRIVE = ("auto", "on", "off")
 TOWARDS = frozenset({"to", "into", "towards", "toward", "for", "onto"})
 _SKIPPED = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "back", "over"})
 _WORD = re.compile(r"[a-z']+")
+# "the guest in room 205": a place after one of these words says where the entity before it is
+_LINK = re.compile(r"\s+(in|at|inside|from)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+# words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
+_BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
 
 
 @dataclass(frozen=True)
@@ -190,6 +201,21 @@ def preposition_before(command: str, mention: Mention) -> str:
     return words[-1] if words else ""
 
 
+def command_locations(command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
+    """Where the command says a thing or person is, for this command only: a place right after it with
+    "from" ("the suitcases from the lobby"), or with "in", "at" or "inside" where a preposition comes
+    before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they go,
+    so a direct object with "in" is left to the first reading."""
+    out: dict[str, str] = {}
+    for thing, place in zip(mentions, mentions[1:]):
+        if thing.entity in where or place.entity not in where:
+            continue
+        link = _LINK.fullmatch(command[thing.end:place.start].lower())
+        if link and (link.group(1) == "from" or preposition_before(command, thing) in _BEFORE_MODIFIED):
+            out.setdefault(thing.entity, place.entity)
+    return out
+
+
 def clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
     """The index of the clause a character position falls in (the last one starting at or before it)."""
     index = 0
@@ -216,16 +242,22 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
+    told = command_locations(command, outside, where)
+
+    def found(name: str) -> str | None:
+        return told.get(name) or _location(domain, name, where)
 
     # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
     for mention in outside:
         if mention.entity in used or len(out) >= limit:
             continue
+        if any(place == mention.entity and thing in used for thing, place in told.items()):
+            continue  # where a thing the program acts on is: the robot goes there for the step on it
         place: str | None = mention.entity
         after = preposition_before(command, mention) in TOWARDS
         if place not in where:
-            place, after = _location(domain, mention.entity, where), False
+            place, after = found(mention.entity), False
             if place is None or place in used:
                 continue
         clause = clause_index(spans, mention.start)
@@ -254,13 +286,13 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             steps.append(step)
             came_from, here = here, target
             continue
-        thing = next((a for a in step.args if a not in seen and a not in where and _location(domain, a, where)), None)
+        located = [a for a in step.args if a not in seen and a not in where and found(a)]
         ways: list[tuple[str, Action | None]] = []  # (where to go, the step to take there first)
-        if thing is not None:
+        for k, thing in enumerate(dict.fromkeys(located)):  # the first is what the step acts on: it is fetched
             fetch = arrivals.fetch
-            taking = Action(fetch, (thing,)) if fetch and fetch != step.name and domain.check(Action(fetch, (thing,))) is None \
-                else None
-            ways.append((_location(domain, thing, where) or "", taking))
+            taking = Action(fetch, (thing,)) if k == 0 and fetch and fetch != step.name \
+                and domain.check(Action(fetch, (thing,))) is None else None
+            ways.append((found(thing) or "", taking))
         if target is not None and step.name not in arrivals.without:
             ways.append((target, None))
         for place, first in ways:

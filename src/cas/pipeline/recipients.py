@@ -11,6 +11,10 @@ the two, the worked examples' one is taken, if they use exactly one; else nothin
 nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
 nothing.
 
+"Take the gloves to the professor" asks the same with "to": an entity after "to" that is not a place
+(one the navigation action accepts, cas.pipeline.arrival) is whom the thing is for, read the same way.
+A place after "to" is where the robot takes the thing, which the way to places reads instead.
+
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
 """
@@ -22,11 +26,12 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, preposition_before
+from cas.pipeline.arrival import clause_index, places, preposition_before
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention
 
 FOR = "for"
+TO = "to"  # "take the gloves to the professor": whom, where the entity is no place
 # what stands between two coordinated things: "and", a comma, and a determiner ("chips and a soda")
 _JOIN = re.compile(r"\s*(,\s*and|,|and)\s+((the|a|an|some|my|your|our|his|her|their)\s+)?")
 
@@ -44,9 +49,11 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     added: list[Action] = []
     spans = clause_spans(command)
     in_examples = {step.name for example in domain.examples for step in example.actions}
+    where = places(domain)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
-        if len(out) >= limit or mention.entity in used or preposition_before(command, mention) != FOR:
+        if len(out) >= limit or mention.entity in used or not _for_whom(preposition_before(command, mention),
+                                                                         mention.entity, where):
             continue
         clause = clause_index(spans, mention.start)
         for k in reversed(range(i)):  # the nearest thing before it first
@@ -67,6 +74,12 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             added.extend(steps)
             break
     return out, added
+
+
+def _for_whom(preposition: str, entity: str, where: frozenset[str]) -> bool:
+    """Whether an entity after `preposition` is whom (or where) a thing is for: after "for", or after
+    "to" where it is not a place."""
+    return preposition == FOR or (preposition == TO and entity not in where)
 
 
 def _coordinated(command: str, mentions: Sequence[Mention], last: int) -> list[Mention]:
