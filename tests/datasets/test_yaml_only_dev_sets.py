@@ -1,7 +1,7 @@
-"""The example domains written as a YAML file with no PDDL (examples/domains/restaurant and
-examples/domains/ward), their development sets and the restaurant's held-out reference set: every
+"""The example domains written as a YAML file with no PDDL (examples/domains/restaurant, hotel and
+ward), their development sets and the restaurant's and hotel's held-out reference sets: every
 reference action one the domain admits, maintainer-written, and no command a worked example of the
-file or in both of the restaurant's sets (settings of the generic default are chosen on the dev sets)."""
+file or in both of a domain's sets (settings of the generic default are chosen on the dev sets)."""
 
 from pathlib import Path
 
@@ -15,7 +15,8 @@ DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
 FOLDER = DOMAINS / "restaurant"
 
 
-@pytest.mark.parametrize("name, records", [("restaurant", "dev"), ("restaurant", "reference"), ("ward", "dev")])
+@pytest.mark.parametrize("name, records", [("restaurant", "dev"), ("restaurant", "reference"), ("ward", "dev"),
+                                           ("hotel", "dev"), ("hotel", "reference")])
 def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example(name, records):
     folder = DOMAINS / name
     items = load_dataset(str(folder / f"{records}.jsonl"))
@@ -28,7 +29,7 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
 
 
-@pytest.mark.parametrize("name", ["restaurant", "lab"])  # the lab has PDDL: tests/datasets/test_lab_domain.py
+@pytest.mark.parametrize("name", ["restaurant", "hotel", "lab"])  # the lab has PDDL: tests/datasets/test_lab_domain.py
 def test_a_held_out_reference_set_shares_no_command_with_its_dev_set(name):
     keys = [{command_key(c) for i in load_dataset(str(DOMAINS / name / f"{records}.jsonl")) for c in i.commands}
             for records in ("dev", "reference")]
@@ -75,3 +76,20 @@ def test_the_restaurant_transcript_in_the_docs_is_what_the_real_model_gives():
     assert shown is not None
     pipeline = pipeline_from_spec(load_domain(str(FOLDER / "restaurant.yaml")), "default", use_cache=False)
     assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")
+
+
+@pytest.mark.model
+def test_the_hotel_default_fetches_and_goes_where_the_command_says_through_the_real_model():
+    """Through the real embedded model, `default` in the hotel domain: a command said as a worked example
+    is adapted from it with no model call (cas.pipeline.templates); "to the guest in room 205" takes the
+    tray where the guest is, after it is fetched where the file says it is (cas.pipeline.arrival)."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(load_domain(str(DOMAINS / "hotel" / "hotel.yaml")), "default", use_cache=False)
+    pillow = pipeline.translate("Bring an extra pillow to room 101.")
+    assert pillow.chosen == "template" and [str(a) for a in pillow.actions] == [
+        "navigate(laundry)", "load(pillow)", "navigate(room_101)", "knock(room_101)", "unload(pillow, guest)"]
+    steps = [str(a) for a in pipeline.translate("Deliver the breakfast tray to the guest in room 205.").actions]
+    order = [steps.index(s) for s in ("navigate(restaurant)", "load(breakfast_tray)", "navigate(room_205)",
+                                      "unload(breakfast_tray, guest)")]
+    assert order == sorted(order), steps

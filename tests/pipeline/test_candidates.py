@@ -190,7 +190,7 @@ actions:
     # a domain that names none: the embedded default with the generic repairs, the spec's options winning
     bare = parse_domain(text.replace("default_model: smollm2+mode=edit+examples=home-examples\n", ""))
     assert bare.default_model is None
-    assert resolve_default("default", bare) == "default+clauses=on+opposites=on+generators=model,keywords"
+    assert resolve_default("default", bare) == "default+clauses=on+opposites=on+generators=model,keywords,template"
     cfg = config_from_options(spec_options(resolve_default("default+clauses=off+generators=model", bare))[1])
     assert cfg.clauses is False and cfg.opposites is True and cfg.generators == ("model",)
     assert resolve_default("smollm2", bare) == "smollm2"

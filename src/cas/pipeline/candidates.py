@@ -27,7 +27,7 @@ from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
-GENERATORS = ("model", "retrieval", "keywords")
+GENERATORS = ("model", "retrieval", "keywords", "template")  # template: cas.pipeline.templates
 
 
 @dataclass(frozen=True)

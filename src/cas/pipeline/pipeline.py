@@ -34,6 +34,7 @@ from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.roles import put_in_their_roles
+from cas.pipeline.templates import template_program
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.unknown import unknown_words
@@ -231,7 +232,7 @@ def _switch(value: str, name: str) -> bool:
 # candidate beside the model's, for the verifiers to choose between (a bare model in a new domain often
 # drops the verb the command names). Chosen on three development sets with the base model: the home
 # commands, the tabletop and the restaurant (docs/pipeline-settings.md, "A domain of your own").
-GENERIC_DEFAULT_OPTIONS = "+clauses=on+opposites=on+generators=model,keywords"
+GENERIC_DEFAULT_OPTIONS = "+clauses=on+opposites=on+generators=model,keywords,template"
 
 
 def resolve_default(spec: str, domain: Domain) -> str:
@@ -367,16 +368,21 @@ class Pipeline:
         nearest = select_examples(self.domain, command, max(wanted, voters), self.examples, cfg.similarity) \
             if cfg.mode != "finetuned" or "retrieval" in cfg.generators or voters else []
         examples = nearest[max(0, len(nearest) - wanted):] if wanted else []  # the nearest last: the calls' and candidates' share
+        # a worked example said the same way: its program adapted, chosen with no model call (cas.pipeline.templates)
+        template = template_program(self.domain, command, self.examples) if "template" in cfg.generators else None
         candidates, raw_texts = self._model_candidates(command, inference.entities, examples, list(implied),
                                                        self.excluded_entities(inference),
                                                        speech_words(inference.reports)) \
-            if "model" in cfg.generators else ([], [])
+            if "model" in cfg.generators and template is None else ([], [])
         t2 = time.perf_counter()
         loads.append(load_seconds())
-        if "retrieval" in cfg.generators:
-            candidates += retrieval_candidates(self.domain, examples, available, cfg.retrieval_candidates)
-        if "keywords" in cfg.generators:
-            candidates.append(keyword_candidate(self.domain, command))
+        if template is not None:
+            candidates = [Candidate("template", template[0], raw=template[1].command)]
+        else:
+            if "retrieval" in cfg.generators:
+                candidates += retrieval_candidates(self.domain, examples, available, cfg.retrieval_candidates)
+            if "keywords" in cfg.generators:
+                candidates.append(keyword_candidate(self.domain, command))
         chosen, scored, evidence = 0, candidates, None
         votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
