@@ -75,3 +75,19 @@ def test_invalid_domains_give_clear_errors(text, message):
 def test_unknown_domain_path():
     with pytest.raises(DomainError, match="no domain"):
         load_domain("/nonexistent/domain.yaml")
+
+
+def test_a_copy_of_a_domain_builds_what_it_derives_anew():
+    """`dataclasses.replace(domain, plan_style=...)` is another domain: what was read from the first
+    (here whether its people write every step) must not be served to the copy."""
+    from dataclasses import replace
+    from pathlib import Path
+
+    from cas.sim.repair import writes_every_step
+
+    tabletop = load_domain(str(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml"))
+    undeclared = replace(tabletop, plan_style=None)
+    assert writes_every_step(undeclared)  # read from its worked examples, and kept in its own store
+    unlike = replace(undeclared, examples=())
+    assert not writes_every_step(unlike) and writes_every_step(undeclared)
+    assert undeclared.derived("probe", lambda: 1) == 1 and unlike.derived("probe", lambda: 2) == 2

@@ -96,3 +96,9 @@ def test_speech_loses_a_stutter_but_keeps_its_words_and_punctuation(home_domain)
     assert without_stutter("is it it that it") == "is it that it"  # only back-to-back copies go
     actions, _ = ground(home_domain, parse_output('approach(friend)\nsay("it is is is is")'))
     assert [str(a) for a in actions] == ["approach(friend)", 'say("it is")']
+
+
+def test_speech_of_articles_and_prepositions_alone_says_nothing_and_goes(home_domain):
+    actions, removed = ground(home_domain, parse_output('approach(friend)\nsay("the the the")\nsay("to the")\nsay("no thanks")'))
+    assert [str(a) for a in actions] == ["approach(friend)", 'say("no thanks")']  # a short answer is speech
+    assert [r.reason for r in removed] == ["say: 'the' says nothing", "say: 'to the' says nothing"]

@@ -125,7 +125,7 @@ class Domain:
     # The order of the palette's action kinds (the domain file's `kinds:`); kinds not in it follow.
     kinds: tuple[str, ...] = ()
     source: Path | None = None
-    _derived: dict = field(default_factory=dict, repr=False, compare=False)
+    _derived: dict = field(default_factory=dict, init=False, repr=False, compare=False)  # a copy (dataclasses.replace) builds its own
 
     def derived(self, key, build, valid=None):
         """What is built from this domain once and reused (resolver, keyword index, grammars...).

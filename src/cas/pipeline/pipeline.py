@@ -342,7 +342,6 @@ class Pipeline:
         self.config = config or PipelineConfig()
         self._via: Pipeline | None = None  # the source domain's pipeline of the transfer route, built once
         self._clause: Pipeline | None = None  # this pipeline without `clauses`, for the clauses it leaves out
-        self._every_step: bool | None = None  # whether `runnable=auto` is on here, read once
 
     def translate(self, command: str) -> PipelineResult:
         command = clean_command(command)
@@ -506,9 +505,7 @@ class Pipeline:
         write every step, read once from the domain file: its `plan_style` or its worked examples)."""
         if self.config.runnable != "auto":
             return self.config.runnable != "off"
-        if self._every_step is None:
-            self._every_step = writes_every_step(self.domain)
-        return self._every_step
+        return writes_every_step(self.domain)  # read once per domain (Domain.derived)
 
     def arrives(self) -> bool:
         """Whether the way to each place is put in (`arrive`; auto: `arrives_by_default`, in a domain

@@ -5,7 +5,9 @@ looked up in the keywords of the domain's actions. When a verb is a keyword of s
 whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`). Actions are
 removed, each with its reason, when they fail to map, name entities the domain lacks, repeat the
 previous action, or are extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or
-a few words repeated back to back ("it is is is", a greedy small model's loop) are said once.
+a few words repeated back to back ("it is is is", a greedy small model's loop) are said once, and
+free text of articles, prepositions and conjunctions alone (`speak("the")`, a stutter's remains) says
+nothing: the step goes, with its reason.
 """
 
 from __future__ import annotations
@@ -20,6 +22,9 @@ from cas.pipeline.parse import ParsedOutput, RawAction
 from cas.pipeline.resolve import EntityResolver, resolver_for
 
 MAX_TEXT = 200
+# free text made only of these says nothing ("the", "to the"): what is left of a small model's stutter
+_SAYS_NOTHING = frozenset({"the", "a", "an", "some", "to", "of", "in", "on", "at", "for", "with", "from", "by",
+                           "into", "onto", "and", "or", "but", "that"})
 _PREPOSITIONS = {"to", "into", "in", "on", "onto", "at", "from", "for", "with", "up", "back", "over", "the", "a", "an"}
 
 
@@ -152,6 +157,8 @@ class PostProcessor:
                 text = without_stutter(" ".join(raw.split()))[:MAX_TEXT]
                 if not text:
                     return _Binding(None, f"{schema.name}: empty {param.name}")
+                if all(w.strip(".,!?;:'\"").lower() in _SAYS_NOTHING for w in text.split()):
+                    return _Binding(None, f"{schema.name}: '{text}' says nothing")
                 values.append(text)
                 specificity += 10_000
                 continue

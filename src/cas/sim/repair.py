@@ -203,6 +203,10 @@ def writes_every_step(domain: Domain) -> bool:
         return False
     if domain.plan_style is not None:
         return domain.plan_style == "every_step"
+    return domain.derived("writes_every_step", lambda: _examples_write_every_step(domain))  # read once
+
+
+def _examples_write_every_step(domain: Domain) -> bool:
     pool = list(domain.examples)[:EXAMPLES_READ]
     sim = simulator_for(domain)
     prepared = False
