@@ -88,6 +88,25 @@ def test_speech_verifier_flags_an_echo_of_the_command(home_domain):
     assert score(home_domain, ev, other, DEFAULT_WEIGHTS)["speech"] == 1.0
 
 
+def test_asked_verifier_flags_speech_where_every_clause_asks_for_a_silent_action(home_domain):
+    """"Vacuum the kitchen and turn off the lamp": every clause names an action that says nothing, so a
+    program that speaks says what no one asked. A clause with no keyword ("greet the guests"), a speech
+    keyword or a report leaves speech free."""
+    weights = {"asked": 1.0}
+    talk = Candidate("a", acts("vacuum(kitchen)", 'say("done")'))
+    quiet = Candidate("b", acts("vacuum(kitchen)"))
+    for command, silent in (("Vacuum the kitchen and turn off the bedroom lamp.", True),
+                            ("Vacuum the kitchen and greet the guests.", False),
+                            ("Vacuum the kitchen and tell my roommate.", False)):
+        ev = command_evidence(home_domain, command, ["kitchen"])
+        assert ev.silent is silent, command
+        assert score(home_domain, ev, talk, weights)["asked"] == (0.0 if silent else 1.0)
+        assert score(home_domain, ev, quiet, weights)["asked"] == 1.0
+    reported = command_evidence(home_domain, "Vacuum the kitchen.", ["kitchen"], reports=[["it", "is", "clean"]])
+    assert not reported.silent
+    assert DEFAULT_WEIGHTS["asked"] > 0 and parse_weights("speech=1")["asked"] == 0  # on in the generic default only
+
+
 def test_reports_verifier_scores_how_fully_the_report_is_said(home_domain):
     """What the command reports, said in full, beats it shortened or said by one word; a program that
     says nothing scores 0 and a command that reports nothing leaves every program at 1."""

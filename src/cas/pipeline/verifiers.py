@@ -15,6 +15,10 @@ split (docs/pipeline-settings.md).
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
 - `speech`: 0 when a say/ask merely repeats the command, else 1.
+- `asked`: 0 when the program speaks where the command asks for no speech: every clause of it has a
+  keyword of an action that says nothing ("look for the nurse at the front desk": `find`), none of one
+  that speaks, and it reports nothing; else 1. A clause with no keyword ("greet the guests", "ask the
+  doctor to come") may ask for speech in words the domain's keywords lack, so it leaves speech free.
 - `reports`: how fully the program says what the command reports (cas.pipeline.reported: "tell him
   the patient in room 101 is awake"): per report, the best word F1 of a speech step's text with it,
   averaged; 0 for a program that says nothing, 1 where nothing is reported. A small model shortens
@@ -52,10 +56,10 @@ from cas.errors import CasError
 from cas.pipeline.candidates import Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "reports", "repeats", "nonempty", "consensus",
-             "neighbours", "states")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "reports", "repeats", "nonempty",
+             "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
-                                     "speech": 1.0, "reports": 1.0, "repeats": 0.5, "nonempty": 2.0}
+                                     "speech": 1.0, "asked": 1.0, "reports": 1.0, "repeats": 0.5, "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
 
 
@@ -70,23 +74,34 @@ class Evidence:
     opposed: frozenset[str]  # actions the command's keywords rule out (the other action of the same device)
     voters: tuple[tuple[Action, ...], ...] = ()  # the retrieved neighbours' programs (`neighbours`)
     reports: tuple[tuple[str, ...], ...] = ()  # the words of what the command reports, lower case (`reports`)
+    silent: bool = False  # every clause asks for an action that says nothing, none for speech (`asked`)
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
                      voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = ()) -> Evidence:
     post = postprocessor_for(domain)
     hits: set[str] = set()
+    silent = True  # until a clause has no keyword, or one of an action that speaks
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
+        here: set[str] = set()
         for start in range(len(clause_words)):
-            hits.update(s.name for form in post.keywords_at(clause_words, start)[1] for s in post.by_keyword[form])
+            here.update(s.name for form in post.keywords_at(clause_words, start)[1] for s in post.by_keyword[form])
+        hits |= here
+        silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
     opposed = set()
     for name in hits:
         for other in domain.actions.values():
             if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
+    kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
-                    tuple(tuple(v) for v in voters), tuple(tuple(w.lower() for w in r) for r in reports if r))
+                    tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports)
+
+
+def _speaks(domain: Domain, name: str) -> bool:
+    """Whether an action says something: it takes free text."""
+    return any(p.is_text for p in domain.actions[name].params)
 
 
 def opposite(domain: Domain, a: str, b: str) -> bool:
@@ -162,6 +177,10 @@ def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return 1.0
 
 
+def score_asked(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    return 0.0 if ev.silent and spoken(domain, cand.actions) else 1.0
+
+
 def score_reports(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not ev.reports:
         return 1.0
@@ -188,7 +207,8 @@ def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 
 # consensus and states are computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
-           "speech": score_speech, "reports": score_reports, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
+           "speech": score_speech, "asked": score_asked, "reports": score_reports, "repeats": score_repeats,
+           "nonempty": score_nonempty, "neighbours": score_neighbours}
 
 
 def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, float]) -> dict[str, float]:
