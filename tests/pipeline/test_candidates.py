@@ -49,6 +49,45 @@ def test_keyword_reading_resolves_a_pronoun_to_an_earlier_entity(home_domain):
     assert cand.actions == acts("grab(phone)", "deliver(phone, roommate)")
 
 
+@pytest.fixture(scope="module")
+def tabletop():
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    return load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml")
+
+
+def reading(domain, command: str) -> list[str]:
+    return [str(a) for a in keyword_candidate(domain, command).actions]
+
+
+def test_a_verb_whose_longer_keyword_goes_on_past_its_object_is_read_as_that_one(tabletop):
+    """The tabletop's "put" is `put_down` and "put ... on" is `stack`: "put the yellow block on the green
+    block" is the second; where it cannot be bound ("put the white block back on the table": no block
+    to stack on) the one-word keyword is read; and the verbs verifier reads the command the same way."""
+    assert reading(tabletop, "Put the yellow block on the green block.") == ["stack(yellow_block, green_block)"]
+    assert reading(tabletop, "Put the white block back on the table.") == ["put_down(white_block)"]
+    assert reading(tabletop, "Lift the red block off the blue block.") == ["unstack(red_block, blue_block)"]
+    ev = command_evidence(tabletop, "Put the yellow block on the green block.", ["yellow_block", "green_block"])
+    assert ev.verb_actions == {"stack"}
+
+
+def test_a_pronoun_object_stands_for_what_the_previous_clause_acted_on(tabletop, home_domain):
+    # not the entity named last ("the blue one"): the red cube, which the first clause lifts
+    assert reading(tabletop, "Lift the red cube off the blue one and put it on the green cube.") == \
+        ["unstack(red_block, blue_block)", "stack(red_block, green_block)"]
+    assert reading(home_domain, "Find my phone and bring it to me.") == ["find(phone)", "deliver(phone, user)"]
+
+
+def test_a_clause_that_leaves_the_verb_out_repeats_the_previous_one_with_its_entities(tabletop, home_domain):
+    assert reading(tabletop, "Put the yellow block on the green block and the blue block on the yellow block.") == \
+        ["stack(yellow_block, green_block)", "stack(blue_block, yellow_block)"]
+    assert reading(home_domain, "Vacuum the bedroom, then the hallway.") == ["vacuum(bedroom)", "vacuum(hallway)"]
+    # a clause that says more than entities and prepositions is no such clause
+    assert reading(home_domain, "Find my phone, it's probably in the kitchen.") == ["find(phone)"]
+
+
 def test_keyword_reading_says_what_the_speech_verb_reports(home_domain):
     """The report is what is said, after its addressee, and what it names is not acted on."""
     cand = keyword_candidate(home_domain, "Find your roommate and tell them they have a phone call")

@@ -120,28 +120,36 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         clause = command[start_at:end_at]
         said = _report_in(reports, start_at, end_at)
         # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
-        words = [m.group().lower() for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]
+        tokens = [m for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]
+        words = [m.group().lower() for m in tokens]
         mentions = [m for m in resolver.mentions(clause)
                     if said is None or not said.start <= start_at + m.start < said.end]
-        forms: list[str] = []
-        length = 0
+        split = post.split_keywords(words, PARTICLE_GAP) if said is None else []
+        readings: list[tuple[int, list[str]]] = []  # (length, forms), the one to try first first
         for start in range(len(words)):
-            length, forms = post.keywords_at(words, start)
-            if forms:
+            readings = post.readings_at(words, start, split)
+            if readings:
                 break
-        if not forms and said is None:  # a particle verb with its object between ("turn the lights off")
-            split = post.split_keywords(words, PARTICLE_GAP)
-            if split:
-                start, end, keyword = split[0]
-                length, forms = end - start, [keyword]
-        if not forms and said is None:
+        if not readings and split:  # a particle verb with its object between ("turn the lights off")
+            start, end, keyword = split[0]
+            readings.append((end - start, [keyword]))
+        if not readings and said is None:
+            gapped = _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"
+            if gapped is not None and gapped != actions[-1]:
+                actions.append(gapped)
             recent.extend(m.entity for m in mentions)
             continue
-        # a report with no keyword before it is the domain's first speech action ("let them know ...")
-        schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
-        tail = " ".join(words[start + length:]) if forms else ""
-        speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
-        action = _bind_clause(domain, schemas, mentions, tail, recent, speech)
+        action = None
+        for length, forms in readings or [(0, [])]:
+            # a report with no keyword before it is the domain's first speech action ("let them know ...")
+            schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
+            tail = " ".join(words[start + length:]) if forms else ""
+            speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
+            lead = _object_pronoun(words, tokens, start, mentions) and (_object_of(domain, actions) or
+                                                                        next(reversed(recent), None))
+            action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None)
+            if action is not None:
+                break
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)
@@ -153,14 +161,56 @@ def _report_in(reports: list[Report], start: int, end: int) -> Report | None:
     return next((r for r in reports if start <= r.start < end), None)
 
 
+# the words besides its entities of a clause whose verb is left out ("and the blue block on the yellow one")
+_GAPPED_WORDS = frozenset({"the", "a", "an", "some", "my", "your", "our", "his", "her", "their", "this", "that",
+                           "on", "onto", "in", "into", "to", "at", "from", "for", "with", "of", "off", "too", "please"})
+
+
+def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clause: str) -> Action | None:
+    """A clause with no verb that names only what the previous clause's verb takes ("put the yellow
+    block on the green block and the blue block on the yellow block"): the previous step's action with
+    this clause's entities, every entity parameter filled by them; None where they do not fill it or the
+    clause says more than entities and prepositions ("it's probably in the kitchen")."""
+    if not actions or not mentions:
+        return None
+    rest = clause
+    for m in sorted(mentions, key=lambda m: m.start, reverse=True):
+        rest = rest[:m.start] + " " + rest[m.end:]
+    if any(w.lower() not in _GAPPED_WORDS for w in _WORD.findall(rest)):
+        return None
+    schema = domain.actions[actions[-1].name]
+    if any(p.is_text for p in schema.params) or not schema.params:
+        return None
+    action = _bind_clause(domain, [schema], mentions, "", [], "")
+    if action is None or len({m.entity for m in mentions}) > len(action.args):
+        return None
+    return action
+
+
+def _object_pronoun(words: list[str], tokens, start: int, mentions: list[Mention]) -> bool:
+    """Whether the verb's object is a pronoun: one comes after the verb and before any entity the
+    clause names ("put it on the green cube", "bring it to me")."""
+    first = min((m.start for m in mentions), default=None)
+    return any(words[i] in PRONOUNS and (first is None or tokens[i].start() < first) for i in range(start + 1, len(words)))
+
+
+def _object_of(domain: Domain, actions: list[Action]) -> str | None:
+    """What the previous clause acted on: its step's first entity ("lift the red cube off the blue one
+    and put it ...": the red cube), which a pronoun object stands for before the last entity named."""
+    if not actions:
+        return None
+    return next((a for a in actions[-1].args if a in domain.entities), None)
+
+
 def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str],
-                 speech: str) -> Action | None:
+                 speech: str, lead: str | None = None) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
-    entities used, then the narrowest parameter types (as post-processing chooses)."""
+    entities used, then the narrowest parameter types (as post-processing chooses). `lead`: what a
+    pronoun object stands for, offered first (before the entities the clause names)."""
     pronoun = any(w in PRONOUNS for w in tail.split())
     best: tuple[tuple, Action] | None = None
     for order, schema in enumerate(schemas):
-        pool = list(dict.fromkeys(m.entity for m in mentions))
+        pool = list(dict.fromkeys([*([lead] if lead else []), *(m.entity for m in mentions)]))
         values: list[str] = []
         specificity = 0
         ok = True
@@ -184,7 +234,7 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
             specificity += len(domain.candidates(param))
         if not ok:
             continue
-        used = len(mentions) - len(pool)
+        used = len(mentions) - sum(1 for e in pool if e != lead)
         key = (used, -specificity, -order)
         if best is None or key > best[0]:
             best = (key, Action(schema.name, tuple(values)))

@@ -73,6 +73,17 @@ class PostProcessor:
                     return n, forms
         return 0, []
 
+    def readings_at(self, words: list[str], start: int, split: list[tuple[int, int, str]]) -> list[tuple[int, list[str]]]:
+        """The ways to read the keyword that begins at word `start`, the one to try first first, as
+        (length in words, forms). `split` is `split_keywords(words, ...)`, computed once per clause. A verb
+        of one word whose keyword of several words goes on past its object ("put the block on the red
+        one": "put ... on", not "put") is read as that one first; then as itself."""
+        length, forms = self.keywords_at(words, start)
+        if not forms:
+            return []
+        longer = [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1] if length == 1 else []
+        return [*longer, (length, forms)]
+
     def split_keywords(self, words: list[str], gap: int = 3) -> list[tuple[int, int, str]]:
         """The keywords of several words that occur with words between their parts ("turn the lamp
         off", at most `gap` words between two parts), as (the first part's index, the index after the

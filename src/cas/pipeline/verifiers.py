@@ -53,7 +53,7 @@ from cas.actions import Action
 from cas.domain.grammar import command_words
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
-from cas.pipeline.candidates import Candidate, clauses, entity_args
+from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "reports", "repeats", "nonempty",
@@ -84,9 +84,11 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     silent = True  # until a clause has no keyword, or one of an action that speaks
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
+        split = post.split_keywords(clause_words, PARTICLE_GAP)
         here: set[str] = set()
         for start in range(len(clause_words)):
-            here.update(s.name for form in post.keywords_at(clause_words, start)[1] for s in post.by_keyword[form])
+            readings = post.readings_at(clause_words, start, split)  # as the keyword reading reads them
+            here.update(s.name for form in (readings[0][1] if readings else []) for s in post.by_keyword[form])
         hits |= here
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
     opposed = set()
