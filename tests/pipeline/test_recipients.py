@@ -92,3 +92,32 @@ def test_the_real_default_gives_what_it_fetches_for_someone(lab):
     steps = [str(a) for a in pipeline_from_spec(lab, "default", use_cache=False)
              .translate("Get the pipette tips for the professor.").actions]
     assert steps[:4] == ["go_to(storage_room)", "pick(pipette_tips)", "go_to(office)", "hand_over(pipette_tips, professor)"], steps
+
+
+def test_a_thing_taken_to_a_place_goes_to_whom_the_examples_give_things_there():
+    """The hotel's worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a
+    guest its command does not name: a thing taken to a room goes to the guest there."""
+    from cas.pipeline.recipients import usual_recipients
+
+    hotel = load_domain(DOMAINS / "hotel" / "hotel.yaml")
+    assert usual_recipients(hotel) == {"room": ("unload", "guest")}
+    # after the steps at the room, before the robot moves on
+    assert give(hotel, "Pick up the newspaper and take it to room 102.", "load(newspaper) navigate(room_102) knock(room_102)")[0] == \
+        "load(newspaper) navigate(room_102) knock(room_102) unload(newspaper, guest)"
+    assert give(hotel, "Bring towels to room 101 and then return to the lobby.",
+                "load(towels) navigate(room_101) navigate(front_desk)")[0] == \
+        "load(towels) navigate(room_101) unload(towels, guest) navigate(front_desk)"
+    # a program that never goes there gets the way, after its last step on the thing
+    assert give(hotel, "Bring towels to room 101.", "navigate(laundry) load(towels)")[1] == \
+        ["navigate(room_101)", "unload(towels, guest)"]
+    # a recipient named is given to, not the usual one
+    assert give(hotel, "Bring towels to the manager in room 101.", "load(towels) navigate(room_101)")[1] == \
+        ["unload(towels, manager)"]
+    # given already, a place not after "to", or a kind of place with no usual recipient: nothing
+    for command, program in (("Bring towels to room 101.", "load(towels) navigate(room_101) unload(towels, guest)"),
+                             ("Get the towels from room 101.", "navigate(room_101) load(towels)"),
+                             ("Bring towels to the front desk.", "load(towels) navigate(front_desk)")):
+        assert give(hotel, command, program)[1] == [], command
+    # the examples of the other domains name whom they give to, or give nothing: none is learned
+    for name in ("restaurant", "ward", "lab"):
+        assert usual_recipients(load_domain(DOMAINS / name / f"{name}.yaml")) == {}, name

@@ -15,6 +15,12 @@ nothing.
 (one the navigation action accepts, cas.pipeline.arrival) is whom the thing is for, read the same way.
 A place after "to" is where the robot takes the thing, which the way to places reads instead.
 
+"Bring an extra pillow to room 101" names no one, yet the hotel's people give the pillow to the guest:
+their worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a guest its
+command does not name. Where the examples agree on whom things are given at a kind of place (the type
+of the place: `usual_recipients`), a thing the program acts on and never gives, taken to such a place
+after "to", is given to them there, unless the command names someone the giving action takes.
+
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
 """
@@ -73,7 +79,70 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             out[at:at] = steps
             added.extend(steps)
             break
-    return out, added
+    out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
+    return out, added + usual
+
+
+def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
+    """Whom the worked examples give a thing to at a kind of place when their command names no one:
+    "Bring fresh towels to room 102" ends `navigate(room_102) ... unload(towels, guest)`, so a thing taken
+    to a room goes to the guest. By the place's type: (the giving action, the recipient), where the
+    examples agree on one."""
+    def build() -> dict[str, tuple[str, str]]:
+        from cas.pipeline.arrival import navigation_action
+        from cas.pipeline.resolve import resolver_for
+
+        nav, where = navigation_action(domain), places(domain)
+        giving = {s.name for s in _giving_actions(domain)}
+        seen: dict[str, set[tuple[str, str]]] = {}
+        for example in domain.examples:
+            named = {m.entity for m in resolver_for(domain).mentions(example.command)}
+            here: str | None = None
+            for step in example.actions:
+                if nav is not None and step.name == nav.name:
+                    here = next((a for a in step.args if a in where), None)
+                elif step.name in giving and here is not None and step.args[1] not in named | where:
+                    seen.setdefault(domain.entities[here].types[0], set()).add((step.name, step.args[1]))
+        return {kind: next(iter(found)) for kind, found in seen.items() if len(found) == 1}
+
+    return domain.derived("usual-recipients", build)
+
+
+def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
+                            limit: int) -> tuple[list[Action], list[Action]]:
+    """"Bring an extra pillow to room 101": a thing the program acts on and never gives, taken to a place
+    after "to" where the examples give things to someone the command does not name (`usual_recipients`),
+    is given to them there: after the program's steps at that place, or where it has none, after its last
+step on the thing with the way there first."""
+    from cas.pipeline.arrival import navigation_action
+
+    usual, where, nav = usual_recipients(domain), places(domain), navigation_action(domain)
+    if not usual or nav is None or len(actions) >= limit:
+        return actions, []
+    giving = {s.name for s in _giving_actions(domain)}
+    given_already = {step.args[0] for step in actions if step.name in giving and step.args}
+    used = {arg for step in actions for arg in step.args}
+    for place in (m for m in mentions if m.entity in where and preposition_before(command, m) == TO):
+        kind = domain.entities[place.entity].types[0]
+        if kind not in usual:
+            continue
+        name, whom = usual[kind]
+        if any(domain.fits(m.entity, domain.actions[name].params[1]) for m in mentions):
+            return actions, []  # the command names whom: the reading of "for"/"to" decides
+        things = [m.entity for m in mentions if m.start < place.start and m.entity in used
+                  and m.entity not in given_already and domain.check(Action(name, (m.entity, whom))) is None]
+        if not things:
+            continue
+        there = [i for i, s in enumerate(actions) if place.entity in s.args]
+        if there:  # after the steps there (the way to it is the way to places' to put in), before moving on
+            at = next((i for i in range(there[-1] + 1, len(actions)) if actions[i].name == nav.name), len(actions))
+            steps = []
+        else:  # the way there after the last step on the things
+            at = max(i for i, s in enumerate(actions) if any(t in s.args for t in things)) + 1
+            steps = [Action(nav.name, (place.entity,))]
+        steps = (steps + [Action(name, (thing, whom)) for thing in dict.fromkeys(things)])[:limit - len(actions)]
+        return actions[:at] + steps + actions[at:], steps
+    return actions, []
 
 
 def _for_whom(preposition: str, entity: str, where: frozenset[str]) -> bool:
