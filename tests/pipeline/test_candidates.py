@@ -146,6 +146,23 @@ def test_asked_verifier_flags_speech_where_every_clause_asks_for_a_silent_action
     assert DEFAULT_WEIGHTS["asked"] > 0 and parse_weights("speech=1")["asked"] == 0  # on in the generic default only
 
 
+def test_sources_verifier_flags_a_thing_left_where_the_command_says_it_comes_from(home_domain):
+    """"from the kitchen" says where the soda comes from: a program that places it there scores 0; an
+    entity also named otherwise ("... back on the table") is no source only."""
+    from cas.pipeline.arrival import only_after
+    from cas.pipeline.resolve import resolver_for
+
+    command = "Get the soda from the kitchen and put it on the table."
+    sources = only_after(command, resolver_for(home_domain).mentions(command), "from")
+    assert sources == ["kitchen"]
+    ev = command_evidence(home_domain, command, ["soda", "kitchen", "table"], sources=sources)
+    assert score(home_domain, ev, Candidate("a", acts("grab(soda)", "place(soda, kitchen)")), {"sources": 1.0})["sources"] == 0.0
+    assert score(home_domain, ev, Candidate("b", acts("grab(soda)", "place(soda, table)")), {"sources": 1.0})["sources"] == 1.0
+    both = "Take the cup from the table and put it back on the table."
+    assert only_after(both, resolver_for(home_domain).mentions(both), "from") == []
+    assert DEFAULT_WEIGHTS["sources"] > 0 and parse_weights("speech=1")["sources"] == 0
+
+
 def test_reports_verifier_scores_how_fully_the_report_is_said(home_domain):
     """What the command reports, said in full, beats it shortened or said by one word; a program that
     says nothing scores 0 and a command that reports nothing leaves every program at 1."""

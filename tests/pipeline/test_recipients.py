@@ -36,6 +36,9 @@ def test_the_thing_is_given_with_the_one_action_that_takes_both(lab):
 
 
 def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home_domain):
+    # a step on the recipient alone is no giving: "take the plates to the incubator and start it"
+    assert give(lab, "Take the plates to the incubator and start it.", "go_to(bench_room) pick(plates) start(incubator)")[0] == \
+        "go_to(bench_room) pick(plates) put_in(plates, incubator) start(incubator)"
     assert give(lab, "Take the gloves to the professor.", "go_to(storage_room) pick(gloves)")[0] == \
         "go_to(storage_room) pick(gloves) hand_over(gloves, professor)"
     assert give(home_domain, "Take an apple to my friend.", "grab(apple)")[0] == "grab(apple) deliver(apple, friend)"
@@ -50,6 +53,9 @@ def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home
 
 def test_coordinated_things_are_all_given_after_the_last_step_on_them(home_domain):
     assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda)")[0] == \
+        "grab(chips) grab(soda) deliver(chips, friend) deliver(soda, friend)"
+    # one of them given already: the other after it
+    assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda) deliver(chips, friend)")[0] == \
         "grab(chips) grab(soda) deliver(chips, friend) deliver(soda, friend)"
     # within the step limit
     assert give(home_domain, "Get some chips and a soda for my friend.", "grab(chips) grab(soda)", limit=3)[0] == \

@@ -216,6 +216,14 @@ def command_locations(command: str, mentions: Sequence[Mention], where: frozense
     return out
 
 
+def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
+    """The entities every mention of which comes right after `preposition` ("from the kitchen")."""
+    seen: dict[str, bool] = {}
+    for mention in mentions:
+        seen[mention.entity] = seen.get(mention.entity, True) and preposition_before(command, mention) == preposition
+    return [entity for entity, only in seen.items() if only]
+
+
 def clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
     """The index of the clause a character position falls in (the last one starting at or before it)."""
     index = 0

@@ -17,7 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
-from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive
+from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, only_after
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination
@@ -387,7 +387,8 @@ class Pipeline:
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes,
-                                        [report_words(r) for r in inference.reports])
+                                        [report_words(r) for r in inference.reports],
+                                        sources=only_after(command, inference.mentions, "from"))
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)

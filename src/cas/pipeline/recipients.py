@@ -3,7 +3,7 @@
 "Fetch the lab notebook for the student" asks for the notebook to end up with the student; a small
 model without a pool of the domain's programs writes the fetching (`go_to(office) pick(notebook)`)
 and stops. The entity after "for" is whom, or where, the thing is for. Where the chosen program acts
-on a thing the same clause names before it, never uses the entity after "for", and exactly one action
+on a thing the same clause names before it, has no step on the two together, and exactly one action
 of the domain takes the two (`hand_over(notebook, student)`, `serve(coffee, window_table)`), that step
 goes in after the program's last step on the thing. Things joined to it by "and" ("some chips and a
 soda for my friend") are given too, after the last step on any of them. Where several actions take
@@ -58,14 +58,15 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     where = places(domain)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
-        if len(out) >= limit or mention.entity in used or not _for_whom(preposition_before(command, mention),
-                                                                         mention.entity, where):
+        if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
             continue
         clause = clause_index(spans, mention.start)
         for k in reversed(range(i)):  # the nearest thing before it first
             thing = mentions[k]
             if thing.entity not in used or thing.entity == mention.entity or clause_index(spans, thing.start) != clause:
                 continue
+            if any(thing.entity in step.args and mention.entity in step.args for step in out):
+                break  # given already ("start it" after "take the plates to the incubator" is no giving)
             fits = [s for s in _giving_actions(domain)
                     if domain.check(Action(s.name, (thing.entity, mention.entity))) is None]
             if len(fits) > 1:
@@ -74,8 +75,9 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                 continue
             things = [t.entity for t in _coordinated(command, mentions, k)
                       if t.entity in used and domain.check(Action(fits[0].name, (t.entity, mention.entity))) is None]
-            steps = [Action(fits[0].name, (t, mention.entity)) for t in dict.fromkeys(things)][:limit - len(out)]
-            at = max(j for j, s in enumerate(out) if any(t in s.args for t in things)) + 1
+            steps = [Action(fits[0].name, (t, mention.entity)) for t in dict.fromkeys(things)
+                     if not any(t in step.args and mention.entity in step.args for step in out)][:limit - len(out)]
+            at = max(j for j, s in enumerate(out) if any(t in s.args for t in things)) + 1  # after the last on any
             out[at:at] = steps
             added.extend(steps)
             break

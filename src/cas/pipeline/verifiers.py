@@ -7,6 +7,9 @@ earlier generator (the model first). Weights are a `PipelineConfig` setting, cho
 split (docs/pipeline-settings.md).
 
 - `entities`: the share of the entities the command names that the program uses (coverage).
+- `sources`: 0 when the program leaves or gives a thing at what the command names only as where it
+  comes from ("pick up the sample from room 101 and drop it off at the lab": not
+  `drop_off(sample, room_101)`), else 1.
 - `focus`: the share of the program's entities that the command names, the program's own neighbour
   needs or the domain implies (`implied`: cas.pipeline.implied, when the pipeline asks for it); a
   retrieved program about another room scores low.
@@ -56,10 +59,11 @@ from cas.errors import CasError
 from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "reports", "repeats", "nonempty",
-             "consensus", "neighbours", "states")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "repeats",
+             "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
-                                     "speech": 1.0, "asked": 1.0, "reports": 1.0, "repeats": 0.5, "nonempty": 2.0}
+                                     "speech": 1.0, "asked": 1.0, "sources": 1.0, "reports": 1.0, "repeats": 0.5,
+                                     "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
 
 
@@ -75,10 +79,14 @@ class Evidence:
     voters: tuple[tuple[Action, ...], ...] = ()  # the retrieved neighbours' programs (`neighbours`)
     reports: tuple[tuple[str, ...], ...] = ()  # the words of what the command reports, lower case (`reports`)
     silent: bool = False  # every clause asks for an action that says nothing, none for speech (`asked`)
+    sources: frozenset[str] = frozenset()  # what the command names only after "from" (`sources`)
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
-                     voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = ()) -> Evidence:
+                     voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = (),
+                     sources: Sequence[str] = ()) -> Evidence:
+    """What the command says, for every candidate. `sources`: what it names only as where a thing
+    comes from ("from the kitchen")."""
     post = postprocessor_for(domain)
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
@@ -98,7 +106,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
                 opposed.add(other.name)
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
-                    tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports)
+                    tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
+                    frozenset(sources))
 
 
 def _speaks(domain: Domain, name: str) -> bool:
@@ -134,6 +143,17 @@ def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:
         return 1.0
     used = set(entity_args(domain, cand.actions))
     return sum(1 for e in ev.entities if e in used) / len(ev.entities)
+
+
+def score_sources(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    if not ev.sources:
+        return 1.0
+    for action in cand.actions:
+        schema = domain.actions.get(action.name)
+        entity_params = [p for p in schema.params if not p.is_text] if schema else []
+        if len(entity_params) == 2 and len(action.args) == 2 and action.args[1] in ev.sources:
+            return 0.0
+    return 1.0
 
 
 def score_focus(domain: Domain, ev: Evidence, cand: Candidate) -> float:
@@ -209,7 +229,7 @@ def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 
 # consensus and states are computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
-           "speech": score_speech, "asked": score_asked, "reports": score_reports, "repeats": score_repeats,
+           "speech": score_speech, "asked": score_asked, "sources": score_sources, "reports": score_reports, "repeats": score_repeats,
            "nonempty": score_nonempty, "neighbours": score_neighbours}
 
 
