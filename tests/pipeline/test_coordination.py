@@ -60,6 +60,23 @@ def test_pairs_are_done_alike(office):
     assert expand(office, command, "take_to(blue_folder, lab) take_to(stapler, lab)")[1] == ""
 
 
+def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_domain):
+    """"Get me some water and a banana": both are taken, one is delivered; the other is delivered too,
+    in the command's order. Blocks put on blocks are pairs, not one thing done to each."""
+    assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(water, user)") == (
+        "grab(water) grab(banana) deliver(water, user) deliver(banana, user)", "deliver(banana, user)")
+    assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(banana, user)")[0] == \
+        "grab(water) grab(banana) deliver(water, user) deliver(banana, user)"
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    tabletop = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml")
+    command = "Put the green block on the white block and the red block on the green one."
+    program = "pick_up(green_block) stack(green_block, white_block) unstack(red_block, blue_block) stack(red_block, green_block)"
+    assert expand(tabletop, command, program)[1] == ""
+
+
 def test_nothing_is_added_when_every_entity_is_there_or_none_is(office):
     command = "Switch on the hall light and the ceiling light."
     assert expand(office, command, "switch_on(hall_light) switch_on(ceiling_light)")[1] == ""

@@ -20,7 +20,9 @@ the steps that act on the first are repeated for the other, right after them:
   preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
   bathroom": the cabinet is opened and closed, the bathroom is not), and a copy left with nothing on
   the other entity is not made ("start the press and the lathe" starts no press that has no power).
-  Nothing is added to a program that already names every coordinated entity.
+  Nothing is repeated for an entity the program already names, with one exception: a step that joins a
+  coordinated entity to another ("get me some water and a banana": `deliver(water, user)`) is done
+  for each of the others too, right after it, where the program has no such step for them.
 
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
@@ -120,6 +122,37 @@ def _fitted(domain: Domain, copies: list[Action], others: set[str], statics: boo
     return copies if any(others & set(c.args) for c in copies) else None
 
 
+def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], added: list[Action],
+                       max_steps: int, statics: bool) -> list[Action]:
+    """"Get me some water and a banana" as `grab(water) grab(banana) deliver(water, user)`: a step that
+    joins one coordinated entity to another (`deliver(water, user)`) is done for each of the others the
+    program names too, beside it in the command's order, where it has no such step for them (the
+    extensions to `added`)."""
+    used = {arg for action in program for arg in action.args}
+    i = 0
+    while i < len(program):
+        step = program[i]
+        members = [a for a in step.args if a in group]
+        # what it is joined to is of another kind: "the green block on the white one and the red block on
+        # the green one" joins blocks to blocks, and is no "X and Y" done to one thing
+        others = [a for a in step.args if a not in group and domain.entity(a) is not None]
+        if any(domain.share_type(o, g) for o in others for g in group):
+            others = []
+        before: list[Action] = []
+        after: list[Action] = []
+        if len(members) == 1 and others:
+            for other in (e for e in group if e != members[0] and e in used):
+                copy = Action(step.name, tuple(other if arg == members[0] else arg for arg in step.args))
+                if copy not in program and len(program) + len(before) + len(after) < max_steps:
+                    fitted = _fitted(domain, [copy], {other}, statics) or []
+                    (before if group.index(other) < group.index(members[0]) else after).extend(fitted)
+        program[i + 1:i + 1] = after
+        program[i:i] = before
+        added.extend(before + after)
+        i += 1 + len(before) + len(after)
+    return program
+
+
 def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
                         max_steps: int, statics: bool = True) -> tuple[list[Action], list[Action]]:
     """(the program with the coordinated entities it leaves out done like the ones it has, the steps added)."""
@@ -143,7 +176,10 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
                 at += 1
             program[at:at] = copies
             added.extend(copies)
-    for keys in coordinated_pairs(domain, command, mentions):
+    pairs = coordinated_pairs(domain, command, mentions)
+    for group in coordinated_groups(domain, command, mentions) if not pairs else []:  # "A on B and C on D" pairs
+        program = _with_shared_steps(domain, program, group, added, max_steps, statics)
+    for keys in pairs:
         used = {arg for action in program for arg in action.args}
         if not set(keys) <= used or set(keys.values()) & used:
             continue
