@@ -88,6 +88,18 @@ def test_a_clause_that_leaves_the_verb_out_repeats_the_previous_one_with_its_ent
     assert reading(home_domain, "Find my phone, it's probably in the kitchen.") == ["find(phone)"]
 
 
+def test_a_verb_cut_from_what_it_takes_at_and_is_completed_by_the_clause_after(home_domain):
+    """"Give the chips | and the soda to my friend": the first clause cannot bind `deliver` alone; with the
+    second clause's entities it does, the soda (of the chips' kind) left to coordination."""
+    assert reading(home_domain, "Give the chips and the soda to my friend.") == ["deliver(chips, friend)"]
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    lab = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml")
+    assert reading(lab, "Put the buffer and the sample rack in the freezer.") == ["put_in(buffer, freezer)"]
+
+
 def test_keyword_reading_says_what_the_speech_verb_reports(home_domain):
     """The report is what is said, after its addressee, and what it names is not acted on."""
     cand = keyword_candidate(home_domain, "Find your roommate and tell them they have a phone call")

@@ -116,6 +116,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     reports = reported_speech(domain, command, resolver.mentions(command))
     actions: list[Action] = []
     recent: list[str] = []  # entities named so far, most recent last (pronoun antecedents)
+    # a clause whose verb found no entities to bind ("put the buffer"), and what it named, for the next
+    # clause of entities alone to complete ("... and the sample rack in the freezer")
+    pending: tuple[list[list], list[Mention]] | None = None
     for start_at, end_at in clause_spans(command):
         clause = command[start_at:end_at]
         said = _report_in(reports, start_at, end_at)
@@ -134,11 +137,15 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             start, end, keyword = split[0]
             readings.append((end - start, [keyword]))
         if not readings and said is None:
-            gapped = _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"
-            if gapped is not None and gapped != actions[-1]:
+            joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
+            gapped = joined or _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"
+            if gapped is not None and (not actions or gapped != actions[-1]):
                 actions.append(gapped)
+            pending = None if joined else pending
             recent.extend(m.entity for m in mentions)
             continue
+        pending = None
+        tried: list[list] = []
         action = None
         for length, forms in readings or [(0, [])]:
             # a report with no keyword before it is the domain's first speech action ("let them know ...")
@@ -150,6 +157,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None)
             if action is not None:
                 break
+            tried.append(schemas)
+        if action is None and said is None and tried:
+            pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)
@@ -166,17 +176,38 @@ _GAPPED_WORDS = frozenset({"the", "a", "an", "some", "my", "your", "our", "his",
                            "on", "onto", "in", "into", "to", "at", "from", "for", "with", "of", "off", "too", "please"})
 
 
+def _entities_alone(clause: str, mentions: list[Mention]) -> bool:
+    """Whether a clause says nothing but entities, articles and prepositions ("the sample rack in the
+    freezer"; not "it's probably in the kitchen")."""
+    rest = clause
+    for m in sorted(mentions, key=lambda m: m.start, reverse=True):
+        rest = rest[:m.start] + " " + rest[m.end:]
+    return bool(mentions) and all(w.lower() in _GAPPED_WORDS for w in _WORD.findall(rest))
+
+
+def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None, mentions: list[Mention],
+               clause: str) -> Action | None:
+    """The previous clause's verb, which found no entities to fill it, bound with its entities and this
+    clause's, where this one is entities alone: "put the buffer and the sample rack in the freezer" cut
+    at "and" is `put_in(buffer, freezer)` (coordination then does it for the rack)."""
+    if pending is None or not _entities_alone(clause, mentions):
+        return None
+    # an entity of the kind the first clause named is coordinated with it ("the chips and the soda to my
+    # friend": the soda is given too, not given to): coordination repeats the step for it
+    rest = [m for m in mentions if not any(domain.share_type(m.entity, p.entity) for p in pending[1])]
+    for schemas in pending[0]:
+        action = _bind_clause(domain, schemas, [*pending[1], *rest], "", [], "")
+        if action is not None:
+            return action
+    return None
+
+
 def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clause: str) -> Action | None:
     """A clause with no verb that names only what the previous clause's verb takes ("put the yellow
     block on the green block and the blue block on the yellow block"): the previous step's action with
     this clause's entities, every entity parameter filled by them; None where they do not fill it or the
     clause says more than entities and prepositions ("it's probably in the kitchen")."""
-    if not actions or not mentions:
-        return None
-    rest = clause
-    for m in sorted(mentions, key=lambda m: m.start, reverse=True):
-        rest = rest[:m.start] + " " + rest[m.end:]
-    if any(w.lower() not in _GAPPED_WORDS for w in _WORD.findall(rest)):
+    if not actions or not _entities_alone(clause, mentions):
         return None
     schema = domain.actions[actions[-1].name]
     if any(p.is_text for p in schema.params) or not schema.params:
