@@ -67,6 +67,8 @@ def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_dom
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)", "deliver(banana, user)")
     assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(banana, user)")[0] == \
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)"
+    # the coordinated entities are where the rag goes, not what is acted on: nothing is copied
+    assert expand(home_domain, "Wipe the bedside table and the desk.", "grab(rag) wipe(bedside_table) place(rag, desk)")[1] == ""
     from pathlib import Path
 
     from cas.domain.load import load_domain

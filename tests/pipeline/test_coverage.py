@@ -32,6 +32,15 @@ def test_a_clause_with_neither_its_action_nor_its_entity_is_left_out(home_domain
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp) open(front_door)")) == []
 
 
+def test_a_clause_is_done_by_any_action_its_verb_may_be(home_domain):
+    """"Get the bags from my roommate": "get" is `grab` and "get ... from" is `receive`; a program that
+    grabs them does the clause (the verbs verifier prefers the longer reading; coverage takes both)."""
+    clauses = clauses_of(home_domain, "Get the bags from my roommate and store them in the refrigerator.")
+    assert {"grab", "receive"} <= clauses[0].evidence.verb_actions
+    program = acts("grab(groceries) open(refrigerator) place(groceries, refrigerator) close(refrigerator)")
+    assert left_out(home_domain, clauses, program) == []
+
+
 def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_domain):
     for command in ("Close the front door and the back door",  # "the back door": no verb of its own
                     "Find my phone, it's probably in the kitchen",

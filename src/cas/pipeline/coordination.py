@@ -20,9 +20,10 @@ the steps that act on the first are repeated for the other, right after them:
   preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
   bathroom": the cabinet is opened and closed, the bathroom is not), and a copy left with nothing on
   the other entity is not made ("start the press and the lathe" starts no press that has no power).
-  Nothing is repeated for an entity the program already names, with one exception: a step that joins a
-  coordinated entity to another ("get me some water and a banana": `deliver(water, user)`) is done
-  for each of the others too, right after it, where the program has no such step for them.
+  Nothing is repeated for an entity the program already names, with one exception: a step that acts
+  on a coordinated entity (its first entity) and joins it to another of another kind ("get me some
+  water and a banana": `deliver(water, user)`) is done for each of the others too, beside it, where
+  the program has no such step for them.
 
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
@@ -132,7 +133,10 @@ def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], 
     i = 0
     while i < len(program):
         step = program[i]
-        members = [a for a in step.args if a in group]
+        # the coordinated entity is what the step acts on, its first entity ("place(rag, desk)" for "the
+        # bedside table and the desk" puts the rag on one: no reason to put it on the other)
+        first = next((a for a in step.args if domain.entity(a) is not None), None)
+        members = [first] if first in group else []
         # what it is joined to is of another kind: "the green block on the white one and the red block on
         # the green one" joins blocks to blocks, and is no "X and Y" done to one thing
         others = [a for a in step.args if a not in group and domain.entity(a) is not None]

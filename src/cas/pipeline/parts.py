@@ -61,7 +61,8 @@ def _part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None
         if not _verb_position(text, m.start, m.end):
             text = text[:m.start] + " " * (m.end - m.start) + text[m.end:]
     extra = _split_keywords(domain, _WORD.findall(text))
-    return command_evidence(domain, "; ".join([text, *extra]), list(dict.fromkeys(m.entity for m in mentions)))
+    return command_evidence(domain, "; ".join([text, *extra]), list(dict.fromkeys(m.entity for m in mentions)),
+                            every_reading=True)
 
 
 def _verb_position(text: str, start: int, end: int) -> bool:

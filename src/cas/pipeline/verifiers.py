@@ -84,9 +84,11 @@ class Evidence:
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
                      voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = (),
-                     sources: Sequence[str] = ()) -> Evidence:
+                     sources: Sequence[str] = (), every_reading: bool = False) -> Evidence:
     """What the command says, for every candidate. `sources`: what it names only as where a thing
-    comes from ("from the kitchen")."""
+    comes from ("from the kitchen"). The command's verbs are read as the keyword reading reads them
+    ("put ... on" before "put"); `every_reading`: every action any keyword at a word may be, for a
+    question of coverage ("get the bags from my roommate" is covered by `grab` and by `receive`)."""
     post = postprocessor_for(domain)
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
@@ -96,7 +98,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
         here: set[str] = set()
         for start in range(len(clause_words)):
             readings = post.readings_at(clause_words, start, split)  # as the keyword reading reads them
-            here.update(s.name for form in (readings[0][1] if readings else []) for s in post.by_keyword[form])
+            forms = [f for _, fs in readings for f in fs] if every_reading else (readings[0][1] if readings else [])
+            here.update(s.name for form in forms for s in post.by_keyword[form])
         hits |= here
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
     opposed = set()
