@@ -93,3 +93,18 @@ def test_the_hotel_default_fetches_and_goes_where_the_command_says_through_the_r
     order = [steps.index(s) for s in ("navigate(restaurant)", "load(breakfast_tray)", "navigate(room_205)",
                                       "unload(breakfast_tray, guest)")]
     assert order == sorted(order), steps
+
+
+@pytest.mark.model
+def test_the_hotel_transcript_in_the_docs_is_what_the_real_model_gives():
+    """docs/examples.md shows the tray fetched where it is found and the way to the room where the
+    command says the guest is: the real default gives those lines."""
+    import re
+
+    from cas.datasets.pools import pipeline_from_spec
+
+    doc = (DOMAINS.parents[1] / "docs" / "examples.md").read_text(encoding="utf-8")
+    shown = re.search(r'\$ cas translate --domain examples/domains/hotel/hotel.yaml "([^"]+)"\n(.*?)\n```', doc, re.S)
+    assert shown is not None
+    pipeline = pipeline_from_spec(load_domain(str(DOMAINS / "hotel" / "hotel.yaml")), "default", use_cache=False)
+    assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")

@@ -129,6 +129,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
                     if said is None or not said.start <= start_at + m.start < said.end]
         split = post.split_keywords(words, PARTICLE_GAP) if said is None else []
         readings: list[tuple[int, list[str]]] = []  # (length, forms), the one to try first first
+        start = 0
         for start in range(len(words)):
             readings = post.readings_at(words, start, split)
             if readings:

@@ -32,9 +32,9 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, places, preposition_before
+from cas.pipeline.arrival import clause_index, navigation_action, places, preposition_before
 from cas.pipeline.candidates import clause_spans
-from cas.pipeline.resolve import Mention
+from cas.pipeline.resolve import Mention, resolver_for
 
 FOR = "for"
 TO = "to"  # "take the gloves to the professor": whom, where the entity is no place
@@ -91,9 +91,6 @@ def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
     to a room goes to the guest. By the place's type: (the giving action, the recipient), where the
     examples agree on one."""
     def build() -> dict[str, tuple[str, str]]:
-        from cas.pipeline.arrival import navigation_action
-        from cas.pipeline.resolve import resolver_for
-
         nav, where = navigation_action(domain), places(domain)
         giving = {s.name for s in _giving_actions(domain)}
         seen: dict[str, set[tuple[str, str]]] = {}
@@ -104,18 +101,24 @@ def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
                 if nav is not None and step.name == nav.name:
                     here = next((a for a in step.args if a in where), None)
                 elif step.name in giving and here is not None and step.args[1] not in named | where:
-                    seen.setdefault(domain.entities[here].types[0], set()).add((step.name, step.args[1]))
+                    seen.setdefault(_kind(domain, here), set()).add((step.name, step.args[1]))
         return {kind: next(iter(found)) for kind, found in seen.items() if len(found) == 1}
 
     return domain.derived("usual-recipients", build)
+
+
+def _kind(domain: Domain, name: str) -> str:
+    """An entity's first type: the kind of place it is."""
+    entity = domain.entity(name)
+    return entity.types[0] if entity else ""
 
 
 def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
                             limit: int) -> tuple[list[Action], list[Action]]:
     """"Bring an extra pillow to room 101": a thing the program acts on and never gives, taken to a place
     after "to" where the examples give things to someone the command does not name (`usual_recipients`),
-    is given to them there: after the program's steps at that place, or where it has none, after its last
-step on the thing with the way there first."""
+    is given to them there: after the program's steps at that place, or where it has none, after its
+    last step on the thing with the way there first."""
     from cas.pipeline.arrival import navigation_action
 
     usual, where, nav = usual_recipients(domain), places(domain), navigation_action(domain)
@@ -125,7 +128,7 @@ step on the thing with the way there first."""
     given_already = {step.args[0] for step in actions if step.name in giving and step.args}
     used = {arg for step in actions for arg in step.args}
     for place in (m for m in mentions if m.entity in where and preposition_before(command, m) == TO):
-        kind = domain.entities[place.entity].types[0]
+        kind = _kind(domain, place.entity)
         if kind not in usual:
             continue
         name, whom = usual[kind]

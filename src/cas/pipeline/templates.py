@@ -8,8 +8,8 @@ pillows are, the knock at the door, the hand-over to the guest), and a small mod
 
 Two commands are said the same way when their *shapes* are equal: the words outside the entity
 mentions, lower-cased, determiners left out, with each mention as its entity's type, in order
-("bring <item> to <room>"). Where a command has the shape of an example (the nearest such one, by the
-example selection), the example's program is adapted:
+("bring <item> to <room>"). Where a command has the shape of an example (the first such one in the
+pool's order), the example's program is adapted:
 
 - each entity the example mentions becomes the entity the command mentions in the same place (the
   same entity twice in the one must be one entity twice in the other);
@@ -47,7 +47,8 @@ def shape(domain: Domain, command: str, mentions: Sequence[Mention]) -> Shape:
     at = 0
     for mention in sorted(mentions, key=lambda m: m.start):
         out += [w for w in _WORD.findall(command[at:mention.start].lower()) if w not in _DETERMINERS]
-        out.append(f"<{domain.entities[mention.entity].types[0]}>")
+        entity = domain.entity(mention.entity)  # a further instance (`plate_2`) has its entity's types
+        out.append(f"<{entity.types[0] if entity else mention.entity}>")
         at = mention.end
     out += [w for w in _WORD.findall(command[at:].lower()) if w not in _DETERMINERS]
     return tuple(out)
