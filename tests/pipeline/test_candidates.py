@@ -213,6 +213,23 @@ def test_choose_prefers_the_earlier_candidate_on_ties(home_domain):
     assert best == 0 and all("total" in c.scores for c in scored)
 
 
+def test_of_equal_totals_the_one_that_does_the_command_s_verb_wins():
+    """"Wait at the nurses station": the model's `navigate(nurses_station)` names the place (entities 1,
+    verbs 0), the keyword reading's `wait()` does the verb (entities 0, verbs 1); the totals are equal,
+    and the verb wins (the way to places then adds the way there)."""
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    ward = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
+    ev = command_evidence(ward, "Wait at the nurses station.", ["nurses_station"])
+    pair = [Candidate("model", acts("navigate(nurses_station)")), Candidate("keywords", acts("wait()"))]
+    best, scored = choose(ward, ev, pair, DEFAULT_WEIGHTS)
+    assert scored[0].scores["total"] == scored[1].scores["total"] and best == 1
+    # where `verbs` is not weighted (the home and VirtualHome defaults), the earlier one, as before
+    assert choose(ward, ev, pair, {"entities": 1.0})[0] == 0
+
+
 def test_pipeline_replaces_a_wrong_model_answer_by_the_keyword_reading(home_domain):
     llm = ScriptedLLM(lambda p: "activate(bedroom_lamp)\n\n")
     cfg = PipelineConfig(generators=("model", "keywords"))

@@ -2,8 +2,9 @@
 
 Each verifier maps (command evidence, candidate) to a number in [0, 1], higher is better, and says
 nothing about how it was produced, so a model's output, a retrieved neighbour and the keyword reading
-compete on equal terms. The choice is the candidate with the highest weighted sum; ties go to the
-earlier generator (the model first). Weights are a `PipelineConfig` setting, chosen on a development
+compete on equal terms. The choice is the candidate with the highest weighted sum; of equal sums, the
+one that does more of the command's verbs (where `verbs` is weighted), then the earlier generator (the
+model first). Weights are a `PipelineConfig` setting, chosen on a development
 split (docs/pipeline-settings.md).
 
 - `entities`: the share of the entities the command names that the program uses (coverage).
@@ -312,7 +313,9 @@ _COLLECTIVE = {"consensus": lambda domain, ev, cands: consensus(domain, cands),
 
 
 def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: dict[str, float]) -> tuple[int, list[Candidate]]:
-    """(index of the chosen candidate, the candidates with their scores). Ties go to the earliest."""
+    """(index of the chosen candidate, the candidates with their scores). Of equal totals, the one that
+    does more of the verbs the command says wins ("wait at the nurses station": `wait()`, to which the
+    way there is added, over `navigate(nurses_station)`), where `verbs` is weighted; then the earliest."""
     plain = {k: v for k, v in weights.items() if k not in _COLLECTIVE}
     scores = [score(domain, ev, c, plain) for c in candidates]
     for name, collective in _COLLECTIVE.items():
@@ -321,7 +324,7 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
                 s[name] = round(agreement, 4)
                 s["total"] = round(s["total"] + weights[name] * agreement, 4)
     scored = [Candidate(c.source, c.actions, c.removed, c.raw, s) for c, s in zip(candidates, scores)]
-    best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], -i))
+    best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], scored[i].scores.get("verbs", 0.0), -i))
     return best, scored
 
 
