@@ -137,7 +137,8 @@ def places(domain: Domain) -> frozenset[str]:
     return frozenset(domain.candidates(param))
 
 
-def _first_place(domain: Domain, action: Action, where: frozenset[str]) -> str | None:
+def first_place(domain: Domain, action: Action, where: frozenset[str]) -> str | None:
+    """The first of a step's arguments that is a place: where the step happens (or the robot goes)."""
     return next((a for a in action.args if a in where), None)
 
 
@@ -160,9 +161,9 @@ def arrivals_of(domain: Domain) -> Arrivals:
             previous: Action | None = None
             for step in example.actions:
                 if step.name == nav.name:
-                    here = _first_place(domain, step, where)
+                    here = first_place(domain, step, where)
                 else:
-                    place = _first_place(domain, step, where)
+                    place = first_place(domain, step, where)
                     if place is not None:
                         went = previous is not None and previous.name == nav.name and here == place
                         if went or here != place:
@@ -289,7 +290,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     came_from: str | None = None  # where the robot was before the last step that moved it
     seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
     for step in out:
-        target = _first_place(domain, step, where)
+        target = first_place(domain, step, where)
         if step.name == nav.name:
             steps.append(step)
             came_from, here = here, target

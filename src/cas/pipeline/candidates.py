@@ -148,13 +148,14 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         pending = None
         tried: list[list] = []
         action = None
+        # what a pronoun object ("put it on ...") stands for: the same whichever reading binds
+        lead = _object_pronoun(words, tokens, start, mentions) and (_object_of(domain, actions) or
+                                                                    next(reversed(recent), None))
         for length, forms in readings or [(0, [])]:
             # a report with no keyword before it is the domain's first speech action ("let them know ...")
             schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
             tail = " ".join(words[start + length:]) if forms else ""
             speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
-            lead = _object_pronoun(words, tokens, start, mentions) and (_object_of(domain, actions) or
-                                                                        next(reversed(recent), None))
             action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None)
             if action is not None:
                 break

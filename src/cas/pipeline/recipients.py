@@ -32,7 +32,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, navigation_action, places, preposition_before
+from cas.pipeline.arrival import clause_index, first_place, navigation_action, places, preposition_before
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
 
@@ -99,7 +99,7 @@ def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
             here: str | None = None
             for step in example.actions:
                 if nav is not None and step.name == nav.name:
-                    here = next((a for a in step.args if a in where), None)
+                    here = first_place(domain, step, where)
                 elif step.name in giving and here is not None and step.args[1] not in named | where:
                     seen.setdefault(_kind(domain, here), set()).add((step.name, step.args[1]))
         return {kind: next(iter(found)) for kind, found in seen.items() if len(found) == 1}

@@ -31,6 +31,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, Example
+from cas.pipeline.arrival import locations
 from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[a-z0-9']+")
@@ -89,8 +90,6 @@ def template_program(domain: Domain, command: str, examples: Sequence[Example] |
 
 def _adapted(domain: Domain, example: Example, theirs: Sequence[Mention],
              ours: Sequence[Mention]) -> tuple[Action, ...] | None:
-    from cas.pipeline.arrival import locations
-
     mapping: dict[str, str] = {}
     for old, new in zip(theirs, ours):
         if mapping.setdefault(old.entity, new.entity) != new.entity:
