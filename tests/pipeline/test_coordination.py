@@ -95,3 +95,22 @@ def test_the_pipeline_adds_the_step_and_says_so(office):
     off = Pipeline(office, two_step_llm("hall_light, ceiling_light", "switch_on(hall_light)"),
                    config_from_options({"coordination": "off", "mode": "finetuned"})).translate(command)
     assert [str(a) for a in off.actions] == ["switch_on(hall_light)"] and off.coordinated == []
+
+
+def test_things_no_type_joins_are_coordinated_where_the_same_parameters_take_them(home_domain):
+    """The restaurant gives dishes and drinks no common type, yet "pick up" and "serve" take either:
+    "the pasta and a glass of wine" are coordinated. A thing and a piece of furniture that only a
+    parameter of "anything" takes alike are not ("the cabinet and the duck")."""
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    restaurant = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "restaurant" / "restaurant.yaml")
+    assert restaurant.alike("pasta", "wine") and not restaurant.alike("pasta", "window_table")
+    assert not home_domain.alike("kitchen_cabinets", "rubber_duck")
+    command = "Bring the pasta and a glass of wine to the window table."
+    assert groups(restaurant, command) == [["pasta", "wine"]]
+    assert expand(restaurant, command, "serve(pasta, window_table)") == (
+        "serve(pasta, window_table) serve(wine, window_table)", "serve(wine, window_table)")
+    # a verb that is also an entity's name, right after "and", is no coordinated entity
+    assert groups(home_domain, "Turn off the bedroom lamp and vacuum the living room.") == []

@@ -160,6 +160,27 @@ class Domain:
         ea, eb = self.entity(a), self.entity(b)
         return ea is not None and eb is not None and bool(set(ea.types) & set(eb.types))
 
+    def alike(self, a: str, b: str) -> bool:
+        """Whether two entities are things of one kind for coordination: they share a type, or they
+        fit the very same parameters of the domain's actions ("pick up" and "serve" take a dish or a
+        drink: "the pasta and a glass of wine" are coordinated things though the file gives them no
+        common type). A thing and a piece of furniture that only a parameter of "anything" takes
+        alike ("the cabinet and the duck") fit other parameters apart, so they are not alike."""
+        if self.share_type(a, b):
+            return True
+        if self.entity(a) is None or self.entity(b) is None:
+            return False
+        roles_a, roles_b = self._roles(a), self._roles(b)
+        return bool(roles_a) and roles_a == roles_b
+
+    def _roles(self, name: str) -> frozenset[tuple[str, int]]:
+        """The (action, parameter index) pairs an entity may fill, cached per entity."""
+        cache = self.derived("roles-of", dict)
+        if name not in cache:
+            cache[name] = frozenset((schema.name, i) for schema in self.actions.values()
+                                    for i, p in enumerate(schema.params) if not p.is_text and self.fits(name, p))
+        return cache[name]
+
     def fits(self, value: str, param: Parameter) -> bool:
         """Whether `value` may fill `param`: any non-empty text for text, else an entity of a fitting type."""
         if param.is_text:

@@ -5,8 +5,10 @@ person does it for each ("Switch on the master bedroom lamp and the bedroom lamp
 So when the command coordinates entities and the program acts on one of them but never names another,
 the steps that act on the first are repeated for the other, right after them:
 
-- **Coordinated** means two mentions of entities that share a type, with nothing between them but
-  "and", a comma and articles ("the lamp, the desk and the table"), or one mention
+- **Coordinated** means two mentions of entities of one kind (they share a type, or an action's
+  parameter lists a type of each: `Domain.alike`), with nothing between them but
+  "and", a comma and articles ("the lamp, the desk and the table"), the second not a word that is
+  also an action's keyword ("turn off the lamp and vacuum the living room"), or one mention
   read as several (`cas.pipeline.references`: "both guests", "the lamps in both bedrooms").
 - **The steps that act on it**: the first step that names the entity, and the steps right after it that
   name no entity at all (what is said to a guest after approaching them), so "approach(guest_1)
@@ -37,6 +39,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.domain.statics import static_violations
+from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import Mention
 
 CONNECTIVES = frozenset({"and", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
@@ -46,10 +49,13 @@ _TOKEN = re.compile(r"[a-z']+|,")
 def coordinated_groups(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[list[str]]:
     """Groups of entities the command coordinates, each in the command's order (see the module)."""
     lowered = command.lower()
+    keywords = postprocessor_for(domain).by_keyword
     groups: list[list[str]] = []
     ordered = sorted(mentions, key=lambda m: (m.start, m.end))
     for prev, mention in zip(ordered, ordered[1:]):
-        if prev.entity == mention.entity or not domain.share_type(prev.entity, mention.entity):
+        if prev.entity == mention.entity or not domain.alike(prev.entity, mention.entity):
+            continue
+        if lowered[mention.start:mention.end] in keywords:  # "... and vacuum the living room": a verb
             continue
         if (prev.start, prev.end) != (mention.start, mention.end) and not _connected(lowered, prev, mention):
             continue
