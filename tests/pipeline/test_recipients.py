@@ -22,7 +22,7 @@ def lab():
 
 
 def give(domain, command: str, program: str, limit: int = 8) -> tuple[str, list[str]]:
-    actions, added = given(domain, command, resolver_for(domain).mentions(command), parse_sequence(program), limit)
+    actions, added, _ = given(domain, command, resolver_for(domain).mentions(command), parse_sequence(program), limit)
     return " ".join(map(str, actions)), [str(a) for a in added]
 
 
@@ -127,3 +127,23 @@ def test_a_thing_taken_to_a_place_goes_to_whom_the_examples_give_things_there():
     # the examples of the other domains name whom they give to, or give nothing: none is learned
     for name in ("restaurant", "ward", "lab"):
         assert usual_recipients(load_domain(DOMAINS / name / f"{name}.yaml")) == {}, name
+
+
+def test_the_giving_replaces_a_step_that_leaves_the_thing_where_the_recipient_is():
+    """"Bring a blanket to the patient in room 102": the blanket is handed to the patient, not also
+    left in the room; a place the command names for its own sake keeps the step that leaves it there."""
+    ward = load_domain(DOMAINS / "ward" / "ward.yaml")
+    command = "Bring a blanket to the patient in room 102."
+    mentions = resolver_for(ward).mentions(command)
+    actions, added, replaced = given(ward, command, mentions,
+                                     parse_sequence("pick(blanket) navigate(room_102) drop_off(blanket, room_102)"), 8)
+    assert " ".join(map(str, actions)) == "pick(blanket) navigate(room_102) hand_over(blanket, patient)"
+    assert [str(a) for a in replaced] == ["drop_off(blanket, room_102)"]
+    kept = give(ward, "Leave the chart at the nurses station for the doctor.",
+                "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station)")[0]
+    assert kept == "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station) hand_over(chart, doctor)"
+    # through the pipeline, the replaced step is reported as removed, with why
+    llm = ScriptedLLM(lambda p: "pick(blanket)\nnavigate(room_102)\ndrop_off(blanket, room_102)\n\n")
+    result = Pipeline(ward, llm, PipelineConfig(generators=("model",), recipients=True)).translate(command)
+    assert "drop_off(blanket, room_102)" not in [str(a) for a in result.actions]
+    assert any(r.text == "drop_off(blanket, room_102)" and "given to someone" in r.reason for r in result.removed)

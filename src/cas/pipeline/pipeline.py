@@ -417,13 +417,16 @@ class Pipeline:
         if cfg.roles and actions:
             actions, swapped = put_in_their_roles(self.domain, command, inference.mentions, actions)
         gave: list[Action] = []
+        handed: list[Removal] = []
         if cfg.recipients and actions:
-            actions, gave = given(self.domain, command, inference.mentions, actions, limit)
+            actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
+            handed = [Removal(format_sequence([a]), "it leaves at a place what the command has given to someone", a)
+                      for a in replaced]
         arrivals: list[Action] = []
         idle: list[Removal] = []
         if actions and self.arrives():
             actions, arrivals, went_on = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
-            idle = [Removal(format_sequence([a]), "the robot goes on elsewhere before doing anything there", a) for a in went_on]
+            idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a) for a in went_on]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
@@ -436,7 +439,7 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + idle,
+            removed=list(best.removed) + handed + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

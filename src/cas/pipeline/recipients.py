@@ -5,7 +5,11 @@ model without a pool of the domain's programs writes the fetching (`go_to(office
 and stops. The entity after "for" is whom, or where, the thing is for. Where the chosen program acts
 on a thing the same clause names before it, has no step on the two together, and exactly one action
 of the domain takes the two (`hand_over(notebook, student)`, `serve(coffee, window_table)`), that step
-goes in after the program's last step on the thing. Things joined to it by "and" ("some chips and a
+goes in after the program's last step on the thing; where that last step left the thing at a place
+(`drop_off(blanket, room_102)` for "bring a blanket to the patient in room 102"), the giving replaces
+it, since the thing cannot be both left there and handed over, unless the command names that place
+for its own sake and not as where the recipient is ("leave the chart at the front desk for the
+doctor"). Things joined to it by "and" ("some chips and a
 soda for my friend") are given too, after the last step on any of them. Where several actions take
 the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
 nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
@@ -32,7 +36,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, first_place, navigation_action, places, preposition_before
+from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, places, preposition_before
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
 
@@ -48,11 +52,13 @@ def _giving_actions(domain: Domain) -> list[ActionSchema]:
 
 
 def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
-          limit: int) -> tuple[list[Action], list[Action]]:
+          limit: int) -> tuple[list[Action], list[Action], list[Action]]:
     """`actions` with the step that gives each fetched thing to whom the command fetches it for
-    (module docstring), at most `limit` steps; and the steps added."""
+    (module docstring), at most `limit` steps; the steps added; and the program's steps the giving
+    replaced (each left the thing at a place)."""
     out = list(actions)
     added: list[Action] = []
+    replaced: list[Action] = []
     spans = clause_spans(command)
     in_examples = {step.name for example in domain.examples for step in example.actions}
     where = places(domain)
@@ -78,11 +84,30 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             steps = [Action(fits[0].name, (t, mention.entity)) for t in dict.fromkeys(things)
                      if not any(t in step.args and mention.entity in step.args for step in out)][:limit - len(out)]
             at = max(j for j, s in enumerate(out) if any(t in s.args for t in things)) + 1  # after the last on any
+            # a place the command names for its own sake is where it asks the thing left ("leave the
+            # chart at the front desk for the doctor"); where the recipient is, or a place it does not
+            # name, is only where the giving happens
+            theirs = command_locations(command, mentions, where).get(mention.entity) or locations(domain).get(mention.entity)
+            named = {m.entity for m in mentions} - {theirs}
+            leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where)
+                       and out[j].args[1] not in named]
             out[at:at] = steps
+            for j in reversed(leaving):  # left at a place, where it is given to someone instead
+                replaced.append(out.pop(j))
             added.extend(steps)
             break
     out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
-    return out, added + usual
+    return out, added + usual, replaced
+
+
+def _leaves(domain: Domain, steps: Sequence[Action], j: int, things: set[str], where: frozenset[str]) -> bool:
+    """Whether `steps[j]` leaves one of `things` at a place and is the last step on it: "bring a blanket to
+    the patient in room 102" is no `drop_off(blanket, room_102)` once the blanket is handed to the
+    patient."""
+    step = steps[j]
+    nav = navigation_action(domain)
+    return len(step.args) == 2 and step.args[0] in things and step.args[1] in where and \
+        (nav is None or step.name != nav.name) and not any(step.args[0] in s.args for s in steps[j + 1:])
 
 
 def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
@@ -119,8 +144,6 @@ def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Men
     after "to" where the examples give things to someone the command does not name (`usual_recipients`),
     is given to them there: after the program's steps at that place, or where it has none, after its
     last step on the thing with the way there first."""
-    from cas.pipeline.arrival import navigation_action
-
     usual, where, nav = usual_recipients(domain), places(domain), navigation_action(domain)
     if not usual or nav is None or len(actions) >= limit:
         return actions, []
