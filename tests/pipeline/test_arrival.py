@@ -9,7 +9,7 @@ from cas.actions import parse_sequence
 from cas.domain.load import load_domain
 from cas.errors import BadInputError, DomainError
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.arrival import arrivals_of, arrived, command_locations, locations, navigation_action, places
+from cas.pipeline.arrival import arrivals_of, arrived, command_locations, locations, navigation_action, object_locations, places
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
 from cas.pipeline.resolve import resolver_for
@@ -266,3 +266,28 @@ def test_each_entity_of_a_step_is_gone_to_where_it_is(inn):
         "navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"
     assert arrive(inn, "Give the towels to the clerk.", "load(towels) unload(towels, clerk)")[0] == \
         "navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"
+
+
+def test_a_move_to_where_the_robot_already_is_is_taken_out():
+    """"Collect the breakfast tray from room 101 and take it back to the restaurant": the way to room 101
+    goes in before the pick-up, so the model's own move there after it is none."""
+    hotel = load_domain(DOMAINS / "hotel" / "hotel.yaml")
+    command = "Collect the breakfast tray from room 101 and take it back to the restaurant."
+    mentions = resolver_for(hotel).mentions(command)
+    actions, _, dropped = arrived(hotel, command, mentions, [], parse_sequence("load(breakfast_tray) navigate(room_101)"), 8)
+    assert " ".join(map(str, actions)) == "navigate(room_101) load(breakfast_tray) navigate(restaurant)"
+    assert [str(a) for a in dropped] == ["navigate(room_101)"]
+
+
+def test_a_verb_s_object_is_where_the_command_says_where_no_step_on_it_takes_a_place(restaurant):
+    """"Welcome the guests at table two": the guests are at table two, so the robot goes there to greet
+    them; "serve the soup at table two" says where the soup goes (the step takes the table)."""
+    command = "Welcome the guests at table two, then take their order."
+    mentions = resolver_for(restaurant).mentions(command)
+    where = places(restaurant)
+    assert object_locations(command, mentions, where, parse_sequence("greet(guest) take_order(table_2)")) == {"guest": "table_2"}
+    served = "Serve the soup at table two."
+    assert object_locations(served, resolver_for(restaurant).mentions(served), where,
+                            parse_sequence("serve(soup, table_2)")) == {}
+    assert arrive(restaurant, command, "greet(guest) take_order(table_2)")[0] == \
+        "go_to(table_2) greet(guest) take_order(table_2)"

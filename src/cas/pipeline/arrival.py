@@ -34,12 +34,14 @@ command only:
   the examples' way of writing.
 - **Where the command says a thing or person is** (`command_locations`), for that command only:
   "the bags from the lobby", and "in", "at" or "inside" a place where a preposition comes before
-  the entity ("to the guest in room 205"). It wins over the file's `location`, and the place is gone to
-  for the step on the entity, not for its own sake. After a verb, "put the towels in room 101" says
+  the entity ("to the guest in room 205"), or after a verb's object on which no step takes a place
+  ("welcome the guests at table two": `object_locations`). It wins over the file's `location`, and the
+  place is gone to for the step on the entity, not for its own sake. After a verb, "put the towels in room 101" says
   where they go, so a direct object's "in" is left to the first reading.
 
-A move of the program's own after which nothing is done there (the robot goes on elsewhere at once)
-is taken out, and reported with the steps added.
+A move of the program's own after which nothing is done there (the robot goes on elsewhere at once),
+or one to where the robot already is ("collect the tray from room 101": the way there put in before
+the pick-up, the model's own move there after it), is taken out, and reported with the steps added.
 
 Where the file has worked examples and none of them moves the robot, its people do not write the way,
 and nothing is put in.
@@ -217,6 +219,22 @@ def command_locations(command: str, mentions: Sequence[Mention], where: frozense
     return out
 
 
+def object_locations(command: str, mentions: Sequence[Mention], where: frozenset[str],
+                     actions: Sequence[Action]) -> dict[str, str]:
+    """Where the command says a verb's object is: "welcome the guests at table two" names where the
+    guests are, since no step on them takes a place; "put the towels in room 101" says where they go,
+    since `drop_off(towels, room_101)` does (`command_locations` leaves both to this)."""
+    out: dict[str, str] = {}
+    for thing, place in zip(mentions, mentions[1:]):
+        if thing.entity in where or place.entity not in where or preposition_before(command, thing) in _BEFORE_MODIFIED:
+            continue
+        link = _LINK.fullmatch(command[thing.end:place.start].lower())
+        steps = [step for step in actions if thing.entity in step.args]
+        if link and link.group(1) != "from" and steps and not any(a in where for step in steps for a in step.args):
+            out.setdefault(thing.entity, place.entity)
+    return out
+
+
 def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
     """The entities every mention of which comes right after `preposition` ("from the kitchen")."""
     seen: dict[str, bool] = {}
@@ -251,7 +269,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
-    told = command_locations(command, outside, where)
+    told = {**object_locations(command, outside, where, actions), **command_locations(command, outside, where)}
 
     def found(name: str) -> str | None:
         return told.get(name) or _location(domain, name, where)
@@ -292,6 +310,10 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for step in out:
         target = first_place(domain, step, where)
         if step.name == nav.name:
+            if target is not None and target == here:  # a move to where the robot is already: none
+                if not _forget(added, step):
+                    dropped.append(step)
+                continue
             steps.append(step)
             came_from, here = here, target
             continue
