@@ -158,6 +158,41 @@ def test_asked_verifier_flags_speech_where_every_clause_asks_for_a_silent_action
     assert DEFAULT_WEIGHTS["asked"] > 0 and parse_weights("speech=1")["asked"] == 0  # on in the generic default only
 
 
+def test_a_keyword_whose_parts_have_a_possessive_between_binds_what_it_points_back_to():
+    """"take their order": no keyword "take" alone, so not the "order" after it; "their" stands for
+    the table the clause before named."""
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    restaurant = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "restaurant" / "restaurant.yaml")
+    assert reading(restaurant, "Seat the guests at table one and take their order.") == \
+        ["seat(guest, table_1)", "take_order(table_1)"]
+    # nothing to point back to: no step
+    assert reading(restaurant, "Greet the guests and take their order.") == ["greet(guest)"]
+
+
+def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    ward = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
+    command = "Go to the supply room and get a blanket."
+    ev = command_evidence(ward, command, ["supply_room", "blanket"])
+    assert score(ward, ev, Candidate("a", acts("pick(blanket)", "navigate(supply_room)")), {"order": 1.0})["order"] == 0.0
+    assert score(ward, ev, Candidate("b", acts("navigate(supply_room)", "pick(blanket)")), {"order": 1.0})["order"] == 1.0
+    # a step of the second clause's action on another entity is not the clause's step
+    later = "Take the blanket to room 102, then go to the nurses station."
+    ev = command_evidence(ward, later, ["blanket", "room_102", "nurses_station"])
+    program = acts("pick(blanket)", "navigate(room_102)", "drop_off(blanket, room_102)", "navigate(nurses_station)")
+    assert score(ward, ev, Candidate("c", program), {"order": 1.0})["order"] == 1.0
+    # "before" may tell the steps in another order than the words
+    ev = command_evidence(ward, "Before you go to the supply room, get a blanket.", ["supply_room", "blanket"])
+    assert score(ward, ev, Candidate("d", acts("pick(blanket)", "navigate(supply_room)")), {"order": 1.0})["order"] == 1.0
+    assert DEFAULT_WEIGHTS["order"] > 0 and parse_weights("speech=1")["order"] == 0
+
+
 def test_sources_verifier_flags_a_thing_left_where_the_command_says_it_comes_from(home_domain):
     """"from the kitchen" says where the soda comes from: a program that places it there scores 0; an
     entity also named otherwise ("... back on the table") is no source only."""

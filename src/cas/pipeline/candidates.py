@@ -81,6 +81,9 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 # --- keywords ----------------------------------------------------------------------------------------
 _CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named
+# a possessive after the verb points back too: "seat the guests at table one and take their order" is
+# table one's order
+POSSESSIVES = frozenset({"their", "his", "her", "its"})
 _WORD = re.compile(r"[A-Za-z']+")
 # words that may stand between a particle verb's parts in one clause ("turn the living room lamp off"); the
 # editor's reading of parts keeps to 3 (cas.pipeline.parts), since it reads a part beside the program's steps
@@ -156,7 +159,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
             tail = " ".join(words[start + length:]) if forms else ""
             speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
-            action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None)
+            refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)])
+            action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None, refers)
             if action is not None:
                 break
             tried.append(schemas)
@@ -236,11 +240,13 @@ def _object_of(domain: Domain, actions: list[Action]) -> str | None:
 
 
 def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str],
-                 speech: str, lead: str | None = None) -> Action | None:
+                 speech: str, lead: str | None = None, refers: bool = False) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
     entities used, then the narrowest parameter types (as post-processing chooses). `lead`: what a
-    pronoun object stands for, offered first (before the entities the clause names)."""
-    pronoun = any(w in PRONOUNS for w in tail.split())
+    pronoun object stands for, offered first (before the entities the clause names). A parameter the
+    clause fills with nothing takes the latest fitting entity named before it where a pronoun follows
+    the verb, or `refers` (a possessive inside the keyword: "take their order")."""
+    pronoun = refers or any(w in PRONOUNS for w in tail.split())
     best: tuple[tuple, Action] | None = None
     for order, schema in enumerate(schemas):
         pool = list(dict.fromkeys([*([lead] if lead else []), *(m.entity for m in mentions)]))

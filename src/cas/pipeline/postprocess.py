@@ -77,10 +77,12 @@ class PostProcessor:
         """The ways to read the keyword that begins at word `start`, the one to try first first, as
         (length in words, forms). `split` is `split_keywords(words, ...)`, computed once per clause. A verb
         of one word whose keyword of several words goes on past its object ("put the block on the red
-        one": "put ... on", not "put") is read as that one first; then as itself."""
+        one": "put ... on", not "put") is read as that one first; then as itself. A word that is no
+        keyword alone begins one whose parts have words between them ("take their order": "take ...
+        order", not the "order" after it)."""
         length, forms = self.keywords_at(words, start)
         if not forms:
-            return []
+            return [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1]
         longer = [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1] if length == 1 else []
         return [*longer, (length, forms)]
 

@@ -27,6 +27,11 @@ split (docs/pipeline-settings.md).
   the patient in room 101 is awake"): per report, the best word F1 of a speech step's text with it,
   averaged; 0 for a program that says nothing, 1 where nothing is reported. A small model shortens
   what it is told to say ("the patient is awake") or says one word of it.
+- `order`: the share of the command's consecutive clauses whose steps come in the command's order
+  ("go to the supply room and get a blanket": not `pick(blanket) navigate(supply_room)`). A clause's
+  step is the program's first step of an action its keywords name, on an entity the clause names where
+  it names one. Neutral (1) where fewer than two clauses have such a step, or where the command says
+  "before" or "after", which may tell the steps in another order than the words.
 - `repeats`: the share of steps that are not repeats of an earlier identical step.
 - `nonempty`: 1 for a program with at least one action.
 - `consensus` (off by default): the candidate's mean agreement with the other candidates (F1 of their
@@ -59,13 +64,17 @@ from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clauses, entity_args
 from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.resolve import resolver_for
 
-VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "repeats",
-             "nonempty", "consensus", "neighbours", "states")
+VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "order",
+             "repeats", "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
-                                     "speech": 1.0, "asked": 1.0, "sources": 1.0, "reports": 1.0, "repeats": 0.5,
+                                     "speech": 1.0, "asked": 1.0, "sources": 1.0, "reports": 1.0, "order": 0.5,
+                                     "repeats": 0.5,
                                      "nonempty": 2.0}
 _WORD = re.compile(r"[a-z']+")
+# words that may tell the steps in another order than the command's words ("before you leave, ...")
+_REORDERING = frozenset({"before", "after", "first", "once", "until"})
 
 
 @dataclass(frozen=True)
@@ -81,6 +90,9 @@ class Evidence:
     reports: tuple[tuple[str, ...], ...] = ()  # the words of what the command reports, lower case (`reports`)
     silent: bool = False  # every clause asks for an action that says nothing, none for speech (`asked`)
     sources: frozenset[str] = frozenset()  # what the command names only after "from" (`sources`)
+    # per clause in order, (the actions its keywords name, the entities it names); empty where the
+    # command's order of words need not be the order of steps (`order`)
+    clause_steps: tuple[tuple[frozenset[str], frozenset[str]], ...] = ()
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
@@ -93,6 +105,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     post = postprocessor_for(domain)
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
+    resolver = resolver_for(domain)
+    clause_steps: list[tuple[frozenset[str], frozenset[str]]] = []
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
         split = post.split_keywords(clause_words, PARTICLE_GAP)
@@ -102,6 +116,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             forms = [f for _, fs in readings for f in fs] if every_reading else (readings[0][1] if readings else [])
             here.update(s.name for form in forms for s in post.by_keyword[form])
         hits |= here
+        if here:
+            clause_steps.append((frozenset(here), frozenset(m.entity for m in resolver.mentions(clause))))
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
     opposed = set()
     for name in hits:
@@ -109,9 +125,11 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
+    if _REORDERING & set(_WORD.findall(command.lower())):
+        clause_steps = []
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
-                    frozenset(sources))
+                    frozenset(sources), tuple(clause_steps))
 
 
 def _speaks(domain: Domain, name: str) -> bool:
@@ -214,6 +232,17 @@ def score_reports(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     return sum(max((_f1(Counter(report), words) for words in said), default=0.0) for report in ev.reports) / len(ev.reports)
 
 
+def score_order(domain: Domain, ev: Evidence, cand: Candidate) -> float:
+    at = []
+    for verbs, named in ev.clause_steps:
+        found = next((i for i, a in enumerate(cand.actions)
+                      if a.name in verbs and (not named or named & set(a.args))), None)
+        if found is not None:
+            at.append(found)
+    pairs = list(zip(at, at[1:]))
+    return sum(1 for a, b in pairs if a <= b) / len(pairs) if pairs else 1.0
+
+
 def score_repeats(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not cand.actions:
         return 1.0
@@ -233,8 +262,8 @@ def score_neighbours(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 
 # consensus and states are computed over all candidates at once, in choose()
 SCORERS = {"entities": score_entities, "focus": score_focus, "verbs": score_verbs, "executable": score_executable,
-           "speech": score_speech, "asked": score_asked, "sources": score_sources, "reports": score_reports, "repeats": score_repeats,
-           "nonempty": score_nonempty, "neighbours": score_neighbours}
+           "speech": score_speech, "asked": score_asked, "sources": score_sources, "reports": score_reports,
+           "order": score_order, "repeats": score_repeats, "nonempty": score_nonempty, "neighbours": score_neighbours}
 
 
 def score(domain: Domain, ev: Evidence, cand: Candidate, weights: dict[str, float]) -> dict[str, float]:
