@@ -51,6 +51,16 @@ def test_translate_file_gives_json_lines_with_an_error_record(script, tmp_path):
     assert first["actions"][1] == {"name": "grab", "args": ["soda"]} and "error" in second
 
 
+def test_translate_file_warns_of_what_the_domain_has_no_entity_for_with_the_line(script, tmp_path, cas_home):
+    commands = tmp_path / "commands.txt"
+    commands.write_text("Bring me a soda from the kitchen\nBring me a soda and the newspaper\n")
+    out = runner.invoke(app, ["translate", "--file", str(commands), "--model", f"scripted:{script}"])
+    assert out.exit_code == 0, out.output
+    assert [json.loads(line)["unknown_words"] for line in out.stdout.strip().splitlines()] == [[], ["newspaper"]]
+    assert f"cas: {commands}:2: warning: the home domain has no entity for 'newspaper'" in out.stderr
+    assert f"{commands}:1:" not in out.stderr
+
+
 def test_a_bad_script_is_one_line_and_exit_3(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("[1, 2]")

@@ -120,6 +120,8 @@ def _translate_lines(pipeline, file: Path, concurrency: int = 1) -> None:
     import threading
     from concurrent.futures import ThreadPoolExecutor
 
+    from cas.pipeline.unknown import unknown_warning
+
     source = "stdin" if str(file) == "-" else str(file)
     lines = [(n, text, problem) for n, text, problem in decode_lines(_read_input(file)) if problem or text.strip()]
     if not lines:
@@ -145,8 +147,11 @@ def _translate_lines(pipeline, file: Path, concurrency: int = 1) -> None:
         task = progress.add_task("translating", total=len(lines))
         pool = ThreadPoolExecutor(max_workers=concurrency)
         try:
-            for record in pool.map(one, lines):  # in the file's order, whichever finishes first
+            for (n, _, _), record in zip(lines, pool.map(one, lines)):  # in the file's order
                 print_json(record)
+                if record.get("unknown_words"):  # as for one command, with the line it is about
+                    typer.echo(f"cas: {source}:{n}: warning: "
+                               f"{unknown_warning(pipeline.domain.name, record['unknown_words'])}", err=True)
                 progress.advance(task)
         finally:
             pool.shutdown(cancel_futures=True)  # a backend error ends the run: what is queued is not started
