@@ -298,7 +298,9 @@ ACTION = optional(Obj({
     "params": optional(List(PARAM, description="The action's parameters, in order.")),
     "keywords": optional(List(Str(), description="Verbs of raw model output that mean this action.")),
     "extraneous": Bool(description="Post-processing removes it (an action that does nothing)."),
-    "role": Str(enum=("navigation",), description="`navigation`: brings the robot to its first argument."),
+    "role": Str(enum=("navigation", "search"),
+                description="`navigation`: brings the robot to its first argument; `search`: looks for the person "
+                            "it takes, where nothing says where they are."),
     "kind": Str(name=True, description="What sort of action it is (`moving`, `handling`, `talking`...): the "
                                        "editor's palette category. Default: its `role`, else `other`."),
 }, description="An action of the robot."))

@@ -1,0 +1,96 @@
+"""Looking for a person before dealing with them, where nobody says where they are (part of `+arrive`).
+
+"Give the patient chart to the doctor" on a ward robot is, as a person writes it, `find(doctor)
+hand_over(chart, doctor)`: the robot cannot hand anything to someone it has not found, and nothing
+says where the doctor is. The way to places (cas.pipeline.arrival) reads where things and people are
+from the file and the command; for a person neither gives a place to, the robot looks for them with the
+domain's search action right before the first step that deals with them:
+
+- **The search action** is the file's `role: search` action, or, in a file that gives no action that
+  role, what "find" (or "look for") reads as through the keywords, when it takes one entity of declared
+  types; the people it looks for are the entities that parameter takes.
+- **Dealing with a person** is a step that names them (`hand_over(chart, doctor)`); or, for the first
+  person the command names outside what is to be said, its first speech step ("let the nurse know
+  that room 102 needs a blanket").
+- **Nobody says where** means the person has no location in the file (or the PDDL's initial state), the
+  command names no place right after them ("the patient in room 102", "the nurse at the front desk"),
+  and the program has no search for them already. A person named as "me" or "you" is the one the robot
+  talks to, and is not looked for.
+
+Like the rest of `+arrive`, this acts only where the worked examples write the way to places.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from cas.actions import Action
+from cas.domain.model import ANY, ActionSchema, Domain
+from cas.pipeline.arrival import arrivals_of, locations, places
+from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.reported import Report, speech_actions
+from cas.pipeline.resolve import Mention
+
+SEARCH_ROLE = "search"
+# a place right after a person says where they are ("the patient in room 102")
+_PLACED = re.compile(r"\s+(in|at|inside|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+_ADDRESSED = frozenset({"me", "you", "us", "myself", "yourself"})
+
+
+def search_action(domain: Domain) -> ActionSchema | None:
+    """The action that looks for a person (the module docstring), or None."""
+    def one_entity(schema: ActionSchema) -> bool:
+        return len(schema.params) == 1 and not schema.params[0].is_text and ANY not in schema.params[0].types
+
+    def build() -> ActionSchema | None:
+        declared = [s for s in domain.actions.values() if s.role == SEARCH_ROLE]
+        if declared:
+            return declared[0] if one_entity(declared[0]) else None
+        post = postprocessor_for(domain)
+        for phrase in (["find"], ["look", "for"]):
+            _, forms = post.keywords_at(phrase, 0)
+            found = next((s for f in forms for s in post.candidates(f) if one_entity(s)), None)
+            if found is not None:
+                return found
+        return None
+
+    return domain.derived("search_action", build)
+
+
+def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report],
+               actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
+    """`actions` with a search for each person the program deals with and nobody says where to find, at
+    most `limit` steps; and the steps added."""
+    search = search_action(domain)
+    out = list(actions)
+    if search is None or not out or not arrivals_of(domain).writes_way:
+        return out, []
+    wanted = search.params[0]
+    where, found = places(domain), locations(domain)
+    outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
+    people = [m for m in outside if domain.fits(m.entity, wanted) and m.entity not in where]
+    speaking = set(speech_actions(domain))
+    added: list[Action] = []
+    for k, person in enumerate(dict.fromkeys(m.entity for m in people)):
+        said = [m for m in people if m.entity == person]
+        if len(out) >= limit or person in found or any(_placed(command, outside, m, where) for m in said) \
+                or any(command[m.start:m.end].lower() in _ADDRESSED for m in said) \
+                or Action(search.name, (person,)) in out:
+            continue
+        at = next((i for i, step in enumerate(out) if person in step.args), None)
+        if at is None and k == 0:
+            at = next((i for i, step in enumerate(out) if step.name in speaking), None)
+        if at is None:
+            continue
+        step = Action(search.name, (person,))
+        out.insert(at, step)
+        added.append(step)
+    return out, added
+
+
+def _placed(command: str, mentions: Sequence[Mention], mention: Mention, where: frozenset[str]) -> bool:
+    """Whether a place comes right after the mention with "in", "at"... ("the patient in room 102")."""
+    after = next((m for m in mentions if m.start >= mention.end), None)
+    return after is not None and after.entity in where and \
+        _PLACED.fullmatch(command[mention.end:after.start].lower()) is not None
