@@ -291,3 +291,45 @@ def test_a_verb_s_object_is_where_the_command_says_where_no_step_on_it_takes_a_p
                             parse_sequence("serve(soup, table_2)")) == {}
     assert arrive(restaurant, command, "greet(guest) take_order(table_2)")[0] == \
         "go_to(table_2) greet(guest) take_order(table_2)"
+
+
+def test_where_the_examples_write_no_way_before_steps_the_place_said_of_an_object_is_gone_to_for_its_own_sake(tmp_path):
+    """With no example going to a place right before a step there, the second reading never runs, so
+    "the lights in the meeting room" must not hold the meeting room back from the first."""
+    path = tmp_path / "office.yaml"
+    path.write_text("""name: office
+types: {room: null, device: null}
+entities: {room: [meeting_room, lobby], device: [lights]}
+actions:
+  goto: {params: [{name: room, types: [room]}], keywords: [go to]}
+  switch_off: {params: [{name: device, types: [device]}], keywords: [turn off, switch off]}
+examples:
+  - command: Turn off the lights in the lobby.
+    actions: 'goto(lobby) switch_off(lights)'
+""")
+    office = load_domain(path)
+    assert arrivals_of(office).before_steps is False
+    assert arrive(office, "Turn off the lights in the meeting room.", "switch_off(lights)")[0] == \
+        "goto(meeting_room) switch_off(lights)"
+
+
+def test_a_thing_the_examples_only_leave_after_fetching_is_fetched_first():
+    """The ward's example takes the medicine before it drops it off ("from the pharmacy" says where it
+    was), so `pick` is its fetch and `drop_off` is carried: "deliver the medication to room 101" picks
+    it up before the way to the room, where nothing says where it is."""
+    ward = load_domain(DOMAINS / "ward" / "ward.yaml")
+    assert arrivals_of(ward).fetch == "pick" and arrivals_of(ward).carried == {"drop_off"}
+    assert arrive(ward, "Deliver the medication to room 101.", "navigate(room_101) drop_off(medicine, room_101)")[0] == \
+        "pick(medicine) navigate(room_101) drop_off(medicine, room_101)"
+    # fetched already: nothing added
+    assert arrive(ward, "Take the sample to the lab.", "pick(sample) navigate(lab) drop_off(sample, lab)")[0] == \
+        "pick(sample) navigate(lab) drop_off(sample, lab)"
+    # an action the examples never show after a fetch is not carried: the chart may be in hand already
+    assert arrive(ward, "Give the chart to the doctor.", "hand_over(chart, doctor)")[0] == "hand_over(chart, doctor)"
+
+
+def test_a_step_at_a_place_written_without_the_way_leaves_the_robot_there(restaurant):
+    """`seat` is shown without the way (the robot leads the guests there): after seating them at table
+    one the robot is at table one, so taking their order needs no way there."""
+    assert arrive(restaurant, "Seat the guests at table one and take their order.",
+                  "seat(guest, table_1) take_order(table_1)")[0] == "seat(guest, table_1) take_order(table_1)"

@@ -62,7 +62,7 @@ from cas.domain.model import ANY, ActionSchema, Domain
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
-from cas.pipeline.resolve import Mention
+from cas.pipeline.resolve import Mention, resolver_for
 
 ARRIVE = ("auto", "on", "off")
 # a place after one of these is where the robot ends up, so it goes there after the clause's steps
@@ -83,6 +83,7 @@ class Arrivals:
     before_steps: bool  # an example goes to a place right before a step there
     without: frozenset[str]  # actions the examples show at a place more often without the way than with it
     fetch: str | None = None  # what the examples do first to a thing where the file says it is found (`pick_up`)
+    carried: frozenset[str] = frozenset()  # actions the examples do to a thing only after fetching it (`drop_off`)
 
 
 def as_arrive(value: str) -> str:
@@ -154,10 +155,12 @@ def arrivals_of(domain: Domain) -> Arrivals:
         counts: dict[str, list[int]] = {}  # action -> [with the way, without]
         fetches: dict[str, int] = {}  # a one-entity action done first to a thing right where it is found
         for example in domain.examples:
+            # where the file or the example's command says a thing is ("the medicine from the pharmacy")
+            told = command_locations(example.command, resolver_for(domain).mentions(example.command), where)
             for before, step in zip(example.actions, example.actions[1:]):
                 things = [a for a in step.args if a in domain.entities and a not in where]
                 if before.name == nav.name and len(things) == 1 and len(step.args) == 1 \
-                        and _location(domain, things[0], where) in before.args:
+                        and (told.get(things[0]) or _location(domain, things[0], where)) in before.args:
                     fetches[step.name] = fetches.get(step.name, 0) + 1
             here: str | None = None
             previous: Action | None = None
@@ -172,11 +175,43 @@ def arrivals_of(domain: Domain) -> Arrivals:
                             counts.setdefault(step.name, [0, 0])[0 if went else 1] += 1
                 previous = step
         writes_way = not domain.examples or any(step.name == nav.name for ex in domain.examples for step in ex.actions)
+        fetch = max(fetches, key=lambda name: fetches[name]) if fetches else None
         return Arrivals(writes_way, any(w for w, _ in counts.values()),
-                        frozenset(name for name, (w, wo) in counts.items() if wo > w),
-                        max(fetches, key=lambda name: fetches[name]) if fetches else None)
+                        frozenset(name for name, (w, wo) in counts.items() if wo > w), fetch,
+                        _carried(domain, fetch, nav.name, where))
 
     return domain.derived("arrivals", build)
+
+
+def _carried(domain: Domain, fetch: str | None, nav: str, where: frozenset[str]) -> frozenset[str]:
+    """The actions that the worked examples do to a thing (their first entity that is no place) only
+    after their fetch step took it: "Take the medicine from the pharmacy to room 101" does
+    `pick(medicine)` before `drop_off(medicine, room_101)`, so `drop_off` is carried."""
+    if fetch is None:
+        return frozenset()
+    counts: dict[str, list[int]] = {}  # action -> [on a thing fetched before, on one not]
+    for example in domain.examples:
+        fetched: set[str] = set()
+        for step in example.actions:
+            if step.name == fetch:
+                fetched.update(step.args)
+                continue
+            thing = next((a for a in step.args if a in domain.entities and a not in where), None)
+            if step.name != nav and thing is not None:
+                counts.setdefault(step.name, [0, 0])[0 if thing in fetched else 1] += 1
+    return frozenset(name for name, (after, before) in counts.items() if after and not before)
+
+
+def _unfetched(domain: Domain, step: Action, arrivals: Arrivals, seen: set[str], where: frozenset[str],
+               located: bool) -> Action | None:
+    """The fetch of the thing a carried step acts on, where nothing before took it and no location is
+    known for it ("deliver the medication to room 101": `pick(medicine)` first), else None."""
+    thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
+    fetch = arrivals.fetch
+    if thing is None or thing in seen or located or fetch is None or step.name not in arrivals.carried:
+        return None
+    taking = Action(fetch, (thing,))
+    return taking if domain.check(taking) is None else None
 
 
 def arrival_summary(domain: Domain) -> dict | None:
@@ -191,7 +226,7 @@ def arrival_summary(domain: Domain) -> dict | None:
     arrivals = arrivals_of(domain)
     return {"navigation": nav.name, "places": sorted(where), "writes_way": arrivals.writes_way,
             "before_steps": arrivals.before_steps,
-            "without": sorted(arrivals.without), "fetch": arrivals.fetch,
+            "without": sorted(arrivals.without), "fetch": arrivals.fetch, "carried": sorted(arrivals.carried),
             "locations": {n: loc for n, loc in found.items() if loc in where},
             "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
 
@@ -279,7 +314,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for mention in outside:
         if mention.entity in used or len(out) >= limit:
             continue
-        if any(place == mention.entity and thing in used for thing, place in told.items()):
+        if arrivals.before_steps and any(place == mention.entity and thing in used for thing, place in told.items()):
             continue  # where a thing the program acts on is: the robot goes there for the step on it
         place: str | None = mention.entity
         after = preposition_before(command, mention) in TOWARDS
@@ -318,6 +353,12 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             came_from, here = here, target
             continue
         located = [a for a in step.args if a not in seen and a not in where and found(a)]
+        carried = _unfetched(domain, step, arrivals, seen, where, bool(located) and located[0] in step.args[:1])
+        if carried is not None:  # taken where the robot was before it went to the step's place
+            went = bool(steps) and steps[-1].name == nav.name and first_place(domain, steps[-1], where) == target
+            steps.insert(len(steps) - 1 if went else len(steps), carried)
+            ways_added.append(carried)
+            seen.update(carried.args)
         ways: list[tuple[str, Action | None]] = []  # (where to go, the step to take there first)
         for k, thing in enumerate(dict.fromkeys(located)):  # the first is what the step acts on: it is fetched
             fetch = arrivals.fetch
@@ -350,6 +391,8 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
                 seen.update(first.args)
         steps.append(step)
         seen.update(step.args)
+        if target is not None and target != here:  # a step at a place, with no way there ("seat the guests at table one"), ends there
+            came_from, here = here, target
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
         return out, added, []
     return steps, added + ways_added, dropped

@@ -34,6 +34,7 @@ from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.roles import put_in_their_roles
+from cas.pipeline.search import looked_for
 from cas.pipeline.templates import template_program
 from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
@@ -426,6 +427,8 @@ class Pipeline:
         idle: list[Removal] = []
         if actions and self.arrives():
             actions, arrivals, went_on = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
+            actions, searches = looked_for(self.domain, command, inference.mentions, inference.reports, actions, limit)
+            arrivals += searches
             idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a) for a in went_on]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
