@@ -172,6 +172,17 @@ def test_a_keyword_whose_parts_have_a_possessive_between_binds_what_it_points_ba
     assert reading(restaurant, "Greet the guests and take their order.") == ["greet(guest)"]
 
 
+def test_speech_leaves_out_whom_it_is_said_to():
+    """"Remind the patient in room 102 to drink some water" says "drink some water", not the patient's room."""
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    ward = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
+    assert reading(ward, "Remind the patient in room 102 to drink some water.") == ['speak("drink some water")']
+    assert reading(ward, "Announce that visiting hours are over.") == ['speak("visiting hours are over")']
+
+
 def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():
     from pathlib import Path
 

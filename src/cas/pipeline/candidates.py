@@ -158,7 +158,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # a report with no keyword before it is the domain's first speech action ("let them know ...")
             schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
             tail = " ".join(words[start + length:]) if forms else ""
-            speech = " ".join(report_words(said)).lower() if said is not None else _speech(tail)
+            spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
+            speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken)
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)])
             action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None, refers)
             if action is not None:
@@ -278,6 +279,24 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
         if best is None or key > best[0]:
             best = (key, Action(schema.name, tuple(values)))
     return best[1] if best else None
+
+
+def _after_addressee(tokens, mentions: list[Mention], at: int) -> int:
+    """The first word from `at` on that is not part of whom the clause speaks to: "remind the patient in
+    room 102 | to drink some water" says "drink some water", not the patient's room."""
+    spans = [(m.start, m.end) for m in mentions]
+
+    def inside(i: int) -> bool:
+        return any(a <= tokens[i].start() < b for a, b in spans)
+
+    while at < len(tokens) and (inside(at) or (tokens[at].group().lower() in _LINKING and at + 1 < len(tokens)
+                                               and any(inside(j) for j in range(at + 1, min(at + 3, len(tokens)))))):
+        at += 1
+    return at
+
+
+# words that join an addressee to what follows it ("the patient in room 102")
+_LINKING = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "in", "at", "from"})
 
 
 def _speech(tail: str) -> str:
