@@ -147,10 +147,14 @@ def test_cas_domain_says_what_the_way_to_places_reads(tmp_path):
 
     runner = CliRunner()
     text = runner.invoke(app, ["domain", str(DOMAINS / "restaurant" / "restaurant.yaml")]).stdout
-    assert "the way to places (+arrive): go_to, before steps at a place (not seat); things fetched with pick_up" in text
+    assert "the way to places (+arrive): go_to, before steps at a place (not seat); things fetched with pick_up " \
+        "(also before serve where nothing took them)" in text
     assert "  found at bar: water, coffee, wine" in text
     data = json.loads(runner.invoke(app, ["domain", str(DOMAINS / "restaurant" / "restaurant.yaml"), "--json"]).stdout)
     assert data["arrival"]["navigation"] == "go_to" and data["entities"]["soup"]["location"] == "kitchen"
+    assert data["arrival"]["carried"] == ["serve"] and data["arrival"]["search"] is None
+    ward = runner.invoke(app, ["domain", str(DOMAINS / "ward" / "ward.yaml")]).stdout
+    assert "things fetched with pick (also before drop_off where nothing took them); people looked for with find" in ward
     assert json.loads(runner.invoke(app, ["domain", "home", "--json"]).stdout)["arrival"] is None
     # a domain with PDDL whose people write every step: where things are comes from its initial state
     lab = runner.invoke(app, ["domain", str(DOMAINS / "lab" / "lab.yaml")]).stdout

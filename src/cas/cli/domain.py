@@ -34,7 +34,6 @@ def domain_info(
     from cas.domain.load import load_domain
     from cas.domain.pddl import semantics
     from cas.domain.schema import json_schema_text
-    from cas.pipeline.arrival import arrival_summary, arrives_by_default
 
     if schema:
         sys.stdout.write(json_schema_text())
@@ -55,7 +54,7 @@ def domain_info(
             "entities": {e.name: {"types": list(e.types), "aliases": list(e.aliases),
                                   **({"location": e.location} if e.location else {})} for e in d.entities.values()},
             "pddl": "checked" if has_pddl else None,
-            "arrival": arrival_summary(d) if arrives_by_default(d) else None,
+            "arrival": _arrival(d),
         })
         return
     pddl = f"; PDDL {d.pddl.get('domain', 'inline')} checked" if has_pddl else "; no PDDL semantics"
@@ -77,9 +76,22 @@ def domain_info(
     for t, names in by_type.items():
         typer.echo(textwrap.fill(", ".join(names), width=110, initial_indent=f"  {t} ({len(names)}): ",
                                  subsequent_indent="    "))
-    way = arrival_summary(d) if arrives_by_default(d) else None
+    way = _arrival(d)
     if way is not None:
         _echo_arrival(way)
+
+
+def _arrival(d) -> dict | None:
+    """What `+arrive` reads from the file (cas.pipeline.arrival) with whom it looks for people with
+    (cas.pipeline.search), where `+arrive` is on by default; else None."""
+    from cas.pipeline.arrival import arrival_summary, arrives_by_default
+    from cas.pipeline.search import search_action
+
+    way = arrival_summary(d) if arrives_by_default(d) else None
+    if way is not None:
+        search = search_action(d)
+        way["search"] = search.name if search is not None else None
+    return way
 
 
 def _echo_arrival(way: dict) -> None:
@@ -89,8 +101,10 @@ def _echo_arrival(way: dict) -> None:
         return
     steps = "before steps at a place" + (f" (not {', '.join(way['without'])})" if way["without"] else "") \
         if way["before_steps"] else "only to the places a command names (no worked example goes to a place right before a step there)"
+    carried = f" (also before {', '.join(way['carried'])} where nothing took them)" if way["carried"] else ""
     typer.echo(f"the way to places (+arrive): {way['navigation']}, {steps}"
-               + (f"; things fetched with {way['fetch']}" if way["fetch"] else ""))
+               + (f"; things fetched with {way['fetch']}{carried}" if way["fetch"] and way["before_steps"] else "")
+               + (f"; people looked for with {way['search']}" if way["search"] else ""))
     by_place: dict[str, list[str]] = {}
     for name, place in way["locations"].items():
         by_place.setdefault(place, []).append(name)
