@@ -181,6 +181,8 @@ def test_speech_leaves_out_whom_it_is_said_to():
     ward = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
     assert reading(ward, "Remind the patient in room 102 to drink some water.") == ['speak("drink some water")']
     assert reading(ward, "Announce that visiting hours are over.") == ['speak("visiting hours are over")']
+    # nothing after whom: the clause's words still make the step
+    assert reading(ward, "Find the doctor, then tell the nurse.") == ["find(doctor)", "speak(nurse)"]
 
 
 def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():

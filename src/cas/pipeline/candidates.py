@@ -158,8 +158,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # a report with no keyword before it is the domain's first speech action ("let them know ...")
             schemas = post.candidates(forms[0]) if forms else [domain.actions[n] for n in speech_actions(domain)[:1]]
             tail = " ".join(words[start + length:]) if forms else ""
+            # what follows whom it is said to; where nothing does ("then tell the chef"), the clause's
+            # words still make the step
             spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
-            speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken)
+            speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken) or _speech(tail)
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)])
             action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None, refers)
             if action is not None:
