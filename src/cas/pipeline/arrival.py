@@ -54,7 +54,7 @@ takes one entity of declared types (not `any`, under which every entity would be
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from cas.actions import Action
@@ -98,23 +98,28 @@ def as_arrive(value: str) -> str:
 def navigation_action(domain: Domain) -> ActionSchema | None:
     """The action that takes the robot to a place: the file's `role: navigation` one, else what "go to"
     reads as through the keywords; None where it takes no one entity of declared types."""
-    def place_taking(schema: ActionSchema | None) -> bool:
-        entity_params = [p for p in schema.params if not p.is_text] if schema else []
-        return bool(schema) and len(entity_params) == 1 and ANY not in entity_params[0].types
+    def place_taking(schema: ActionSchema) -> bool:
+        entity_params = [p for p in schema.params if not p.is_text]
+        return len(entity_params) == 1 and ANY not in entity_params[0].types
 
-    def build() -> ActionSchema | None:
-        declared = [s for s in domain.actions.values() if s.role == "navigation"]
-        if declared:
-            return declared[0] if place_taking(declared[0]) else None
-        post = postprocessor_for(domain)
-        for phrase in (["go", "to"], ["go"]):
-            _, forms = post.keywords_at(phrase, 0)
-            read = next((s for f in forms for s in post.candidates(f) if place_taking(s)), None)
-            if read is not None:
-                return read
-        return None
+    return domain.derived("navigation_action",
+                          lambda: action_for(domain, "navigation", (["go", "to"], ["go"]), place_taking))
 
-    return domain.derived("navigation_action", build)
+
+def action_for(domain: Domain, role: str, phrases: Sequence[list[str]], fits) -> ActionSchema | None:
+    """The file's action with `role` where it `fits` (None where it does not); in a file that gives no
+    action that role, the first one that fits among those the words of `phrases` read as through the
+    keywords, in their order ("go to", then "go")."""
+    declared = [s for s in domain.actions.values() if s.role == role]
+    if declared:
+        return declared[0] if fits(declared[0]) else None
+    post = postprocessor_for(domain)
+    for phrase in phrases:
+        _, forms = post.keywords_at(phrase, 0)
+        read = next((s for f in forms for s in post.candidates(f) if fits(s)), None)
+        if read is not None:
+            return read
+    return None
 
 
 def arrives_by_default(domain: Domain) -> bool:
@@ -203,12 +208,13 @@ def _carried(domain: Domain, fetch: str | None, nav: str, where: frozenset[str])
 
 
 def _unfetched(domain: Domain, step: Action, arrivals: Arrivals, seen: set[str], where: frozenset[str],
-               located: bool) -> Action | None:
-    """The fetch of the thing a carried step acts on, where nothing before took it and no location is
-    known for it ("deliver the medication to room 101": `pick(medicine)` first), else None."""
+               found: Callable[[str], str | None]) -> Action | None:
+    """The fetch of the thing a carried step acts on, where nothing before took it and no place is known
+    for it (`found`: a known one is the fetch of the reading by location), as in "deliver the medication
+    to room 101": `pick(medicine)` first; else None."""
     thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
     fetch = arrivals.fetch
-    if thing is None or thing in seen or located or fetch is None or step.name not in arrivals.carried:
+    if thing is None or thing in seen or found(thing) or fetch is None or step.name not in arrivals.carried:
         return None
     taking = Action(fetch, (thing,))
     return taking if domain.check(taking) is None else None
@@ -353,7 +359,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             came_from, here = here, target
             continue
         located = [a for a in step.args if a not in seen and a not in where and found(a)]
-        carried = _unfetched(domain, step, arrivals, seen, where, bool(located) and located[0] in step.args[:1])
+        carried = _unfetched(domain, step, arrivals, seen, where, found)
         if carried is not None:  # taken where the robot was before it went to the step's place
             went = bool(steps) and steps[-1].name == nav.name and first_place(domain, steps[-1], where) == target
             steps.insert(len(steps) - 1 if went else len(steps), carried)

@@ -283,6 +283,10 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
     return best[1] if best else None
 
 
+# words that join an addressee to what follows it ("the patient in room 102")
+_LINKING = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "in", "at", "from"})
+
+
 def _after_addressee(tokens, mentions: list[Mention], at: int) -> int:
     """The first word from `at` on that is not part of whom the clause speaks to: "remind the patient in
     room 102 | to drink some water" says "drink some water", not the patient's room."""
@@ -295,10 +299,6 @@ def _after_addressee(tokens, mentions: list[Mention], at: int) -> int:
                                                and any(inside(j) for j in range(at + 1, min(at + 3, len(tokens)))))):
         at += 1
     return at
-
-
-# words that join an addressee to what follows it ("the patient in room 102")
-_LINKING = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "in", "at", "from"})
 
 
 def _speech(tail: str) -> str:

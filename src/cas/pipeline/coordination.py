@@ -5,8 +5,8 @@ person does it for each ("Switch on the master bedroom lamp and the bedroom lamp
 So when the command coordinates entities and the program acts on one of them but never names another,
 the steps that act on the first are repeated for the other, right after them:
 
-- **Coordinated** means two mentions of entities of one kind (they share a type, or an action's
-  parameter lists a type of each: `Domain.alike`), with nothing between them but
+- **Coordinated** means two mentions of entities of one kind (they share a type, or the domain's
+  actions take them in the very same parameters: `Domain.alike`), with nothing between them but
   "and", a comma and articles ("the lamp, the desk and the table"), the second not a word that is
   also an action's keyword ("turn off the lamp and vacuum the living room"), or one mention
   read as several (`cas.pipeline.references`: "both guests", "the lamps in both bedrooms").

@@ -81,10 +81,10 @@ class PostProcessor:
         keyword alone begins one whose parts have words between them ("take their order": "take ...
         order", not the "order" after it)."""
         length, forms = self.keywords_at(words, start)
+        longer = [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1]
         if not forms:
-            return [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1]
-        longer = [(end - start, [keyword]) for begin, end, keyword in split if begin == start][:1] if length == 1 else []
-        return [*longer, (length, forms)]
+            return longer
+        return [*(longer if length == 1 else []), (length, forms)]
 
     def split_keywords(self, words: list[str], gap: int = 3) -> list[tuple[int, int, str]]:
         """The keywords of several words that occur with words between their parts ("turn the lamp

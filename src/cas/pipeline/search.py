@@ -27,8 +27,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ANY, ActionSchema, Domain
-from cas.pipeline.arrival import arrivals_of, locations, places
-from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.arrival import action_for, arrivals_of, locations, places
 from cas.pipeline.reported import Report, speech_actions
 from cas.pipeline.resolve import Mention
 
@@ -43,19 +42,7 @@ def search_action(domain: Domain) -> ActionSchema | None:
     def one_entity(schema: ActionSchema) -> bool:
         return len(schema.params) == 1 and not schema.params[0].is_text and ANY not in schema.params[0].types
 
-    def build() -> ActionSchema | None:
-        declared = [s for s in domain.actions.values() if s.role == SEARCH_ROLE]
-        if declared:
-            return declared[0] if one_entity(declared[0]) else None
-        post = postprocessor_for(domain)
-        for phrase in (["find"], ["look", "for"]):
-            _, forms = post.keywords_at(phrase, 0)
-            found = next((s for f in forms for s in post.candidates(f) if one_entity(s)), None)
-            if found is not None:
-                return found
-        return None
-
-    return domain.derived("search_action", build)
+    return domain.derived("search_action", lambda: action_for(domain, SEARCH_ROLE, (["find"], ["look", "for"]), one_entity))
 
 
 def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report],
