@@ -337,3 +337,17 @@ def test_a_step_at_a_place_written_without_the_way_leaves_the_robot_there(restau
     one the robot is at table one, so taking their order needs no way there."""
     assert arrive(restaurant, "Seat the guests at table one and take their order.",
                   "seat(guest, table_1) take_order(table_1)")[0] == "seat(guest, table_1) take_order(table_1)"
+
+
+def test_a_thing_found_elsewhere_for_the_step_just_done_is_fetched_before_the_way_there(restaurant):
+    """"Bring the pasta and a glass of wine to the window table": the pasta is in the kitchen and the wine
+    at the bar; both are fetched, then both served, as the people of the dev set write "coffee and wine"."""
+    assert arrive(restaurant, "Bring the pasta and a glass of wine to the window table.",
+                  "serve(pasta, window_table) serve(wine, window_table)")[0] == (
+        "go_to(kitchen) pick_up(pasta) go_to(bar) pick_up(wine) go_to(window_table) serve(pasta, window_table) "
+        "serve(wine, window_table)")
+    # another step between: the robot has done more there, and goes for the wine after
+    assert arrive(restaurant, "Serve the pasta at the window table, clear it, then serve the wine there.",
+                  "serve(pasta, window_table) clear(window_table) serve(wine, window_table)", limit=10)[0] == (
+        "go_to(kitchen) pick_up(pasta) go_to(window_table) serve(pasta, window_table) clear(window_table) "
+        "go_to(bar) pick_up(wine) go_to(window_table) serve(wine, window_table)")

@@ -28,7 +28,9 @@ command only:
   the first step on it the robot goes there and takes it with the fetch step, the action the worked
   examples do first to a thing right where it is found (`go_to(kitchen) pick_up(soup)`), unless that
   first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
-  salad"), and a person with a `location` whom the command addresses ("tell the chef that ...") is
+  salad"), and a thing found elsewhere, for the same step just done at the same place, is fetched
+  before the way there ("the pasta and a glass of wine to the window table": both fetched, then both
+  served), and a person with a `location` whom the command addresses ("tell the chef that ...") is
   gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
   on is fetched, then the robot goes where the person it is given to is. This reading also goes with
   the examples' way of writing.
@@ -380,6 +382,14 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
                 ways_added.append(first)
                 seen.update(first.args)
                 continue
+            run = _same_run(steps, nav.name, here, step.name) if place != here and target is not None \
+                and target == here else None
+            if first is not None and run is not None:  # fetched before the way to where the same step was just done
+                trip = [Action(nav.name, (place,)), first]
+                steps[run:run] = trip
+                ways_added.extend(trip)
+                seen.update(first.args)
+                continue
             if place != here:
                 if steps and steps[-1].name == nav.name:  # it went there for nothing: it goes on from where it was
                     idle = steps.pop()
@@ -411,6 +421,15 @@ def _departure(steps: Sequence[Action], nav: str, place: str) -> int | None:
     if not arrivals:
         return None
     return next((i for i in range(arrivals[-1] + 1, len(steps)) if steps[i].name == nav), None)
+
+
+def _same_run(steps: Sequence[Action], nav: str, here: str | None, name: str) -> int | None:
+    """Where the robot last went to `here`, when every step since is `name` ("serve the pasta, then the
+    wine": the wine is fetched before the way to the table, as people write it), else None."""
+    arrived_at = next((i for i in range(len(steps) - 1, -1, -1) if steps[i].name == nav and here in steps[i].args), None)
+    if arrived_at is None or arrived_at == len(steps) - 1 or any(s.name != name for s in steps[arrived_at + 1:]):
+        return None
+    return arrived_at
 
 
 def _forget(steps: list[Action], step: Action) -> bool:
