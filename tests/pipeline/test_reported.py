@@ -33,7 +33,7 @@ def home():
     ("Tell everyone in the living room that dinner is served in the kitchen.", ["dinner is served in the kitchen"]),
     ("Pick up the telephone and tell them my roommate is out.", ["my roommate is out"]),
     ("Ask my second roommate if anything happened at work.", ["if anything happened at work"]),
-    ("Someone's calling; ask them to hold and hand the phone to my friend.", ["to hold"]),
+    ("Someone's calling; ask them to hold and hand the phone to my friend.", ["hold"]),
     # the report without its "that": a noun phrase and a finite verb after the addressee
     ("Tell my roommate the pizza has arrived and bring me a soda.", ["the pizza has arrived"]),
     ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),

@@ -18,7 +18,8 @@ Where reported speech is, from the domain and English function words only:
   hears) or an object pronoun ("them", "everyone"), and optionally a place
   phrase before a `that` ("everyone in the living room that...").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
-  "where", "whether", "who's"), an infinitive `to` ("to get up"; not "to the kitchen"), or a subject
+  "where", "whether", "who's"), an infinitive `to` ("to get up", which says "get up"; not "to the
+  kitchen"), or a subject
   ("they", "it's", "my", "there's"). After an addressee, a noun phrase opens one too when a finite
   verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
   "that": "tell the nurse the patient needs water". Without one nothing is reported: "tell my nephew
@@ -140,7 +141,7 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
         nxt = tokens[j + 1]
         if nxt[0] not in DETERMINERS and nxt[0] not in ADDRESSEES and nxt[0] not in PRE_NOUN \
                 and not any(m.start == nxt[1] for m in mentions) and nxt[0] not in ".;!?,":
-            return j
+            return j + 1  # "to" opens the report, as "that" does: "ask the doctor to come" says "come"
     if word in PLACE_PREPOSITIONS:
         for k in range(j + 1, min(len(tokens), j + PLACE_LOOKAHEAD + 1)):
             if tokens[k][0] == "that":
