@@ -71,8 +71,10 @@ ARRIVE = ("auto", "on", "off")
 TOWARDS = frozenset({"to", "into", "towards", "toward", "for", "onto"})
 _SKIPPED = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "back", "over"})
 _WORD = re.compile(r"[a-z']+")
-# "the guest in room 205": a place after one of these words says where the entity before it is
-_LINK = re.compile(r"\s+(in|at|inside|from)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+# "the guest in room 205": a place after one of these words says where the entity before it is (each
+# reading takes the words it trusts: `place_link`)
+_LINK = re.compile(r"\s+(in|at|inside|from|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+_INSIDE = frozenset({"in", "at", "inside"})
 # words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
 _BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
 
@@ -256,10 +258,17 @@ def command_locations(command: str, mentions: Sequence[Mention], where: frozense
     for thing, place in zip(mentions, mentions[1:]):
         if thing.entity in where or place.entity not in where:
             continue
-        link = _LINK.fullmatch(command[thing.end:place.start].lower())
-        if link and (link.group(1) == "from" or preposition_before(command, thing) in _BEFORE_MODIFIED):
+        link = place_link(command, thing, place)
+        if link == "from" or (link in _INSIDE and preposition_before(command, thing) in _BEFORE_MODIFIED):
             out.setdefault(thing.entity, place.entity)
     return out
+
+
+def place_link(command: str, thing: Mention, place: Mention) -> str | None:
+    """The word that joins a mention to the mention right after it when only a determiner may stand
+    beside it ("in" for "the guest in room 205"; "in", "at", "inside", "from", "near" or "by"), else None."""
+    link = _LINK.fullmatch(command[thing.end:place.start].lower())
+    return link.group(1) if link else None
 
 
 def object_locations(command: str, mentions: Sequence[Mention], where: frozenset[str],
@@ -271,9 +280,8 @@ def object_locations(command: str, mentions: Sequence[Mention], where: frozenset
     for thing, place in zip(mentions, mentions[1:]):
         if thing.entity in where or place.entity not in where or preposition_before(command, thing) in _BEFORE_MODIFIED:
             continue
-        link = _LINK.fullmatch(command[thing.end:place.start].lower())
         steps = [step for step in actions if thing.entity in step.args]
-        if link and link.group(1) != "from" and steps and not any(a in where for step in steps for a in step.args):
+        if place_link(command, thing, place) in _INSIDE and steps and not any(a in where for step in steps for a in step.args):
             out.setdefault(thing.entity, place.entity)
     return out
 

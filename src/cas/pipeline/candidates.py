@@ -133,13 +133,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         split = post.split_keywords(words, PARTICLE_GAP) if said is None else []
         readings: list[tuple[int, list[str]]] = []  # (length, forms), the one to try first first
         start = 0
-        for start in range(len(words)):
+        for start in range(len(words)):  # a particle verb with its object between begins at its verb ("turn the lights off")
             readings = post.readings_at(words, start, split)
             if readings:
                 break
-        if not readings and split:  # a particle verb with its object between ("turn the lights off")
-            start, end, keyword = split[0]
-            readings.append((end - start, [keyword]))
         if not readings and said is None:
             joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
             gapped = joined or _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"

@@ -62,6 +62,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     spans = clause_spans(command)
     in_examples = {step.name for example in domain.examples for step in example.actions}
     where = places(domain)
+    told = command_locations(command, mentions, where)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
         if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
@@ -87,7 +88,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             # a place the command names for its own sake is where it asks the thing left ("leave the
             # chart at the front desk for the doctor"); where the recipient is, or a place it does not
             # name, is only where the giving happens
-            theirs = command_locations(command, mentions, where).get(mention.entity) or locations(domain).get(mention.entity)
+            theirs = told.get(mention.entity) or locations(domain).get(mention.entity)
             named = {m.entity for m in mentions} - {theirs}
             leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where)
                        and out[j].args[1] not in named]

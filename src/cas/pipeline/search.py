@@ -22,18 +22,17 @@ Like the rest of `+arrive`, this acts only where the worked examples write the w
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ANY, ActionSchema, Domain
-from cas.pipeline.arrival import action_for, arrivals_of, locations, places
+from cas.pipeline.arrival import action_for, arrivals_of, locations, place_link, places
 from cas.pipeline.reported import Report, speech_actions
 from cas.pipeline.resolve import Mention
 
 SEARCH_ROLE = "search"
-# a place right after a person says where they are ("the patient in room 102")
-_PLACED = re.compile(r"\s+(in|at|inside|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+# a place right after a person with one of these says where they are ("the patient in room 102")
+_PLACED = frozenset({"in", "at", "inside", "near", "by"})
 _ADDRESSED = frozenset({"me", "you", "us", "myself", "yourself"})
 
 
@@ -79,5 +78,4 @@ def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], report
 def _placed(command: str, mentions: Sequence[Mention], mention: Mention, where: frozenset[str]) -> bool:
     """Whether a place comes right after the mention with "in", "at"... ("the patient in room 102")."""
     after = next((m for m in mentions if m.start >= mention.end), None)
-    return after is not None and after.entity in where and \
-        _PLACED.fullmatch(command[mention.end:after.start].lower()) is not None
+    return after is not None and after.entity in where and place_link(command, mention, after) in _PLACED

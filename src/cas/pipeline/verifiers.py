@@ -106,6 +106,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
     resolver = resolver_for(domain)
+    ordered = not _REORDERING & set(_WORD.findall(command.lower()))  # else `order` is neutral
     clause_steps: list[tuple[frozenset[str], frozenset[str]]] = []
     for clause in clauses(command.lower()):
         clause_words = _WORD.findall(clause)
@@ -116,7 +117,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             forms = [f for _, fs in readings for f in fs] if every_reading else (readings[0][1] if readings else [])
             here.update(s.name for form in forms for s in post.by_keyword[form])
         hits |= here
-        if here:
+        if here and ordered:
             clause_steps.append((frozenset(here), frozenset(m.entity for m in resolver.mentions(clause))))
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
     opposed = set()
@@ -125,8 +126,6 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
-    if _REORDERING & set(_WORD.findall(command.lower())):
-        clause_steps = []
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
                     frozenset(sources), tuple(clause_steps))
