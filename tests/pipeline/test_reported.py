@@ -10,11 +10,13 @@ from cas.actions import Action
 from cas.domain.load import load_domain
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.candidates import keyword_candidate
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import reported_speech, speech_verbs, speech_words
 from cas.pipeline.resolve import resolver_for
+from cas.pipeline.verifiers import command_evidence
 from tests.office_domain import write_office
 
 
@@ -81,7 +83,7 @@ def test_the_reading_comes_from_the_domains_speech_actions(tmp_path: Path):
     assert inference.entities == ["visitor_1"] and inference.reported_only == ["stapler", "table"]
     assert other_instances(office, ["visitor_1"]) == ["visitor_2", "visitor_3"]
     assert other_instances(office, ["stapler"]) == []
-    assert speech_verbs(load_domain("virtualhome")) == []  # no all-text action: nothing is ever reported
+    assert speech_verbs(load_domain("virtualhome")) == []  # no action takes free text: nothing is ever reported
 
 
 def test_the_edits_grammar_offers_neither_the_reported_nor_a_neighbours_other_instance(home):
@@ -119,3 +121,77 @@ def test_the_home_default_tells_the_roommate_and_fetches_no_phone(home):
     assert result.actions[-1].name == "say", result.raw
     off = pipeline_from_spec(home, "default+reported=off", use_cache=False).translate(command)
     assert "grab(phone)" in [str(a) for a in off.actions], off.raw
+
+
+# a domain whose speech action also takes whom it is said to, as many robots' do
+NOTIFY = """\
+name: front_office
+types: {location: null, person: null, object: null}
+entities:
+  location: [kitchen, mailroom, {name: reception, aliases: [front desk]}]
+  person: [{name: manager, aliases: [boss]}, alice, visitor]
+  object: [{name: package, aliases: [parcel]}, coffee]
+actions:
+  goto: {params: [{name: where, types: [location]}], keywords: [go to]}
+  grasp: {params: [{name: what, types: [object]}], keywords: [pick up, collect, get]}
+  deliver: {params: [{name: what, types: [object]}, {name: who, types: [person]}], keywords: [give, bring]}
+  notify: {params: [{name: who, types: [person]}, {name: message, types: [text]}], keywords: [tell, remind, inform, let know]}
+  seek: {params: [{name: who, types: [person]}], keywords: [find]}
+examples:
+  - {command: Bring the parcel to Alice., actions: 'grasp(package) deliver(package, alice)'}
+"""
+
+
+@pytest.fixture(scope="module")
+def front_office(tmp_path_factory):
+    path = tmp_path_factory.mktemp("notify") / "front_office.yaml"
+    path.write_text(NOTIFY, encoding="utf-8")
+    return load_domain(path)
+
+
+@pytest.mark.parametrize("command, reports", [
+    ("Tell the boss that the visitor has arrived.", ["the visitor has arrived"]),
+    ("Remind Alice to collect her package from the mailroom.", ["collect her package from the mailroom"]),
+    ("Find the visitor and let them know the meeting starts in five minutes.", ["the meeting starts in five minutes"]),
+    ("Give the parcel to Alice.", []),
+])
+def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, command, reports):
+    """`notify(who, message)` speaks as `say(text)` does: its keywords are speech verbs."""
+    assert ("remind",) in speech_verbs(front_office)
+    assert _reports(front_office, command) == reports
+
+
+@pytest.mark.parametrize("command, program", [
+    ("Tell the boss that the visitor has arrived.", 'notify(manager, "the visitor has arrived")'),
+    ("Remind Alice to collect her package from the mailroom.", 'notify(alice, "collect her package from the mailroom")'),
+    # no keyword before the report: the pronoun between is whom it is said to
+    ("Find the visitor and let them know the meeting starts in five minutes.",
+     'seek(visitor) notify(visitor, "the meeting starts in five minutes")'),
+])
+def test_the_keyword_reading_fills_the_addressee_and_the_report(front_office, command, program):
+    assert " ".join(map(str, keyword_candidate(front_office, command).actions)) == program
+
+
+def test_what_is_reported_asks_for_no_action_of_its_own(front_office):
+    """The verbs inside a report are what is to be said ("collect" in "remind Alice to collect her
+    package"), not steps: a model that fetches the package loses to the reminder."""
+    command = "Remind Alice to collect her package from the mailroom."
+    llm = ScriptedLLM(["goto(mailroom)\ngrasp(package)\ndeliver(package, alice)"])
+    config = config_from_options({"generators": "model,keywords"})
+    result = Pipeline(front_office, llm, config).translate(command)
+    assert [str(a) for a in result.actions] == ['notify(alice, "collect her package from the mailroom")'], result.to_dict()["candidates"]
+    assert result.to_dict()["reported_entities"] == ["package", "mailroom"]
+    mentions = resolver_for(front_office).mentions(command)
+    spans = [(r.start, r.end) for r in reported_speech(front_office, command, mentions)]
+    assert command_evidence(front_office, command, ["alice"], said=spans).verb_actions == {"notify"}
+    assert command_evidence(front_office, command, ["alice"]).verb_actions == {"notify", "grasp"}
+
+
+@pytest.mark.model
+def test_the_real_model_reminds_rather_than_fetches(front_office):
+    """The domain's default through the real embedded model: the reminder, with whom it is for."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    result = pipeline_from_spec(front_office, "default", use_cache=False).translate(
+        "Remind Alice to collect her package from the mailroom.")
+    assert [a.name for a in result.actions] == ["notify"] and result.actions[0].args[0] == "alice", result.raw

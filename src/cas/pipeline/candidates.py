@@ -159,7 +159,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # words still make the step
             spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
             speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken) or _speech(tail)
-            refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)])
+            # a possessive inside the keyword ("take their order"), or, where no keyword comes before the
+            # report, a pronoun for whom it is said to ("let them know ...")
+            refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)]) if forms \
+                else any(w in PRONOUNS for w in words)
             action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None, refers)
             if action is not None:
                 break

@@ -389,7 +389,8 @@ class Pipeline:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes,
                                         [report_words(r) for r in inference.reports],
-                                        sources=only_after(command, inference.mentions, "from"))
+                                        sources=only_after(command, inference.mentions, "from"),
+                                        said=[(r.start, r.end) for r in inference.reports])
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)

@@ -9,8 +9,9 @@ taken as the command's entities (unless the entity is named outside them too).
 
 Where reported speech is, from the domain and English function words only:
 
-- **The speech verbs** are the keywords of the domain's actions whose parameters are all text (`say`,
-  `ask`: "tell", "remind", "ask", "inform"...), and, in a domain that has such an action, English's
+- **The speech verbs** are the keywords of the domain's actions that take free text (`say`, `ask`,
+  or one that also takes whom it is said to, `notify(person, message)`: "tell", "remind", "ask",
+  "inform"...), and, in a domain that has such an action, English's
   "let ... know": "let my roommate know their mother is on the phone" (the words between are the
   addressee, at most `LET_KNOW_GAP` of them in one clause).
 - After a speech verb, an optional **addressee**: `to`, then an entity the resolver found (after
@@ -80,8 +81,9 @@ class Report:
 
 
 def speech_actions(domain: Domain) -> list[str]:
-    """The domain's speech actions, in its order: those whose parameters are all text (`say`, `ask`)."""
-    return [name for name, schema in domain.actions.items() if schema.params and all(p.is_text for p in schema.params)]
+    """The domain's speech actions, in its order: those that take free text, alone (`say(text)`,
+    `ask(question)`) or with whom it is said to (`notify(person, message)`)."""
+    return [name for name, schema in domain.actions.items() if any(p.is_text for p in schema.params)]
 
 
 def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:

@@ -97,18 +97,25 @@ class Evidence:
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
                      voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = (),
-                     sources: Sequence[str] = (), every_reading: bool = False) -> Evidence:
+                     sources: Sequence[str] = (), every_reading: bool = False,
+                     said: Sequence[tuple[int, int]] = ()) -> Evidence:
     """What the command says, for every candidate. `sources`: what it names only as where a thing
     comes from ("from the kitchen"). The command's verbs are read as the keyword reading reads them
     ("put ... on" before "put"); `every_reading`: every action any keyword at a word may be, for a
-    question of coverage ("get the bags from my roommate" is covered by `grab` and by `receive`)."""
+    question of coverage ("get the bags from my roommate" is covered by `grab` and by `receive`).
+    `said`: the character spans of what the command reports, whose words are what is to be said, not
+    what to do ("remind Alice to collect her package": no `grasp` asked for), as the keyword reading
+    looks for its verb before them."""
     post = postprocessor_for(domain)
+    unsaid = command  # the command with what it reports blanked out: where its verbs are read
+    for start, end in said:
+        unsaid = unsaid[:start] + " " * (end - start) + unsaid[end:]
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
     resolver = resolver_for(domain)
-    ordered = not _REORDERING & set(_WORD.findall(command.lower()))  # else `order` is neutral
+    ordered = not _REORDERING & set(_WORD.findall(unsaid.lower()))  # else `order` is neutral
     clause_steps: list[tuple[frozenset[str], frozenset[str]]] = []
-    for clause in clauses(command.lower()):
+    for clause in clauses(unsaid.lower()):
         clause_words = _WORD.findall(clause)
         split = post.split_keywords(clause_words, PARTICLE_GAP)
         here: set[str] = set()
