@@ -351,3 +351,28 @@ def test_a_thing_found_elsewhere_for_the_step_just_done_is_fetched_before_the_wa
                   "serve(pasta, window_table) clear(window_table) serve(wine, window_table)", limit=10)[0] == (
         "go_to(kitchen) pick_up(pasta) go_to(window_table) serve(pasta, window_table) clear(window_table) "
         "go_to(bar) pick_up(wine) go_to(window_table) serve(wine, window_table)")
+
+
+def test_things_coordinated_before_from_are_all_there_and_the_way_goes_before_the_first(inn, tmp_path):
+    """"Pick up the keys and the documents from reception": both are at reception, so the robot goes
+    there before taking the first, though the keys are in a clause before the one that names reception."""
+    told = lambda command: command_locations(command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
+    assert told("Take the towels and the bags from the lobby to room two.") == {"towels": "front_desk", "bags": "front_desk"}
+    assert told("Take the towels, the key and the bags from the lobby.") == \
+        {"towels": "front_desk", "key": "front_desk", "bags": "front_desk"}
+    assert told("Take the towels to room one and the bags from the lobby.") == {"bags": "front_desk"}  # not joined
+    path = tmp_path / "office.yaml"
+    path.write_text("""name: office
+types: {location: null, object: null}
+entities: {location: [reception, meeting_room], object: [keys, documents]}
+actions:
+  goto: {params: [{name: where, types: [location]}], keywords: [go to]}
+  grasp: {params: [{name: what, types: [object]}], keywords: [pick up, grab]}
+examples:
+  - command: Grab the keys from the meeting room.
+    actions: 'goto(meeting_room) grasp(keys)'
+""")
+    office = load_domain(path)
+    command = "Pick up the keys and the documents from reception."
+    assert arrive(office, command, "grasp(keys) grasp(documents)") == \
+        ("goto(reception) grasp(keys) grasp(documents)", ["goto(reception)"])

@@ -14,7 +14,8 @@ command only:
 - **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
   is `pick_up(pasta) ...`): the robot goes there. After "to", "into", "towards" or "for" it goes there
   after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
-  word ("from", "at", "in", or none) before them. A step that says what the command reports belongs
+  word ("from", "at", "in", or none) before them, and before the first step on a thing the command
+  says is there, in whichever clause ("pick up the keys and the documents from reception"). A step that says what the command reports belongs
   to the report's clause ("..., then let the professor know it has started"). A clause with no step of its own ("..., then come back
   to the front desk") goes at the end. A place named only inside what is to be said ("tell the chef
   that table two wants a salad") is not one.
@@ -35,7 +36,8 @@ command only:
   on is fetched, then the robot goes where the person it is given to is. This reading also goes with
   the examples' way of writing.
 - **Where the command says a thing or person is** (`command_locations`), for that command only:
-  "the bags from the lobby", and "in", "at" or "inside" a place where a preposition comes before
+  "the bags from the lobby" (and every thing coordinated before it: "the keys and the documents from
+  reception"), and "in", "at" or "inside" a place where a preposition comes before
   the entity ("to the guest in room 205"), or after a verb's object on which no step takes a place
   ("welcome the guests at table two": `object_locations`). It wins over the file's `location`, and the
   place is gone to for the step on the entity, not for its own sake. After a verb, "put the towels in room 101" says
@@ -75,6 +77,8 @@ _WORD = re.compile(r"[a-z']+")
 # reading takes the words it trusts: `place_link`)
 _LINK = re.compile(r"\s+(in|at|inside|from|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
 _INSIDE = frozenset({"in", "at", "inside"})
+# what joins coordinated things ("the keys and the documents", "the cup, the plate")
+_COORDINATING = re.compile(r"\s*(?:,\s*(?:and\s+|or\s+)?|\s(?:and|or)\s+)(?:(?:the|a|an|my|your|our|his|her|their|some)\s+)?")
 # words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
 _BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
 
@@ -255,13 +259,27 @@ def command_locations(command: str, mentions: Sequence[Mention], where: frozense
     before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they go,
     so a direct object with "in" is left to the first reading."""
     out: dict[str, str] = {}
-    for thing, place in zip(mentions, mentions[1:]):
+    for at, (thing, place) in enumerate(zip(mentions, mentions[1:])):
         if thing.entity in where or place.entity not in where:
             continue
         link = place_link(command, thing, place)
-        if link == "from" or (link in _INSIDE and preposition_before(command, thing) in _BEFORE_MODIFIED):
+        if link == "from":  # "the keys and the documents from reception": both are there
+            for each in [*coordinated_before(command, mentions, at, where), thing]:
+                out.setdefault(each.entity, place.entity)
+        elif link in _INSIDE and preposition_before(command, thing) in _BEFORE_MODIFIED:
             out.setdefault(thing.entity, place.entity)
     return out
+
+
+def coordinated_before(command: str, mentions: Sequence[Mention], at: int, where: frozenset[str]) -> list[Mention]:
+    """The mentions coordinated with `mentions[at]` before it ("the keys, the pen and the documents"):
+    joined to the next by "and", "or" or a comma and determiners only, none of them a place."""
+    chain: list[Mention] = []
+    while at > 0 and mentions[at - 1].entity not in where \
+            and _COORDINATING.fullmatch(command[mentions[at - 1].end:mentions[at].start].lower()):
+        at -= 1
+        chain.insert(0, mentions[at])
+    return chain
 
 
 def place_link(command: str, thing: Mention, place: Mention) -> str | None:
@@ -344,6 +362,9 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
         else:
             at = next((i for i, c in enumerate(step_clauses) if c >= clause), len(out))
+            # before the first step on a thing the command says is there, whichever clause it is in
+            # ("pick up the keys and the documents from reception")
+            at = min([at, *(i for i, s in enumerate(out) if any(told.get(a) == place for a in s.args))])
         step = Action(nav.name, (place,))
         out.insert(at, step)
         added.append(step)
