@@ -29,6 +29,10 @@ def named(domain, command, references=True):
     ("Greet every visitor.", ["visitor_1", "visitor_2", "visitor_3"]),
     ("Greet the visitor, then the other visitor.", ["visitor_1", "visitor_2"]),
     ("Greet the visitor.", ["visitor_1"]),  # nothing counted: the resolver's reading stands
+    # a count counts the mention right after it, not one past a preposition or another mention
+    ("Take two staplers to visitor.", ["stapler", "visitor_1"]),
+    ("Give both staplers the visitor.", ["stapler", "visitor_1"]),
+    ("Bring the stapler to both visitors.", ["stapler", "visitor_1", "visitor_2"]),
 ])
 def test_numbered_instances_follow_ordinals_and_counts(office, command, expected):
     assert named(office, command) == expected

@@ -9,7 +9,8 @@ are derived from the domain's names and initial facts; none is written for a par
 - **Numbered instances** (entities named `<stem>_<n>`: `guest_1`, `guest_2`...). An ordinal just before
   the mention picks one ("the third guest" -> guest_3). "Other" or "another" picks the lowest-numbered
   one after the first that the command does not already name. A count or quantifier picks several
-  ("both", "two": the first n; "each", "every", "all": every one).
+  ("both", "two": the first n; "each", "every", "all": every one). It counts only the mention it comes
+  before: not one past a preposition or another mention ("bring two pillows to room 205" is one room).
 - **Siblings** (entities whose names end in the same head noun: `bedroom_lamp`, `living_room_lamp`;
   `table`, `coffee_table`). Take a mention that does not spell out its entity's own name, in a command
   that also names an entity *related* to some siblings and not to the resolved one. An alias of several
@@ -52,6 +53,10 @@ MIN_HEAD_LETTERS = 4  # a shorter head noun ("cd", "tv") is too likely to be som
 _NUMBERED = re.compile(r"^(.+)_(\d+)$")
 _WORD = re.compile(r"[a-z']+")
 _BREAK = re.compile(r"[,;.!?]")
+# words that begin a phrase of their own: a count before one is not the count of what follows it
+# ("bring two pillows to room 205"); "of" is not one ("both of my roommates")
+_PREPOSITIONS = frozenset({"to", "into", "onto", "from", "in", "at", "on", "for", "with", "by", "near", "under",
+                           "behind", "beside", "inside", "towards", "toward"})
 
 
 @dataclass(frozen=True)
@@ -139,13 +144,16 @@ class _Words:
     breaks: list[int]
 
     @classmethod
-    def of(cls, command: str) -> _Words:
+    def of(cls, command: str, mentions: Sequence[Mention] = ()) -> _Words:
+        """The words of `command`; punctuation, a preposition and the end of each of `mentions` are
+        walls, since what comes before one counts something else ("two pillows to room 205")."""
         lowered = command.lower()
-        return cls([(m.start(), m.end(), m.group()) for m in _WORD.finditer(lowered)],
-                   [m.start() for m in _BREAK.finditer(lowered)])
+        spans = [(m.start(), m.end(), m.group()) for m in _WORD.finditer(lowered)]
+        return cls(spans, [m.start() for m in _BREAK.finditer(lowered)]
+                   + [start for start, _, word in spans if word in _PREPOSITIONS] + [m.end - 1 for m in mentions])
 
     def before(self, position: int, n: int = LOOKBACK) -> list[str]:
-        """Up to n words right before `position`, nearest first, not across punctuation."""
+        """Up to n words right before `position`, nearest first, not across a wall."""
         wall = max((b for b in self.breaks if b < position), default=-1)
         words = [w for start, end, w in self.spans if end <= position and start > wall]
         return words[::-1][:n]
@@ -175,7 +183,7 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     speech) relates nothing: in "announce in the main lab that the freezer door is open" the freezer
     is what is said, and does not make "the main lab" the freezer's room."""
     index = reference_index(domain)
-    words = _Words.of(command)
+    words = _Words.of(command, mentions)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
     out.sort(key=lambda m: m.start)
 
