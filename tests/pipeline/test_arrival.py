@@ -247,7 +247,7 @@ def inn(tmp_path):
 def test_where_the_command_says_a_thing_or_person_is_wins_for_that_command(inn):
     """"to the guest in room one", "the suitcases from the lobby": the place right after the entity says
     where it is; a direct object's "in"/"at" says where it goes, and is left to the first reading."""
-    told = lambda command: command_locations(command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
+    told = lambda command: command_locations(inn, command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
     assert told("Give the key to the guest in room one.") == {"guest": "room_1"}
     assert told("Take the suitcases from the lobby to room two.") == {"bags": "front_desk"}
     assert told("Leave the towels in room two.") == {}  # where they go
@@ -356,7 +356,7 @@ def test_a_thing_found_elsewhere_for_the_step_just_done_is_fetched_before_the_wa
 def test_things_coordinated_before_from_are_all_there_and_the_way_goes_before_the_first(inn, tmp_path):
     """"Pick up the keys and the documents from reception": both are at reception, so the robot goes
     there before taking the first, though the keys are in a clause before the one that names reception."""
-    told = lambda command: command_locations(command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
+    told = lambda command: command_locations(inn, command, resolver_for(inn).mentions(command), places(inn))  # noqa: E731
     assert told("Take the towels and the bags from the lobby to room two.") == {"towels": "front_desk", "bags": "front_desk"}
     assert told("Take the towels, the key and the bags from the lobby.") == \
         {"towels": "front_desk", "key": "front_desk", "bags": "front_desk"}

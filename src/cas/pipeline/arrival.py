@@ -64,6 +64,7 @@ from dataclasses import dataclass
 from cas.actions import Action
 from cas.domain.model import ANY, ActionSchema, Domain
 from cas.pipeline.candidates import clause_spans
+from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
@@ -77,8 +78,6 @@ _WORD = re.compile(r"[a-z']+")
 # reading takes the words it trusts: `place_link`)
 _LINK = re.compile(r"\s+(in|at|inside|from|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
 _INSIDE = frozenset({"in", "at", "inside"})
-# what joins coordinated things ("the keys and the documents", "the cup, the plate")
-_COORDINATING = re.compile(r"\s*(?:,\s*(?:and\s+|or\s+)?|\s(?:and|or)\s+)(?:(?:the|a|an|my|your|our|his|her|their|some)\s+)?")
 # words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
 _BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
 
@@ -169,7 +168,7 @@ def arrivals_of(domain: Domain) -> Arrivals:
         fetches: dict[str, int] = {}  # a one-entity action done first to a thing right where it is found
         for example in domain.examples:
             # where the file or the example's command says a thing is ("the medicine from the pharmacy")
-            told = command_locations(example.command, resolver_for(domain).mentions(example.command), where)
+            told = command_locations(domain, example.command, resolver_for(domain).mentions(example.command), where)
             for before, step in zip(example.actions, example.actions[1:]):
                 things = [a for a in step.args if a in domain.entities and a not in where]
                 if before.name == nav.name and len(things) == 1 and len(step.args) == 1 \
@@ -253,33 +252,25 @@ def preposition_before(command: str, mention: Mention) -> str:
     return words[-1] if words else ""
 
 
-def command_locations(command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
+def command_locations(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
     """Where the command says a thing or person is, for this command only: a place right after it with
-    "from" ("the suitcases from the lobby"), or with "in", "at" or "inside" where a preposition comes
-    before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they go,
-    so a direct object with "in" is left to the first reading."""
+    "from" ("the suitcases from the lobby", and so every thing coordinated before it: "the keys and the
+    documents from reception"), or with "in", "at" or "inside" where a preposition comes before it ("to
+    the guest in room 205"). After a verb, "put the towels in room 101" says where they go, so a direct
+    object with "in" is left to the first reading."""
     out: dict[str, str] = {}
-    for at, (thing, place) in enumerate(zip(mentions, mentions[1:])):
+    groups = coordinated_groups(domain, command, mentions)
+    for thing, place in zip(mentions, mentions[1:]):
         if thing.entity in where or place.entity not in where:
             continue
         link = place_link(command, thing, place)
-        if link == "from":  # "the keys and the documents from reception": both are there
-            for each in [*coordinated_before(command, mentions, at, where), thing]:
-                out.setdefault(each.entity, place.entity)
+        if link == "from":
+            group = next((g for g in groups if thing.entity in g), [thing.entity])
+            for each in group[:group.index(thing.entity) + 1]:
+                out.setdefault(each, place.entity)
         elif link in _INSIDE and preposition_before(command, thing) in _BEFORE_MODIFIED:
             out.setdefault(thing.entity, place.entity)
     return out
-
-
-def coordinated_before(command: str, mentions: Sequence[Mention], at: int, where: frozenset[str]) -> list[Mention]:
-    """The mentions coordinated with `mentions[at]` before it ("the keys, the pen and the documents"):
-    joined to the next by "and", "or" or a comma and determiners only, none of them a place."""
-    chain: list[Mention] = []
-    while at > 0 and mentions[at - 1].entity not in where \
-            and _COORDINATING.fullmatch(command[mentions[at - 1].end:mentions[at].start].lower()):
-        at -= 1
-        chain.insert(0, mentions[at])
-    return chain
 
 
 def place_link(command: str, thing: Mention, place: Mention) -> str | None:
@@ -338,7 +329,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
-    told = {**object_locations(command, outside, where, actions), **command_locations(command, outside, where)}
+    told = {**object_locations(command, outside, where, actions), **command_locations(domain, command, outside, where)}
 
     def found(name: str) -> str | None:
         return told.get(name) or _location(domain, name, where)

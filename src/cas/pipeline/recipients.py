@@ -62,7 +62,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     spans = clause_spans(command)
     in_examples = {step.name for example in domain.examples for step in example.actions}
     where = places(domain)
-    told = command_locations(command, mentions, where)
+    told = command_locations(domain, command, mentions, where)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
         if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
