@@ -376,3 +376,15 @@ examples:
     command = "Pick up the keys and the documents from reception."
     assert arrive(office, command, "grasp(keys) grasp(documents)") == \
         ("goto(reception) grasp(keys) grasp(documents)", ["goto(reception)"])
+
+
+def test_a_thing_for_someone_nobody_places_is_fetched_before_the_way_to_where_the_robot_meets_them(inn):
+    """"Knock on room one and give the guest the key": the guest is where the robot went, so the key is
+    fetched first, not handed over at the front desk where it was found. Someone the file places (the
+    clerk at the front desk) is gone to where they are."""
+    assert arrive(inn, "Knock on room one and give the guest the key.", "navigate(room_1) knock(room_1) unload(key, guest)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_1) knock(room_1) unload(key, guest)"
+    assert arrive(inn, "Go to room two and give the guest the key.", "navigate(room_2) unload(key, guest)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_2) unload(key, guest)"
+    assert arrive(inn, "Knock on room one and give the clerk the towels.", "knock(room_1) unload(towels, clerk)")[0] == \
+        "navigate(room_1) knock(room_1) navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"

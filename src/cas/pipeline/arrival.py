@@ -31,7 +31,9 @@ command only:
   first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
   salad"), and a thing found elsewhere, for the same step just done at the same place, is fetched
   before the way there ("the pasta and a glass of wine to the window table": both fetched, then both
-  served), and a person with a `location` whom the command addresses ("tell the chef that ...") is
+  served), and a thing for someone nobody places, given after the robot went somewhere, is fetched
+  before the way there, since the one it is for is where the robot went ("knock on room 101 and give
+  the guest the newspaper"), and a person with a `location` whom the command addresses ("tell the chef that ...") is
   gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
   on is fetched, then the robot goes where the person it is given to is. This reading also goes with
   the examples' way of writing.
@@ -404,6 +406,9 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
                 continue
             run = _same_run(steps, nav.name, here, step.name) if place != here and target is not None \
                 and target == here else None
+            if first is not None and run is None and place != here and target is None \
+                    and _met_here(domain, step, first, where, found):
+                run = _arrival(steps, nav.name, here)  # the one it is for is where the robot went: fetched before
             if first is not None and run is not None:  # fetched before the way to where the same step was just done
                 trip = [Action(nav.name, (place,)), first]
                 steps[run:run] = trip
@@ -446,10 +451,25 @@ def _departure(steps: Sequence[Action], nav: str, place: str) -> int | None:
 def _same_run(steps: Sequence[Action], nav: str, here: str | None, name: str) -> int | None:
     """Where the robot last went to `here`, when every step since is `name` ("serve the pasta, then the
     wine": the wine is fetched before the way to the table, as people write it), else None."""
-    arrived_at = next((i for i in range(len(steps) - 1, -1, -1) if steps[i].name == nav and here in steps[i].args), None)
+    arrived_at = _arrival(steps, nav, here)
     if arrived_at is None or arrived_at == len(steps) - 1 or any(s.name != name for s in steps[arrived_at + 1:]):
         return None
     return arrived_at
+
+
+def _arrival(steps: Sequence[Action], nav: str, here: str | None) -> int | None:
+    """The index of the robot's last move to `here` in `steps`, or None."""
+    return next((i for i in range(len(steps) - 1, -1, -1) if steps[i].name == nav and here in steps[i].args), None)
+
+
+def _met_here(domain: Domain, step: Action, fetch: Action, where: frozenset[str],
+              found: Callable[[str], str | None]) -> bool:
+    """Whether a step with no place of its own is done with someone nobody says where to find, besides
+    the thing fetched for it ("knock on room 101 and give the guest the newspaper": the guest): that one
+    is where the robot went, so the thing is fetched before the way there, not handed over where it was
+    found."""
+    return any(a not in fetch.args and a not in where and domain.entity(a) is not None and found(a) is None
+               for a in step.args)
 
 
 def _forget(steps: list[Action], step: Action) -> bool:
