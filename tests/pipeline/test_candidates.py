@@ -475,3 +475,24 @@ def test_a_pool_smaller_than_the_edits_gives_one_edit_per_example(home_domain):
     llm = ScriptedLLM(["grab(apple)", "vacuum(kitchen)", "grab(apple)"])
     Pipeline(home_domain, llm, cfg, examples=pool).translate("Put the apple in the fridge")
     assert len(llm.prompts) == 2 and "cake" in llm.prompts[0] + llm.prompts[1] and "soda" in llm.prompts[0] + llm.prompts[1]
+
+
+def test_a_verb_whose_actions_cannot_take_the_clause_s_entities_is_read_as_the_kin_that_can(tmp_path):
+    """"bring it to reception" where `bring` only gives to a person: the action that takes the same
+    thing and the place (`put_down`); only where it uses everything the clause names."""
+    from cas.domain.load import load_domain
+
+    path = tmp_path / "desk.yaml"
+    path.write_text("""name: desk
+types: {location: null, person: null, object: null}
+entities: {location: [mailroom, reception], person: [alice], object: [package]}
+actions:
+  goto: {params: [{name: where, types: [location]}], keywords: [go to]}
+  grasp: {params: [{name: what, types: [object]}], keywords: [pick up]}
+  deliver: {params: [{name: what, types: [object]}, {name: who, types: [person]}], keywords: [bring, give]}
+  put_down: {params: [{name: what, types: [object]}, {name: where, types: [location]}], keywords: [leave]}
+""")
+    desk = load_domain(path)
+    assert reading(desk, "Pick up the package and bring it to reception.") == ["grasp(package)", "put_down(package, reception)"]
+    assert reading(desk, "Bring the package to Alice.") == ["deliver(package, alice)"]  # the verb's own action
+    assert reading(desk, "Bring Alice to reception.") == []  # no kin takes a person and a place

@@ -113,7 +113,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     """Each clause's first keyword (or, where it has none, its first keyword of several words with its
     object between them: "turn the lights off"), bound to the entities the clause names (by type), to a pronoun's
     antecedent from an earlier clause, or, for speech, to what the clause reports ("tell the chef that
-    table two wants a salad": `say("table two wants a salad")`), else to its remaining words."""
+    table two wants a salad": `say("table two wants a salad")`), else to its remaining words. A verb
+    none of whose actions can take what its clause names is read as the kin action that takes the same
+    first thing and all of those ("bring it to reception" where `bring` only gives to a person:
+    `put_down(package, reception)`; `_kin`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
     reports = reported_speech(domain, command, resolver.mentions(command))
@@ -167,12 +170,36 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             if action is not None:
                 break
             tried.append(schemas)
+        if action is None and said is None and tried and mentions:
+            # "bring it to reception" where `bring` only gives to a person: the action that takes the same
+            # thing and, instead, what the clause names (`put_down(package, reception)`)
+            action = _bind_all(domain, _kin(domain, tried[0]), mentions, tail, recent, lead or None)
         if action is None and said is None and tried:
             pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)
     return Candidate("keywords", tuple(actions), raw=command)
+
+
+def _kin(domain: Domain, schemas: list) -> list:
+    """The actions that take what a keyword's actions take first, with as many parameters and no free
+    text: what the verb may mean where the clause names something of another type for the rest."""
+    kin = []
+    for schema in schemas:
+        kin += [other for other in domain.actions.values()
+                if other not in schemas and other not in kin and not other.extraneous and schema.params
+                and len(other.params) == len(schema.params) and not any(p.is_text for p in other.params)
+                and other.params[0].types == schema.params[0].types]
+    return kin
+
+
+def _bind_all(domain: Domain, schemas: list, mentions: list[Mention], tail: str, recent: list[str],
+              lead: str | None) -> Action | None:
+    """`_bind_clause` over `schemas`, kept only where the step uses every entity the clause names."""
+    action = _bind_clause(domain, schemas, mentions, tail, recent, "", lead) if schemas else None
+    named = {m.entity for m in mentions}
+    return action if action is not None and named <= set(action.args) else None
 
 
 def _report_in(reports: list[Report], start: int, end: int) -> Report | None:
