@@ -15,10 +15,11 @@ command only:
   is `pick_up(pasta) ...`): the robot goes there. After "to", "into", "towards" or "for" it goes there
   after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
   word ("from", "at", "in", or none) before them, and before the first step on a thing the command
-  says is there, in whichever clause ("pick up the keys and the documents from reception"). A step that says what the command reports belongs
-  to the report's clause ("..., then let the professor know it has started"). A clause with no step of its own ("..., then come back
-  to the front desk") goes at the end. A place named only inside what is to be said ("tell the chef
-  that table two wants a salad") is not one.
+  says is there, in whichever clause ("pick up the keys and the documents from reception"). A step
+  that says what the command reports belongs to the report's clause ("..., then let the professor
+  know it has started"). A clause with no step of its own ("..., then come back to the front desk")
+  goes at the end. A place named only inside what is to be said ("tell the chef that table two wants
+  a salad") is not one.
 - **A step at a place the robot is not at** (`serve(pasta, window_table)` right after `pick_up(pasta)`):
   the robot goes there first, where the domain's worked examples write the way so (an example that
   goes to a place right before a step there). An action the examples show at a place more often
@@ -33,8 +34,8 @@ command only:
   before the way there ("the pasta and a glass of wine to the window table": both fetched, then both
   served), and a thing for someone nobody places, given after the robot went somewhere, is fetched
   before the way there, since the one it is for is where the robot went ("knock on room 101 and give
-  the guest the newspaper"), and a person with a `location` whom the command addresses ("tell the chef that ...") is
-  gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
+  the guest the newspaper"), and a person with a `location` whom the command addresses ("tell the
+  chef that ...") is gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
   on is fetched, then the robot goes where the person it is given to is. This reading also goes with
   the examples' way of writing.
 - **Where the command says a thing or person is** (`command_locations`), for that command only:

@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal
-from cas.domain.model import Domain, Example
+from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
@@ -182,10 +182,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     return Candidate("keywords", tuple(actions), raw=command)
 
 
-def _kin(domain: Domain, schemas: list) -> list:
+def _kin(domain: Domain, schemas: list[ActionSchema]) -> list[ActionSchema]:
     """The actions that take what a keyword's actions take first, with as many parameters and no free
     text: what the verb may mean where the clause names something of another type for the rest."""
-    kin = []
+    kin: list[ActionSchema] = []
     for schema in schemas:
         kin += [other for other in domain.actions.values()
                 if other not in schemas and other not in kin and not other.extraneous and schema.params
@@ -194,7 +194,7 @@ def _kin(domain: Domain, schemas: list) -> list:
     return kin
 
 
-def _bind_all(domain: Domain, schemas: list, mentions: list[Mention], tail: str, recent: list[str],
+def _bind_all(domain: Domain, schemas: list[ActionSchema], mentions: list[Mention], tail: str, recent: list[str],
               lead: str | None) -> Action | None:
     """`_bind_clause` over `schemas`, kept only where the step uses every entity the clause names."""
     action = _bind_clause(domain, schemas, mentions, tail, recent, "", lead) if schemas else None

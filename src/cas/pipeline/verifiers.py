@@ -14,7 +14,8 @@ split (docs/pipeline-settings.md).
 - `focus`: the share of the program's entities that the command names, the program's own neighbour
   needs or the domain implies (`implied`: cas.pipeline.implied, when the pipeline asks for it); a
   retrieved program about another room scores low.
-- `verbs`: the share of the command's action keywords ("turn off", "vacuum") whose action the program
+- `verbs`: the share of the command's action keywords ("turn off", "vacuum"; not those inside what it
+  reports: "remind Alice to collect her package" asks for no `grasp`) whose action the program
   contains; an action whose keywords contradict the command's (`activate` for "turn off") counts against.
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
