@@ -1,6 +1,8 @@
 """Coordinated entities done alike (cas.pipeline.coordination), on the office domain of the tests (not
 the shipped home), and through the pipeline with a scripted model that does the verb once."""
 
+from pathlib import Path
+
 import pytest
 
 from cas.actions import parse_sequence
@@ -114,3 +116,48 @@ def test_things_no_type_joins_are_coordinated_where_the_same_parameters_take_the
         "serve(pasta, window_table) serve(wine, window_table)", "serve(wine, window_table)")
     # a verb that is also an entity's name, right after "and", is no coordinated entity
     assert groups(home_domain, "Turn off the bedroom lamp and vacuum the living room.") == []
+
+
+LAB = Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml"
+
+
+def test_one_at_a_time_moves_each_member_s_steps_after_the_one_before_it():
+    from cas.domain.load import load_domain
+    from cas.pipeline.coordination import one_at_a_time
+
+    lab = load_domain(LAB)
+    command = "Get the gloves and the pipette tips and give them to the student."
+    mentions = infer_entities(lab, command, None, source="command").mentions
+    program = parse_sequence("pick(gloves) pick(pipette_tips) hand_over(gloves, student) hand_over(pipette_tips, student)")
+    assert " ".join(map(str, one_at_a_time(lab, command, mentions, program))) == \
+        "pick(gloves) hand_over(gloves, student) pick(pipette_tips) hand_over(pipette_tips, student)"
+    single = "Give the gloves to the student."
+    alone = infer_entities(lab, single, None, source="command").mentions
+    assert one_at_a_time(lab, single, alone, program) == program  # nothing coordinated: as it was
+
+
+def test_a_robot_that_holds_one_thing_does_the_coordinated_things_one_at_a_time_through_the_planner():
+    """The lab's robot holds one item: two pick-ups in a row make the repair free its hand by putting
+    the buffer in the centrifuge. Each in turn runs with nothing impossible, so that layout is kept."""
+    from cas.domain.load import load_domain
+
+    lab = load_domain(LAB)
+    command = "Put the buffer and the sample rack in the freezer."
+    llm = two_step_llm("buffer, sample_rack, freezer", "pick(buffer)\nput_in(buffer, freezer)")
+    result = Pipeline(lab, llm, config_from_options({"generators": "model"})).translate(command)
+    assert [str(a) for a in result.actions] == ["go_to(bench_room)", "pick(buffer)", "go_to(cold_room)", "put_in(buffer, freezer)",
+                                               "go_to(bench_room)", "pick(sample_rack)", "go_to(cold_room)",
+                                               "put_in(sample_rack, freezer)"]
+    assert "put_in(buffer, centrifuge)" not in [str(a) for a in result.actions]
+
+
+@pytest.mark.model
+def test_the_real_model_s_lab_default_takes_the_two_things_one_at_a_time():
+    from cas.datasets.pools import pipeline_from_spec
+    from cas.domain.load import load_domain
+
+    lab = load_domain(LAB)
+    result = pipeline_from_spec(lab, "default", use_cache=False).translate("Put the buffer and the sample rack in the freezer.")
+    names = [str(a) for a in result.actions]
+    assert "put_in(buffer, freezer)" in names and "put_in(sample_rack, freezer)" in names, names
+    assert names.index("put_in(buffer, freezer)") < names.index("pick(sample_rack)"), names

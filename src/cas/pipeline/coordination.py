@@ -27,6 +27,12 @@ the steps that act on the first are repeated for the other, right after them:
   water and a banana": `deliver(water, user)`) is done for each of the others too, beside it, where
   the program has no such step for them.
 
+Where the domain's people write every step and its PDDL model says the interleaved copies cannot run
+(a robot that holds one thing: "get the gloves and the pipette tips and give them to the student"), the
+pipeline also tries the copies one entity at a time, each after the steps on the one before it
+(`one_at_a_time`), and keeps that layout where the PDDL model runs it, with the way to places, with
+fewer faults.
+
 Deterministic and model-free, like keyword post-processing. `PipelineConfig.coordination` turns it off
 for the ablation (docs/pipeline-settings.md); the steps it added are in the result's `coordinated`.
 """
@@ -204,3 +210,23 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
         program[start + len(block):start + len(block)] = copies
         added.extend(copies)
     return program, added
+
+
+def one_at_a_time(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action]) -> list[Action]:
+    """The program with each coordinated entity's steps moved to right after the last step on the one
+    before it in its group: "get the gloves and the pipette tips and give them to the student" as
+    `pick(gloves) hand_over(gloves, student) pick(pipette_tips) hand_over(pipette_tips, student)`, for a
+    robot that holds one thing at a time (the pipeline keeps it only where the domain's PDDL runs it with
+    fewer faults). A step on two members of a group leaves the program as it is."""
+    program = list(actions)
+    for group in coordinated_groups(domain, command, mentions):
+        if any(len(set(group) & set(a.args)) > 1 for a in program):
+            return list(actions)
+        for before, member in zip(group, group[1:]):
+            own = [a for a in program if member in a.args]
+            rest = [a for a in program if member not in a.args]
+            last = max((i for i, a in enumerate(rest) if before in a.args), default=None)
+            if not own or last is None:
+                continue
+            program = rest[:last + 1] + own + rest[last + 1:]
+    return program

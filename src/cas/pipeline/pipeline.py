@@ -20,7 +20,7 @@ from cas.llm.base import LLM, load_seconds
 from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, only_after
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
-from cas.pipeline.coordination import expand_coordination
+from cas.pipeline.coordination import expand_coordination, one_at_a_time
 from cas.pipeline.coverage import cover_clauses
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
@@ -41,6 +41,7 @@ from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.unknown import unknown_words
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
 from cas.sim.repair import made_runnable, writes_every_step
+from cas.sim.state import faults
 
 MAX_COMMAND_CHARS = 500
 
@@ -425,12 +426,18 @@ class Pipeline:
             handed = [Removal(format_sequence([a]), "it leaves at a place what the command has given to someone", a)
                       for a in replaced]
         arrivals: list[Action] = []
-        idle: list[Removal] = []
+        went_on: list[Action] = []
+        before_the_way = actions
         if actions and self.arrives():
-            actions, arrivals, went_on = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
-            actions, searches = looked_for(self.domain, command, inference.mentions, inference.reports, actions, limit)
-            arrivals += searches
-            idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a) for a in went_on]
+            actions, arrivals, went_on = self._with_the_way(command, inference, actions, limit)
+        if coordinated and actions and self.repairs_runs():  # a robot that holds one thing: each in turn
+            alone = one_at_a_time(self.domain, command, inference.mentions, before_the_way)
+            if alone != before_the_way:
+                other = self._with_the_way(command, inference, alone, limit) if self.arrives() else (alone, [], [])
+                if faults(self.domain, other[0]) < faults(self.domain, actions):
+                    actions, arrivals, went_on = other
+        idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a)
+                for a in went_on]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
@@ -507,6 +514,14 @@ class Pipeline:
             return self._clause.translate(clause).actions
         except BadInputError:
             return []
+
+    def _with_the_way(self, command: str, inference: EntityInference, actions: list[Action],
+                      limit: int) -> tuple[list[Action], list[Action], list[Action]]:
+        """The way to each place and the search for each person (`+arrive`): the program, the steps
+        added, and the program's own moves taken out."""
+        actions, arrivals, went_on = arrived(self.domain, command, inference.mentions, inference.reports, actions, limit)
+        actions, searches = looked_for(self.domain, command, inference.mentions, inference.reports, actions, limit)
+        return actions, arrivals + searches, went_on
 
     def repairs_runs(self) -> bool:
         """Whether programs are made runnable step by step (`runnable`; auto: where the domain's people

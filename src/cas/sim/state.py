@@ -316,6 +316,13 @@ def check_program(domain: Domain, actions: Sequence[Action], initial_state=()) -
     return simulate(domain, actions, initial_state).steps
 
 
+def faults(domain: Domain, actions: Sequence[Action]) -> tuple[int, int]:
+    """(the steps of a program that cannot run, the steps a planner fills in before the others): which
+    of two layouts of the same steps the domain's PDDL model runs better, compared in that order."""
+    steps = check_program(domain, actions)
+    return sum(1 for s in steps if s.status == "impossible"), sum(len(s.implied) for s in steps)
+
+
 def prepare(domain: Domain) -> Simulator:
     """Parse and ground a domain now (a server's start-up), so the first check is as fast as the rest."""
     sim = simulator_for(domain)
