@@ -114,9 +114,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     object between them: "turn the lights off"), bound to the entities the clause names (by type), to a pronoun's
     antecedent from an earlier clause, or, for speech, to what the clause reports ("tell the chef that
     table two wants a salad": `say("table two wants a salad")`), else to its remaining words. A verb
-    none of whose actions can take what its clause names is read as the kin action that takes the same
+    none of whose actions can take what its clause names is read as the action that takes the same
     first thing and all of those ("bring it to reception" where `bring` only gives to a person:
-    `put_down(package, reception)`; `_kin`)."""
+    `put_down(package, reception)`; `_same_object_actions`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
     reports = reported_speech(domain, command, resolver.mentions(command))
@@ -173,7 +173,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         if action is None and said is None and tried and mentions:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
-            action = _bind_all(domain, _kin(domain, tried[0]), mentions, tail, recent, lead or None)
+            action = _bind_all(domain, _same_object_actions(domain, tried[0]), mentions, tail, recent, lead or None)
         if action is None and said is None and tried:
             pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
@@ -182,7 +182,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     return Candidate("keywords", tuple(actions), raw=command)
 
 
-def _kin(domain: Domain, schemas: list[ActionSchema]) -> list[ActionSchema]:
+def _same_object_actions(domain: Domain, schemas: list[ActionSchema]) -> list[ActionSchema]:
     """The actions that take what a keyword's actions take first, with as many parameters and no free
     text: what the verb may mean where the clause names something of another type for the rest."""
     kin: list[ActionSchema] = []
