@@ -26,6 +26,28 @@ def test_the_longest_keyword_at_a_word_is_read_with_every_form_it_has(home_domai
     assert post.keywords_at(words, len(words)) == (0, [])
 
 
+def test_an_ing_form_after_a_word_that_takes_one_is_its_verb(home_domain):
+    """"after wiping the table" asks for `wipe`; an -ing word elsewhere, or one that begins an entity's
+    name, is no verb ("the washing machine", "the living room")."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.postprocess import postprocessor_for
+
+    post = postprocessor_for(home_domain)
+
+    def verb(text: str, at: int) -> list[str]:
+        return post.keywords_at(text.split(), at)[1]
+
+    assert verb("after wiping the table", 1) == ["wipe"]
+    assert verb("finish vacuuming the hallway", 1) == ["vacuum"]
+    assert "turn off" in verb("before turning off the lamp", 1)  # a keyword of several words
+    assert verb("wiping the table", 0) == [] and verb("the wiping", 1) == []  # after no such word
+    vh = postprocessor_for(load_domain("virtualhome"))
+    words = "start washing machine".split()
+    assert "washing" in vh.named_ing and vh.heads(words, 1) == ["washing"]
+    assert vh.heads("after putting it away".split(), 1) == ["putting", "put"]  # the doubled consonant
+    assert post.split_keywords("after turning the lamp off".split(), 3)[0][2] == "turn off"
+
+
 def test_paper_worked_example_into_home(home_domain):
     actions, removed = ground(home_domain, parse_output(PAPER_RAW))
     assert actions == [

@@ -26,6 +26,10 @@ MAX_TEXT = 200
 _SAYS_NOTHING = frozenset({"the", "a", "an", "some", "to", "of", "in", "on", "at", "for", "with", "from", "by",
                            "into", "onto", "and", "or", "but", "that"})
 _PREPOSITIONS = {"to", "into", "in", "on", "onto", "at", "from", "for", "with", "up", "back", "over", "the", "a", "an"}
+# words after which a verb's -ing form is that verb: "after wiping the table", "finish vacuuming the hall".
+# Elsewhere an -ing word is more often a name or a noun ("the living room", "the cleaning supplies")
+GERUND_LEADS = frozenset({"after", "before", "while", "when", "without", "by", "upon", "finish", "finished",
+                          "start", "started", "keep", "try", "begin", "continue", "done"})
 
 
 def verb_forms(verb: str) -> list[str]:
@@ -57,20 +61,42 @@ class PostProcessor:
                 for form in verb_forms(keyword):
                     self.by_keyword.setdefault(form, []).append(schema)
         self.max_keyword_words = max((len(k.split()) for k in self.by_keyword), default=1)
+        self.first_words = frozenset(k.split()[0] for k in self.by_keyword)
+        # the entity names that begin with an -ing word ("washing machine"): that word names, not does
+        self.named_ing: dict[str, list[tuple[str, ...]]] = {}
+        for form in self.resolver.index:
+            head, *_ = form.split() or [""]
+            if head.endswith("ing"):
+                self.named_ing.setdefault(head, []).append(tuple(form.split()))
+
+    def heads(self, words: list[str], start: int) -> list[str]:
+        """The forms word `start` may be read in as a keyword's first word: itself, and where it is the
+        -ing form of one after a word of `GERUND_LEADS` and begins no entity's name, that verb
+        ("after wiping the table": `wipe`; "putting": `put`; not "the washing machine")."""
+        word = words[start]
+        if len(word) < 5 or not word.endswith("ing") or not start or words[start - 1] not in GERUND_LEADS:
+            return [word]
+        if any(tuple(words[start:start + len(name)]) == name for name in self.named_ing.get(word, ())):
+            return [word]
+        stem = word[:-3]
+        bases = [stem, stem + "e", *([stem[:-1]] if stem[-1] == stem[-2] else [])]
+        return [word, *[b for b in bases if b in self.first_words][:1]]
 
     def keywords_at(self, words: list[str], start: int) -> tuple[int, list[str]]:
         """The longest keyword that begins at word `start`: (its length in words, its forms that are
         keywords), or (0, []) when none does. The one reading of "which keyword is here" that the keyword
         candidate and the command's evidence share."""
+        heads = self.heads(words, start) if start < len(words) else []
         for n in range(min(self.max_keyword_words, len(words) - start), 0, -1):
-            window = words[start:start + n]
-            # a phrase's last word also in the singular: "take the orders" is the keyword "take the order"
-            # (not a word alone: "lights" is no verb "light")
-            singular = [" ".join([*window[:-1], singular_word(window[-1])])] if n > 1 else []
-            for phrase in dict.fromkeys([" ".join(window), *singular]):
-                forms = [f for f in verb_forms(phrase) if f in self.by_keyword]
-                if forms:
-                    return n, forms
+            for head in heads:  # "wiping" as `wipe`
+                window = [head, *words[start + 1:start + n]]
+                # a phrase's last word also in the singular: "take the orders" is the keyword "take the
+                # order" (not a word alone: "lights" is no verb "light")
+                singular = [" ".join([*window[:-1], singular_word(window[-1])])] if n > 1 else []
+                for phrase in dict.fromkeys([" ".join(window), *singular]):
+                    forms = [f for f in verb_forms(phrase) if f in self.by_keyword]
+                    if forms:
+                        return n, forms
         return 0, []
 
     def readings_at(self, words: list[str], start: int, split: list[tuple[int, int, str]]) -> list[tuple[int, list[str]]]:
@@ -96,7 +122,7 @@ class PostProcessor:
             if len(parts) < 2:
                 continue
             for start, word in enumerate(words):
-                if word != parts[0]:
+                if word != parts[0] and (not word.endswith("ing") or parts[0] not in self.heads(words, start)):
                     continue
                 at, ok = start, True
                 for piece in parts[1:]:
