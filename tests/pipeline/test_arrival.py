@@ -84,6 +84,27 @@ def test_nothing_is_added_for_what_is_to_be_said_or_beyond_the_limit(restaurant)
         "pick_up(soup) serve(soup, table_1)", [])
 
 
+def test_what_a_speech_verb_says_is_no_thing_to_fetch():
+    hotel = load_domain(DOMAINS / "hotel" / "hotel.yaml")
+    # "room service" is also the breakfast tray's name, found at the restaurant
+    assert arrive(hotel, "Knock on the suite door and announce room service.", 'knock(room_205) announce("room service")') == (
+        'navigate(room_205) knock(room_205) announce("room service")', ["navigate(room_205)"])
+    # a place that is not what the verb says is gone to, though a step says its words
+    ward = load_domain(DOMAINS / "ward" / "ward.yaml")
+    assert arrive(ward, "Look for the nurse at the front desk.", 'find(nurse) speak("the nurse at the front desk")')[0] == \
+        'navigate(nurses_station) find(nurse) speak("the nurse at the front desk")'
+
+
+def test_out_of_says_where_a_thing_comes_from():
+    from cas.pipeline.arrival import only_after
+
+    lab = load_domain(DOMAINS / "lab" / "lab.yaml")
+    command = "Take the sample rack out of the freezer and put it in the centrifuge."
+    assert only_after(command, resolver_for(lab).mentions(command), "from") == ["freezer"]
+    inside = "Put the rack in the middle of the freezer."
+    assert only_after(inside, resolver_for(lab).mentions(inside), "from") == []
+
+
 def test_a_thing_is_fetched_from_where_the_file_says_it_is_found(restaurant, tmp_path):
     assert arrivals_of(restaurant).fetch == "pick_up"  # `go_to(kitchen) pick_up(soup)` in a worked example
     assert arrive(restaurant, "Serve the soup to table two.", "serve(soup, table_2)") == (

@@ -19,7 +19,8 @@ command only:
   that says what the command reports belongs to the report's clause ("..., then let the professor
   know it has started"). A clause with no step of its own ("..., then come back to the front desk")
   goes at the end. A place named only inside what is to be said ("tell the chef that table two wants
-  a salad") is not one.
+  a salad") is not one, nor is what a speech verb says where a step of the program says it ("announce
+  room service", where room service is also the name of the tray the restaurant has).
 - **A step at a place the robot is not at** (`serve(pasta, window_table)` right after `pick_up(pasta)`):
   the robot goes there first, where the domain's worked examples write the way so (an example that
   goes to a place right before a step there). An action the examples show at a place more often
@@ -249,10 +250,16 @@ def arrival_summary(domain: Domain) -> dict | None:
 
 def preposition_before(command: str, mention: Mention) -> str:
     """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
+    words = _words_before(command, mention)
+    return words[-1] if words else ""
+
+
+def _words_before(command: str, mention: Mention) -> list[str]:
+    """The command's words before a mention, the determiners and particles right before it left out."""
     words = _WORD.findall(command[:mention.start].lower())
     while words and words[-1] in _SKIPPED:
         words.pop()
-    return words[-1] if words else ""
+    return words
 
 
 def command_locations(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
@@ -299,11 +306,26 @@ def object_locations(command: str, mentions: Sequence[Mention], where: frozenset
 
 
 def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
-    """The entities every mention of which comes right after `preposition` ("from the kitchen")."""
+    """The entities every mention of which comes right after `preposition` ("from the kitchen"; "out
+    of" for `from`: "take the rack out of the freezer")."""
     seen: dict[str, bool] = {}
     for mention in mentions:
-        seen[mention.entity] = seen.get(mention.entity, True) and preposition_before(command, mention) == preposition
+        before = preposition_before(command, mention)
+        if preposition == "from" and before == "of" and _words_before(command, mention)[-2:-1] == ["out"]:
+            before = "from"
+        seen[mention.entity] = seen.get(mention.entity, True) and before == preposition
     return [entity for entity, only in seen.items() if only]
+
+
+def _said(domain: Domain, command: str, mention: Mention, actions: Sequence[Action]) -> bool:
+    """Whether a mention is what a speech verb says, and a step of the program says it: "announce room
+    service" names no tray to fetch from the restaurant. (Where the mention is not right after the
+    verb, "look for the nurse at the front desk", a step that says it is no reason to stay put.)"""
+    verb = preposition_before(command, mention)
+    speaking = {s.name for s in postprocessor_for(domain).by_keyword.get(verb, []) if any(p.is_text for p in s.params)}
+    said = " ".join(arg.lower() for step in actions if step.name in speaking
+                    for arg, param in zip(step.args, domain.actions[step.name].params) if param.is_text)
+    return bool(re.search(rf"\b{re.escape(mention.text.lower())}\b", said))
 
 
 def clause_index(spans: Sequence[tuple[int, int]], position: int) -> int:
@@ -327,7 +349,8 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     out = list(actions)
     added: list[Action] = []
     spans = clause_spans(command)
-    outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
+    outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)
+               and not _said(domain, command, m, actions)]
     first_clause: dict[str, int] = {}
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
