@@ -33,6 +33,7 @@ def test_which_entities_are_coordinated(office):
     assert groups(office, "Switch on the hall light, the ceiling light and the office light.") == [
         ["hall_light", "ceiling_light", "office_light"]]
     assert groups(office, "Welcome both visitors.") == [["visitor_1", "visitor_2"]]  # one mention read as two
+    assert groups(office, "Switch on the hall light and some ceiling light.") == [["hall_light", "ceiling_light"]]
     # other words between, or entities of different types: not coordinated
     assert groups(office, "Go to the lab and switch on the hall light.") == []
     assert groups(office, "Switch on the hall light in the lab and the office light.") == []

@@ -48,7 +48,7 @@ from cas.domain.statics import static_violations
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import Mention
 
-CONNECTIVES = frozenset({"and", "the", "a", "an", "my", "your", "our", "their", "his", "her", "both", "also"})
+CONNECTIVES = frozenset({"and", "the", "a", "an", "some", "my", "your", "our", "their", "his", "her", "both", "also"})
 _TOKEN = re.compile(r"[a-z']+|,")
 
 
