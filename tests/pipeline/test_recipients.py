@@ -47,8 +47,20 @@ def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home
     restaurant = load_domain(DOMAINS / "restaurant" / "restaurant.yaml")
     assert give(restaurant, "Take the wine to table one.", "go_to(bar) pick_up(wine)")[1] == []
     # "to" of another clause, and speech to a person, give nothing
-    assert give(lab, "Fetch the notebook and give it to the student.", "pick(notebook)")[1] == []
+    assert give(lab, "Fetch the notebook and then talk to the student.", "pick(notebook)")[1] == []
     assert give(lab, "Say hello to the professor.", 'tell("hello")')[1] == []
+
+
+def test_a_pronoun_before_whom_it_is_for_stands_for_a_thing_an_earlier_clause_names(home_domain):
+    lab = load_domain(DOMAINS / "lab" / "lab.yaml")
+    assert give(lab, "Fetch the notebook and give it to the student.", "pick(notebook)")[0] == \
+        "pick(notebook) hand_over(notebook, student)"
+    assert give(home_domain, "Find my keys and bring them to me.", "grab(keys)")[0] == "grab(keys) deliver(keys, user)"
+    # coordinated things before it are all given
+    assert give(home_domain, "Find the chips and the soda and bring them to my friend.", "grab(chips) grab(soda)")[0] == \
+        "grab(chips) grab(soda) deliver(chips, friend) deliver(soda, friend)"
+    # no pronoun: a thing of another clause is not what is given
+    assert give(home_domain, "Find my keys and then wave to me.", "grab(keys)")[1] == []
 
 
 def test_coordinated_things_are_all_given_after_the_last_step_on_them(home_domain):
@@ -70,7 +82,7 @@ def test_nothing_is_added_without_a_thing_a_fit_or_a_recipient_left_out(lab, hom
             (lab, "Fetch the notebook for the student.", "go_to(office)"),   # the program fetches nothing
             (lab, "Fetch the notebook for the student.",                     # already given
              "pick(notebook) hand_over(notebook, student)"),
-            (lab, "Fetch the notebook and give it to the student.", "pick(notebook)"),  # not "for"
+            (lab, "Fetch the notebook and then wave to the student.", "pick(notebook)"),  # nothing stands for it
             (home_domain, "Start the vacuum for the kitchen.", "activate(vacuum)")):  # no action gives the one to the other
         assert give(domain, command, program)[1] == [], command
 

@@ -10,7 +10,8 @@ goes in after the program's last step on the thing; where that last step left th
 it, since the thing cannot be both left there and handed over, unless the command names that place
 for its own sake and not as where the recipient is ("leave the chart at the front desk for the
 doctor"). Things joined to it by "and" ("some chips and a
-soda for my friend") are given too, after the last step on any of them. Where several actions take
+soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
+the thing is for stands for a thing an earlier clause names ("find my keys and bring them to me"). Where several actions take
 the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
 nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
 nothing.
@@ -40,6 +41,8 @@ from cas.pipeline.arrival import clause_index, command_locations, first_place, l
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
 
+_OBJECT_PRONOUNS = frozenset({"it", "them"})
+_WORD = re.compile(r"[a-z']+")
 FOR = "for"
 TO = "to"  # "take the gloves to the professor": whom, where the entity is no place
 # what stands between two coordinated things: "and", a comma, and a determiner ("chips and a soda")
@@ -68,9 +71,13 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
         if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
             continue
         clause = clause_index(spans, mention.start)
+        # "find my keys and bring them to me": a pronoun before whom it is for stands for a thing an
+        # earlier clause names
+        pronoun = bool(_OBJECT_PRONOUNS & set(_WORD.findall(command[spans[clause][0]:mention.start].lower())))
         for k in reversed(range(i)):  # the nearest thing before it first
             thing = mentions[k]
-            if thing.entity not in used or thing.entity == mention.entity or clause_index(spans, thing.start) != clause:
+            if thing.entity not in used or thing.entity == mention.entity or \
+                    not (clause_index(spans, thing.start) == clause or pronoun):
                 continue
             if any(thing.entity in step.args and mention.entity in step.args for step in out):
                 break  # given already ("start it" after "take the plates to the incubator" is no giving)
