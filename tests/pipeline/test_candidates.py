@@ -1,6 +1,8 @@
 """Candidates and verifiers: the keyword reading, retrieval with entity substitution, each verifier,
 and the pipeline choosing among candidates (scripted model for control flow)."""
 
+from pathlib import Path
+
 import pytest
 
 from cas.domain.model import Example
@@ -58,6 +60,20 @@ def tabletop():
     return load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml")
 
 
+@pytest.fixture(scope="module")
+def lab():
+    from cas.domain.load import load_domain
+
+    return load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml")
+
+
+@pytest.fixture(scope="module")
+def ward():
+    from cas.domain.load import load_domain
+
+    return load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
+
+
 def reading(domain, command: str) -> list[str]:
     return [str(a) for a in keyword_candidate(domain, command).actions]
 
@@ -78,6 +94,47 @@ def test_a_pronoun_object_stands_for_what_the_previous_clause_acted_on(tabletop,
     assert reading(tabletop, "Lift the red cube off the blue one and put it on the green cube.") == \
         ["unstack(red_block, blue_block)", "stack(red_block, green_block)"]
     assert reading(home_domain, "Find my phone and bring it to me.") == ["find(phone)", "deliver(phone, user)"]
+
+
+def test_a_pronoun_object_the_previous_step_s_thing_cannot_be_is_the_latest_entity_that_fits(lab):
+    # the plates are no machine: "switch it on" starts the incubator
+    assert reading(lab, "Put the culture plates in the incubator and switch it on.") == \
+        ["put_in(plates, incubator)", "start(incubator)"]
+
+
+def test_where_a_thing_comes_from_is_the_last_entity_a_step_takes(home_domain, ward):
+    # "take ... to" leaves the sample at the lab, not at room 101, where it comes from
+    assert reading(ward, "Take the blood sample from room 101 to the lab.") == ["drop_off(sample, lab)"]
+    assert reading(home_domain, "Take the leftovers out of the fridge and put them on the table.")[-1] == \
+        "place(leftovers, table)"
+    # a source still fills what nothing else fits
+    assert reading(ward, "Bring the sample from the lab.") == ["drop_off(sample, lab)"]
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("Before you vacuum the hallway, close the front door.", [1, 0]),
+    ("Return to the dock after putting the buffer away.", [1, 0]),
+    ("Wash the cup and dry it after you rinse it, then leave.", [0, 2, 1, 3]),
+    # the order of the words where neither opens a clause in that way
+    ("After clearing table one, bring the soup.", [0, 1]),
+    ("Go to the kitchen. After you grab the cup, come back.", [0, 1, 2]),
+    ("Put the cup down before the plate and go.", [0, 1]),
+    ("Before bed.", [0]),
+])
+def test_clause_order_reads_before_and_after(command, expected):
+    from cas.pipeline.candidates import clause_order
+
+    assert clause_order(command) == expected
+
+
+def test_the_keyword_reading_does_the_clauses_in_the_order_they_happen(home_domain, lab):
+    assert reading(home_domain, "Before you vacuum the hallway, close the front door.") == \
+        ["close(front_door)", "vacuum(hallway)"]
+    assert reading(lab, "Return to the charging station after putting the buffer in the freezer.") == \
+        ["put_in(buffer, freezer)", "go_to(dock)"]
+    # the -ing form after "after" is the verb
+    assert reading(home_domain, "After wiping the table, put the clean dishes in the cupboard.") == \
+        ["wipe(table)", "place(clean_dishes, kitchen_cabinets)"]
 
 
 def test_a_clause_that_leaves_the_verb_out_repeats_the_previous_one_with_its_entities(tabletop, home_domain):
@@ -200,9 +257,15 @@ def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():
     ev = command_evidence(ward, later, ["blanket", "room_102", "nurses_station"])
     program = acts("pick(blanket)", "navigate(room_102)", "drop_off(blanket, room_102)", "navigate(nurses_station)")
     assert score(ward, ev, Candidate("c", program), {"order": 1.0})["order"] == 1.0
-    # "before" may tell the steps in another order than the words
+    # "before" or "after" opening a clause tells the steps in another order than the words (`clause_order`)
     ev = command_evidence(ward, "Before you go to the supply room, get a blanket.", ["supply_room", "blanket"])
     assert score(ward, ev, Candidate("d", acts("pick(blanket)", "navigate(supply_room)")), {"order": 1.0})["order"] == 1.0
+    assert score(ward, ev, Candidate("e", acts("navigate(supply_room)", "pick(blanket)")), {"order": 1.0})["order"] == 0.0
+    ev = command_evidence(ward, "Go to the supply room after picking up the blanket.", ["supply_room", "blanket"])
+    assert score(ward, ev, Candidate("f", acts("navigate(supply_room)", "pick(blanket)")), {"order": 1.0})["order"] == 0.0
+    # elsewhere such a word leaves the order neutral
+    ev = command_evidence(ward, "Go to the supply room and get a blanket first.", ["supply_room", "blanket"])
+    assert score(ward, ev, Candidate("g", acts("pick(blanket)", "navigate(supply_room)")), {"order": 1.0})["order"] == 1.0
     assert DEFAULT_WEIGHTS["order"] > 0 and parse_weights("speech=1")["order"] == 0
 
 
@@ -496,3 +559,22 @@ actions:
     assert reading(desk, "Pick up the package and bring it to reception.") == ["grasp(package)", "put_down(package, reception)"]
     assert reading(desk, "Bring the package to Alice.") == ["deliver(package, alice)"]  # the verb's own action
     assert reading(desk, "Bring Alice to reception.") == []  # no kin takes a person and a place
+
+
+def test_a_thing_no_action_can_give_where_the_clause_says_is_fetched(tmp_path):
+    """"bring a coffee to the manager" where only tables are served: `pick_up(coffee)`, not nothing; a
+    clause that names the thing alone ("put the coffee") still waits for the next to complete it."""
+    from cas.domain.load import load_domain
+
+    path = tmp_path / "cafe.yaml"
+    path.write_text("""name: cafe
+types: {table: null, person: null, drink: null}
+entities: {table: [table_1], person: [manager], drink: [coffee, tea]}
+actions:
+  pick_up: {params: [{name: what, types: [drink]}], keywords: [pick up, fetch]}
+  serve: {params: [{name: what, types: [drink]}, {name: at, types: [table]}], keywords: [bring, serve, put]}
+""")
+    cafe = load_domain(path)
+    assert reading(cafe, "Bring a coffee to the manager.") == ["pick_up(coffee)"]
+    assert reading(cafe, "Bring a coffee to table 1.") == ["serve(coffee, table_1)"]
+    assert reading(cafe, "Put the coffee and the tea on table 1.") == ["serve(coffee, table_1)"]

@@ -81,6 +81,18 @@ def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
     # the pronoun's antecedent is what the clause names: "find them" is done by grabbing the keys
     clauses = clauses_of(home_domain, "Grab my keys and find them")
     assert left_out(home_domain, clauses, acts("grab(keys)")) == []
+    # but a part that names something of its own is done only by a step on that
+    clauses = clauses_of(home_domain, "Find my keys and bring them to me")
+    assert left_out(home_domain, clauses, acts("grab(keys)")) == [1]
+    assert left_out(home_domain, clauses, acts("grab(keys) deliver(keys, user)")) == []
+
+
+def test_an_after_part_goes_before_the_part_it_follows(home_domain):
+    command = "Open the front door after you vacuum the hallway"
+    parts = clauses_of(home_domain, command)
+    assert [(p.text, p.rank) for p in parts] == [("Open the front door", 1), ("after you vacuum the hallway", 0)]
+    program, added, _ = cover_clauses(home_domain, parts, acts("open(front_door)"), 8, lambda text: acts("vacuum(hallway)"))
+    assert [str(a) for a in program] == ["vacuum(hallway)", "open(front_door)"]
 
 
 def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
@@ -179,3 +191,28 @@ def test_a_part_keeps_what_its_words_meant_in_the_whole_command(home_domain):
     assert parts[1].evidence.entities == ("bedroom_lamp",) and "deactivate" in parts[1].evidence.verb_actions
     assert standalone(parts[1], mentions) == "turn the bedroom lamp off"
     assert left_out(home_domain, parts, acts("move_to(bedroom) deactivate(bedroom_lamp)")) == []
+
+
+def test_the_parts_steps_are_put_in_the_order_the_parts_happen(home_domain):
+    from cas.pipeline.coverage import in_order
+
+    before = clauses_of(home_domain, "Before you vacuum the hallway, close the front door")
+    program, moved = in_order(home_domain, before, acts("move_to(hallway) vacuum(hallway) close(front_door)"))
+    # the way to the hallway goes with what is done there
+    assert [str(a) for a in program] == ["close(front_door)", "move_to(hallway)", "vacuum(hallway)"]
+    assert [str(a) for a in moved] == ["close(front_door)", "move_to(hallway)", "vacuum(hallway)"]
+    # in order already, or no part out of the order of the words: as it was
+    assert in_order(home_domain, before, acts("close(front_door) vacuum(hallway)"))[1] == []
+    plain = clauses_of(home_domain, "Vacuum the hallway and close the front door")
+    assert in_order(home_domain, plain, acts("close(front_door) vacuum(hallway)"))[1] == []
+    # a program with the steps of one part only is left alone
+    assert in_order(home_domain, before, acts("vacuum(hallway)"))[1] == []
+
+
+def test_the_pipeline_reports_the_steps_it_put_in_order(home_domain):
+    command = "Before you vacuum the hallway, close the front door"
+    answer = ["vacuum(hallway)\nclose(front_door)"]
+    on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"clauses": "on"})).translate(command)
+    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"clauses": "off"})).translate(command)
+    assert [str(a) for a in on.actions] == ["close(front_door)", "vacuum(hallway)"] and on.to_dict()["reordered"]
+    assert [str(a) for a in off.actions] == ["vacuum(hallway)", "close(front_door)"] and off.reordered == []

@@ -79,7 +79,13 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 
 
 # --- keywords ----------------------------------------------------------------------------------------
-_CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b", re.I)
+# "after"/"before" inside a sentence begins a clause of its own where a subject or an -ing verb follows
+# ("return to the dock after putting the buffer away"; not "put the cup down before the plate"): the
+# cut is before the word, which stays with its clause, so its order can be read (`clause_order`)
+_SUBORDINATE = r"(?=\b(?:before|after)\s+(?:you|we|i|they|he|she|it|[a-z]+ing)\b)"
+_CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b|"
+                           + _SUBORDINATE, re.I)
+_SENTENCE_END = re.compile(r"[.!?;]")
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named
 # a possessive after the verb points back too: "seat the guests at table one and take their order" is
 # table one's order
@@ -104,6 +110,33 @@ def clause_spans(command: str) -> list[tuple[int, int]]:
     return spans
 
 
+def clause_order(command: str, spans: list[tuple[int, int]] | None = None) -> list[int]:
+    """The command's clauses (`clause_spans`, or `spans` of it) in the order their steps happen: a
+    clause that begins a sentence with "before" comes after the clause that follows it in that
+    sentence ("before you vacuum the hall, close the door": close, then vacuum), and one with "after"
+    inside a sentence before the clause it follows ("return to the dock after putting the buffer
+    away": put away, then return). Elsewhere, the order of the words."""
+    spans = clause_spans(command) if spans is None else spans
+    order = list(range(len(spans)))
+
+    def opens(k: int, word: str) -> bool:
+        return command[spans[k][0]:spans[k][1]].lower().split(maxsplit=1)[:1] == [word]
+
+    def same_sentence(k: int) -> bool:  # clauses k and k + 1
+        return not _SENTENCE_END.search(command[spans[k][1]:spans[k + 1][0]])
+
+    k = 0
+    while k + 1 < len(spans):
+        first = k == 0 or not same_sentence(k - 1)
+        if (opens(k, "before") and first and same_sentence(k)) or (opens(k + 1, "after") and same_sentence(k)):
+            at = order.index(k)
+            order[at], order[at + 1] = order[at + 1], order[at]
+            k += 2
+            continue
+        k += 1
+    return order
+
+
 def clauses(command: str) -> list[str]:
     """The command's clauses as text (`clause_spans`)."""
     return [command[a:b] for a, b in clause_spans(command)]
@@ -116,7 +149,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     table two wants a salad": `say("table two wants a salad")`), else to its remaining words. A verb
     none of whose actions can take what its clause names is read as the action that takes the same
     first thing and all of those ("bring it to reception" where `bring` only gives to a person:
-    `put_down(package, reception)`; `_same_object_actions`)."""
+    `put_down(package, reception)`; `_same_object_actions`), or, where no such action takes them all, as
+    the action that takes the thing alone ("bring a coffee to the manager" where nothing gives to a
+    person: `pick_up(coffee)`). The clauses' steps come in the order they happen (`clause_order`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
     reports = reported_speech(domain, command, resolver.mentions(command))
@@ -125,7 +160,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     # a clause whose verb found no entities to bind ("put the buffer"), and what it named, for the next
     # clause of entities alone to complete ("... and the sample rack in the freezer")
     pending: tuple[list[list], list[Mention]] | None = None
-    for start_at, end_at in clause_spans(command):
+    spans = clause_spans(command)
+    made_by: list[int] = []  # the clause each step was read from, for `clause_order`
+    for index, (start_at, end_at) in enumerate(spans):
+        made_by.extend([index - 1] * (len(actions) - len(made_by)))
         clause = command[start_at:end_at]
         said = _report_in(reports, start_at, end_at)
         # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
@@ -166,7 +204,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # report, a pronoun for whom it is said to ("let them know ...")
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)]) if forms \
                 else any(w in PRONOUNS for w in words)
-            action = _bind_clause(domain, schemas, mentions, tail, recent, speech, lead or None, refers)
+            action = _bind_clause(domain, schemas, _sources_last(clause, mentions), tail, recent, speech,
+                                  lead or None, refers)
             if action is not None:
                 break
             tried.append(schemas)
@@ -174,22 +213,51 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
             action = _bind_all(domain, _same_object_actions(domain, tried[0]), mentions, tail, recent, lead or None)
+            if action is None and len({m.entity for m in mentions}) > 1:
+                # "bring a coffee to the manager" where nothing gives to a person: the thing is fetched
+                # (`pick_up(coffee)`), not left out; a clause that names one thing ("put the buffer")
+                # waits for the next one to complete it
+                action = _bind_clause(domain, _same_object_actions(domain, tried[0], arity=1), mentions, "", [], "")
         if action is None and said is None and tried:
             pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
         recent.extend(m.entity for m in mentions)
+    made_by.extend([len(spans) - 1] * (len(actions) - len(made_by)))
+    # each clause's steps were read in the order of the words, so a pronoun finds what it stands for; they
+    # happen in the clauses' own order ("return to the dock after putting the buffer away")
+    rank = {clause: at for at, clause in enumerate(clause_order(command, spans))}
+    actions = [a for _, a in sorted(zip(made_by, actions), key=lambda pair: rank[pair[0]])]
     return Candidate("keywords", tuple(actions), raw=command)
 
 
-def _same_object_actions(domain: Domain, schemas: list[ActionSchema]) -> list[ActionSchema]:
-    """The actions that take what a keyword's actions take first, with as many parameters and no free
-    text: what the verb may mean where the clause names something of another type for the rest."""
+# determiners between a preposition and what it governs ("from the lab", "out of my room")
+_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that"})
+
+
+def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
+    """The clause's mentions with those it names as where something comes from ("from room 101", "out
+    of the freezer") last, so a step that leaves or gives a thing takes the place it goes to first: "take
+    the sample from room 101 to the lab" leaves it at the lab. A source still fills a parameter nothing
+    else fits ("get the bags from my roommate")."""
+    def source(m: Mention) -> bool:
+        words = _WORD.findall(clause[:m.start].lower())
+        while words and words[-1] in _DETERMINERS:
+            words.pop()
+        return words[-1:] == ["from"] or words[-2:] == ["out", "of"]
+
+    return sorted(mentions, key=source)
+
+
+def _same_object_actions(domain: Domain, schemas: list[ActionSchema], arity: int | None = None) -> list[ActionSchema]:
+    """The actions that take what a keyword's actions take first, with as many parameters (or `arity`)
+    and no free text: what the verb may mean where the clause names something of another type for the
+    rest (with `arity=1`, what the verb does to the thing alone: fetching it)."""
     kin: list[ActionSchema] = []
     for schema in schemas:
         kin += [other for other in domain.actions.values()
                 if other not in schemas and other not in kin and not other.extraneous and schema.params
-                and len(other.params) == len(schema.params) and not any(p.is_text for p in other.params)
+                and len(other.params) == (arity or len(schema.params)) and not any(p.is_text for p in other.params)
                 and other.params[0].types == schema.params[0].types]
     return kin
 
@@ -275,10 +343,13 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
     entities used, then the narrowest parameter types (as post-processing chooses). `lead`: what a
     pronoun object stands for, offered first (before the entities the clause names). A parameter the
     clause fills with nothing takes the latest fitting entity named before it where a pronoun follows
-    the verb, or `refers` (a possessive inside the keyword: "take their order")."""
-    pronoun = refers or any(w in PRONOUNS for w in tail.split())
+    the verb, or `refers` (a possessive inside the keyword: "take their order"), or a pronoun object
+    inside the keyword stands for no `lead` the action can take ("switch it on" after "put the plates
+    in the incubator": the plates are no machine, the incubator is)."""
+    said_pronoun = refers or any(w in PRONOUNS for w in tail.split())
     best: tuple[tuple, Action] | None = None
     for order, schema in enumerate(schemas):
+        pronoun = said_pronoun or (lead is not None and not any(domain.fits(lead, p) for p in schema.params))
         pool = list(dict.fromkeys([*([lead] if lead else []), *(m.entity for m in mentions)]))
         values: list[str] = []
         specificity = 0

@@ -11,7 +11,9 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   entities cover those.
 - It is **left out** when the program has none of the actions it asks for or their kin (any navigation
   for "walk to...", any speech for "greet them") and uses none of the entities it names (a pronoun
-  names what the part before named: "find them" after "my roommate's keys" is done by `grab(keys)`).
+  names what the part before named: "find them" after "my roommate's keys" is done by `grab(keys)`;
+  but where the part names something of its own, that is what must be used: "bring them to me" after
+  "find my keys" is not done by `grab(keys)`).
   Two more parts are never left out. One that asks only for navigation before a part that asks for
   something else: "walk to the kitchen, open the fridge" is the way to the fridge, and people leave it
   out of their programs of key actions. And one that goes on from the part before ("... and to come
@@ -26,6 +28,11 @@ names (the fridge opened for "put the dishes in the fridge"). A step the program
 out. The steps go in before the first step that
 belongs to a later part (an entity first named after it), so the program keeps the command's order.
 The steps added are reported (`PipelineResult.clauses_added`), and the program keeps the step limit.
+
+Then the parts' steps are put in the order the parts happen (`in_order`): "before you vacuum the
+hallway, close the front door" is `close(front_door) vacuum(hallway)` however the edit ordered them,
+and "return to the dock after putting the buffer away" puts the buffer away first (`clause_order` in
+cas.pipeline.candidates). The steps moved are reported (`PipelineResult.reordered`).
 """
 
 from __future__ import annotations
@@ -59,7 +66,10 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         words = _WORD.findall(part.text.lower())
         if not words or words[0] == "to" or not wants[i]:
             continue
-        if kin(domain, wants[i]) & names or {stem(e) for e in part.evidence.entities} & used:
+        # what the part itself names; what its pronoun stands for only where it names nothing else
+        # ("bring them to me" after "find my keys" is not done by the keys' own step)
+        own = {stem(e) for e in part.evidence.entities if e not in part.antecedents}
+        if kin(domain, wants[i]) & names or (own or {stem(e) for e in part.antecedents}) & used:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
                 not _navigation(domain, a) for later in wants[i + 1:] for a in later):
@@ -98,15 +108,16 @@ def standalone(part: Part, mentions: Sequence[Mention] = ()) -> str:
 
 
 def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], i: int) -> int:
-    """Where part `i`'s steps go: before the first step whose entities are all first named in a later
-    part (the steps of a later part of the command), else at the end."""
+    """Where part `i`'s steps go: before the first step whose entities are all first named in a part
+    whose steps come later (`Part.rank`: the steps of a later part of the command, or of the part an
+    "after ..." part follows), else at the end."""
     first: dict[str, int] = {}
-    for k, part in enumerate(parts):
+    for part in sorted(parts, key=lambda p: p.rank):
         for e in part.evidence.entities:
-            first.setdefault(e, k)
+            first.setdefault(e, part.rank)
     for at, action in enumerate(actions):
         args = entity_args(domain, [action])
-        if args and all(first.get(a, -1) > i for a in args):
+        if args and all(first.get(a, -1) > parts[i].rank for a in args):
             return at
     return len(actions)
 
@@ -133,4 +144,29 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
     return program, added, sent
 
 
-__all__ = ["cover_clauses", "doing", "insert_at", "left_out", "standalone"]
+def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program with its parts' steps in the order the parts happen (`Part.rank`: "before you vacuum
+    the hallway, close the front door" closes first), and the steps moved. A step belongs to the first
+    part that asks for its action (or its kin) and names all its entities; a step that belongs to none
+    goes with the step after it (the way to a place goes with what is done there). Where no part's
+    order differs from its words', or fewer than two parts have steps, the program is as it was."""
+    if all(p.rank == k for k, p in enumerate(parts)):
+        return list(actions), []
+    owner: list[int | None] = []
+    for step in actions:
+        args = {stem(e) for e in entity_args(domain, [step])}
+        owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, asked(domain, p))
+                           and args <= {stem(e) for e in p.evidence.entities}), None))
+    following: int | None = None
+    for at in reversed(range(len(owner))):  # an unowned step goes with the step after it
+        owner[at] = following = owner[at] if owner[at] is not None else following
+    if len({o for o in owner if o is not None}) < 2:
+        return list(actions), []
+    last = next((o for o in reversed(owner) if o is not None), 0)
+    ranked = [(parts[o if o is not None else last].rank, at) for at, o in enumerate(owner)]
+    order = [at for _, at in sorted(ranked)]
+    program = [actions[at] for at in order]
+    return program, [actions[at] for k, at in enumerate(order) if at != k]
+
+
+__all__ = ["cover_clauses", "doing", "in_order", "insert_at", "left_out", "standalone"]

@@ -24,7 +24,7 @@ from dataclasses import dataclass, replace
 
 from cas.domain.model import Domain
 from cas.domain.names import ARTICLES
-from cas.pipeline.candidates import PRONOUNS, clause_spans
+from cas.pipeline.candidates import PRONOUNS, clause_order, clause_spans
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.verifiers import Evidence, command_evidence
@@ -42,6 +42,7 @@ class Part:
     text: str
     evidence: Evidence  # its asked actions (`verb_actions`), their opposites, the entities it names
     antecedents: tuple[str, ...] = ()  # what its pronoun names: the entities of the last part that named any
+    rank: int = 0  # where its steps come among the parts' (`clause_order`: "... after you rinse it" first)
 
 
 def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
@@ -84,7 +85,9 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
         read = read[:a] + " " * (b - a) + read[b:]
     out: list[Part] = []
     recent: list[str] = []
-    for a, b in clause_spans(command):
+    spans = clause_spans(command)
+    rank = {k: at for at, k in enumerate(clause_order(command, spans))}
+    for index, (a, b) in enumerate(spans):
         own_mentions = None if mentions is None else [
             replace(m, start=m.start - a, end=m.end - a) for m in mentions if a <= m.start and m.end <= b]
         ev = _part_evidence(domain, read[a:b], own_mentions)
@@ -94,7 +97,7 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
             antecedents = tuple(e for e in recent if e not in own)
             named = tuple(own) + antecedents
             ev = replace(ev, entities=named, allowed=ev.allowed | frozenset(named))
-        out.append(Part(a, b, command[a:b], ev, antecedents))
+        out.append(Part(a, b, command[a:b], ev, antecedents, rank[index]))
         recent = own or recent
     return out
 

@@ -21,7 +21,7 @@ from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, only_af
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
-from cas.pipeline.coverage import cover_clauses
+from cas.pipeline.coverage import cover_clauses, in_order
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
@@ -104,7 +104,8 @@ class PipelineConfig:
     # most of the voters reach (cas.pipeline.completion; measured: docs/pipeline-settings.md).
     completion: bool = False
     # Translate on its own each clause the program leaves out ("... and open the door") and put its
-    # steps in (cas.pipeline.coverage; measured: docs/pipeline-settings.md).
+    # steps in, and put the clauses' steps in the order they happen ("before you vacuum, close the
+    # door"; cas.pipeline.coverage; measured: docs/pipeline-settings.md).
     clauses: bool = False
     # Turn a step round where the command plainly asks for its opposite ("turn off" -> `deactivate`
     # where the program activates; cas.pipeline.opposites; measured: docs/pipeline-settings.md).
@@ -270,6 +271,7 @@ class PipelineResult:
     coordinated: list[Action] = field(default_factory=list)  # steps added for coordinated entities (cas.pipeline.coordination)
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
+    reordered: list[Action] = field(default_factory=list)  # steps moved to the order the clauses happen (cas.pipeline.coverage)
     turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
     swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles (cas.pipeline.roles)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
@@ -299,6 +301,7 @@ class PipelineResult:
             "coordinated": [a.to_dict() for a in self.coordinated],
             "completed": [a.to_dict() for a in self.completed],
             "clauses_added": [a.to_dict() for a in self.clauses_added],
+            "reordered": [a.to_dict() for a in self.reordered],
             "turned": [a.to_dict() for a in self.turned],
             "swapped": [a.to_dict() for a in self.swapped],
             "runnable": self.runnable,
@@ -407,11 +410,13 @@ class Pipeline:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
         clauses_added: list[Action] = []
+        reordered: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
+            actions, reordered = in_order(self.domain, parts, actions)
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
@@ -467,6 +472,7 @@ class Pipeline:
             coordinated=coordinated,
             completed=completions_added,
             clauses_added=clauses_added,
+            reordered=reordered,
             turned=turned,
             swapped=swapped,
             runnable=runnable,

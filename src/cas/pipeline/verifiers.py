@@ -31,8 +31,10 @@ split (docs/pipeline-settings.md).
 - `order`: the share of the command's consecutive clauses whose steps come in the command's order
   ("go to the supply room and get a blanket": not `pick(blanket) navigate(supply_room)`). A clause's
   step is the program's first step of an action its keywords name, on an entity the clause names where
-  it names one. Neutral (1) where fewer than two clauses have such a step, or where the command says
-  "before" or "after", which may tell the steps in another order than the words.
+  it names one. The clauses are taken in the order their steps happen (`clause_order`: "before you
+  vacuum, close the door" is close, then vacuum). Neutral (1) where fewer than two clauses have such a
+  step, or where the command says "before" or "after" elsewhere than at a clause's start, "first",
+  "once" or "until", which may tell the steps in another order than the words.
 - `repeats`: the share of steps that are not repeats of an earlier identical step.
 - `nonempty`: 1 for a program with at least one action.
 - `consensus` (off by default): the candidate's mean agreement with the other candidates (F1 of their
@@ -63,7 +65,7 @@ from cas.actions import Action
 from cas.domain.grammar import command_words
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
-from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clauses, entity_args
+from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clause_order, clause_spans, entity_args
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import resolver_for
 
@@ -114,9 +116,15 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     hits: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
     resolver = resolver_for(domain)
-    ordered = not _REORDERING & set(_WORD.findall(unsaid.lower()))  # else `order` is neutral
+    lowered = unsaid.lower()
+    spans = clause_spans(lowered)
+    # a "before" or "after" that opens a clause is read by `clause_order`; any other word that may tell
+    # the steps in another order than the words leaves `order` neutral
+    told = [w for a, b in spans for w in _WORD.findall(lowered[a:b])[_opens_in_order(lowered[a:b]):]]
+    ordered = not _REORDERING & set(told)
     clause_steps: list[tuple[frozenset[str], frozenset[str]]] = []
-    for clause in clauses(unsaid.lower()):
+    in_order = clause_order(lowered, spans)
+    for clause in (lowered[spans[k][0]:spans[k][1]] for k in in_order):
         clause_words = _WORD.findall(clause)
         split = post.split_keywords(clause_words, PARTICLE_GAP)
         here: set[str] = set()
@@ -137,6 +145,11 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
                     frozenset(sources), tuple(clause_steps))
+
+
+def _opens_in_order(clause: str) -> int:
+    """1 where a clause opens with "before" or "after" (`clause_order` reads it), else 0."""
+    return int(_WORD.findall(clause)[:1] in (["before"], ["after"]))
 
 
 def _speaks(domain: Domain, name: str) -> bool:
