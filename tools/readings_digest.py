@@ -9,8 +9,9 @@ tools/readings_digest.py old.json`): it also takes the older `command_locations(
 
 Why: the whole VirtualHome validation split takes hours on two cores from an empty response cache. A
 change that alters none of the readings a command feeds the model and the repairs (the entities and
-mentions, reported speech, where the command says things are) leaves every prompt, and so every
-cached answer and stored row, as it was, for every repair that reads the command only. The digest
+mentions, reported speech, where the command says things are, its parts with what each asks for and
+where its steps come) leaves every prompt, and so every cached answer and stored row, as it was, for
+every repair that reads the command only. The digest
 says, per command, which of those readings changed; a command whose readings changed must be
 evaluated again (`cas evaluate` on a file of those items). It does not see changes to steps made
 from the model's output (the verifiers, coordination, the way to places): those need the evaluation
@@ -30,13 +31,14 @@ SETS = [("virtualhome-eup", "validation"), ("virtualhome-eup", "dev"), ("home-re
 
 
 def readings() -> dict[str, dict]:
-    """Per set and command: entities, mentions, reports and where the command says things are."""
+    """Per set and command: entities, mentions, reports, where the command says things are, and its parts."""
     import inspect
 
     from cas.domain.load import load_domain
     from cas.evaluate.runner import load_items
     from cas.pipeline.arrival import command_locations, places
     from cas.pipeline.entities import infer_entities
+    from cas.pipeline.parts import asked, command_parts
     from cas.pipeline.reported import reported_speech
     from cas.pipeline.resolve import resolver_for
 
@@ -53,7 +55,10 @@ def readings() -> dict[str, dict]:
                 out[f"{name}|{split or ''}|{item.id}|{command}"] = {
                     "entities": inference.entities, "mentions": [m.entity for m in inference.mentions],
                     "reports": [r.text for r in reported_speech(domain, command, mentions)],
-                    "told": command_locations(*([domain] if takes_domain else []), command, mentions, places(domain))}
+                    "told": command_locations(*([domain] if takes_domain else []), command, mentions, places(domain)),
+                    # `rank` since 24 December 2026 (before it, the order of the words)
+                    "parts": [[p.text, sorted(asked(domain, p)), getattr(p, "rank", k)]
+                              for k, p in enumerate(command_parts(domain, command))]}
     return out
 
 
