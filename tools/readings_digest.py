@@ -56,7 +56,7 @@ def readings() -> dict[str, dict]:
                     "entities": inference.entities, "mentions": [m.entity for m in inference.mentions],
                     "reports": [r.text for r in reported_speech(domain, command, mentions)],
                     "told": command_locations(*([domain] if takes_domain else []), command, mentions, places(domain)),
-                    # `rank` since 24 December 2026 (before it, the order of the words)
+                    # `rank` since commit c7e7faa (before it, the order of the words)
                     "parts": [[p.text, sorted(asked(domain, p)), getattr(p, "rank", k)]
                               for k, p in enumerate(command_parts(domain, command))]}
     return out
