@@ -176,6 +176,11 @@ def test_only_the_steps_that_do_the_clause_are_added(home_domain):
     dishes = acts("open(kitchen_cabinets) grab(clean_dishes) place(clean_dishes, kitchen_cabinets) close(kitchen_cabinets)")
     assert [str(s) for s in doing(home_domain, dishes, {"place"}, ["clean_dishes", "kitchen_cabinets"])] == [
         "open(kitchen_cabinets)", "grab(clean_dishes)", "place(clean_dishes, kitchen_cabinets)"]
+    # what a pronoun stands for was acted on already: its first step is no step of the part ("put them
+    # in the cupboard" after "grab the dishes"), the asked step on it is
+    again = acts("grab(clean_dishes) open(kitchen_cabinets) place(clean_dishes, kitchen_cabinets)")
+    assert [str(s) for s in doing(home_domain, again, {"place"}, ["clean_dishes", "kitchen_cabinets"], ["clean_dishes"])] == [
+        "open(kitchen_cabinets)", "place(clean_dishes, kitchen_cabinets)"]
 
 
 def test_a_part_keeps_what_its_words_meant_in_the_whole_command(home_domain):
