@@ -50,3 +50,38 @@ def test_the_pipeline_turns_round_and_reports_it(home_domain):
             "Turn off the bedroom lamp")
         assert [str(a) for a in result.actions] == expected
         assert [str(a) for a in result.turned] == expected[len(expected) - (switch == "on"):]
+
+
+def test_what_the_command_forbids_is_asked_for_by_no_part_and_taken_out(home_domain):
+    from cas.actions import parse_sequence
+    from cas.llm.scripted import ScriptedLLM
+    from cas.pipeline.candidates import keyword_candidate
+    from cas.pipeline.opposites import forbidden_steps
+    from cas.pipeline.parts import asked, command_parts
+    from cas.pipeline.pipeline import Pipeline, config_from_options
+    from cas.pipeline.verifiers import command_evidence
+
+    command = "Vacuum the hallway, but don't open the front door."
+    parts = command_parts(home_domain, command)
+    assert [sorted(asked(home_domain, p)) for p in parts] == [["vacuum"], []]
+    ev = command_evidence(home_domain, command, [])
+    assert ev.verb_actions == {"vacuum"} and "open" in ev.opposed and ev.forbidden == {"open"}
+    assert [str(a) for a in keyword_candidate(home_domain, command).actions] == ["vacuum(hallway)"]
+    assert [str(a) for a in keyword_candidate(home_domain, "Never open the fridge.").actions] == []
+    # within one clause, what comes before the negation is still asked for
+    assert command_evidence(home_domain, "Vacuum the hallway but do not open the front door.", []).verb_actions == {"vacuum"}
+    # "without" forbids too, and asks for nothing it reads after it
+    without = command_evidence(home_domain, "Vacuum the hallway without opening the door.", [])
+    assert without.verb_actions == {"vacuum"} and without.forbidden == {"open"}
+    program = list(parse_sequence("vacuum(hallway)\nopen(front_door)\nopen(refrigerator)"))
+    kept, out = forbidden_steps(home_domain, parts, program)
+    assert [str(a) for a in kept] == ["vacuum(hallway)", "open(refrigerator)"] and [str(a) for a in out] == ["open(front_door)"]
+    # where a part asks for it, nothing is forbidden
+    both = command_parts(home_domain, "Open the fridge, but don't open the front door, then open it again.")
+    assert forbidden_steps(home_domain, both, program)[1] == []
+    answer = ["vacuum(hallway)\nopen(front_door)"]
+    on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"opposites": "on"})).translate(command)
+    assert [str(a) for a in on.actions] == ["vacuum(hallway)"]
+    assert any(r.reason == "the command says not to do it" for r in on.removed)
+    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"opposites": "off"})).translate(command)
+    assert [str(a) for a in off.actions] == ["vacuum(hallway)", "open(front_door)"]

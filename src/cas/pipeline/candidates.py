@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
-from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
@@ -151,7 +151,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     first thing and all of those ("bring it to reception" where `bring` only gives to a person:
     `put_down(package, reception)`; `_same_object_actions`), or, where no such action takes them all, as
     the action that takes the thing alone ("bring a coffee to the manager" where nothing gives to a
-    person: `pick_up(coffee)`). The clauses' steps come in the order they happen (`clause_order`)."""
+    person: `pick_up(coffee)`). A clause whose verb comes after a negation ("don't turn on the lamp")
+    makes no step. The clauses' steps come in the order they happen (`clause_order`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
     reports = reported_speech(domain, command, resolver.mentions(command))
@@ -178,6 +179,11 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             readings = post.readings_at(words, start, split)
             if readings:
                 break
+        negated = negation_at(words)
+        if readings and negated is not None and negated < start:  # "don't turn on the lamp": no step
+            pending = None
+            recent.extend(m.entity for m in mentions)
+            continue
         if not readings and said is None:
             joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
             gapped = joined or _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"

@@ -13,6 +13,9 @@ wants, so where it is plain the step is turned round:
   program has no step of that opposite at all, (2) the command names the step's entity, and (3) it is
   the program's last step on that entity. So `open(refrigerator)` before `place(groceries,
   refrigerator)` for "put the groceries in the fridge and close it" stays: it is the way in, not the end.
+- A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
+  negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
+  names, where no part asks for that action. The pipeline reports it among the removals, with why.
 """
 
 from __future__ import annotations
@@ -49,4 +52,18 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
     return program, turned
 
 
-__all__ = ["turned_round"]
+def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program without the steps the command forbids (module docstring), and those steps."""
+    wanted = set().union(*(asked(domain, p) for p in parts))
+    program, out = [], []
+    for step in actions:
+        args = set(entity_args(domain, [step]))
+        if step.name not in wanted and any(step.name in p.evidence.forbidden and args and args <= set(p.evidence.entities)
+                                           for p in parts):
+            out.append(step)
+        else:
+            program.append(step)
+    return program, out
+
+
+__all__ = ["forbidden_steps", "turned_round"]

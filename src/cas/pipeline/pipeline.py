@@ -25,7 +25,7 @@ from cas.pipeline.coverage import cover_clauses, in_order
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.implied import implied_entities
-from cas.pipeline.opposites import turned_round
+from cas.pipeline.opposites import forbidden_steps, turned_round
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground
@@ -108,7 +108,8 @@ class PipelineConfig:
     # door"; cas.pipeline.coverage; measured: docs/pipeline-settings.md).
     clauses: bool = False
     # Turn a step round where the command plainly asks for its opposite ("turn off" -> `deactivate`
-    # where the program activates; cas.pipeline.opposites; measured: docs/pipeline-settings.md).
+    # where the program activates), and take out a step it forbids ("don't open the door";
+    # cas.pipeline.opposites; measured: docs/pipeline-settings.md).
     opposites: bool = False
     # Make every step runnable where it stands and take detours out (cas.sim.repair): on, fill (detours
     # kept), off, or auto, which is on where the domain's people write every step (its `plan_style` is
@@ -403,8 +404,11 @@ class Pipeline:
         parts = command_parts(self.domain, command, [(r.start, r.end) for r in inference.reports], inference.mentions) \
             if (cfg.opposites or cfg.clauses) and actions else []
         turned: list[Action] = []
+        forbidden: list[Removal] = []
         if cfg.opposites and actions:
             actions, turned = turned_round(self.domain, parts, inference.mentions, actions)
+            actions, taken_out = forbidden_steps(self.domain, parts, actions)
+            forbidden = [Removal(format_sequence([a]), "the command says not to do it", a) for a in taken_out]
         completions_added: list[Action] = []
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
@@ -455,7 +459,7 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + handed + idle,
+            removed=list(best.removed) + forbidden + handed + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

@@ -28,8 +28,17 @@ _SAYS_NOTHING = frozenset({"the", "a", "an", "some", "to", "of", "in", "on", "at
 _PREPOSITIONS = {"to", "into", "in", "on", "onto", "at", "from", "for", "with", "up", "back", "over", "the", "a", "an"}
 # words after which a verb's -ing form is that verb: "after wiping the table", "finish vacuuming the hall".
 # Elsewhere an -ing word is more often a name or a noun ("the living room", "the cleaning supplies")
-GERUND_LEADS = frozenset({"after", "before", "while", "when", "without", "by", "upon", "finish", "finished",
+GERUND_LEADS = frozenset({"after", "before", "while", "when", "by", "upon", "finish", "finished",
                           "start", "started", "keep", "try", "begin", "continue", "done"})
+# words after which a verb is what the command forbids ("don't open the door", "close it without
+# locking it"): no step, and a step that does it counts against a program (the `verbs` verifier)
+NEGATIONS = frozenset({"not", "don't", "dont", "never", "without", "doesn't", "won't", "shouldn't", "mustn't",
+                       "can't", "cannot"})
+
+
+def negation_at(words: list[str]) -> int | None:
+    """The index of the first word of a clause that forbids what follows it (`NEGATIONS`), or None."""
+    return next((i for i, w in enumerate(words) if w.replace("\u2019", "'") in NEGATIONS), None)
 
 
 def verb_forms(verb: str) -> list[str]:
@@ -71,10 +80,11 @@ class PostProcessor:
 
     def heads(self, words: list[str], start: int) -> list[str]:
         """The forms word `start` may be read in as a keyword's first word: itself, and where it is the
-        -ing form of one after a word of `GERUND_LEADS` and begins no entity's name, that verb
-        ("after wiping the table": `wipe`; "putting": `put`; not "the washing machine")."""
+        -ing form of one after a word of `GERUND_LEADS` (or "without", which forbids it: `NEGATIONS`) and
+        begins no entity's name, that verb ("after wiping the table": `wipe`; "putting": `put`; not "the
+        washing machine")."""
         word = words[start]
-        if len(word) < 5 or not word.endswith("ing") or not start or words[start - 1] not in GERUND_LEADS:
+        if len(word) < 5 or not word.endswith("ing") or not start or words[start - 1] not in GERUND_LEADS | {"without"}:
             return [word]
         if any(tuple(words[start:start + len(name)]) == name for name in self.named_ing.get(word, ())):
             return [word]
@@ -263,4 +273,4 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
     return postprocessor_for(domain).process(parsed)
 
 
-__all__ = ["PostProcessor", "ground", "postprocessor_for", "verb_forms"]
+__all__ = ["GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms"]

@@ -16,7 +16,9 @@ split (docs/pipeline-settings.md).
   retrieved program about another room scores low.
 - `verbs`: the share of the command's action keywords ("turn off", "vacuum"; not those inside what it
   reports: "remind Alice to collect her package" asks for no `grasp`) whose action the program
-  contains; an action whose keywords contradict the command's (`activate` for "turn off") counts against.
+  contains; an action whose keywords contradict the command's (`activate` for "turn off"), or that the
+  command forbids ("don't open the door", "without locking it": a keyword after a negation), counts
+  against.
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
 - `speech`: 0 when a say/ask merely repeats the command, else 1.
@@ -66,7 +68,7 @@ from cas.domain.grammar import command_words
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clause_order, clause_spans, entity_args
-from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.resolve import resolver_for
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "order",
@@ -96,6 +98,7 @@ class Evidence:
     # per clause in order, (the actions its keywords name, the entities it names); empty where the
     # command's order of words need not be the order of steps (`order`)
     clause_steps: tuple[tuple[frozenset[str], frozenset[str]], ...] = ()
+    forbidden: frozenset[str] = frozenset()  # actions of keywords after a negation ("don't open the door")
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
@@ -114,6 +117,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     for start, end in said:
         unsaid = unsaid[:start] + " " * (end - start) + unsaid[end:]
     hits: set[str] = set()
+    forbidden: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
     resolver = resolver_for(domain)
     lowered = unsaid.lower()
@@ -128,15 +132,18 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
         clause_words = _WORD.findall(clause)
         split = post.split_keywords(clause_words, PARTICLE_GAP)
         here: set[str] = set()
+        negated = negation_at(clause_words)
         for start in range(len(clause_words)):
             readings = post.readings_at(clause_words, start, split)  # as the keyword reading reads them
             forms = [f for _, fs in readings for f in fs] if every_reading else (readings[0][1] if readings else [])
-            here.update(s.name for form in forms for s in post.by_keyword[form])
+            names = {s.name for form in forms for s in post.by_keyword[form]}
+            # what the command forbids ("don't open the door") is asked for by no clause and counts against
+            (forbidden if negated is not None and negated < start else here).update(names)
         hits |= here
         if here and ordered:
             clause_steps.append((frozenset(here), frozenset(m.entity for m in resolver.mentions(clause))))
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
-    opposed = set()
+    opposed = forbidden - hits
     for name in hits:
         for other in domain.actions.values():
             if other.name not in hits and opposite(domain, name, other.name):
@@ -144,7 +151,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
-                    frozenset(sources), tuple(clause_steps))
+                    frozenset(sources), tuple(clause_steps), frozenset(forbidden - hits))
 
 
 def _opens_in_order(clause: str) -> int:
