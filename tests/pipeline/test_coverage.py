@@ -221,3 +221,15 @@ def test_the_pipeline_reports_the_steps_it_put_in_order(home_domain):
     off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"clauses": "off"})).translate(command)
     assert [str(a) for a in on.actions] == ["close(front_door)", "vacuum(hallway)"] and on.to_dict()["reordered"]
     assert [str(a) for a in off.actions] == ["vacuum(hallway)", "close(front_door)"] and off.reordered == []
+
+
+def test_a_pronoun_part_s_first_step_on_its_antecedent_goes_in_only_where_the_program_has_none(home_domain):
+    """"... and put them in the fridge": the steps on the leftovers the part's translation starts with
+    go in where the program never touched them, and stay out where it did."""
+    command = "Find the leftovers and put them in the fridge"
+    parts = command_parts(home_domain, command)
+    translation = acts("grab(leftovers) open(refrigerator) place(leftovers, refrigerator)")
+    fresh = cover_clauses(home_domain, parts, acts("find(leftovers)"), 8, lambda text: translation)[1]
+    assert [str(a) for a in fresh] == ["open(refrigerator)", "place(leftovers, refrigerator)"]
+    untouched = cover_clauses(home_domain, parts, acts("move_to(kitchen)"), 8, lambda text: translation)[1]
+    assert "grab(leftovers)" in [str(a) for a in untouched]

@@ -81,12 +81,12 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
 def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: Sequence[str],
           referred: Sequence[str] = ()) -> list[Action]:
     """The steps of a part's own translation that do what it asks: an action it asks for (`wanted`) on
-    entities it names or its pronoun stands for (`referred`), or on none, and the first step on each
-    entity it names (the fridge opened for "put the dishes in the fridge"; not for what the pronoun
-    stands for, which the program has acted on already). The rest is the small model's guess, not the
-    part: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the parcel" (a word
-    the domain does not know), the door closed again after "get the door", the shoes taken off again
-    for "put them on the shoe rack"."""
+    entities it names or its pronoun stands for where the program acted on it already (`referred`), or
+    on none, and the first step on each entity it names (the fridge opened for "put the dishes in the
+    fridge"; not on what is `referred`: the program has a step on it). The rest is the small model's
+    guess, not the part: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the
+    parcel" (a word the domain does not know), the door closed again after "get the door", the shoes
+    taken off again for "put them on the shoe rack"."""
     named = set(entities) - set(referred)
     kept, touched = [], set[str]()
     for step in steps:
@@ -138,7 +138,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         own = command_parts(domain, text)
         wanted = set().union(*(asked(domain, p) for p in own))
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
-        steps = [s for s in doing(domain, translate(text), wanted, named, parts[i].antecedents) if s not in program]
+        acted_on = set(entity_args(domain, program))
+        referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
+        steps = [s for s in doing(domain, translate(text), wanted, named, referred) if s not in program]
         steps = steps[:max(0, limit - len(program))]
         if steps:
             at = insert_at(domain, program, parts, i)
