@@ -68,6 +68,9 @@ def test_what_the_command_forbids_is_asked_for_by_no_part_and_taken_out(home_dom
     assert ev.verb_actions == {"vacuum"} and "open" in ev.opposed and ev.forbidden == {"open"}
     assert [str(a) for a in keyword_candidate(home_domain, command).actions] == ["vacuum(hallway)"]
     assert [str(a) for a in keyword_candidate(home_domain, "Never open the fridge.").actions] == []
+    # "don't forget to" asks for it
+    assert [str(a) for a in keyword_candidate(home_domain, "Don't forget to close the front door.").actions] == \
+        ["close(front_door)"]
     # within one clause, what comes before the negation is still asked for
     assert command_evidence(home_domain, "Vacuum the hallway but do not open the front door.", []).verb_actions == {"vacuum"}
     # "without" forbids too, and asks for nothing it reads after it

@@ -245,7 +245,7 @@ def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
     """The clause's mentions with those it names as where something comes from ("from room 101", "out
     of the freezer") last, so a step that leaves or gives a thing takes the place it goes to first: "take
     the sample from room 101 to the lab" leaves it at the lab. A source still fills a parameter nothing
-    else fits ("get the bags from my roommate")."""
+    else fits ("bring the sample from the lab")."""
     def source(m: Mention) -> bool:
         words = _WORD.findall(clause[:m.start].lower())
         while words and words[-1] in _DETERMINERS:

@@ -37,8 +37,10 @@ NEGATIONS = frozenset({"not", "don't", "dont", "never", "without", "doesn't", "w
 
 
 def negation_at(words: list[str]) -> int | None:
-    """The index of the first word of a clause that forbids what follows it (`NEGATIONS`), or None."""
-    return next((i for i, w in enumerate(words) if w.replace("\u2019", "'") in NEGATIONS), None)
+    """The index of the first word of a clause that forbids what follows it (`NEGATIONS`), or None. A
+    negation of "forget" or "only" forbids nothing: "don't forget to close the door" asks for it."""
+    return next((i for i, w in enumerate(words) if w.replace("\u2019", "'") in NEGATIONS
+                 and words[i + 1:i + 2] not in (["forget"], ["only"])), None)
 
 
 def verb_forms(verb: str) -> list[str]:

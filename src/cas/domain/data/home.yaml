@@ -9,9 +9,10 @@ description: A household robot in the Task Traces home, with the 17 Task Traces 
 # program (VirtualHome programs mapped into the home, and the maintainer-written home-examples pool), which
 # it retrieves from the same pool; three edits, of the three nearest programs, and the one most like the
 # other two and the three programs it edited is kept (minimum Bayes risk), an edit whose speech repeats
-# the command, or that leaves a thing where the command says it comes from, counting against it; a step whose opposite the command plainly asks for is turned round,
-# and a clause the chosen edit leaves out is translated on its own. Chosen on development splits,
-# docs/pipeline-settings.md.
+# the command, or that leaves a thing where the command says it comes from, counting against it; a step
+# whose opposite the command plainly asks for is turned round, one it forbids taken out, a clause the
+# chosen edit leaves out translated on its own, and the clauses' steps put in the order they happen.
+# Chosen on development splits, docs/pipeline-settings.md.
 default_model: smollm2+adapter=smollm2-home-edit+mode=edit+examples=virtualhome-home@train,home-examples+candidates=3+verifiers=consensus=1,neighbours=1,speech=1,sources=1+settle=on+opposites=on+clauses=on
 plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
