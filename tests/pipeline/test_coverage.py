@@ -233,3 +233,20 @@ def test_a_pronoun_part_s_first_step_on_its_antecedent_goes_in_only_where_the_pr
     assert [str(a) for a in fresh] == ["open(refrigerator)", "place(leftovers, refrigerator)"]
     untouched = cover_clauses(home_domain, parts, acts("move_to(kitchen)"), 8, lambda text: translation)[1]
     assert "grab(leftovers)" in [str(a) for a in untouched]
+
+
+def test_an_extraneous_verb_at_a_place_the_program_never_goes_to_asks_for_the_way_there(home_domain):
+    command = "Turn the living room lamp on, then wait for me in the hallway"
+    parts = command_parts(home_domain, command)
+    assert left_out(home_domain, parts, acts("activate(living_room_lamp)")) == [1]
+    assert left_out(home_domain, parts, acts("activate(living_room_lamp) move_to(hallway)")) == []
+
+    def no_model(text):
+        raise AssertionError("the way to a place needs no model call")
+
+    program, added, sent = cover_clauses(home_domain, parts, acts("activate(living_room_lamp)"), 8, no_model)
+    # the way to the hallway, not to whom it waits for
+    assert [str(a) for a in program] == ["activate(living_room_lamp)", "move_to(hallway)"] and sent == []
+    # a wait that names no place asks for nothing
+    assert left_out(home_domain, command_parts(home_domain, "Turn the lamp on, then wait a moment"),
+                    acts("activate(living_room_lamp)")) == []

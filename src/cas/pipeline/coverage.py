@@ -14,10 +14,12 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   names what the part before named: "find them" after "my roommate's keys" is done by `grab(keys)`;
   but where the part names something of its own, that is what must be used: "bring them to me" after
   "find my keys" is not done by `grab(keys)`).
-  Two more parts are never left out. One that asks only for navigation before a part that asks for
-  something else: "walk to the kitchen, open the fridge" is the way to the fridge, and people leave it
-  out of their programs of key actions. And one that goes on from the part before ("... and to come
-  down"): it is no step of its own.
+  A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
+  for the way there, where the program never goes to that place; that step is made from the domain's
+  navigation action, with no model call. Two more parts are never left out. One that asks only for
+  navigation before a part that asks for something else: "walk to the kitchen, open the fridge" is the
+  way to the fridge, and people leave it out of their programs of key actions. And one that goes on
+  from the part before ("... and to come down"): it is no step of its own.
 
 A left-out part is translated on its own, by the same pipeline with this setting off, each mention
 replaced by the name of the entity it meant in the whole command ("turn the lamp off" after "go to the
@@ -44,7 +46,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
-from cas.pipeline.resolve import Mention
+from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
@@ -52,6 +54,28 @@ OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an 
 
 def _navigation(domain: Domain, name: str) -> bool:
     return domain.actions[name].role == "navigation"
+
+
+_AT = frozenset({"in", "at", "by", "near", "inside", "to", "into"})  # "wait for me in the hallway"
+_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that"})
+
+
+def _ways(domain: Domain, part: Part) -> list[Action]:
+    """The way to each place a part names after "in", "at", "by"... ("wait for me in the hallway"; not
+    whom it waits for): the first navigation action that takes it."""
+    goes = [a for a in domain.actions.values() if a.role == "navigation" and len(a.params) == 1]
+    ways = []
+    for m in resolver_for(domain).mentions(part.text):
+        before = [w for w in _WORD.findall(part.text[:m.start].lower()) if w not in _DETERMINERS][-1:]
+        way = next((a for a in goes if domain.fits(m.entity, a.params[0])), None)
+        if before and before[0] in _AT and way is not None:
+            ways.append(Action(way.name, (m.entity,)))
+    return ways
+
+
+def _a_place(domain: Domain, part: Part) -> set[str]:
+    """The places a part names (stems, as `left_out` compares them)."""
+    return {stem(w.args[0]) for w in _ways(domain, part)}
 
 
 def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> list[int]:
@@ -64,7 +88,14 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     out = []
     for i, part in enumerate(parts):
         words = _WORD.findall(part.text.lower())
-        if not words or words[0] == "to" or not wants[i]:
+        if not words or words[0] == "to":
+            continue
+        if not wants[i]:
+            # "then wait for me in the hallway": an extraneous verb at a place the program never goes to
+            # asks for the way there
+            if not (part.evidence.verb_actions and _a_place(domain, part) and not _a_place(domain, part) & used):
+                continue
+            out.append(i)
             continue
         # what the part itself names; what its pronoun stands for only where it names nothing else
         # ("bring them to me" after "find my keys" is not done by the keys' own step)
@@ -133,6 +164,12 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
     reported speech and the pipeline's `mentions`, whose entities the parts are sent as)."""
     program, added, sent = list(actions), [], []
     for i in left_out(domain, parts, actions):
+        if not asked(domain, parts[i]):  # "then wait for me in the hallway": the way there, no model call
+            steps = [w for w in _ways(domain, parts[i]) if w not in program][:1][:max(0, limit - len(program))]
+            at = insert_at(domain, program, parts, i)
+            program[at:at] = steps
+            added.extend(steps)
+            continue
         text = standalone(parts[i], mentions)
         sent.append(text)
         own = command_parts(domain, text)
