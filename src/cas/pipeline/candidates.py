@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
+from cas.pipeline.reported import DETERMINERS, Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 
 GENERATORS = ("model", "retrieval", "keywords", "template")  # template: cas.pipeline.templates
@@ -237,10 +237,6 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     return Candidate("keywords", tuple(actions), raw=command)
 
 
-# determiners between a preposition and what it governs ("from the lab", "out of my room")
-_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that"})
-
-
 def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
     """The clause's mentions with those it names as where something comes from ("from room 101", "out
     of the freezer") last, so a step that leaves or gives a thing takes the place it goes to first: "take
@@ -248,7 +244,7 @@ def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
     else fits ("bring the sample from the lab")."""
     def source(m: Mention) -> bool:
         words = _WORD.findall(clause[:m.start].lower())
-        while words and words[-1] in _DETERMINERS:
+        while words and words[-1] in DETERMINERS:  # "from the lab", "out of my room"
             words.pop()
         return words[-1:] == ["from"] or words[-2:] == ["out", "of"]
 

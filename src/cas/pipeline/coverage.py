@@ -46,6 +46,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
+from cas.pipeline.reported import DETERMINERS
 from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[A-Za-z']+")
@@ -57,7 +58,6 @@ def _navigation(domain: Domain, name: str) -> bool:
 
 
 _AT = frozenset({"in", "at", "by", "near", "inside", "to", "into"})  # "wait for me in the hallway"
-_DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that"})
 
 
 def _ways(domain: Domain, part: Part) -> list[Action]:
@@ -66,7 +66,7 @@ def _ways(domain: Domain, part: Part) -> list[Action]:
     goes = [a for a in domain.actions.values() if a.role == "navigation" and len(a.params) == 1]
     ways = []
     for m in resolver_for(domain).mentions(part.text):
-        before = [w for w in _WORD.findall(part.text[:m.start].lower()) if w not in _DETERMINERS][-1:]
+        before = [w for w in _WORD.findall(part.text[:m.start].lower()) if w not in DETERMINERS][-1:]
         way = next((a for a in goes if domain.fits(m.entity, a.params[0])), None)
         if before and before[0] in _AT and way is not None:
             ways.append(Action(way.name, (m.entity,)))
