@@ -44,9 +44,9 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.pipeline.arrival import preposition_before
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
-from cas.pipeline.reported import DETERMINERS
 from cas.pipeline.resolve import Mention, resolver_for
 
 _WORD = re.compile(r"[A-Za-z']+")
@@ -66,9 +66,8 @@ def _ways(domain: Domain, part: Part) -> list[Action]:
     goes = [a for a in domain.actions.values() if a.role == "navigation" and len(a.params) == 1]
     ways = []
     for m in resolver_for(domain).mentions(part.text):
-        before = [w for w in _WORD.findall(part.text[:m.start].lower()) if w not in DETERMINERS][-1:]
         way = next((a for a in goes if domain.fits(m.entity, a.params[0])), None)
-        if before and before[0] in _AT and way is not None:
+        if preposition_before(part.text, m) in _AT and way is not None:
             ways.append(Action(way.name, (m.entity,)))
     return ways
 
@@ -93,9 +92,9 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         if not wants[i]:
             # "then wait for me in the hallway": an extraneous verb at a place the program never goes to
             # asks for the way there
-            if not (part.evidence.verb_actions and _a_place(domain, part) and not _a_place(domain, part) & used):
-                continue
-            out.append(i)
+            places = _a_place(domain, part) if part.evidence.verb_actions else set()
+            if places and not places & used:
+                out.append(i)
             continue
         # what the part itself names; what its pronoun stands for only where it names nothing else
         # ("bring them to me" after "find my keys" is not done by the keys' own step)
