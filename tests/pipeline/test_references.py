@@ -50,6 +50,12 @@ def test_the_generic_light_is_the_one_the_domain_puts_in_the_named_room(office):
     assert named(office, "Go to the hall and turn on the light.") == ["hall", "hall_light"]
 
 
+def test_a_generic_mention_is_not_read_as_what_another_mention_names(office):
+    # the lab relates the generic light to the ceiling light, which the command names already: two lights
+    assert named(office, "Turn on the ceiling light in the lab and the light.") == ["ceiling_light", "lab", "office_light"]
+    assert named(office, "Turn on the light in the lab.") == ["ceiling_light", "lab"]
+
+
 def test_a_spelled_out_name_is_never_reread(office):
     assert named(office, "Go to the lab and switch on the office light.") == ["lab", "office_light"]
     assert named(office, "Put it on the table in the lab.") == ["table", "lab"]  # singular: the table it says

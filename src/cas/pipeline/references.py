@@ -17,8 +17,10 @@ are derived from the domain's names and initial facts; none is written for a par
   words ("the main lab", "my bedroom") spells a name of its own and is never reread. A fact of the
   domain's initial state relates two entities (`in_room bedroom_lamp bedroom`), and so does a name
   that begins with another's (`kitchen_cabinets`, `kitchen`). Such a mention means those siblings:
-  all of them for a plural or quantified mention, else the first. A quantified plural with no such
-  relation means every sibling ("both bedrooms").
+  all of them for a plural or quantified mention, else the first, but never one that another mention
+  of the command names in words of its own ("from the storage room to the bench" names two rooms,
+  though the gloves it fetches are in the storage room). A quantified plural with no such relation
+  means every sibling ("both bedrooms").
 - **Head nouns**: the last word of a multi-word name (`duck` of `rubber_duck`) names that entity when
   no other entity ends in it and the word is not already a name, an alias or an action keyword. A head
   that several entities share counts only where a relation singles some out ("the cabinet in the
@@ -190,10 +192,12 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     def relating(found: list[Mention]) -> set[str]:
         return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
 
-    named = relating(out)
+    found = out
     for _ in range(2):
-        refined = [r for mention in out for r in _by_relation(index, words, mention, named)]
-        named = relating(refined)
+        named = relating(found)
+        refined = [r for mention in out
+                   for r in _by_relation(index, words, mention, named, {m.entity for m in found if m.start != mention.start})]
+        found = refined
     return list(dict.fromkeys(refined))
 
 
@@ -238,8 +242,11 @@ def _head_mentions(index: ReferenceIndex, command: str, mentions: list[Mention])
     return out
 
 
-def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: set[str]) -> list[Mention]:
-    """A generic mention read as the siblings a named entity relates to (module docstring)."""
+def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: set[str],
+                 elsewhere: set[str]) -> list[Mention]:
+    """A generic mention read as the siblings a named entity relates to (module docstring); one thing
+    is never read as an entity that another mention (`elsewhere`) names in words of its own: "from the
+    storage room to the bench" goes from one room to another."""
     group = index.siblings.get(mention.entity) or index.head_words.get(normalize(mention.text))
     if not group:
         return [mention]
@@ -256,6 +263,8 @@ def _by_relation(index: ReferenceIndex, words: _Words, mention: Mention, named: 
         return [mention]
     others = named - set(group)
     related = [s for s in group if index.related.get(s, frozenset()) & others]
+    if not many:
+        related = [s for s in related if s == mention.entity or s not in elsewhere]
     if related and (many or mention.entity not in related):
         picked = related if many else related[:1]
     elif related or (mention.entity in group and not (many and count is not None)):
