@@ -273,6 +273,10 @@ def test_where_the_command_says_a_thing_or_person_is_wins_for_that_command(inn):
     assert told("Take the suitcases from the lobby to room two.") == {"bags": "front_desk"}
     assert told("Leave the towels in room two.") == {}  # where they go
     assert told("Give the key to the guest.") == {}
+    # out of, and a source that is no place: where that machine or person is
+    assert told("Take the suitcases out of the lobby.") == {"bags": "front_desk"}
+    assert told("Get the suitcases from the clerk.") == {"bags": "front_desk"}
+    assert told("Get the suitcases from the guest.") == {}  # nobody knows where the guest is
     # the key is fetched where it is, then the robot goes where the guest is
     assert arrive(inn, "Give the key to the guest in room one.", "unload(key, guest)")[0] == \
         "navigate(front_desk) load(key) navigate(room_1) unload(key, guest)"

@@ -95,6 +95,22 @@ def test_in_the_lab_the_way_is_filled_in_and_what_was_asked_stays():
         "go_to(storage_room) pick(gloves) go_to(bench_room) hand_over(gloves, student)"
 
 
+def test_where_the_command_says_a_thing_is_beats_the_files_guess():
+    # the file puts the rack on the bench; "get the sample rack from the cold room" puts it there
+    lab = load_domain(LAB)
+    program = parse_sequence("go_to(cold_room) pick(sample_rack) put_in(sample_rack, centrifuge)")
+    moved = made_runnable(lab, program, moved={"sample_rack": "cold_room"}).actions
+    assert " ".join(map(str, moved)) == "go_to(cold_room) pick(sample_rack) go_to(bench_room) put_in(sample_rack, centrifuge)"
+    # by the file's facts the trip to the cold room is a detour
+    assert " ".join(map(str, made_runnable(lab, program).actions)) == \
+        "go_to(bench_room) pick(sample_rack) put_in(sample_rack, centrifuge)"
+    # one fact ties the thing to a place of the new place's type: it is the one replaced
+    sim = simulator_for(lab)
+    facts = sim.relocated(sim.sem.init, {"sample_rack": "cold_room", "centrifuge": "office", "nobody": "dock"})
+    assert ("item_in", "sample_rack", "cold_room") in facts and ("item_in", "sample_rack", "bench_room") not in facts
+    assert ("machine_in", "centrifuge", "office") in facts and len(facts) == len(sim.sem.init)
+
+
 def test_auto_reads_whether_people_write_every_step_from_the_examples(tabletop, home_domain):
     assert writes_every_step(tabletop)
     # the shipped files say `plan_style: key_steps`, and their examples agree: grab(soda) without opening

@@ -80,7 +80,7 @@ _SKIPPED = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "thei
 _WORD = re.compile(r"[a-z']+")
 # "the guest in room 205": a place after one of these words says where the entity before it is (each
 # reading takes the words it trusts: `place_link`)
-_LINK = re.compile(r"\s+(in|at|inside|from|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+_LINK = re.compile(r"\s+(in|at|inside|from|out of|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
 _INSIDE = frozenset({"in", "at", "inside"})
 # words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
 _BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
@@ -264,20 +264,23 @@ def _words_before(command: str, mention: Mention) -> list[str]:
 
 def command_locations(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
     """Where the command says a thing or person is, for this command only: a place right after it with
-    "from" ("the suitcases from the lobby", and so every thing coordinated before it: "the keys and the
-    documents from reception"), or with "in", "at" or "inside" where a preposition comes before it ("to
-    the guest in room 205"). After a verb, "put the towels in room 101" says where they go, so a direct
+    "from" or "out of" ("the suitcases from the lobby", and so every thing coordinated before it: "the
+    keys and the documents from reception"), or the place of a machine or person there ("the rack out of
+    the freezer": the freezer's room), or a place with "in", "at" or "inside" where a preposition comes
+    before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they go, so a direct
     object with "in" is left to the first reading."""
     out: dict[str, str] = {}
     groups = coordinated_groups(domain, command, mentions)
     for thing, place in zip(mentions, mentions[1:]):
-        if thing.entity in where or place.entity not in where:
+        if thing.entity in where:
             continue
         link = place_link(command, thing, place)
-        if link == "from":
+        if link == "from" and (source := place.entity if place.entity in where else _location(domain, place.entity, where)):
             group = next((g for g in groups if thing.entity in g), [thing.entity])
             for each in group[:group.index(thing.entity) + 1]:
-                out.setdefault(each, place.entity)
+                out.setdefault(each, source)
+        elif place.entity not in where:
+            continue
         elif link in _INSIDE and preposition_before(command, thing) in _BEFORE_MODIFIED:
             out.setdefault(thing.entity, place.entity)
     return out
@@ -287,7 +290,7 @@ def place_link(command: str, thing: Mention, place: Mention) -> str | None:
     """The word that joins a mention to the mention right after it when only a determiner may stand
     beside it ("in" for "the guest in room 205"; "in", "at", "inside", "from", "near" or "by"), else None."""
     link = _LINK.fullmatch(command[thing.end:place.start].lower())
-    return link.group(1) if link else None
+    return ("from" if link.group(1) == "out of" else link.group(1)) if link else None
 
 
 def object_locations(command: str, mentions: Sequence[Mention], where: frozenset[str],

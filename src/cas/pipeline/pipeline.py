@@ -17,7 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
-from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, only_after
+from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, only_after, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
@@ -449,7 +449,8 @@ class Pipeline:
                 for a in went_on]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
-            repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill")
+            told = command_locations(self.domain, command, inference.mentions, places(self.domain))
+            repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill", moved=told)
             actions, runnable = repaired.actions, repaired.changes
         t3 = time.perf_counter()
         completions = raw_texts

@@ -43,7 +43,7 @@ counts as runnable here exactly when the evaluation's simulator runs it.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from cas.actions import Action
@@ -62,12 +62,14 @@ class RunnableProgram:
     changes: list[dict] = field(default_factory=list)  # per changed step: index, was, now (the steps put in its place), why
 
 
-def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), detours: bool = False) -> RunnableProgram:
+def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), detours: bool = False,
+                  moved: Mapping[str, str] | None = None) -> RunnableProgram:
     """The program with every step runnable where it stands and (unless `detours`) without detours
-    (module docstring); unchanged where it is already so."""
+    (module docstring); unchanged where it is already so. `moved` (thing -> place) is where the command
+    says things are, which beats the file's guess ("get the rack from the cold room": it is fetched there)."""
     sim = simulator_for(domain)
     actions = list(actions)
-    facts, _ = sim.initial_facts(initial_state)
+    facts, _ = sim.initial_facts(initial_state, moved)
     out: list[Action] = []
     changes: list[dict] = []
     with sim._lock:  # the grounded problem learns atoms as it meets them: one program at a time
@@ -88,47 +90,49 @@ def made_runnable(domain: Domain, actions: Sequence[Action], initial_state=(), d
                                 "why": check.reason or check.status})
             out.extend(run)
             s = t
-    shorter = out if detours else without_detours(domain, out, initial_state)
+    shorter = out if detours else without_detours(domain, out, initial_state, moved)
     if len(shorter) < len(out):
         changes.append({"index": None, "was": " ".join(map(str, out)), "now": [str(a) for a in shorter],
                         "why": "a detour: the same final state without these steps"})
     return RunnableProgram(shorter, changes)
 
 
-def without_detours(domain: Domain, actions: Sequence[Action], initial_state=()) -> list[Action]:
+def without_detours(domain: Domain, actions: Sequence[Action], initial_state=(),
+                    moved: Mapping[str, str] | None = None) -> list[Action]:
     """The program without runs of steps that change nothing in the end (module docstring)."""
     sim = simulator_for(domain)
     program = list(actions)
-    run = sim.simulate(program, initial_state)
+    run = sim.simulate(program, initial_state, moved=moved)
     if run.final == run.initial or any(step.status != "ok" for step in run.steps):
         return program
-    while (shorter := _one_detour_out(sim, program, run.final, initial_state)) is not None:
+    while (shorter := _one_detour_out(sim, program, run.final, initial_state, moved)) is not None:
         program = shorter
     return program
 
 
-def _one_detour_out(sim: Simulator, program: list[Action], final, initial_state) -> list[Action] | None:
+def _one_detour_out(sim: Simulator, program: list[Action], final, initial_state,
+                    moved: Mapping[str, str] | None) -> list[Action] | None:
     """The program without its latest shortest detour (every step still runnable, `final` still
     reached), or None when it has none. The latest first: where a step repeats an earlier one
     (`go_to(store) pick(gloves) go_to(store)`), the repeat is the detour, and the order stays."""
-    kept = _asked_for(sim, program, initial_state)
+    kept = _asked_for(sim, program, initial_state, moved)
     for size in range(1, DETOUR_STEPS + 1):
         for start in reversed(range(len(program) - size + 1)):
             shorter = program[:start] + program[start + size:]
             if not shorter or any(kept[start:start + size]):
                 continue
-            other = sim.simulate(shorter, initial_state)
+            other = sim.simulate(shorter, initial_state, moved=moved)
             if other.final == final and all(step.status == "ok" for step in other.steps):
                 return shorter
     return None
 
 
-def _asked_for(sim: Simulator, program: Sequence[Action], initial_state) -> list[bool]:
+def _asked_for(sim: Simulator, program: Sequence[Action], initial_state, moved: Mapping[str, str] | None) -> list[bool]:
     """Per step, whether no detour may take it out: a step the state does not follow (`_tracked`), or
     the first of its kind that changes nothing where it stands (`stop(incubator)` where nothing said it
     ran: the command asked for it, and the initial state is the file's guess). A repeat that changes
     nothing (`go_to(store)` where the robot is) may go."""
-    run = sim.simulate(list(program), initial_state)
+    run = sim.simulate(list(program), initial_state, moved=moved)
     before = [run.initial, *run.states[:-1]]
     return [not _tracked(sim, action) or (after == was and action not in program[:i])
             for i, (action, was, after) in enumerate(zip(program, before, run.states))]

@@ -16,7 +16,7 @@ from __future__ import annotations
 import threading
 import warnings
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Mapping, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
@@ -84,9 +84,11 @@ class Simulator:
         self.dynamic = self.sem.dynamic_predicates
 
     # --- initial state -------------------------------------------------------------------
-    def initial_facts(self, initial_state: Iterable[Any] = ()) -> tuple[frozenset[Fact], list[str]]:
-        """The domain's default facts plus a program's own, and the records that could not be used."""
-        facts = set(self.sem.init)
+    def initial_facts(self, initial_state: Iterable[Any] = (),
+                      moved: Mapping[str, str] | None = None) -> tuple[frozenset[Fact], list[str]]:
+        """The domain's default facts plus a program's own, and the records that could not be used;
+        with `moved` (thing -> place), each thing where a command says it is (`relocated`)."""
+        facts = set(self.relocated(self.sem.init, moved or {}))
         ignored: list[str] = []
         if isinstance(initial_state, (str, dict)):
             initial_state = [initial_state]
@@ -103,6 +105,21 @@ class Simulator:
                 else:
                     facts.add(fact)
         return frozenset(facts), ignored
+
+    def relocated(self, facts: Iterable[Fact], moved: Mapping[str, str]) -> frozenset[Fact]:
+        """`facts` with each thing of `moved` at its new place: the one fact that ties the thing to an
+        entity of the place's type (`item_in sample_rack bench_room`) names the new place instead
+        ("get the sample rack from the cold room"). A thing with no such fact, or two, is left as it is."""
+        out = set(facts)
+        for thing, place in moved.items():
+            new = self.domain.entity(place)
+            ties = [f for f in out if len(f) == 3 and f[1] == thing and f[2] != place
+                    and (old := self.domain.entity(f[2])) is not None and new is not None
+                    and set(old.types) & set(new.types)]
+            if len(ties) == 1:
+                out.discard(ties[0])
+                out.add((ties[0][0], thing, place))
+        return frozenset(out)
 
     def _fact_problem(self, fact: Fact) -> str | None:
         arity = self.sem.predicates.get(fact[0])
@@ -142,10 +159,11 @@ class Simulator:
 
     # --- one program ---------------------------------------------------------------------
     def simulate(self, actions: Sequence[Action], initial_state: Iterable[Any] = (),
-                 scope_objects: Iterable[str] = ()) -> SimulationResult:
-        """Run a program; `scope_objects` widens a mentioned-objects grounding (both programs of a pair)."""
+                 scope_objects: Iterable[str] = (), moved: Mapping[str, str] | None = None) -> SimulationResult:
+        """Run a program; `scope_objects` widens a mentioned-objects grounding (both programs of a pair);
+        `moved` puts things where a command says they are (`initial_facts`)."""
         actions = list(actions)
-        facts, ignored = self.initial_facts(initial_state)
+        facts, ignored = self.initial_facts(initial_state, moved)
         with self._lock:  # one program at a time: the grounded problem learns new atoms as it meets them
             return self._simulate(actions, facts, ignored, scope_objects)
 
