@@ -65,13 +65,17 @@ def test_pairs_are_done_alike(office):
 
 def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_domain):
     """"Get me some water and a banana": both are taken, one is delivered; the other is delivered too,
-    in the command's order. Blocks put on blocks are pairs, not one thing done to each."""
+    in the command's order, and what is done to one alone is done to the other. Blocks put on blocks
+    are pairs, not one thing done to each."""
     assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(water, user)") == (
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)", "deliver(banana, user)")
     assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(banana, user)")[0] == \
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)"
-    # the coordinated entities are where the rag goes, not what is acted on: nothing is copied
-    assert expand(home_domain, "Wipe the bedside table and the desk.", "grab(rag) wipe(bedside_table) place(rag, desk)")[1] == ""
+    # a step on one of them alone is done for the other too, though the program names it elsewhere
+    assert expand(home_domain, "Wipe the bedside table and the desk.", "grab(rag) wipe(bedside_table) place(rag, desk)")[0] == \
+        "grab(rag) wipe(bedside_table) wipe(desk) place(rag, desk)"
+    assert expand(home_domain, "Go get me an apple and a banana.", "grab(apple) deliver(banana, user)")[0] == \
+        "grab(apple) grab(banana) deliver(apple, user) deliver(banana, user)"
     from pathlib import Path
 
     from cas.domain.load import load_domain

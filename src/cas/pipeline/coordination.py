@@ -23,9 +23,9 @@ the steps that act on the first are repeated for the other, right after them:
   bathroom": the cabinet is opened and closed, the bathroom is not), and a copy left with nothing on
   the other entity is not made ("start the press and the lathe" starts no press that has no power).
   Nothing is repeated for an entity the program already names, with one exception: a step that acts
-  on a coordinated entity (its first entity) and joins it to another of another kind ("get me some
-  water and a banana": `deliver(water, user)`) is done for each of the others too, beside it, where
-  the program has no such step for them.
+  on a coordinated entity (its first entity) alone, or joins it to another of another kind ("get me
+  some water and a banana": `grab(water)`, `deliver(water, user)`), is done for each of the others the
+  program names too, beside it, where the program has no such step for them.
 
 Where the domain's people write every step and its PDDL model says the interleaved copies cannot run
 (a robot that holds one thing: "get the gloves and the pipette tips and give them to the student"), the
@@ -138,9 +138,9 @@ def _fitted(domain: Domain, copies: list[Action], others: set[str], statics: boo
 def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], added: list[Action],
                        max_steps: int, statics: bool) -> list[Action]:
     """"Get me some water and a banana" as `grab(water) grab(banana) deliver(water, user)`: a step that
-    joins one coordinated entity to another (`deliver(water, user)`) is done for each of the others the
-    program names too, beside it in the command's order, where it has no such step for them (the
-    extensions to `added`)."""
+    joins one coordinated entity to another (`deliver(water, user)`), or acts on it alone (`grab(water)`),
+    is done for each of the others the program names too, beside it in the command's order, where it has
+    no such step for them (the extensions to `added`)."""
     used = {arg for action in program for arg in action.args}
     i = 0
     while i < len(program):
@@ -154,9 +154,11 @@ def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], 
         others = [a for a in step.args if a not in group and domain.entity(a) is not None]
         if any(domain.share_type(o, g) for o in others for g in group):
             others = []
+        # or it acts on that entity alone ("get me an apple and a banana": `grab(apple)` for the banana too)
+        alone = [a for a in step.args if domain.entity(a) is not None] == members
         before: list[Action] = []
         after: list[Action] = []
-        if len(members) == 1 and others:
+        if len(members) == 1 and (others or alone):
             for other in (e for e in group if e != members[0] and e in used):
                 copy = Action(step.name, tuple(other if arg == members[0] else arg for arg in step.args))
                 if copy not in program and len(program) + len(before) + len(after) < max_steps:
