@@ -82,9 +82,18 @@ def test_what_the_command_forbids_is_asked_for_by_no_part_and_taken_out(home_dom
     # where a part asks for it, nothing is forbidden
     both = command_parts(home_domain, "Open the fridge, but don't open the front door, then open it again.")
     assert forbidden_steps(home_domain, both, program)[1] == []
+    # in a condition, a keyword after "is" tells a state that holds: "open" is asked for by no part
+    cond = "If the front door is open, close it."
+    assert [sorted(asked(home_domain, p)) for p in command_parts(home_domain, cond)] == [[], ["close"]]
+    assert [str(a) for a in keyword_candidate(home_domain, cond).actions] == ["close(front_door)"]
+    assert command_evidence(home_domain, "Close the front door if it is open.", []).forbidden == {"open"}
+    opened = Pipeline(home_domain, ScriptedLLM(["open(front_door)\nclose(front_door)"]), config_from_options({"opposites": "on"}))
+    assert [str(a) for a in opened.translate(cond).actions] == ["close(front_door)"]
+    # outside a condition, "is" tells nothing: "open the door that is closed" asks for `open`
+    assert command_evidence(home_domain, "Open the door, it is closed.", []).verb_actions >= {"open"}
     answer = ["vacuum(hallway)\nopen(front_door)"]
     on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"opposites": "on"})).translate(command)
     assert [str(a) for a in on.actions] == ["vacuum(hallway)"]
-    assert any(r.reason == "the command says not to do it" for r in on.removed)
+    assert any(r.reason == "the command says not to do it, or that it holds already" for r in on.removed)
     off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"opposites": "off"})).translate(command)
     assert [str(a) for a in off.actions] == ["vacuum(hallway)", "open(front_door)"]

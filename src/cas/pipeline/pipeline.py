@@ -408,7 +408,7 @@ class Pipeline:
         if cfg.opposites and actions:
             actions, turned = turned_round(self.domain, parts, inference.mentions, actions)
             actions, taken_out = forbidden_steps(self.domain, parts, actions)
-            forbidden = [Removal(format_sequence([a]), "the command says not to do it", a) for a in taken_out]
+            forbidden = [Removal(format_sequence([a]), "the command says not to do it, or that it holds already", a) for a in taken_out]
         completions_added: list[Action] = []
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed

@@ -36,11 +36,23 @@ NEGATIONS = frozenset({"not", "don't", "dont", "never", "without", "doesn't", "w
                        "can't", "cannot"})
 
 
+# words that make what follows a condition, and words after which, in a condition, a keyword tells a
+# state: "if the front door is open, close it" asks for no `open` (it is open already)
+CONDITIONS = frozenset({"if", "unless", "whether"})
+COPULAS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't", "weren't"})
+
+
 def negation_at(words: list[str]) -> int | None:
-    """The index of the first word of a clause that forbids what follows it (`NEGATIONS`), or None. A
-    negation of "forget" or "only" forbids nothing: "don't forget to close the door" asks for it."""
-    return next((i for i, w in enumerate(words) if w.replace("\u2019", "'") in NEGATIONS
-                 and words[i + 1:i + 2] not in (["forget"], ["only"])), None)
+    """The index of the first word of a clause after which what follows asks for nothing, or None: a
+    negation (`NEGATIONS`: "don't open the door"), or a copula in a condition (`CONDITIONS`, `COPULAS`:
+    "if the door is open"), where the keyword tells a state that holds. A negation of "forget" or "only"
+    forbids nothing: "don't forget to close the door" asks for it."""
+    words = [w.replace("\u2019", "'") for w in words]
+    negated = next((i for i, w in enumerate(words) if w in NEGATIONS and words[i + 1:i + 2] not in (["forget"], ["only"])),
+                   None)
+    condition = next((i for i, w in enumerate(words) if w in CONDITIONS), None)
+    state = next((i for i, w in enumerate(words) if condition is not None and i > condition and w in COPULAS), None)
+    return min((i for i in (negated, state) if i is not None), default=None)
 
 
 def verb_forms(verb: str) -> list[str]:
@@ -275,4 +287,4 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
     return postprocessor_for(domain).process(parsed)
 
 
-__all__ = ["GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms"]
+__all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms"]
