@@ -124,3 +124,27 @@ def test_speech_of_articles_and_prepositions_alone_says_nothing_and_goes(home_do
     actions, removed = ground(home_domain, parse_output('approach(friend)\nsay("the the the")\nsay("to the")\nsay("no thanks")'))
     assert [str(a) for a in actions] == ["approach(friend)", 'say("no thanks")']  # a short answer is speech
     assert [r.reason for r in removed] == ["say: 'the' says nothing", "say: 'to the' says nothing"]
+
+
+def test_a_block_of_steps_written_again_right_after_itself_is_said_once(home_domain):
+    """A model in a loop writes a block again; the later copy goes, and is reported where it was."""
+    from cas.actions import parse_sequence
+    from cas.llm.scripted import ScriptedLLM
+    from cas.pipeline.pipeline import Pipeline, config_from_options
+    from cas.pipeline.postprocess import without_loops
+
+    looped = parse_sequence("grab(soda) deliver(soda, user) grab(soda) deliver(soda, user) grab(soda) deliver(soda, user) wipe(table)")
+    kept, removed = without_loops(looped)
+    assert [str(a) for a in kept] == ["grab(soda)", "deliver(soda, user)", "wipe(table)"]
+    assert [r.text for r in removed] == ["grab(soda)", "deliver(soda, user)"] * 2
+    assert {r.reason for r in removed} == {"repeats the steps right before it"} and {r.at for r in removed} == {2}
+    # the same speech to two people is no loop, nor a block that comes back later
+    for program in ('approach(guest_1) say("Welcome!") approach(guest_2) say("Welcome!")',
+                    "grab(soda) deliver(soda, user) wipe(table) grab(soda) deliver(soda, user)"):
+        assert without_loops(parse_sequence(program)) == (list(parse_sequence(program)), [])
+    answer = ["grab(soda)\ndeliver(soda, user)\ngrab(soda)\ndeliver(soda, user)"]
+    on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({})).translate("Bring me a soda.")
+    assert [str(a) for a in on.actions] == ["grab(soda)", "deliver(soda, user)"]
+    assert any(r.reason == "repeats the steps right before it" for r in on.removed)
+    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"loops": "off"})).translate("Bring me a soda.")
+    assert [str(a) for a in off.actions] == ["grab(soda)", "deliver(soda, user)", "grab(soda)", "deliver(soda, user)"]

@@ -28,7 +28,7 @@ from cas.pipeline.implied import implied_entities
 from cas.pipeline.opposites import forbidden_steps, turned_round
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
-from cas.pipeline.postprocess import ground
+from cas.pipeline.postprocess import ground, without_loops
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
@@ -85,6 +85,9 @@ class PipelineConfig:
     statics: bool = True  # grammar: no argument the PDDL's static preconditions rule out, e.g. open(bathroom) (cas.domain.statics)
     entities: EntitySource = "auto"  # where entities come from: auto | model | command | both (see entities.py); edit mode reads auto as command
     references: bool = True  # "both guests", "the second guest", the named room's "lamp" read as the entities meant (cas.pipeline.references)
+    # A run of steps that comes again right after itself said once (a small model in a loop; people
+    # almost never write one: cas.pipeline.postprocess.without_loops; measured: docs/pipeline-settings.md).
+    loops: bool = True
     coordination: bool = True  # "the lamp and the desk": what the program does to one it does to the other too (cas.pipeline.coordination)
     reported: bool = True  # "tell them they have a phone call": no entity of what is to be said, which makes the speech (cas.pipeline.reported)
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
@@ -191,6 +194,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["references"] = _switch(options["references"], "references")
         if "coordination" in options:
             changes["coordination"] = _switch(options["coordination"], "coordination")
+        if "loops" in options:
+            changes["loops"] = _switch(options["loops"], "loops")
         if "reported" in options:
             changes["reported"] = _switch(options["reported"], "reported")
         if "grammar" in options:
@@ -593,6 +598,9 @@ class Pipeline:
                                      speech_from_command=cfg.speech_from_command, prompt_entities=entities,
                                      statics=cfg.statics, speech_words=speech)
             actions, removed = ground(self.domain, parse_output(completion.text))
+            if cfg.loops:
+                actions, looped = without_loops(actions)
+                removed += looped
             limit = cfg.max_steps or self.domain.max_steps  # the grammar caps a constrained answer; this, a free one
             removed += [Removal(format_sequence([a]), f"beyond the step limit ({limit})", a, limit) for a in actions[limit:]]
             actions = actions[:limit]

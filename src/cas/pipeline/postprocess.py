@@ -13,6 +13,7 @@ nothing: the step goes, with its reason.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cas.actions import Action, Removal
@@ -258,6 +259,28 @@ class PostProcessor:
         return kept, removed
 
 
+def without_loops(actions: Sequence[Action]) -> tuple[list[Action], list[Removal]]:
+    """`actions` with every run of two or more steps that comes again right after itself said once:
+    `grab(plate) put_back(plate, dishwasher) grab(plate) put_back(plate, dishwasher)` -> the first two.
+    A small model in a loop writes a block again; people almost never do (about one VirtualHome program
+    in eighty). A single step repeated is `process`'s duplicate; the block's later copy goes, with its
+    place in the program for the editor's Restore."""
+    kept = list(actions)
+    removed: list[Removal] = []
+    found = True
+    while found:
+        found = False
+        for size in range(2, len(kept) // 2 + 1):
+            start = next((i for i in range(len(kept) - 2 * size + 1) if kept[i:i + size] == kept[i + size:i + 2 * size]), None)
+            if start is not None:
+                removed += [Removal(str(action), "repeats the steps right before it", action, start + size)
+                            for action in kept[start + size:start + 2 * size]]
+                del kept[start + size:start + 2 * size]
+                found = True
+                break
+    return kept, removed
+
+
 def without_stutter(text: str, longest: int = 4) -> str:
     """`text` with every run of a repeated word or phrase (up to `longest` words, case and end punctuation
     ignored) said once: "it is is is" -> "it is", "the time the time" -> "the time". No one writes a
@@ -287,4 +310,5 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
     return postprocessor_for(domain).process(parsed)
 
 
-__all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms"]
+__all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms",
+           "without_loops"]
