@@ -76,6 +76,8 @@ def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_dom
         "grab(rag) wipe(bedside_table) wipe(desk) place(rag, desk)"
     assert expand(home_domain, "Go get me an apple and a banana.", "grab(apple) deliver(banana, user)")[0] == \
         "grab(apple) grab(banana) deliver(apple, user) deliver(banana, user)"
+    # each has steps of its own: nothing done to one alone is copied to the other
+    assert expand(home_domain, "Wipe the desk and the table.", "grab(rag) wipe(desk) open(table)")[1] == ""
     from pathlib import Path
 
     from cas.domain.load import load_domain

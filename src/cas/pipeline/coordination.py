@@ -25,7 +25,8 @@ the steps that act on the first are repeated for the other, right after them:
   Nothing is repeated for an entity the program already names, with one exception: a step that acts
   on a coordinated entity (its first entity) alone, or joins it to another of another kind ("get me
   some water and a banana": `grab(water)`, `deliver(water, user)`), is done for each of the others the
-  program names too, beside it, where the program has no such step for them.
+  program names too, beside it, where the program has no such step for them (and, for a step on the
+  entity alone, acts on the other alone nowhere).
 
 Where the domain's people write every step and its PDDL model says the interleaved copies cannot run
 (a robot that holds one thing: "get the gloves and the pipette tips and give them to the student"), the
@@ -138,10 +139,12 @@ def _fitted(domain: Domain, copies: list[Action], others: set[str], statics: boo
 def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], added: list[Action],
                        max_steps: int, statics: bool) -> list[Action]:
     """"Get me some water and a banana" as `grab(water) grab(banana) deliver(water, user)`: a step that
-    joins one coordinated entity to another (`deliver(water, user)`), or acts on it alone (`grab(water)`),
-    is done for each of the others the program names too, beside it in the command's order, where it has
-    no such step for them (the extensions to `added`)."""
+    joins one coordinated entity to another (`deliver(water, user)`), or acts on it alone (`grab(water)`,
+    for another that no step acts on alone), is done for each of the others the program names too, beside
+    it in the command's order, where it has no such step for them (the extensions to `added`)."""
     used = {arg for action in program for arg in action.args}
+    acted_on_alone = {arg for action in program for arg in action.args if arg in group
+                      and [a for a in action.args if domain.entity(a) is not None] == [arg]}
     i = 0
     while i < len(program):
         step = program[i]
@@ -154,12 +157,14 @@ def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], 
         others = [a for a in step.args if a not in group and domain.entity(a) is not None]
         if any(domain.share_type(o, g) for o in others for g in group):
             others = []
-        # or it acts on that entity alone ("get me an apple and a banana": `grab(apple)` for the banana too)
+        # or it acts on that entity alone ("get me an apple and a banana": `grab(apple)` for the banana
+        # too), where the program acts on the other one alone nowhere (it has its own steps: "apply soap
+        # and water ... rinse the water out" is not every step on each)
         alone = [a for a in step.args if domain.entity(a) is not None] == members
         before: list[Action] = []
         after: list[Action] = []
         if len(members) == 1 and (others or alone):
-            for other in (e for e in group if e != members[0] and e in used):
+            for other in (e for e in group if e != members[0] and e in used and (others or e not in acted_on_alone)):
                 copy = Action(step.name, tuple(other if arg == members[0] else arg for arg in step.args))
                 if copy not in program and len(program) + len(before) + len(after) < max_steps:
                     fitted = _fitted(domain, [copy], {other}, statics) or []
