@@ -53,7 +53,7 @@ actions:
   speak:
     description: say something
     params: [{name: text, types: [text]}]
-    keywords: [say, tell, announce, remind, let know]
+    keywords: [say, tell, announce, remind, let know, ask]
   wait:
     description: wait for a while
     params: []
