@@ -72,12 +72,11 @@ from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.wording import comes_from, preposition_before
 
 ARRIVE = ("auto", "on", "off")
 # a place after one of these is where the robot ends up, so it goes there after the clause's steps
 TOWARDS = frozenset({"to", "into", "towards", "toward", "for", "onto"})
-_SKIPPED = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "back", "over"})
-_WORD = re.compile(r"[a-z']+")
 # "the guest in room 205": a place after one of these words says where the entity before it is (each
 # reading takes the words it trusts: `place_link`)
 _LINK = re.compile(r"\s+(in|at|inside|from|out of|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
@@ -248,20 +247,6 @@ def arrival_summary(domain: Domain) -> dict | None:
             "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
 
 
-def preposition_before(command: str, mention: Mention) -> str:
-    """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
-    words = _words_before(command, mention)
-    return words[-1] if words else ""
-
-
-def _words_before(command: str, mention: Mention) -> list[str]:
-    """The command's words before a mention, the determiners and particles right before it left out."""
-    words = _WORD.findall(command[:mention.start].lower())
-    while words and words[-1] in _SKIPPED:
-        words.pop()
-    return words
-
-
 def command_locations(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[str, str]:
     """Where the command says a thing or person is, for this command only: a place right after it with
     "from" or "out of" ("the suitcases from the lobby", and so every thing coordinated before it: "the
@@ -313,10 +298,8 @@ def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> l
     of" for `from`: "take the rack out of the freezer")."""
     seen: dict[str, bool] = {}
     for mention in mentions:
-        before = preposition_before(command, mention)
-        if preposition == "from" and before == "of" and _words_before(command, mention)[-2:-1] == ["out"]:
-            before = "from"
-        seen[mention.entity] = seen.get(mention.entity, True) and before == preposition
+        here = comes_from(command, mention) if preposition == "from" else preposition_before(command, mention) == preposition
+        seen[mention.entity] = seen.get(mention.entity, True) and here
     return [entity for entity, only in seen.items() if only]
 
 

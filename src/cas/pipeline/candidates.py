@@ -24,8 +24,9 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import DETERMINERS, Report, report_words, reported_speech, speech_actions
+from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.wording import comes_from
 
 GENERATORS = ("model", "retrieval", "keywords", "template")  # template: cas.pipeline.templates
 
@@ -242,13 +243,7 @@ def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
     of the freezer") last, so a step that leaves or gives a thing takes the place it goes to first: "take
     the sample from room 101 to the lab" leaves it at the lab. A source still fills a parameter nothing
     else fits ("bring the sample from the lab")."""
-    def source(m: Mention) -> bool:
-        words = _WORD.findall(clause[:m.start].lower())
-        while words and words[-1] in DETERMINERS:  # "from the lab", "out of my room"
-            words.pop()
-        return words[-1:] == ["from"] or words[-2:] == ["out", "of"]
-
-    return sorted(mentions, key=source)
+    return sorted(mentions, key=lambda m: comes_from(clause, m))
 
 
 def _same_object_actions(domain: Domain, schemas: list[ActionSchema], arity: int | None = None) -> list[ActionSchema]:

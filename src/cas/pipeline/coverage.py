@@ -44,10 +44,10 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.arrival import preposition_before
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.wording import preposition_before
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before

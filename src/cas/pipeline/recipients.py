@@ -37,9 +37,10 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, places, preposition_before
+from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.wording import preposition_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _WORD = re.compile(r"[a-z']+")
