@@ -314,12 +314,20 @@ def test_a_verb_s_object_is_where_the_command_says_where_no_step_on_it_takes_a_p
     command = "Welcome the guests at table two, then take their order."
     mentions = resolver_for(restaurant).mentions(command)
     where = places(restaurant)
-    assert object_locations(command, mentions, where, parse_sequence("greet(guest) take_order(table_2)")) == {"guest": "table_2"}
+    assert object_locations(restaurant, command, mentions, where, parse_sequence("greet(guest) take_order(table_2)")) == {"guest": "table_2"}
     served = "Serve the soup at table two."
-    assert object_locations(served, resolver_for(restaurant).mentions(served), where,
+    assert object_locations(restaurant, served, resolver_for(restaurant).mentions(served), where,
                             parse_sequence("serve(soup, table_2)")) == {}
     assert arrive(restaurant, command, "greet(guest) take_order(table_2)")[0] == \
         "go_to(table_2) greet(guest) take_order(table_2)"
+    # after a verb whose actions take the thing and something more, the place is where it goes
+    hotel = load_domain(DOMAINS / "hotel" / "hotel.yaml")
+    dropped = "Drop off the towels in room 101."
+    assert object_locations(hotel, dropped, resolver_for(hotel).mentions(dropped), places(hotel),
+                            parse_sequence("load(towels) unload(towels, guest)")) == {}
+    picked = "Pick up the towels in room 101."
+    assert object_locations(hotel, picked, resolver_for(hotel).mentions(picked), places(hotel),
+                            parse_sequence("load(towels)")) == {"towels": "room_101"}
 
 
 def test_where_the_examples_write_no_way_before_steps_the_place_said_of_an_object_is_gone_to_for_its_own_sake(tmp_path):

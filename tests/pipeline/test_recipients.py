@@ -128,6 +128,9 @@ def test_a_thing_taken_to_a_place_goes_to_whom_the_examples_give_things_there():
     # a program that never goes there gets the way, after its last step on the thing
     assert give(hotel, "Bring towels to room 101.", "navigate(laundry) load(towels)")[1] == \
         ["navigate(room_101)", "unload(towels, guest)"]
+    # a thing left "in" a room by the giving action's own verb is taken there too; picked up "in" one, not
+    assert give(hotel, "Drop off the towels in room 101.", "load(towels) navigate(room_101)")[1] == ["unload(towels, guest)"]
+    assert give(hotel, "Pick up the towels in room 101.", "navigate(room_101) load(towels)")[1] == []
     # a recipient named is given to, not the usual one
     assert give(hotel, "Bring towels to the manager in room 101.", "load(towels) navigate(room_101)")[1] == \
         ["unload(towels, manager)"]

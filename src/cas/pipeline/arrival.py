@@ -72,7 +72,7 @@ from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import comes_from, preposition_before
+from cas.pipeline.wording import comes_from, preposition_before, words_before
 
 ARRIVE = ("auto", "on", "off")
 # a place after one of these is where the robot ends up, so it goes there after the clause's steps
@@ -278,19 +278,33 @@ def place_link(command: str, thing: Mention, place: Mention) -> str | None:
     return ("from" if link.group(1) == "out of" else link.group(1)) if link else None
 
 
-def object_locations(command: str, mentions: Sequence[Mention], where: frozenset[str],
+def object_locations(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str],
                      actions: Sequence[Action]) -> dict[str, str]:
     """Where the command says a verb's object is: "welcome the guests at table two" names where the
     guests are, since no step on them takes a place; "put the towels in room 101" says where they go,
-    since `drop_off(towels, room_101)` does (`command_locations` leaves both to this)."""
+    since `drop_off(towels, room_101)` does, and so does "drop off the towels in room 101" where the
+    verb's actions take the thing and something more (`unload(towels, guest)`: `command_locations`
+    leaves all of these to this)."""
     out: dict[str, str] = {}
     for thing, place in zip(mentions, mentions[1:]):
         if thing.entity in where or place.entity not in where or preposition_before(command, thing) in _BEFORE_MODIFIED:
+            continue
+        if _puts_somewhere(domain, command, thing):
             continue
         steps = [step for step in actions if thing.entity in step.args]
         if place_link(command, thing, place) in _INSIDE and steps and not any(a in where for step in steps for a in step.args):
             out.setdefault(thing.entity, place.entity)
     return out
+
+
+def _puts_somewhere(domain: Domain, command: str, thing: Mention) -> bool:
+    """Whether the verb right before a mention is a keyword only of actions that take it and something
+    more ("drop off the towels": `unload(towels, guest)`), so a place after it is where it goes."""
+    words = words_before(command, thing)
+    verbs = [schemas for form, schemas in postprocessor_for(domain).by_keyword.items()
+             if words[-len(form.split()):] == form.split()]
+    schemas = [s for found in verbs for s in found]
+    return bool(schemas) and all(len(s.params) > 1 and domain.fits(thing.entity, s.params[0]) for s in schemas)
 
 
 def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
@@ -341,7 +355,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
-    told = {**object_locations(command, outside, where, actions), **command_locations(domain, command, outside, where)}
+    told = {**object_locations(domain, command, outside, where, actions), **command_locations(domain, command, outside, where)}
 
     def found(name: str) -> str | None:
         return told.get(name) or _location(domain, name, where)

@@ -24,7 +24,8 @@ A place after "to" is where the robot takes the thing, which the way to places r
 their worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a guest its
 command does not name. Where the examples agree on whom things are given at a kind of place (the type
 of the place: `usual_recipients`), a thing the program acts on and never gives, taken to such a place
-after "to", is given to them there, unless the command names someone the giving action takes.
+after "to" (or left "in" or "at" it by the giving action's own verb: "drop off the towels in room
+101"), is given to them there, unless the command names someone the giving action takes.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
@@ -37,10 +38,10 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, places
+from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import preposition_before
+from cas.pipeline.wording import preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _WORD = re.compile(r"[a-z']+")
@@ -159,11 +160,13 @@ def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Men
     giving = {s.name for s in _giving_actions(domain)}
     given_already = {step.args[0] for step in actions if step.name in giving and step.args}
     used = {arg for step in actions for arg in step.args}
-    for place in (m for m in mentions if m.entity in where and preposition_before(command, m) == TO):
+    for place in (m for m in mentions if m.entity in where):
         kind = _kind(domain, place.entity)
         if kind not in usual:
             continue
         name, whom = usual[kind]
+        if preposition_before(command, place) != TO and not _left_there(domain, command, mentions, place, name):
+            continue
         if any(domain.fits(m.entity, domain.actions[name].params[1]) for m in mentions):
             return actions, []  # the command names whom: the reading of "for"/"to" decides
         things = [m.entity for m in mentions if m.start < place.start and m.entity in used
@@ -180,6 +183,17 @@ def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Men
         steps = (steps + [Action(name, (thing, whom)) for thing in dict.fromkeys(things)])[:limit - len(actions)]
         return actions[:at] + steps + actions[at:], steps
     return actions, []
+
+
+def _left_there(domain: Domain, command: str, mentions: Sequence[Mention], place: Mention, giving: str) -> bool:
+    """"Drop off the towels in room 101": a place right after a thing with "in" or "at" is where the thing
+    goes, where the verb before the thing is a keyword of the giving action (after "pick up" it says
+    where the thing is)."""
+    before = [m for m in mentions if m.end <= place.start]
+    if not before or place_link(command, before[-1], place) not in ("in", "at"):
+        return False
+    words = words_before(command, before[-1])
+    return any(words[-len(k.split()):] == k.split() for k in domain.actions[giving].keywords)
 
 
 def _for_whom(preposition: str, entity: str, where: frozenset[str]) -> bool:
