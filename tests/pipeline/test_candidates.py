@@ -102,6 +102,17 @@ def test_a_pronoun_object_the_previous_step_s_thing_cannot_be_is_the_latest_enti
         ["put_in(plates, incubator)", "start(incubator)"]
 
 
+def test_a_verb_that_ends_a_clause_naming_nothing_acts_on_the_latest_entity_that_fits(home_domain):
+    from cas.domain.load import load_domain
+
+    hotel = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "hotel" / "hotel.yaml")
+    assert reading(hotel, "Go to room 205, knock, and say housekeeping.") == \
+        ["navigate(room_205)", "knock(room_205)", "announce(housekeeping)"]
+    assert reading(hotel, "Go to room 101 and knock.") == ["navigate(room_101)", "knock(room_101)"]
+    # nothing named before that fits: no step
+    assert reading(home_domain, "Grab the soda and vacuum.") == ["grab(soda)"]
+
+
 def test_where_a_thing_comes_from_is_the_last_entity_a_step_takes(home_domain, ward):
     # "take ... to" leaves the sample at the lab, not at room 101, where it comes from
     assert reading(ward, "Take the blood sample from room 101 to the lab.") == ["drop_off(sample, lab)"]

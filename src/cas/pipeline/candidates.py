@@ -342,8 +342,9 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
     clause fills with nothing takes the latest fitting entity named before it where a pronoun follows
     the verb, or `refers` (a possessive inside the keyword: "take their order"), or a pronoun object
     inside the keyword stands for no `lead` the action can take ("switch it on" after "put the plates
-    in the incubator": the plates are no machine, the incubator is)."""
-    said_pronoun = refers or any(w in PRONOUNS for w in tail.split())
+    in the incubator": the plates are no machine, the incubator is), or the verb ends a clause that names
+    nothing ("go to room 205, knock, and ...": the room it went to is knocked on)."""
+    said_pronoun = refers or any(w in PRONOUNS for w in tail.split()) or (not mentions and not tail.strip() and lead is None)
     best: tuple[tuple, Action] | None = None
     for order, schema in enumerate(schemas):
         pronoun = said_pronoun or (lead is not None and not any(domain.fits(lead, p) for p in schema.params))
