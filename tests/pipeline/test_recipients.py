@@ -157,6 +157,14 @@ def test_the_giving_replaces_a_step_that_leaves_the_thing_where_the_recipient_is
     kept = give(ward, "Leave the chart at the nurses station for the doctor.",
                 "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station)")[0]
     assert kept == "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station) hand_over(chart, doctor)"
+    # a clause of its own that gives what an earlier clause took to a place: it was carried there only
+    took = "Take the medicine to room 101 and give it to the patient."
+    actions, added, replaced = given(ward, took, resolver_for(ward).mentions(took),
+                                     parse_sequence("drop_off(medicine, room_101) hand_over(medicine, patient)"), 8)
+    assert [str(a) for a in actions] == ["pick(medicine)", "hand_over(medicine, patient)"]
+    assert [str(a) for a in added] == ["pick(medicine)"] and [str(a) for a in replaced] == ["drop_off(medicine, room_101)"]
+    assert give(ward, took, "pick(medicine) drop_off(medicine, room_101) hand_over(medicine, patient)")[0] == \
+        "pick(medicine) hand_over(medicine, patient)"
     # through the pipeline, the replaced step is reported as removed, with why
     llm = ScriptedLLM(lambda p: "pick(blanket)\nnavigate(room_102)\ndrop_off(blanket, room_102)\n\n")
     result = Pipeline(ward, llm, PipelineConfig(generators=("model",), recipients=True)).translate(command)

@@ -9,7 +9,10 @@ goes in after the program's last step on the thing; where that last step left th
 (`drop_off(blanket, room_102)` for "bring a blanket to the patient in room 102"), the giving replaces
 it, since the thing cannot be both left there and handed over, unless the command names that place
 for its own sake and not as where the recipient is ("leave the chart at the front desk for the
-doctor"). Things joined to it by "and" ("some chips and a
+doctor"). Where the program gives the thing already, in a clause of its own, a step before that left
+it at a place another clause names ("take the medicine to room 101 and give it to the patient") only
+took it there: it goes, and where nothing took the thing before, the fetch step stands in its place.
+Things joined to it by "and" ("some chips and a
 soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
 the thing is for stands for a thing an earlier clause names ("find my keys and bring them to me"). Where several actions take
 the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
@@ -38,7 +41,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import clause_index, command_locations, first_place, locations, navigation_action, place_link, places
+from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import preposition_before, words_before
@@ -82,7 +85,14 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                     not (clause_index(spans, thing.start) == clause or pronoun):
                 continue
             if any(thing.entity in step.args and mention.entity in step.args for step in out):
-                break  # given already ("start it" after "take the plates to the incubator" is no giving)
+                # given already ("start it" after "take the plates to the incubator" is no giving); a
+                # clause before that left it at a place ("take the medicine to room 101 and give it to
+                # the patient") only took it there
+                left, fetched = _left_before_given(domain, out, thing.entity, mention.entity, where,
+                                                   [m for m in mentions if clause_index(spans, m.start) == clause])
+                replaced += left
+                added += fetched
+                break
             fits = [s for s in _giving_actions(domain)
                     if domain.check(Action(s.name, (thing.entity, mention.entity))) is None]
             if len(fits) > 1:
@@ -108,6 +118,26 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             break
     out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
     return out, added + usual, replaced
+
+
+def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str, where: frozenset[str],
+                       in_clause: Sequence[Mention]) -> tuple[list[Action], list[Action]]:
+    """Take out (and return, with the step put in its place) the step that leaves `thing` at a place right before the step that gives
+    it to `whom`, where the giving's clause does not name that place ("leave the chart at the nurses
+    station for the doctor" asks for both). Where no step before took the thing, the domain's fetch
+    step (`Arrivals.fetch`) takes its place: it was carried there."""
+    giving = next(k for k, step in enumerate(out) if thing in step.args and whom in step.args)
+    on_thing = [j for j in range(giving) if thing in out[j].args]
+    if not on_thing or not _leaves(domain, out[:giving], on_thing[-1], {thing}, where) \
+            or out[on_thing[-1]].args[1] in {m.entity for m in in_clause}:
+        return [], []
+    at = on_thing[-1]
+    left = out.pop(at)
+    fetch = arrivals_of(domain).fetch
+    if len(on_thing) == 1 and fetch and domain.check(Action(fetch, (thing,))) is None:
+        out.insert(at, Action(fetch, (thing,)))
+        return [left], [out[at]]
+    return [left], []
 
 
 def _leaves(domain: Domain, steps: Sequence[Action], j: int, things: set[str], where: frozenset[str]) -> bool:
