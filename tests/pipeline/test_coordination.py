@@ -61,6 +61,9 @@ def test_pairs_are_done_alike(office):
     assert added == "bring(stapler) take_to(stapler, hall)"
     # the program already names the second pair's object: nothing to do
     assert expand(office, command, "take_to(blue_folder, lab) take_to(stapler, lab)")[1] == ""
+    # the second pair done together and the first not: its steps for the first, before them
+    assert expand(office, command, "bring(blue_folder) bring(stapler) take_to(stapler, hall)") == (
+        "bring(blue_folder) take_to(blue_folder, lab) bring(stapler) take_to(stapler, hall)", "take_to(blue_folder, lab)")
 
 
 def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_domain):

@@ -17,6 +17,9 @@ the steps that act on the first are repeated for the other, right after them:
   connective, and two more whose first shares a type with the first. When the program names the first
   pair and neither of the second, its steps on the first pair (from the first step that names the
   object to the last that names either, with nothing else named between) are repeated with the second.
+  When a step acts on the second pair together and none on the first ("serve wine to table one and
+  coffee to table two" as `pick_up(wine) serve(coffee, table_2)`), the second's steps are repeated
+  with the first, before them.
 - A copy is made only where the other entity fits every place the first one held (the domain's types),
   and only up to the step limit. With `statics`, a copied step that the static part of the PDDL
   preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
@@ -204,19 +207,31 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
         program = _with_shared_steps(domain, program, group, added, max_steps, statics)
     for keys in pairs:
         used = {arg for action in program for arg in action.args}
+        backward = False
         if not set(keys) <= used or set(keys.values()) & used:
-            continue
+            # the second pair done and the first not ("serve wine to table one and coffee to table two"
+            # as `pick_up(wine) serve(coffee, table_2)`): the second's steps, for the first, before them
+            if not _joined(program, keys.values()) or _joined(program, keys):
+                continue
+            keys, backward = {second: first for first, second in keys.items()}, True
         found = _pair_block(domain, program, keys)
         if found is None:
             continue
         start, block = found
         copies = _fitted(domain, [Action(a.name, tuple(keys.get(arg, arg) for arg in a.args)) for a in block],
                          set(keys.values()), statics)
-        if copies is None or len(program) + len(copies) > max_steps:
+        copies = [c for c in copies if c not in program] if backward and copies else copies  # taken already
+        if not copies or len(program) + len(copies) > max_steps:
             continue
-        program[start + len(block):start + len(block)] = copies
+        at = start if backward else start + len(block)
+        program[at:at] = copies
         added.extend(copies)
     return program, added
+
+
+def _joined(program: Sequence[Action], pair) -> bool:
+    """Whether a step of the program acts on both entities of a pair together."""
+    return any(set(pair) <= set(step.args) for step in program)
 
 
 def one_at_a_time(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action]) -> list[Action]:
