@@ -48,6 +48,10 @@ def home():
     ("Let my roommate know their mother is on the phone.", ["their mother is on the phone"]),
     ("Let both of my roommates know that dinner is ready.", ["dinner is ready"]),
     ("Find my keys and let me know where they were.", ["where they were"]),
+    # where the addressee is, read past ("the patient in room 101")
+    ("Ask the guest in the living room to sit down.", ["sit down"]),
+    ("Tell my roommate in the bedroom that dinner is ready.", ["dinner is ready"]),
+    ("Tell my roommate in the kitchen.", []),
     ("Let my friend in at the front door.", []),  # no "know": no speech
     ("Find my nephew and let him know.", []),  # nothing after "know"
     # no report: what follows the verb is its object, an addressee and a story, a time, or a place

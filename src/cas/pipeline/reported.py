@@ -17,7 +17,8 @@ Where reported speech is, from the domain and English function words only:
 - After a speech verb, an optional **addressee**: `to`, then an entity the resolver found (after
   determiners, ordinals and counts: "my second roommate"; any type, since types say nothing of who
   hears) or an object pronoun ("them", "everyone"), and optionally a place
-  phrase before a `that` ("everyone in the living room that...").
+  phrase before a `that` ("everyone in the living room that..."), or "in" or "at" an entity the
+  resolver found after an entity addressee ("remind the patient in room 101 to take his pills").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
   "where", "whether", "who's"), an infinitive `to` ("to get up", which says "get up"; not "to the
   kitchen"), or a subject
@@ -51,6 +52,8 @@ SUBJECTS = frozenset({"they", "he", "she", "it", "it's", "we", "i", "you", "ther
                       "their", "his", "her", "my", "our", "your", "everyone", "everybody", "someone", "nobody",
                       "dinner", "lunch", "breakfast"})
 ADDRESSEES = frozenset({"them", "him", "her", "me", "us", "you", "everyone", "everybody"})
+# words that say where an addressee is ("the patient in room 101"), read past to what is said
+WHEREABOUTS = frozenset({"in", "at"})
 DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "this", "that", "these",
                          "those", "some"})
 # what may stand between a determiner and the person it introduces ("my second roommate", "the other guest")
@@ -124,8 +127,24 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
         if end is not None:
             while d < len(tokens) and tokens[d][2] <= end:
                 d += 1
-            return d
+            return _after_whereabouts(tokens, d, mentions)
     return j
+
+
+def _after_whereabouts(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int:
+    """The token index after where an addressee is, when a place follows it ("remind the patient in room
+    101 | to take his pills"), else `d`."""
+    if d >= len(tokens) or tokens[d][0] not in WHEREABOUTS:
+        return d
+    k = d + 1
+    while k < len(tokens) and tokens[k][0] in DETERMINERS:
+        k += 1
+    end = _mention_end(mentions, tokens[k][1]) if k < len(tokens) else None
+    if end is None:
+        return d
+    while k < len(tokens) and tokens[k][2] <= end:
+        k += 1
+    return k
 
 
 def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention],
