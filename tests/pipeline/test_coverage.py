@@ -95,6 +95,18 @@ def test_an_after_part_goes_before_the_part_it_follows(home_domain):
     assert [str(a) for a in program] == ["vacuum(hallway)", "open(front_door)"]
 
 
+def test_a_translation_that_does_not_do_what_the_part_asks_gets_the_parts_keyword_reading(home_domain):
+    command = "Switch the bedroom lamp on and read Hamlet to my nephew."
+    parts = command_parts(home_domain, command)
+    # the wrong story is the small model's guess, not the part; the keyword reading tells the one it names
+    program, added, _ = cover_clauses(home_domain, parts, acts("activate(bedroom_lamp)"), 8,
+                                      lambda text: acts("approach(nephew) tell(lord_of_the_rings)"))
+    assert [str(a) for a in program] == ["activate(bedroom_lamp)", "approach(nephew)", "tell(hamlet)"]
+    # a translation that does it keeps its own steps only
+    program, _, _ = cover_clauses(home_domain, parts, acts("activate(bedroom_lamp)"), 8, lambda text: acts("tell(hamlet)"))
+    assert [str(a) for a in program] == ["activate(bedroom_lamp)", "tell(hamlet)"]
+
+
 def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
     command = "Turn on the bedroom lamp, open the front door and vacuum the kitchen"
     sent = []
@@ -110,7 +122,8 @@ def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
     assert full[1] == []  # no room under the step limit
     again = cover_clauses(home_domain, command_parts(home_domain, command), acts("activate(bedroom_lamp) vacuum(kitchen)"), 8,
                           lambda text: acts("activate(bedroom_lamp)"))
-    assert again[1] == []  # what the program already has is not added twice
+    # what the program already has is not added twice; what the part asks, its keyword reading does
+    assert [str(a) for a in again[1]] == ["open(front_door)"]
 
 
 POOL = [Example("Turn on the bedroom lamp", tuple(acts("activate(bedroom_lamp)"))),

@@ -44,7 +44,7 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.candidates import entity_args
+from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import preposition_before
@@ -176,7 +176,14 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
-        steps = [s for s in doing(domain, translate(text), wanted, named, referred) if s not in program]
+        translated = list(translate(text))
+        done = doing(domain, translated, wanted, named, referred)
+        if wanted and not any(step.name in wanted for step in done):
+            # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
+            # reading (`tell(hamlet)`) after what the translation does
+            done = doing(domain, translated + [a for a in keyword_candidate(domain, text).actions if a not in translated],
+                         wanted, named, referred)
+        steps = [s for s in done if s not in program]
         steps = steps[:max(0, limit - len(program))]
         if steps:
             at = insert_at(domain, program, parts, i)
