@@ -45,6 +45,8 @@ def test_an_ordinal_beyond_the_instances_keeps_the_plain_reading(office):
 def test_the_generic_light_is_the_one_the_domain_puts_in_the_named_room(office):
     # `light` is office_light's alias; the initial state puts ceiling_light in the lab
     assert named(office, "Turn on the light in the lab.") == ["ceiling_light", "lab"]
+    # the same words twice are the same thing
+    assert named(office, "Go to the lab, turn on the light, then turn the light off.") == ["lab", "ceiling_light"]
     assert named(office, "Turn on the light in the office.") == ["office_light", "office"]
     # a name that begins with the room's relates them too (no fact needed)
     assert named(office, "Go to the hall and turn on the light.") == ["hall", "hall_light"]

@@ -192,11 +192,13 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     def relating(found: list[Mention]) -> set[str]:
         return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
 
+    def elsewhere(mention: Mention) -> set[str]:  # what the other mentions name in words of their own
+        return {m.entity for m in out if m.start != mention.start and normalize(m.text) != normalize(mention.text)}
+
     found = out
     for _ in range(2):
         named = relating(found)
-        refined = [r for mention in out
-                   for r in _by_relation(index, words, mention, named, {m.entity for m in found if m.start != mention.start})]
+        refined = [r for mention in out for r in _by_relation(index, words, mention, named, elsewhere(mention))]
         found = refined
     return list(dict.fromkeys(refined))
 
