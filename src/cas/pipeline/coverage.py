@@ -44,6 +44,7 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.pipeline.arrival import places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
 from cas.pipeline.resolve import Mention, resolver_for
@@ -180,9 +181,12 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         done = doing(domain, translated, wanted, named, referred)
         if wanted and not any(step.name in wanted for step in done):
             # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
-            # reading (`tell(hamlet)`) after what the translation does
-            done = doing(domain, translated + [a for a in keyword_candidate(domain, text).actions if a not in translated],
-                         wanted, named, referred)
+            # reading (`tell(hamlet)`) after what the translation does; a step on a thing, not the way
+            # to a place or a step on nothing, which people who write key steps leave out ("walk into
+            # the living room", "stand up")
+            read = [a for a in keyword_candidate(domain, text).actions if a not in translated
+                    and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
+            done = doing(domain, translated + read, wanted, named, referred)
         steps = [s for s in done if s not in program]
         steps = steps[:max(0, limit - len(program))]
         if steps:
