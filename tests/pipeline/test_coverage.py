@@ -105,6 +105,10 @@ def test_a_translation_that_does_not_do_what_the_part_asks_gets_the_parts_keywor
     # a translation that does it keeps its own steps only
     program, _, _ = cover_clauses(home_domain, parts, acts("activate(bedroom_lamp)"), 8, lambda text: acts("tell(hamlet)"))
     assert [str(a) for a in program] == ["activate(bedroom_lamp)", "tell(hamlet)"]
+    # the way to a place is no step the keyword reading adds: people who write key steps leave it out
+    walk = command_parts(home_domain, "Walk to the kitchen and sort the groceries.")
+    program, _, _ = cover_clauses(home_domain, walk, acts("grab(groceries)"), 8, lambda text: acts("activate(living_room_lamp)"))
+    assert [str(a) for a in program] == ["grab(groceries)"]
 
 
 def test_the_steps_go_in_the_commands_order_and_keep_the_limit(home_domain):
