@@ -386,6 +386,17 @@ def test_a_thing_found_elsewhere_for_the_step_just_done_is_fetched_before_the_wa
         "go_to(bar) pick_up(wine) go_to(window_table) serve(wine, window_table)")
 
 
+def test_a_move_before_the_steps_of_an_earlier_clause_goes_where_its_clause_is(inn):
+    """The model's way to the laundry first, for "... to room one and then go to the laundry": it is read
+    as a place the program leaves out, and goes after the steps of the clause before."""
+    program, added = arrive(inn, "Bring the key to room one and then go to the laundry.",
+                            "navigate(laundry) load(key) knock(room_1) unload(key, guest)")
+    assert program == "navigate(front_desk) load(key) navigate(room_1) knock(room_1) unload(key, guest) navigate(laundry)"
+    # in its place, it stays
+    assert arrive(inn, "Go to the laundry and take the towels.", "navigate(laundry) load(towels)")[0] == \
+        "navigate(laundry) load(towels)"
+
+
 def test_things_coordinated_before_from_are_all_there_and_the_way_goes_before_the_first(inn, tmp_path):
     """"Pick up the keys and the documents from reception": both are at reception, so the robot goes
     there before taking the first, though the keys are in a clause before the one that names reception."""

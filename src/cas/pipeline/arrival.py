@@ -49,7 +49,10 @@ command only:
 
 A move of the program's own after which nothing is done there (the robot goes on elsewhere at once),
 or one to where the robot already is ("collect the tray from room 101": the way there put in before
-the pick-up, the model's own move there after it), is taken out, and reported with the steps added.
+the pick-up, the model's own move there after it), is taken out, and reported with the steps added. So
+is a move of the program's own that comes before a step of a clause that happens earlier (the model's
+`navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"): first, so
+that its place is read as one the program leaves out, and the way there goes after its clause's steps.
 
 Where the file has worked examples and none of them moves the robot, its people do not write the way,
 and nothing is put in.
@@ -67,7 +70,7 @@ from dataclasses import dataclass
 
 from cas.actions import Action
 from cas.domain.model import ANY, ActionSchema, Domain
-from cas.pipeline.candidates import clause_spans
+from cas.pipeline.candidates import clause_order, clause_spans
 from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
@@ -356,6 +359,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
     told = {**object_locations(domain, command, outside, where, actions), **command_locations(domain, command, outside, where)}
+    out, strays = _without_strays(out, nav.name, _step_clauses(out, first_clause, said), clause_order(command, spans))
 
     def found(name: str) -> str | None:
         return told.get(name) or _location(domain, name, where)
@@ -388,8 +392,9 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         used.update((place, mention.entity))
 
     # a step at a place the robot is not at, or on a thing where it is found, where the examples write the way
+    moved = [s for s in strays if s not in added]  # put back where its clause's steps are, or gone
     if not arrivals.before_steps:
-        return out, added, []
+        return out, added, moved
     dropped: list[Action] = []
     steps: list[Action] = []
     ways_added: list[Action] = []
@@ -459,8 +464,8 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         if target is not None and target != here:  # a step at a place, with no way there ("seat the guests at table one"), ends there
             came_from, here = here, target
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
-        return out, added, []
-    return steps, added + ways_added, dropped
+        return out, added, moved
+    return steps, added + ways_added, dropped + moved
 
 
 def _departure(steps: Sequence[Action], nav: str, place: str) -> int | None:
@@ -533,6 +538,17 @@ def _location(domain: Domain, name: str, where: frozenset[str]) -> str | None:
     """Where an entity is found (`locations`), when that is a place."""
     found = locations(domain).get(name)
     return found if found in where else None
+
+
+def _without_strays(steps: list[Action], nav: str, step_clauses: list[int], order: list[int]) -> tuple[list[Action], list[Action]]:
+    """The program without its moves that come before a step of a clause that happens earlier (the
+    model's `navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"), and
+    those moves: the place is then read as any the program leaves out, and the way goes where its
+    clause's steps are."""
+    rank = {clause: at for at, clause in enumerate(order)}
+    late = lambda i: any(rank.get(c, c) < rank.get(step_clauses[i], step_clauses[i]) for c in step_clauses[i + 1:])  # noqa: E731
+    strays = [i for i, step in enumerate(steps) if step.name == nav and late(i)]
+    return [s for i, s in enumerate(steps) if i not in strays], [steps[i] for i in strays]
 
 
 def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int], said: dict[str, int]) -> list[int]:
