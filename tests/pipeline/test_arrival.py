@@ -392,9 +392,11 @@ def test_a_move_before_the_steps_of_an_earlier_clause_goes_where_its_clause_is(i
     program, added = arrive(inn, "Bring the key to room one and then go to the laundry.",
                             "navigate(laundry) load(key) knock(room_1) unload(key, guest)")
     assert program == "navigate(front_desk) load(key) navigate(room_1) knock(room_1) unload(key, guest) navigate(laundry)"
-    # in its place, it stays
+    # in its place, it stays; after a clause's first step, it may be on the way of that clause's later steps
     assert arrive(inn, "Go to the laundry and take the towels.", "navigate(laundry) load(towels)")[0] == \
         "navigate(laundry) load(towels)"
+    assert arrive(inn, "Pick up the key and take it to room one.", "load(key) navigate(room_1) unload(key, guest)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_1) unload(key, guest)"
 
 
 def test_things_coordinated_before_from_are_all_there_and_the_way_goes_before_the_first(inn, tmp_path):

@@ -541,12 +541,17 @@ def _location(domain: Domain, name: str, where: frozenset[str]) -> str | None:
 
 
 def _without_strays(steps: list[Action], nav: str, step_clauses: list[int], order: list[int]) -> tuple[list[Action], list[Action]]:
-    """The program without its moves that come before a step of a clause that happens earlier (the
+    """The program without its moves that come before every step of a clause that happens earlier (the
     model's `navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"), and
     those moves: the place is then read as any the program leaves out, and the way goes where its
-    clause's steps are."""
+    clause's steps are. (A move after a clause's first step may be on the way of its later steps: "pick up
+    the newspaper and take it to room 102" gives it there.)"""
     rank = {clause: at for at, clause in enumerate(order)}
-    late = lambda i: any(rank.get(c, c) < rank.get(step_clauses[i], step_clauses[i]) for c in step_clauses[i + 1:])  # noqa: E731
+    first: dict[int, int] = {}
+    for i, clause in enumerate(step_clauses):
+        first.setdefault(clause, i)
+    late = lambda i: any(at > i and rank.get(c, c) < rank.get(step_clauses[i], step_clauses[i])  # noqa: E731
+                         for c, at in first.items())
     strays = [i for i, step in enumerate(steps) if step.name == nav and late(i)]
     return [s for i, s in enumerate(steps) if i not in strays], [steps[i] for i in strays]
 
