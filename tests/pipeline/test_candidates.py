@@ -328,11 +328,17 @@ def test_executable_verifier_uses_the_pddl_model(home_domain):
     assert ok["executable"] == 1.0
 
 
-def test_choose_prefers_the_earlier_candidate_on_ties(home_domain):
+def test_choose_prefers_the_keyword_reading_then_the_earlier_candidate_on_ties(home_domain):
     ev = evidence(home_domain, "Vacuum the kitchen", ["kitchen"])
-    same = [Candidate("model", acts("vacuum(kitchen)")), Candidate("keywords", acts("vacuum(kitchen)"))]
+    same = [Candidate("model", acts("vacuum(kitchen)")), Candidate("model@2", acts("vacuum(kitchen)"))]
     best, scored = choose(home_domain, ev, same, DEFAULT_WEIGHTS)
     assert best == 0 and all("total" in c.scores for c in scored)
+    # what the command's own words make wins where the verifiers cannot tell the two apart
+    pair = [Candidate("model", acts("vacuum(kitchen)", "wait()")), Candidate("keywords", acts("vacuum(kitchen)"))]
+    assert choose(home_domain, ev, pair, {"entities": 1.0})[0] == 1
+    # the same program from both: the earlier
+    same = [Candidate("model", acts("vacuum(kitchen)")), Candidate("keywords", acts("vacuum(kitchen)"))]
+    assert choose(home_domain, ev, same, DEFAULT_WEIGHTS)[0] == 0
 
 
 def test_of_equal_totals_the_one_that_does_the_command_s_verb_wins():
