@@ -157,6 +157,10 @@ def test_the_giving_replaces_a_step_that_leaves_the_thing_where_the_recipient_is
     kept = give(ward, "Leave the chart at the nurses station for the doctor.",
                 "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station)")[0]
     assert kept == "pick(chart) navigate(nurses_station) drop_off(chart, nurses_station) hand_over(chart, doctor)"
+    # where the thing comes from is no place it is left, though the command names it
+    fetched = "Bring the medication from the pharmacy to the nurse."
+    assert give(ward, fetched, "navigate(pharmacy) pick(medicine) drop_off(medicine, pharmacy)")[0] == \
+        "navigate(pharmacy) pick(medicine) hand_over(medicine, nurse)"
     # a clause of its own that gives what an earlier clause took to a place: it was carried there only
     took = "Take the medicine to room 101 and give it to the patient."
     actions, added, replaced = given(ward, took, resolver_for(ward).mentions(took),

@@ -9,8 +9,9 @@ goes in after the program's last step on the thing; where that last step left th
 (`drop_off(blanket, room_102)` for "bring a blanket to the patient in room 102"), the giving replaces
 it, since the thing cannot be both left there and handed over, unless the command names that place
 for its own sake and not as where the recipient is ("leave the chart at the front desk for the
-doctor"). Where the program gives the thing already, in a clause of its own, a step before that left
-it at a place another clause names ("take the medicine to room 101 and give it to the patient") only
+doctor"). A place the command names as where the thing comes from ("bring the medication from the
+pharmacy to the nurse") is never one it asks the thing left at. Where the program gives the thing
+already, in a clause of its own, a step before that left it at a place another clause names ("take the medicine to room 101 and give it to the patient") only
 took it there: it goes, and where nothing took the thing before, the fetch step stands in its place.
 Things joined to it by "and" ("some chips and a
 soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
@@ -44,7 +45,7 @@ from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import preposition_before, words_before
+from cas.pipeline.wording import comes_from, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _WORD = re.compile(r"[a-z']+")
@@ -89,7 +90,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                 # clause before that left it at a place ("take the medicine to room 101 and give it to
                 # the patient") only took it there
                 left, fetched = _left_before_given(domain, out, thing.entity, mention.entity, where,
-                                                   [m for m in mentions if clause_index(spans, m.start) == clause])
+                                                   [m for m in mentions if clause_index(spans, m.start) == clause
+                                                    and not comes_from(command, m)])
                 replaced += left
                 added += fetched
                 break
@@ -108,7 +110,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             # chart at the front desk for the doctor"); where the recipient is, or a place it does not
             # name, is only where the giving happens
             theirs = told.get(mention.entity) or locations(domain).get(mention.entity)
-            named = {m.entity for m in mentions} - {theirs}
+            # ... but never where it comes from ("bring the medication from the pharmacy to the nurse")
+            named = {m.entity for m in mentions if not comes_from(command, m)} - {theirs}
             leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where)
                        and out[j].args[1] not in named]
             out[at:at] = steps
