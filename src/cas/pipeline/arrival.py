@@ -50,7 +50,7 @@ command only:
 A move of the program's own after which nothing is done there (the robot goes on elsewhere at once),
 or one to where the robot already is ("collect the tray from room 101": the way there put in before
 the pick-up, the model's own move there after it), is taken out, and reported with the steps added. So
-is a move of the program's own that comes before a step of a clause that happens earlier (the model's
+is a move of the program's own that comes before every step of a clause that happens earlier (the model's
 `navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"): first, so
 that its place is read as one the program leaves out, and the way there goes after its clause's steps.
 
@@ -255,8 +255,8 @@ def command_locations(domain: Domain, command: str, mentions: Sequence[Mention],
     "from" or "out of" ("the suitcases from the lobby", and so every thing coordinated before it: "the
     keys and the documents from reception"), or the place of a machine or person there ("the rack out of
     the freezer": the freezer's room), or a place with "in", "at" or "inside" where a preposition comes
-    before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they go, so a direct
-    object with "in" is left to the first reading."""
+    before it ("to the guest in room 205"). After a verb, "put the towels in room 101" says where they
+    go, so a direct object with "in" is left to the first reading."""
     out: dict[str, str] = {}
     groups = coordinated_groups(domain, command, mentions)
     for thing, place in zip(mentions, mentions[1:]):

@@ -11,10 +11,10 @@ it, since the thing cannot be both left there and handed over, unless the comman
 for its own sake and not as where the recipient is ("leave the chart at the front desk for the
 doctor"). A place the command names as where the thing comes from ("bring the medication from the
 pharmacy to the nurse") is never one it asks the thing left at. Where the program gives the thing
-already, in a clause of its own, a step before that left it at a place another clause names ("take the medicine to room 101 and give it to the patient") only
-took it there: it goes, and where nothing took the thing before, the fetch step stands in its place.
-Things joined to it by "and" ("some chips and a
-soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
+already, in a clause of its own, a step before that left it at a place another clause names ("take
+the medicine to room 101 and give it to the patient") only took it there: it goes, and where nothing
+took the thing before, the fetch step stands in its place. Things joined to it by "and" ("some chips
+and a soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
 the thing is for stands for a thing an earlier clause names ("find my keys and bring them to me"). Where several actions take
 the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
 nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
@@ -125,9 +125,9 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
 
 def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str, where: frozenset[str],
                        in_clause: Sequence[Mention]) -> tuple[list[Action], list[Action]]:
-    """Take out (and return, with the step put in its place) the step that leaves `thing` at a place right before the step that gives
-    it to `whom`, where the giving's clause does not name that place ("leave the chart at the nurses
-    station for the doctor" asks for both). Where no step before took the thing, the domain's fetch
+    """Take out (and return, with the step put in its place) the step that leaves `thing` at a place
+    right before the step that gives it to `whom`, where the giving's clause does not name that place
+    ("leave the chart at the nurses station for the doctor" asks for both). Where no step before took the thing, the domain's fetch
     step (`Arrivals.fetch`) takes its place: it was carried there."""
     giving = next(k for k, step in enumerate(out) if thing in step.args and whom in step.args)
     on_thing = [j for j in range(giving) if thing in out[j].args]

@@ -373,8 +373,8 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     does more of the verbs the command says wins ("wait at the nurses station": `wait()`, to which the
     way there is added, over `navigate(nurses_station)`), where `verbs` is weighted; then the keyword
     reading, made from the command's own words ("put the yellow block on the green block and the blue
-    block on the yellow one" as two `stack`s, over a model's program that the verifiers score the same);
-    then the earliest."""
+    block on the yellow one" as two `stack`s, over a model's program that the verifiers score the same),
+    unless an earlier candidate is the same program; then the earliest."""
     plain = {k: v for k, v in weights.items() if k not in _COLLECTIVE}
     scores = [score(domain, ev, c, plain) for c in candidates]
     for name, collective in _COLLECTIVE.items():
@@ -383,6 +383,7 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
                 s[name] = round(agreement, 4)
                 s["total"] = round(s["total"] + weights[name] * agreement, 4)
     scored = [Candidate(c.source, c.actions, c.removed, c.raw, s) for c, s in zip(candidates, scores)]
+
     def own_words(i: int) -> bool:  # the keyword reading, where no earlier candidate is the same program
         return scored[i].source == "keywords" and all(c.actions != scored[i].actions for c in scored[:i])
 
