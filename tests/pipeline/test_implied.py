@@ -129,9 +129,11 @@ def test_the_grammar_offers_the_implied_entities_and_the_prompt_does_not_list_th
             assert result.entities == ["user", "soda"] and result.implied_entities == {}
 
 
-def test_the_verifiers_keep_the_plan_that_goes_to_the_fridge(home_domain):
+def test_the_verifiers_no_longer_count_the_implied_fridge_against_the_plan(home_domain):
     """With the keyword reading as a rival candidate, the model's plan through the kitchen and the fridge
-    lost on `focus` (entities the command does not name); with the domain's implied entities it wins."""
+    loses on `focus` (entities the command does not name); with the domain's implied entities it scores
+    as the keyword reading does (of equal scores, the keyword reading is chosen: verifiers.choose), and
+    wins where it does more of what the command asks."""
     chosen = {}
     for implied in (DEFAULT_IMPLIED, ON):
         cfg = PipelineConfig(generators=("model", "keywords"), implied=implied)
@@ -139,8 +141,12 @@ def test_the_verifiers_keep_the_plan_that_goes_to_the_fridge(home_domain):
         chosen[implied] = result
     off, on = chosen[DEFAULT_IMPLIED], chosen[ON]
     assert off.chosen == "keywords" and [str(a) for a in off.actions] == ["deliver(soda, user)"]
-    assert on.chosen == "model" and "open(refrigerator)" in [str(a) for a in on.actions]
     assert on.candidates[0]["scores"]["focus"] == 1.0 > off.candidates[0]["scores"]["focus"]
+    assert on.candidates[0]["scores"]["total"] == on.candidates[1]["scores"]["total"] > off.candidates[0]["scores"]["total"]
+    # "get me a soda from the fridge" names the fridge: the keyword reading has no step on it, the plan wins
+    cfg = PipelineConfig(generators=("model", "keywords"), implied=ON)
+    fridge = Pipeline(home_domain, two_step_llm("", SODA_PLAN), cfg).translate("Bring me a soda from the fridge")
+    assert fridge.chosen == "model" and "open(refrigerator)" in [str(a) for a in fridge.actions]
 
 
 @pytest.mark.model

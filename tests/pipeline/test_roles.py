@@ -67,10 +67,11 @@ def test_the_pipeline_exchanges_and_reports_it(tabletop):
 def test_through_the_embedded_model_the_blocks_of_a_command_s_on_are_exchanged_into_their_roles(tabletop):
     """Through the real default model: where the command says "<A> on <B>", each exchanged step stacks A
     on B, and some answer of the model's needs it. Without the worked examples' templates, which say
-    these commands as the file's "Put the white block on the green one" and ask the model nothing."""
+    these commands as the file's "Put the white block on the green one" and ask the model nothing, and
+    without the keyword reading, which stacks as the command says and wins a tie."""
     from cas.datasets.pools import pipeline_from_spec
 
-    pipeline = pipeline_from_spec(tabletop, "default+generators=model,keywords", use_cache=False)
+    pipeline = pipeline_from_spec(tabletop, "default+generators=model", use_cache=False)
     commands = {"Put the green block on the white block.": ("green_block", "white_block"),
                 "Put the yellow block on the red block.": ("yellow_block", "red_block"),
                 "Move the green cube onto the yellow cube.": ("green_block", "yellow_block")}
