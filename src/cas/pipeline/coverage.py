@@ -185,7 +185,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             # to a place or a step on nothing, which people who write key steps leave out ("walk into
             # the living room", "stand up")
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
-                    and domain.actions[a.name].role != "navigation"
+                    and not _navigation(domain, a.name)
                     and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
             done = doing(domain, translated + read, wanted, named, referred)
         steps = [s for s in done if s not in program]

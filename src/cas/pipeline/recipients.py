@@ -72,6 +72,9 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     in_examples = {step.name for example in domain.examples for step in example.actions}
     where = places(domain)
     told = command_locations(domain, command, mentions, where)
+    # where a thing comes from is never where the command asks it left ("bring the medication from the
+    # pharmacy to the nurse")
+    not_sources = [m for m in mentions if not comes_from(command, m)]
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
         if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
@@ -90,8 +93,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                 # clause before that left it at a place ("take the medicine to room 101 and give it to
                 # the patient") only took it there
                 left, fetched = _left_before_given(domain, out, thing.entity, mention.entity, where,
-                                                   [m for m in mentions if clause_index(spans, m.start) == clause
-                                                    and not comes_from(command, m)])
+                                                   [m for m in not_sources if clause_index(spans, m.start) == clause])
                 replaced += left
                 added += fetched
                 break
@@ -110,8 +112,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             # chart at the front desk for the doctor"); where the recipient is, or a place it does not
             # name, is only where the giving happens
             theirs = told.get(mention.entity) or locations(domain).get(mention.entity)
-            # ... but never where it comes from ("bring the medication from the pharmacy to the nurse")
-            named = {m.entity for m in mentions if not comes_from(command, m)} - {theirs}
+            # ... but never where it comes from (`not_sources`)
+            named = {m.entity for m in not_sources} - {theirs}
             leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where)
                        and out[j].args[1] not in named]
             out[at:at] = steps

@@ -143,7 +143,8 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
         if here and ordered:
             clause_steps.append((frozenset(here), frozenset(m.entity for m in resolver.mentions(clause))))
         silent = silent and bool(here) and not any(_speaks(domain, name) for name in here)
-    opposed = forbidden - hits
+    forbidden -= hits  # a keyword another clause asks for is forbidden by none
+    opposed = set(forbidden)
     for name in hits:
         for other in domain.actions.values():
             if other.name not in hits and opposite(domain, name, other.name):
@@ -151,7 +152,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
-                    frozenset(sources), tuple(clause_steps), frozenset(forbidden - hits))
+                    frozenset(sources), tuple(clause_steps), frozenset(forbidden))
 
 
 def _opens_in_order(clause: str) -> int:
