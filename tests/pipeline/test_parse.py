@@ -10,6 +10,12 @@ def test_predicate_lines_several_per_line_and_quotes():
         ("Walk", ("roommate",)), ("Find", ("phone",)), ("Talk", ("I found my phone!",))]
 
 
+def test_a_quoted_argument_after_a_comma_loses_its_quotes():
+    """`tell(ben, "lunch is ready")`: the text is what the quotes hold, with a comma inside kept."""
+    assert verbs('tell(ben, "lunch is ready")\nnotify(anna , \'the room, at last, is free\')') == [
+        ("tell", ("ben", "lunch is ready")), ("notify", ("anna", "the room, at last, is free"))]
+
+
 def test_virtualhome_lines_with_two_objects():
     assert verbs("[Walk] <HOME OFFICE> (1)\n[PutBack] <plate> (1) <table> (2)\n[StandUp]") == [
         ("Walk", ("HOME OFFICE",)), ("PutBack", ("plate", "table")), ("StandUp", ())]

@@ -71,7 +71,9 @@ def _parse_line(line: str) -> list[RawAction]:
 
 def _split_args(inner: str) -> tuple[str, ...]:
     args = []
-    for m in re.finditer(r"\"([^\"]*)\"|'([^']*)'|([^,]+)", inner):
+    # the space after a comma is skipped first, so a quoted argument after it loses its quotes:
+    # `tell(ben, "lunch is ready")` says `lunch is ready`
+    for m in re.finditer(r"\s*(?:\"([^\"]*)\"|'([^']*)'|([^,]+))", inner):
         value = m.group(1) if m.group(1) is not None else m.group(2) if m.group(2) is not None else m.group(3)
         value = value.strip()
         if value:
