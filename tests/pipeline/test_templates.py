@@ -87,3 +87,36 @@ def test_the_generic_default_takes_the_template_with_no_model_call(hotel):
     # said otherwise: the model is asked, as before
     other = Pipeline(hotel, ScriptedLLM(["navigate(room_101)"]), config_from_options(options)).translate("Go to room 101.")
     assert other.chosen != "template" and other.raw["translation"] == "navigate(room_101)"
+
+
+def test_a_command_of_an_example_s_shape_with_a_subtype_is_adapted_where_no_example_has_its_very_types(tmp_path):
+    """"Take the markers to the meeting room" (a `room`, which is a `place`) beside the example "Take
+    the package to the reception" (a `place`): the example's program, adapted; an example of the very
+    types still comes first, and a step the subtype cannot take still rules the example out."""
+    path = tmp_path / "floor.yaml"
+    path.write_text("""name: floor
+types: {place: null, room: place, item: null}
+entities:
+  place: [reception, mail_room, supply_closet]
+  room: [meeting_room]
+  item: [{name: package, location: mail_room}, {name: markers, location: supply_closet}]
+actions:
+  go_to: {params: [{name: where, types: [place]}], keywords: [go], role: navigation}
+  pick_up: {params: [{name: what, types: [item]}], keywords: [pick up]}
+  drop_off: {params: [{name: what, types: [item]}, {name: at, types: [place]}], keywords: [leave]}
+  ring: {params: [{name: at, types: [room]}], keywords: [ring]}
+examples:
+  - command: Take the package to the reception.
+    actions: go_to(mail_room) pick_up(package) go_to(reception) drop_off(package, reception)
+""")
+    floor = load_domain(path)
+    assert shape(floor, "Take the markers to the meeting room.", resolver_for(floor).mentions("Take the markers to the meeting room.")) \
+        == ("take", "<item>", "to", "<room>")
+    assert adapted(floor, "Take the markers to the meeting room.") == \
+        "go_to(supply_closet) pick_up(markers) go_to(meeting_room) drop_off(markers, meeting_room)"
+    rooms = [Example("Take the package to the meeting room.", tuple(parse_sequence("go_to(mail_room) pick_up(package) ring(meeting_room)"))),
+             *floor.examples]
+    assert adapted(floor, "Take the markers to the meeting room.", rooms) == \
+        "go_to(supply_closet) pick_up(markers) ring(meeting_room)"  # the very types first
+    places = [Example("Ring at the meeting room.", tuple(parse_sequence("ring(meeting_room)")))]
+    assert adapted(floor, "Ring at the reception.", places) is None  # a place is no room: ring cannot take it

@@ -8,8 +8,11 @@ pillows are, the knock at the door, the hand-over to the guest), and a small mod
 
 Two commands are said the same way when their *shapes* are equal: the words outside the entity
 mentions, lower-cased, determiners left out, with each mention as its entity's type, in order
-("bring <item> to <room>"). Where a command has the shape of an example (the first such one in the
-pool's order), the example's program is adapted:
+("bring <item> to <room>"). Where no example has the command's shape, one that has it with each type
+as its root type is taken ("take the markers to the conference room", a `room`, beside "take the
+package to the reception", a `place`: a room is a place), still only where every adapted step is
+admissible. Where a command has the shape of an example (the first such one in the pool's order), the
+example's program is adapted:
 
 - each entity the example mentions becomes the entity the command mentions in the same place (the
   same entity twice in the one must be one entity twice in the other);
@@ -41,15 +44,16 @@ _DETERMINERS = frozenset({"the", "a", "an", "some", "this", "that", "these", "th
 Shape = tuple[str, ...]
 
 
-def shape(domain: Domain, command: str, mentions: Sequence[Mention]) -> Shape:
+def shape(domain: Domain, command: str, mentions: Sequence[Mention], general: bool = False) -> Shape:
     """The command's words outside its mentions (lower-cased, no determiners), each mention as the
-    type of its entity, in order."""
+    type of its entity (with `general`, that type's root), in order."""
     out: list[str] = []
     at = 0
     for mention in sorted(mentions, key=lambda m: m.start):
         out += [w for w in _WORD.findall(command[at:mention.start].lower()) if w not in _DETERMINERS]
         entity = domain.entity(mention.entity)  # a further instance (`plate_2`) has its entity's types
-        out.append(f"<{entity.types[0] if entity else mention.entity}>")
+        kind = (domain.ancestors(entity.types[0])[-1] if general else entity.types[0]) if entity else mention.entity
+        out.append(f"<{kind}>")
         at = mention.end
     out += [w for w in _WORD.findall(command[at:].lower()) if w not in _DETERMINERS]
     return tuple(out)
@@ -59,17 +63,20 @@ def _mentions(domain: Domain, command: str) -> list[Mention]:
     return sorted(resolver_for(domain).mentions(command), key=lambda m: m.start)
 
 
-def _shapes(domain: Domain, examples: Sequence[Example]) -> dict[Shape, list[tuple[Example, list[Mention]]]]:
-    """The examples by shape, in their order, with their mentions; built once per pool."""
+def _shapes(domain: Domain, examples: Sequence[Example], general: bool = False
+            ) -> dict[Shape, list[tuple[Example, list[Mention]]]]:
+    """The examples by shape (`general`: with root types), in their order, with their mentions; built
+    once per pool."""
     def build() -> tuple[Sequence[Example], dict[Shape, list[tuple[Example, list[Mention]]]]]:
         out: dict[Shape, list[tuple[Example, list[Mention]]]] = {}
         for example in examples:
             theirs = _mentions(domain, example.command)
-            out.setdefault(shape(domain, example.command, theirs), []).append((example, theirs))
+            out.setdefault(shape(domain, example.command, theirs, general), []).append((example, theirs))
         return examples, out
 
     # keyed by the pool's id, which a freed pool's successor may reuse: the pool kept is checked
-    return domain.derived(("template-shapes", id(examples)), build, valid=lambda built: built[0] is examples)[1]
+    return domain.derived(("template-shapes", id(examples), general), build,
+                          valid=lambda built: built[0] is examples)[1]
 
 
 def template_program(domain: Domain, command: str, examples: Sequence[Example] | None = None
@@ -81,10 +88,11 @@ def template_program(domain: Domain, command: str, examples: Sequence[Example] |
     if not mentions:
         return None  # nothing to adapt: the example's program is retrieval, not a template
     pool = domain.examples if examples is None else examples
-    for example, theirs in _shapes(domain, pool).get(shape(domain, command, mentions), []):
-        adapted = _adapted(domain, example, theirs, mentions)
-        if adapted is not None:
-            return adapted, example
+    for general in (False, True):  # the very types first, then the root types
+        for example, theirs in _shapes(domain, pool, general).get(shape(domain, command, mentions, general), []):
+            adapted = _adapted(domain, example, theirs, mentions)
+            if adapted is not None:
+                return adapted, example
     return None
 
 
