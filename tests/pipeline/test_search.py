@@ -69,3 +69,23 @@ def test_real_model_through_the_pipeline_looks_for_the_doctor(ward):
     result = pipeline_from_spec(ward, "default", use_cache=False).translate("Give the patient chart to the doctor.")
     assert [str(a) for a in result.actions] == ["find(doctor)", "hand_over(chart, doctor)"], result.actions
     assert "find(doctor)" in [str(a) for a in result.arrived]
+
+
+def test_whoever_is_around_is_not_looked_for_before_an_announcement(tmp_path):
+    """"Let everyone know ..." speaks to whoever is around: no search, where "the team" has one."""
+    path = tmp_path / "floor.yaml"
+    path.write_text("""name: floor
+types: {place: null, person: null}
+entities: {place: [kitchen], person: [{name: team, aliases: [everyone, everybody, staff]}]}
+actions:
+  go_to: {params: [{name: where, types: [place]}], keywords: [go], role: navigation}
+  find: {params: [{name: who, types: [person]}], keywords: [find], role: search}
+  tell: {params: [{name: who, types: [person]}, {name: what, types: [text]}], keywords: [tell, let know]}
+examples:
+  - {command: Go to the kitchen., actions: go_to(kitchen)}
+""")
+    floor = load_domain(path)
+    assert look(floor, "Tell the team that lunch is served.", 'tell(team, "lunch is served")') == \
+        'find(team) tell(team, "lunch is served")'
+    for command in ("Let everyone know that lunch is served.", "Tell everybody that lunch is served."):
+        assert look(floor, command, 'tell(team, "lunch is served")') == 'tell(team, "lunch is served")', command

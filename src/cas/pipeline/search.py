@@ -15,7 +15,8 @@ domain's search action right before the first step that deals with them:
 - **Nobody says where** means the person has no location in the file (or the PDDL's initial state), the
   command names no place right after them ("the patient in room 102", "the nurse at the front desk"),
   and the program has no search for them already. A person named as "me" or "you" is the one the robot
-  talks to, and is not looked for.
+  talks to, and is not looked for; nor is one named as "everyone" (or "anybody"): whoever is around
+  hears an announcement.
 
 Like the rest of `+arrive`, this acts only where the worked examples write the way to places.
 """
@@ -34,6 +35,8 @@ SEARCH_ROLE = "search"
 # a place right after a person with one of these says where they are ("the patient in room 102")
 _PLACED = frozenset({"in", "at", "inside", "near", "by"})
 _ADDRESSED = frozenset({"me", "you", "us", "myself", "yourself"})
+# whoever is around: an announcement to them looks for no one
+_EVERYONE = frozenset({"everyone", "everybody", "anyone", "anybody", "all"})
 
 
 def search_action(domain: Domain) -> ActionSchema | None:
@@ -61,7 +64,7 @@ def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], report
     for k, person in enumerate(dict.fromkeys(m.entity for m in people)):
         said = [m for m in people if m.entity == person]
         if len(out) >= limit or person in found or any(_placed(command, outside, m, where) for m in said) \
-                or any(command[m.start:m.end].lower() in _ADDRESSED for m in said) \
+                or any(command[m.start:m.end].lower() in _ADDRESSED | _EVERYONE for m in said) \
                 or Action(search.name, (person,)) in out:
             continue
         at = next((i for i, step in enumerate(out) if person in step.args), None)
