@@ -35,6 +35,17 @@ def test_the_thing_is_given_with_the_one_action_that_takes_both(lab):
         "go_to(bar) pick_up(coffee) serve(coffee, window_table)"
 
 
+def test_whom_a_fetch_verb_names_before_the_thing_is_whom_it_is_for(lab, home_domain):
+    """"Fetch the student the notebook": the person right after the verb, the thing right after them; a
+    verb that neither fetches nor gives ("show the student the notebook") says nothing of giving."""
+    assert give(lab, "Fetch the student the notebook.", "go_to(office) pick(notebook)")[0] == \
+        "go_to(office) pick(notebook) hand_over(notebook, student)"
+    assert give(lab, "Show the student the notebook.", "go_to(office) pick(notebook)")[0] == \
+        "go_to(office) pick(notebook)"
+    assert give(lab, "Fetch the notebook and the student.", "go_to(office) pick(notebook)")[0] == \
+        "go_to(office) pick(notebook)"  # joined by "and": two things to fetch, no one it is for
+
+
 def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home_domain):
     # a step on the recipient alone is no giving: "take the plates to the incubator and start it"
     assert give(lab, "Take the plates to the incubator and start it.", "go_to(bench_room) pick(plates) start(incubator)")[0] == \

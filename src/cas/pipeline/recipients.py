@@ -22,7 +22,9 @@ nothing.
 
 "Take the gloves to the professor" asks the same with "to": an entity after "to" that is not a place
 (one the navigation action accepts, cas.pipeline.arrival) is whom the thing is for, read the same way.
-A place after "to" is where the robot takes the thing, which the way to places reads instead.
+A place after "to" is where the robot takes the thing, which the way to places reads instead. So does
+an entity that is no place right after a fetch or giving verb, with the thing right after it: "get the
+visitor some water", "fetch the doctor the chart" (`_indirect_objects`).
 
 "Bring an extra pillow to room 101" names no one, yet the hotel's people give the pillow to the guest:
 their worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a guest its
@@ -45,7 +47,7 @@ from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import comes_from, preposition_before, words_before
+from cas.pipeline.wording import SKIPPED, comes_from, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _WORD = re.compile(r"[a-z']+")
@@ -75,15 +77,18 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
+    indirect = _indirect_objects(domain, command, mentions, where)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
-        if len(out) >= limit or not _for_whom(preposition_before(command, mention), mention.entity, where):
+        if len(out) >= limit or (i not in indirect and not _for_whom(preposition_before(command, mention),
+                                                                     mention.entity, where)):
             continue
         clause = clause_index(spans, mention.start)
         # "find my keys and bring them to me": a pronoun before whom it is for stands for a thing an
         # earlier clause names
         pronoun = bool(_OBJECT_PRONOUNS & set(_WORD.findall(command[spans[clause][0]:mention.start].lower())))
-        for k in reversed(range(i)):  # the nearest thing before it first
+        # the nearest thing before it first; "get the visitor some water": the thing after it
+        for k in [indirect[i]] if i in indirect else reversed(range(i)):
             thing = mentions[k]
             if thing.entity not in used or thing.entity == mention.entity or \
                     not (clause_index(spans, thing.start) == clause or pronoun):
@@ -229,6 +234,26 @@ def _left_there(domain: Domain, command: str, mentions: Sequence[Mention], place
         return False
     words = words_before(command, before[-1])
     return any(words[-len(k.split()):] == k.split() for k in domain.actions[giving].keywords)
+
+
+def _indirect_objects(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[int, int]:
+    """The mentions that are whom a fetch or giving verb's thing is for, by index, each with the
+    thing's: "get the visitor some water", "fetch the doctor the chart" (an entity that is no place,
+    right after the verb, then the thing with only determiners between). The verb is a keyword of
+    the domain's fetch step (cas.pipeline.arrival) or of an action that gives the thing to them, so
+    "show me the photo" says nothing of giving."""
+    fetch = arrivals_of(domain).fetch
+    out: dict[int, int] = {}
+    for i, (whom, thing) in enumerate(zip(mentions, mentions[1:])):
+        between = _WORD.findall(command[whom.end:thing.start].lower())
+        if whom.entity in where or whom.entity == thing.entity or any(w not in SKIPPED for w in between):
+            continue
+        before = " ".join(words_before(command, whom))
+        verbs = [s for s in domain.actions.values() if s.params and domain.fits(thing.entity, s.params[0])
+                 and (s.name == fetch or domain.check(Action(s.name, (thing.entity, whom.entity))) is None)]
+        if any(before == k or before.endswith(" " + k) for s in verbs for k in s.keywords):
+            out[i] = i + 1
+    return out
 
 
 def _for_whom(preposition: str, entity: str, where: frozenset[str]) -> bool:
