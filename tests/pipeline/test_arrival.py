@@ -434,3 +434,24 @@ def test_a_thing_for_someone_nobody_places_is_fetched_before_the_way_to_where_th
         "navigate(front_desk) load(key) navigate(room_2) unload(key, guest)"
     assert arrive(inn, "Knock on room one and give the clerk the towels.", "knock(room_1) unload(towels, clerk)")[0] == \
         "navigate(room_1) knock(room_1) navigate(laundry) load(towels) navigate(front_desk) unload(towels, clerk)"
+
+
+def test_an_action_of_no_parameters_every_example_does_at_one_place_gets_the_way_there(tmp_path):
+    """`charge()`, which every example does right after going to the dock, is done there; `cas domain`
+    says so. An action an example also does elsewhere, or with no way before it, has no place."""
+    from typer.testing import CliRunner
+
+    from cas.cli import app
+
+    path = tmp_path / "inn.yaml"
+    path.write_text(INN.replace("  knock:", "  charge: {params: [], keywords: [charge]}\n  beep: {params: [], keywords: [beep]}\n  knock:")
+                    .replace("laundry]\n", "laundry, charging_dock]\n")
+                    + "  - {command: Go charge., actions: 'navigate(charging_dock) charge()'}\n"
+                    + "  - {command: Knock on room one and beep., actions: 'navigate(room_1) knock(room_1) beep()'}\n")
+    inn = load_domain(path)
+    assert dict(arrivals_of(inn).sited) == {"charge": "charging_dock"}
+    assert arrive(inn, "Give the key to the clerk and then charge.", "unload(key, clerk) charge()")[0] == \
+        "navigate(front_desk) load(key) unload(key, clerk) navigate(charging_dock) charge()"
+    assert arrive(inn, "Give the key to the clerk and beep.", "unload(key, clerk) beep()")[0] == \
+        "navigate(front_desk) load(key) unload(key, clerk) beep()"
+    assert "  charge() is done at charging_dock" in CliRunner().invoke(app, ["domain", str(path)]).stdout

@@ -105,6 +105,8 @@ def _echo_arrival(way: dict) -> None:
     typer.echo(f"the way to places (+arrive): {way['navigation']}, {steps}"
                + (f"; things fetched with {way['fetch']}{carried}" if way["fetch"] and way["before_steps"] else "")
                + (f"; people looked for with {way['search']}" if way["search"] else ""))
+    for name, place in way["sited"].items() if way["before_steps"] else ():
+        typer.echo(f"  {name}() is done at {place}")
     by_place: dict[str, list[str]] = {}
     for name, place in way["locations"].items():
         by_place.setdefault(place, []).append(name)

@@ -97,6 +97,8 @@ class Arrivals:
     without: frozenset[str]  # actions the examples show at a place more often without the way than with it
     fetch: str | None = None  # what the examples do first to a thing where the file says it is found (`pick_up`)
     carried: frozenset[str] = frozenset()  # actions the examples do to a thing only after fetching it (`drop_off`)
+    # actions of no parameters that every example does right after going to one place (`charge`: the dock)
+    sited: tuple[tuple[str, str], ...] = ()
 
 
 def as_arrive(value: str) -> str:
@@ -196,9 +198,24 @@ def arrivals_of(domain: Domain) -> Arrivals:
         fetch = max(fetches, key=lambda name: fetches[name]) if fetches else None
         return Arrivals(writes_way, any(w for w, _ in counts.values()),
                         frozenset(name for name, (w, wo) in counts.items() if wo > w), fetch,
-                        _carried(domain, fetch, nav.name, where))
+                        _carried(domain, fetch, nav.name, where), _sited(domain, nav.name, where))
 
     return domain.derived("arrivals", build)
+
+
+def _sited(domain: Domain, nav: str, where: frozenset[str]) -> tuple[tuple[str, str], ...]:
+    """The actions of no parameters that every worked example doing them does right after going to
+    one and the same place, with that place: `charge()` is done at the dock ("go charge your battery":
+    `navigate(charging_dock) charge()`), so "... and then go charge" goes there first."""
+    seen: dict[str, set[str | None]] = {}
+    for example in domain.examples:
+        for k, step in enumerate(example.actions):
+            if domain.actions[step.name].params:
+                continue
+            before = example.actions[k - 1] if k else None
+            seen.setdefault(step.name, set()).add(first_place(domain, before, where)
+                                                  if before is not None and before.name == nav else None)
+    return tuple((name, next(iter(at))) for name, at in seen.items() if len(at) == 1 and None not in at)  # type: ignore[misc]
 
 
 def _carried(domain: Domain, fetch: str | None, nav: str, where: frozenset[str]) -> frozenset[str]:
@@ -235,8 +252,9 @@ def _unfetched(domain: Domain, step: Action, arrivals: Arrivals, seen: set[str],
 
 def arrival_summary(domain: Domain) -> dict | None:
     """What `+arrive` reads from this domain file, for `cas domain` to show: the navigation action, its
-    places, what the worked examples say, each location, and the locations it cannot use (not a place
-    the navigation action takes); None where there is no navigation action."""
+    places, what the worked examples say (the actions of no parameters done at one place among them),
+    each location, and the locations it cannot use (not a place the navigation action takes); None
+    where there is no navigation action."""
     nav = navigation_action(domain)
     if nav is None:
         return None
@@ -246,6 +264,7 @@ def arrival_summary(domain: Domain) -> dict | None:
     return {"navigation": nav.name, "places": sorted(where), "writes_way": arrivals.writes_way,
             "before_steps": arrivals.before_steps,
             "without": sorted(arrivals.without), "fetch": arrivals.fetch, "carried": sorted(arrivals.carried),
+            "sited": dict(arrivals.sited),
             "locations": {n: loc for n, loc in found.items() if loc in where},
             "unused_locations": {n: loc for n, loc in found.items() if loc not in where}}
 
@@ -401,8 +420,9 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     here: str | None = None
     came_from: str | None = None  # where the robot was before the last step that moved it
     seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
+    sited = dict(arrivals.sited)
     for step in out:
-        target = first_place(domain, step, where)
+        target = first_place(domain, step, where) or sited.get(step.name)
         if step.name == nav.name:
             if target is not None and target == here:  # a move to where the robot is already: none
                 if not _forget(added, step):
