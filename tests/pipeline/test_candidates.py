@@ -158,14 +158,17 @@ def test_a_clause_that_leaves_the_verb_out_repeats_the_previous_one_with_its_ent
 
 def test_a_verb_cut_from_what_it_takes_at_and_is_completed_by_the_clause_after(home_domain):
     """"Give the chips | and the soda to my friend": the first clause cannot bind `deliver` alone; with the
-    second clause's entities it does, the soda (of the chips' kind) left to coordination."""
-    assert reading(home_domain, "Give the chips and the soda to my friend.") == ["deliver(chips, friend)"]
+    second clause's entities it does, and the step is done for the soda (of the chips' kind) too, so the
+    verifiers score the program coordination would make."""
+    assert reading(home_domain, "Give the chips and the soda to my friend.") == \
+        ["deliver(chips, friend)", "deliver(soda, friend)"]
     from pathlib import Path
 
     from cas.domain.load import load_domain
 
     lab = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "lab" / "lab.yaml")
-    assert reading(lab, "Put the buffer and the sample rack in the freezer.") == ["put_in(buffer, freezer)"]
+    assert reading(lab, "Put the buffer and the sample rack in the freezer.") == \
+        ["put_in(buffer, freezer)", "put_in(sample_rack, freezer)"]
 
 
 def test_keyword_reading_says_what_the_speech_verb_reports(home_domain):
@@ -576,6 +579,38 @@ actions:
     assert reading(desk, "Pick up the package and bring it to reception.") == ["grasp(package)", "put_down(package, reception)"]
     assert reading(desk, "Bring the package to Alice.") == ["deliver(package, alice)"]  # the verb's own action
     assert reading(desk, "Bring Alice to reception.") == []  # no kin takes a person and a place
+    # the verb cut from the place at "and": the kin takes each thing and the place the next clause names
+    path.write_text(path.read_text().replace("object: [package]", "object: [package, letter]"))
+    desk = load_domain(path)
+    assert reading(desk, "Bring the package and the letter to reception.") == \
+        ["put_down(package, reception)", "put_down(letter, reception)"]
+
+
+def test_a_pronoun_for_a_person_taken_to_a_place_is_read_as_the_one_action_that_takes_both(tmp_path):
+    """"Find the intern and bring her to the meeting room" where `bring` gives things to people: the
+    one action that takes a person and a place (`escort`); none where two could, or none does."""
+    from cas.domain.load import load_domain
+
+    text = """name: floor
+types: {place: null, person: null, item: null}
+entities: {place: [meeting_room, kitchen], person: [intern], item: [coffee]}
+actions:
+  find: {params: [{name: who, types: [person]}], keywords: [find]}
+  pick_up: {params: [{name: what, types: [item]}], keywords: [take, pick up]}
+  give: {params: [{name: what, types: [item]}, {name: who, types: [person]}], keywords: [bring, give]}
+  drop_off: {params: [{name: what, types: [item]}, {name: at, types: [place]}], keywords: [leave]}
+  escort: {params: [{name: who, types: [person]}, {name: to, types: [place]}], keywords: [escort]}
+"""
+    path = tmp_path / "floor.yaml"
+    path.write_text(text)
+    floor = load_domain(path)
+    assert reading(floor, "Find the intern and bring her to the meeting room.") == \
+        ["find(intern)", "escort(intern, meeting_room)"]
+    assert reading(floor, "Find the intern and take her to the kitchen.") == ["find(intern)", "escort(intern, kitchen)"]
+    assert reading(floor, "Pick up the coffee and bring it to the kitchen.") == \
+        ["pick_up(coffee)", "drop_off(coffee, kitchen)"]  # a thing: the same-object kin, as before
+    path.write_text(text + "  wait_with: {params: [{name: who, types: [person]}, {name: at, types: [place]}], keywords: [wait]}\n")
+    assert reading(load_domain(path), "Find the intern and bring her to the meeting room.") == ["find(intern)"]
 
 
 def test_a_thing_no_action_can_give_where_the_clause_says_is_fetched(tmp_path):
@@ -594,4 +629,4 @@ actions:
     cafe = load_domain(path)
     assert reading(cafe, "Bring a coffee to the manager.") == ["pick_up(coffee)"]
     assert reading(cafe, "Bring a coffee to table 1.") == ["serve(coffee, table_1)"]
-    assert reading(cafe, "Put the coffee and the tea on table 1.") == ["serve(coffee, table_1)"]
+    assert reading(cafe, "Put the coffee and the tea on table 1.") == ["serve(coffee, table_1)", "serve(tea, table_1)"]

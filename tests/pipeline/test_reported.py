@@ -158,6 +158,10 @@ def front_office(tmp_path_factory):
     ("Remind Alice to collect her package from the mailroom.", ["collect her package from the mailroom"]),
     ("Find the visitor and let them know the meeting starts in five minutes.", ["the meeting starts in five minutes"]),
     ("Give the parcel to Alice.", []),
+    # addressees joined by "and" or a comma are one addressee
+    ("Tell Alice and the boss that the visitor has arrived.", ["the visitor has arrived"]),
+    ("Tell Alice, the visitor and the boss that lunch is ready.", ["lunch is ready"]),
+    ("Tell Alice and give the parcel to the boss.", []),
 ])
 def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, command, reports):
     """`notify(who, message)` speaks as `say(text)` does: its keywords are speech verbs."""
@@ -171,6 +175,9 @@ def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, com
     # no keyword before the report: the pronoun between is whom it is said to
     ("Find the visitor and let them know the meeting starts in five minutes.",
      'seek(visitor) notify(visitor, "the meeting starts in five minutes")'),
+    # each addressee is told, the first too though the report is after the second
+    ("Tell Alice and the boss that the visitor has arrived.",
+     'notify(alice, "the visitor has arrived") notify(manager, "the visitor has arrived")'),
 ])
 def test_the_keyword_reading_fills_the_addressee_and_the_report(front_office, command, program):
     assert " ".join(map(str, keyword_candidate(front_office, command).actions)) == program

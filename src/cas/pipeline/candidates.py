@@ -167,7 +167,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     for index, (start_at, end_at) in enumerate(spans):
         made_by.extend([index - 1] * (len(actions) - len(made_by)))
         clause = command[start_at:end_at]
-        said = _report_in(reports, start_at, end_at)
+        said = _report_in(reports, start_at, end_at) or _report_after(reports, command, end_at, resolver.mentions(command))
         # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
         tokens = [m for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]
         words = [m.group().lower() for m in tokens]
@@ -187,9 +187,15 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             continue
         if not readings and said is None:
             joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
-            gapped = joined or _gapped(domain, actions, mentions, clause)  # "... and the blue block on the yellow block"
-            if gapped is not None and (not actions or gapped != actions[-1]):
-                actions.append(gapped)
+            gapped = joined or [step for step in [_gapped(domain, actions, mentions, clause)] if step is not None]
+            if not gapped and len({m.entity for m in mentions}) > 1 and not _entities_alone(clause, mentions) \
+                    and negation_at(words) is None:
+                # a verb the domain does not know ("bring towels to the housekeeper" where nothing's keyword
+                # is "bring"): the one action that takes everything the clause names
+                gapped = [step for step in [_only_fitting(domain, [], mentions, "", recent, None)] if step is not None]
+            for step in gapped:  # "... and the blue block on the yellow block"
+                if not actions or step != actions[-1]:
+                    actions.append(step)
             pending = None if joined else pending
             recent.extend(m.entity for m in mentions)
             continue
@@ -220,6 +226,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
             action = _bind_all(domain, _same_object_actions(domain, tried[0]), mentions, tail, recent, lead or None)
+            if action is None and lead:
+                # "find the intern and bring her to the meeting room": the one action that takes her and
+                # the place (`escort(intern, meeting_room)`)
+                action = _only_fitting(domain, tried[0], mentions, tail, recent, lead)
             if action is None and len({m.entity for m in mentions}) > 1:
                 # "bring a coffee to the manager" where nothing gives to a person: the thing is fetched
                 # (`pick_up(coffee)`), not left out; a clause that names one thing ("put the buffer")
@@ -259,6 +269,26 @@ def _same_object_actions(domain: Domain, schemas: list[ActionSchema], arity: int
     return kin
 
 
+def _only_fitting(domain: Domain, schemas: list[ActionSchema], mentions: list[Mention], tail: str,
+                  recent: list[str], lead: str | None) -> Action | None:
+    """The one action other than `schemas`, with a parameter for what a pronoun object stands for
+    (`lead`) and each entity the clause names and no free text, that takes them all; None where none or
+    several do. Where the verb means carrying a thing and the pronoun is a person, the action for a
+    person and a place is what it means ("bring her to the meeting room", "take him to the kitchen":
+    `escort`), but only where nothing else could be; so is a verb the domain does not know, where the
+    clause names two things or more ("bring towels to the housekeeper": `unload(towels, housekeeper)`)."""
+    arity = len({*([lead] if lead else []), *(m.entity for m in mentions)})
+    fitting = []
+    for other in domain.actions.values():
+        if other in schemas or other.extraneous or len(other.params) != arity \
+                or any(p.is_text for p in other.params):
+            continue
+        action = _bind_all(domain, [other], mentions, tail, recent, lead)
+        if action is not None and (lead is None or lead in action.args):
+            fitting.append(action)
+    return fitting[0] if len(fitting) == 1 else None
+
+
 def _bind_all(domain: Domain, schemas: list[ActionSchema], mentions: list[Mention], tail: str, recent: list[str],
               lead: str | None) -> Action | None:
     """`_bind_clause` over `schemas`, kept only where the step uses every entity the clause names."""
@@ -270,6 +300,19 @@ def _bind_all(domain: Domain, schemas: list[ActionSchema], mentions: list[Mentio
 def _report_in(reports: list[Report], start: int, end: int) -> Report | None:
     """The first report that begins inside the clause spanning [start, end) of the command."""
     return next((r for r in reports if start <= r.start < end), None)
+
+
+def _report_after(reports: list[Report], command: str, end: int, mentions: list[Mention]) -> Report | None:
+    """The report that a clause ending at `end` introduces though it begins in a later clause: one that
+    only more addressees come before ("tell Anna | and Ben that lunch is ready" says it to Anna too)."""
+    report = next((r for r in reports if r.start >= end), None)
+    if report is None:
+        return None
+    between = command[end:report.start]
+    for m in sorted((m for m in mentions if end <= m.start and m.end <= report.start), key=lambda m: m.start, reverse=True):
+        between = between[:m.start - end] + " " + between[m.end - end:]
+    words = _WORD.findall(between.lower())
+    return report if words and set(words) <= _GAPPED_WORDS | {"and", "or", "that"} else None
 
 
 # the words besides its entities of a clause whose verb is left out ("and the blue block on the yellow one")
@@ -287,20 +330,30 @@ def _entities_alone(clause: str, mentions: list[Mention]) -> bool:
 
 
 def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None, mentions: list[Mention],
-               clause: str) -> Action | None:
+               clause: str) -> list[Action]:
     """The previous clause's verb, which found no entities to fill it, bound with its entities and this
     clause's, where this one is entities alone: "put the buffer and the sample rack in the freezer" cut
-    at "and" is `put_in(buffer, freezer)` (coordination then does it for the rack)."""
+    at "and" is `put_in(buffer, freezer) put_in(sample_rack, freezer)`, the step done for each thing
+    of the kind the first clause named, so the verifiers see the program that coordination would make
+    of it. Where none of the verb's actions takes them, the action that takes the same first thing and
+    all of them does, as in a clause of its own (`_same_object_actions`). Empty where nothing fits."""
     if pending is None or not _entities_alone(clause, mentions):
-        return None
+        return []
     # an entity of the kind the first clause named is coordinated with it ("the chips and the soda to my
-    # friend": the soda is given too, not given to): coordination repeats the step for it
+    # friend": the soda is given too, not given to)
     rest = [m for m in mentions if not any(domain.share_type(m.entity, p.entity) for p in pending[1])]
-    for schemas in pending[0]:
-        action = _bind_clause(domain, schemas, [*pending[1], *rest], "", [], "")
-        if action is not None:
-            return action
-    return None
+    action = next((bound for schemas in pending[0]
+                   if (bound := _bind_clause(domain, schemas, [*pending[1], *rest], "", [], "")) is not None), None)
+    if action is None and pending[0] and rest:
+        # "bring the water and the snacks to the meeting room" where `bring` only gives to a person: the
+        # action that takes the same thing and the place (`drop_off(water, meeting_room)`), as for one thing
+        action = _bind_all(domain, _same_object_actions(domain, pending[0][0]), [*pending[1], *rest], "", [], None)
+    if action is None:
+        return []
+    first = next((a for a in action.args if a in {p.entity for p in pending[1]}), None)
+    others = [m.entity for m in mentions if m not in rest and first is not None and m.entity != first]
+    copies = [Action(action.name, tuple(other if a == first else a for a in action.args)) for other in others]
+    return [action, *(c for c in dict.fromkeys(copies) if domain.check(c) is None)]
 
 
 def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clause: str) -> Action | None:

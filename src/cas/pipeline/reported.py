@@ -19,6 +19,8 @@ Where reported speech is, from the domain and English function words only:
   hears) or an object pronoun ("them", "everyone"), and optionally a place
   phrase before a `that` ("everyone in the living room that..."), or "in" or "at" an entity the
   resolver found after an entity addressee ("remind the patient in room 101 to take his pills").
+  Entity addressees joined by "and", "or" or a comma are one addressee ("tell Anna and Ben that
+  lunch is ready").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
   "where", "whether", "who's"), an infinitive `to` ("to get up", which says "get up"; not "to the
   kitchen"), or a subject
@@ -60,6 +62,7 @@ DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "t
 PRE_NOUN = frozenset(ORDINALS) | frozenset(COUNTS) | EVERY | OTHER
 PLACE_PREPOSITIONS = frozenset({"in", "at", "on", "upstairs", "downstairs"})
 CLAUSE_ENDS = frozenset({"and", "then", "but"})
+ADDRESSEES_JOINED = frozenset({"and", "or", ","})  # "tell Anna and Ben that ..."
 # finite verbs that make "the patient in ward A needs water" a clause after an addressee, where "the
 # story" is only an object: auxiliaries, the commonest verbs of what one person tells another, and the
 # present tense of a timetable ("the bus leaves at noon")
@@ -119,16 +122,29 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
         return k + 1
     if k == j and j < len(tokens) and tokens[j][0] == "that":  # "announce that the kitchen closes": no addressee
         return j
-    d = k
+    after = _after_mention(tokens, k, mentions)
+    if after is None:
+        return j
+    # "tell Anna and Ben that ...": addressees joined by "and" (or "or", or a comma) are one addressee
+    while after < len(tokens) and tokens[after][0] in ADDRESSEES_JOINED:
+        further = _after_mention(tokens, after + 1, mentions)
+        if further is None:
+            break
+        after = further
+    return after
+
+
+def _after_mention(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int | None:
+    """The token index after an entity addressee at token `d` (after its determiners) and where it
+    is, or None where no mention begins there."""
     while d < len(tokens) and (tokens[d][0] in DETERMINERS or tokens[d][0] in PRE_NOUN):
         d += 1
-    if d < len(tokens):
-        end = _mention_end(mentions, tokens[d][1])
-        if end is not None:
-            while d < len(tokens) and tokens[d][2] <= end:
-                d += 1
-            return _after_whereabouts(tokens, d, mentions)
-    return j
+    end = _mention_end(mentions, tokens[d][1]) if d < len(tokens) else None
+    if end is None:
+        return None
+    while d < len(tokens) and tokens[d][2] <= end:
+        d += 1
+    return _after_whereabouts(tokens, d, mentions)
 
 
 def _after_whereabouts(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int:
