@@ -455,3 +455,16 @@ def test_an_action_of_no_parameters_every_example_does_at_one_place_gets_the_way
     assert arrive(inn, "Give the key to the clerk and beep.", "unload(key, clerk) beep()")[0] == \
         "navigate(front_desk) load(key) unload(key, clerk) beep()"
     assert "  charge() is done at charging_dock" in CliRunner().invoke(app, ["domain", str(path)]).stdout
+
+
+def test_things_coordinated_before_a_verb_s_object_in_a_place_are_there_too():
+    """"Turn on the lights and the projector in the boardroom": both are in the boardroom, so the robot
+    goes there before the first of them."""
+    office = load_domain(DOMAINS / "office" / "office.yaml")
+    command = "Turn on the lights and the projector in the boardroom."
+    mentions = resolver_for(office).mentions(command)
+    steps = parse_sequence("switch_on(lights) switch_on(projector)")
+    assert object_locations(office, command, mentions, places(office), steps) == \
+        {"projector": "meeting_room", "lights": "meeting_room"}
+    assert arrive(office, command, "switch_on(lights) switch_on(projector)")[0] == \
+        "go_to(meeting_room) switch_on(lights) switch_on(projector)"

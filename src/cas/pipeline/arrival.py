@@ -306,16 +306,20 @@ def object_locations(domain: Domain, command: str, mentions: Sequence[Mention], 
     guests are, since no step on them takes a place; "put the towels in room 101" says where they go,
     since `drop_off(towels, room_101)` does, and so does "drop off the towels in room 101" where the
     verb's actions take the thing and something more (`unload(towels, guest)`: `command_locations`
-    leaves all of these to this)."""
+    leaves all of these to this). Every thing coordinated before the object is there too ("turn on
+    the lights and the projector in the boardroom")."""
     out: dict[str, str] = {}
+    groups = coordinated_groups(domain, command, mentions)
     for thing, place in zip(mentions, mentions[1:]):
         if thing.entity in where or place.entity not in where or preposition_before(command, thing) in _BEFORE_MODIFIED:
             continue
-        if _puts_somewhere(domain, command, thing):
+        if _puts_somewhere(domain, command, thing) or place_link(command, thing, place) not in _INSIDE:
             continue
-        steps = [step for step in actions if thing.entity in step.args]
-        if place_link(command, thing, place) in _INSIDE and steps and not any(a in where for step in steps for a in step.args):
-            out.setdefault(thing.entity, place.entity)
+        group = next((g for g in groups if thing.entity in g), [thing.entity])
+        for each in group[:group.index(thing.entity) + 1]:
+            steps = [step for step in actions if each in step.args]
+            if steps and not any(a in where for step in steps for a in step.args):
+                out.setdefault(each, place.entity)
     return out
 
 
