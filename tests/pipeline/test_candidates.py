@@ -613,6 +613,21 @@ actions:
     assert reading(load_domain(path), "Find the intern and bring her to the meeting room.") == ["find(intern)"]
 
 
+def test_a_verb_whose_actions_take_other_things_or_none_is_the_one_action_that_takes_what_the_clause_names():
+    """The restaurant's "take ... to" seats a person: "take a coffee to the window table" is the one
+    action that takes a drink and a table (`serve`), and so is "a wine to the window table" where the
+    verb was cut off at "and"; a person is still seated."""
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    restaurant = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "restaurant" / "restaurant.yaml")
+    assert reading(restaurant, "Take a coffee to the window table.") == ["serve(coffee, window_table)"]
+    assert reading(restaurant, "Take a coffee and a wine to the window table.") == ["serve(wine, window_table)"]
+    assert reading(restaurant, "Take the guests to table one.") == ["seat(guest, table_1)"]
+    assert reading(restaurant, "Don't take a coffee to the window table.") == []
+
+
 def test_a_thing_no_action_can_give_where_the_clause_says_is_fetched(tmp_path):
     """"bring a coffee to the manager" where only tables are served: `pick_up(coffee)`, not nothing; a
     clause that names the thing alone ("put the coffee") still waits for the next to complete it."""

@@ -188,10 +188,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         if not readings and said is None:
             joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
             gapped = joined or [step for step in [_gapped(domain, actions, mentions, clause)] if step is not None]
-            if not gapped and len({m.entity for m in mentions}) > 1 and not _entities_alone(clause, mentions) \
-                    and negation_at(words) is None:
+            if not gapped and len({m.entity for m in mentions}) > 1 and negation_at(words) is None:
                 # a verb the domain does not know ("bring towels to the housekeeper" where nothing's keyword
-                # is "bring"): the one action that takes everything the clause names
+                # is "bring"), or none ("a coffee and a wine | to the window table", the verb "take ... to"
+                # cut off at "and"): the one action that takes everything the clause names
                 gapped = [step for step in [_only_fitting(domain, [], mentions, "", recent, None)] if step is not None]
             for step in gapped:  # "... and the blue block on the yellow block"
                 if not actions or step != actions[-1]:
@@ -226,10 +226,11 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
             action = _bind_all(domain, _same_object_actions(domain, tried[0]), mentions, tail, recent, lead or None)
-            if action is None and lead:
+            if action is None and (lead or len({m.entity for m in mentions}) > 1):
                 # "find the intern and bring her to the meeting room": the one action that takes her and
-                # the place (`escort(intern, meeting_room)`)
-                action = _only_fitting(domain, tried[0], mentions, tail, recent, lead)
+                # the place (`escort(intern, meeting_room)`); "take a coffee to the window table" where
+                # "take ... to" seats a person: `serve(coffee, window_table)`
+                action = _only_fitting(domain, tried[0], mentions, tail, recent, lead or None)
             if action is None and len({m.entity for m in mentions}) > 1:
                 # "bring a coffee to the manager" where nothing gives to a person: the thing is fetched
                 # (`pick_up(coffee)`), not left out; a clause that names one thing ("put the buffer")
@@ -336,7 +337,8 @@ def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None,
     at "and" is `put_in(buffer, freezer) put_in(sample_rack, freezer)`, the step done for each thing
     of the kind the first clause named, so the verifiers see the program that coordination would make
     of it. Where none of the verb's actions takes them, the action that takes the same first thing and
-    all of them does, as in a clause of its own (`_same_object_actions`). Empty where nothing fits."""
+    all of them does, as in a clause of its own (`_same_object_actions`), else the one action that
+    takes them all (`_only_fitting`). Empty where nothing fits."""
     if pending is None or not _entities_alone(clause, mentions):
         return []
     # an entity of the kind the first clause named is coordinated with it ("the chips and the soda to my
@@ -346,8 +348,12 @@ def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None,
                    if (bound := _bind_clause(domain, schemas, [*pending[1], *rest], "", [], "")) is not None), None)
     if action is None and pending[0] and rest:
         # "bring the water and the snacks to the meeting room" where `bring` only gives to a person: the
-        # action that takes the same thing and the place (`drop_off(water, meeting_room)`), as for one thing
-        action = _bind_all(domain, _same_object_actions(domain, pending[0][0]), [*pending[1], *rest], "", [], None)
+        # action that takes the same thing and the place (`drop_off(water, meeting_room)`), as for one
+        # thing; else the one action that takes them all ("take a coffee and a wine to the window table"
+        # where "take ... to" seats a person: `serve`)
+        named = [*pending[1], *rest]
+        action = _bind_all(domain, _same_object_actions(domain, pending[0][0]), named, "", [], None) \
+            or _only_fitting(domain, pending[0][0], named, "", [], None)
     if action is None:
         return []
     first = next((a for a in action.args if a in {p.entity for p in pending[1]}), None)
