@@ -188,8 +188,10 @@ class Domain:
         return any(self.is_a(value, t) for t in param.types)
 
     def candidates(self, param: Parameter) -> list[str]:
-        """Every entity that fits a (non-text) parameter, in domain order."""
-        return [name for name in self.entities if self.fits(name, param)]
+        """Every entity that fits a (non-text) parameter, in domain order; built once per set of types
+        (the grammar of every edit asks it of every parameter: a fifth of a cached command's time)."""
+        key = ("candidates", tuple(param.types), param.is_text)
+        return list(self.derived(key, lambda: tuple(name for name in self.entities if self.fits(name, param))))
 
     # --- lookups -------------------------------------------------------------------------
     def action(self, name: str) -> ActionSchema | None:
