@@ -325,6 +325,26 @@ def test_entities_and_repeats_verifiers(home_domain):
     assert half["repeats"] == 0.5 and full["repeats"] == 1.0
 
 
+def test_whom_a_report_is_said_to_is_dealt_with_by_saying_it():
+    """"Tell the nurse that the patient in room 102 is awake": `speak(...)`, which takes no addressee,
+    uses the nurse for `entities` (the search for her comes after the choice); a program that says
+    nothing does not."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.reported import reported_speech
+    from cas.pipeline.resolve import resolver_for
+
+    ward = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "ward" / "ward.yaml")
+    command = "Tell the nurse that the patient in room 102 is awake."
+    reports = reported_speech(ward, command, resolver_for(ward).mentions(command))
+    assert [r.addressed for r in reports] == [("nurse",)]
+    ev = command_evidence(ward, command, ["nurse"], addressed=reports[0].addressed)
+    said = score(ward, ev, Candidate("a", acts('speak("the patient in room 102 is awake")')), DEFAULT_WEIGHTS)
+    silent = score(ward, ev, Candidate("b", acts("navigate(room_102)")), DEFAULT_WEIGHTS)
+    assert said["entities"] == 1.0 and silent["entities"] == 0.0
+    assert score(ward, command_evidence(ward, command, ["nurse"]), Candidate("a", acts('speak("hi")')),
+                 DEFAULT_WEIGHTS)["entities"] == 0.0  # without whom it is said to, as before
+
+
 def test_executable_verifier_uses_the_pddl_model(home_domain):
     ev = evidence(home_domain, "Vacuum the kitchen", ["kitchen"])
     ok = score(home_domain, ev, Candidate("a", acts("vacuum(kitchen)")), {"executable": 1.0})

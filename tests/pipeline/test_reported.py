@@ -169,6 +169,16 @@ def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, com
     assert _reports(front_office, command) == reports
 
 
+def test_a_report_says_whom_it_is_said_to(front_office):
+    """The entities between the speech verb and the report, every one joined by "and"."""
+    def whom(command: str) -> list[tuple[str, ...]]:
+        return [r.addressed for r in reported_speech(front_office, command, resolver_for(front_office).mentions(command))]
+
+    assert whom("Tell Alice and the boss that the visitor has arrived.") == [("alice", "manager")]
+    assert whom("Let the visitor know the meeting starts in five minutes.") == [("visitor",)]
+    assert whom("Remind Alice to collect her package from the mailroom.") == [("alice",)]  # not the mailroom
+
+
 @pytest.mark.parametrize("command, program", [
     ("Tell the boss that the visitor has arrived.", 'notify(manager, "the visitor has arrived")'),
     ("Remind Alice to collect her package from the mailroom.", 'notify(alice, "collect her package from the mailroom")'),

@@ -400,7 +400,8 @@ class Pipeline:
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes,
                                         [report_words(r) for r in inference.reports],
                                         sources=only_after(command, inference.mentions, "from"),
-                                        said=[(r.start, r.end) for r in inference.reports])
+                                        said=[(r.start, r.end) for r in inference.reports],
+                                        addressed=[e for r in inference.reports for e in r.addressed])
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions: list[Action] = list(best.actions)

@@ -84,6 +84,9 @@ class Report:
     start: int
     end: int
     text: str
+    # whom it is said to: the entities named between the speech verb and the report ("tell Anna and Ben
+    # that ..."), not where they are ("the patient in room 101")
+    addressed: tuple[str, ...] = ()
 
 
 def speech_actions(domain: Domain) -> list[str]:
@@ -236,9 +239,19 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
             continue
         end = _clause_end(tokens, begin)
         if end > begin:
-            reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]]))
+            whom = tuple(dict.fromkeys(m.entity for m in mentions if tokens[i][2] <= m.start < tokens[begin][1]
+                                       and _word_before(command, m.start) not in WHEREABOUTS))
+            reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]], whom))
         i = max(end, i + 1)
     return reports
+
+
+def _word_before(command: str, start: int) -> str:
+    """The word right before character `start`, lower case, determiners skipped ("in" for "in the room")."""
+    words = [t[0] for t in _tokens(command[:start])]
+    while words and words[-1] in DETERMINERS:
+        words.pop()
+    return words[-1] if words else ""
 
 
 def outside_reports(mentions: Sequence[Mention], reports: Sequence[Report]) -> list[Mention]:

@@ -7,7 +7,9 @@ one that does more of the command's verbs (where `verbs` is weighted), then the 
 model first). Weights are a `PipelineConfig` setting, chosen on a development
 split (docs/pipeline-settings.md).
 
-- `entities`: the share of the entities the command names that the program uses (coverage).
+- `entities`: the share of the entities the command names that the program uses (coverage); whom
+  the command's reports are said to counts as used by a program that says something (`say(...)` for
+  "tell the nurse that ...": the search for the nurse comes after the choice).
 - `sources`: 0 when the program leaves or gives a thing at what the command names only as where it
   comes from ("pick up the sample from room 101 and drop it off at the lab": not
   `drop_off(sample, room_101)`), else 1.
@@ -99,19 +101,21 @@ class Evidence:
     # command's order of words need not be the order of steps (`order`)
     clause_steps: tuple[tuple[frozenset[str], frozenset[str]], ...] = ()
     forbidden: frozenset[str] = frozenset()  # actions of keywords after a negation ("don't open the door")
+    addressed: frozenset[str] = frozenset()  # whom the command's reports are said to (`entities`)
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
                      voters: Sequence[tuple[Action, ...]] = (), reports: Sequence[Sequence[str]] = (),
                      sources: Sequence[str] = (), every_reading: bool = False,
-                     said: Sequence[tuple[int, int]] = ()) -> Evidence:
+                     said: Sequence[tuple[int, int]] = (), addressed: Sequence[str] = ()) -> Evidence:
     """What the command says, for every candidate. `sources`: what it names only as where a thing
     comes from ("from the kitchen"). The command's verbs are read as the keyword reading reads them
     ("put ... on" before "put"); `every_reading`: every action any keyword at a word may be, for a
     question of coverage ("get the bags from my roommate" is covered by `grab` and by `receive`).
     `said`: the character spans of what the command reports, whose words are what is to be said, not
     what to do ("remind Alice to collect her package": no `grasp` asked for), as the keyword reading
-    looks for its verb before them."""
+    looks for its verb before them. `addressed`: whom those reports are said to, dealt with by a
+    program that says something (the `entities` verifier)."""
     post = postprocessor_for(domain)
     unsaid = command  # the command with what it reports blanked out: where its verbs are read
     for start, end in said:
@@ -152,7 +156,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
                     tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
-                    frozenset(sources), tuple(clause_steps), frozenset(forbidden))
+                    frozenset(sources), tuple(clause_steps), frozenset(forbidden), frozenset(addressed))
 
 
 def _opens_in_order(clause: str) -> int:
@@ -192,6 +196,8 @@ def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     if not ev.entities:
         return 1.0
     used = set(entity_args(domain, cand.actions))
+    if ev.addressed and any(_speaks(domain, step.name) for step in cand.actions):
+        used |= ev.addressed  # "tell the nurse that ...": saying it deals with the nurse
     return sum(1 for e in ev.entities if e in used) / len(ev.entities)
 
 
