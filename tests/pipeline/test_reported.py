@@ -162,6 +162,10 @@ def front_office(tmp_path_factory):
     ("Tell Alice and the boss that the visitor has arrived.", ["the visitor has arrived"]),
     ("Tell Alice, the visitor and the boss that lunch is ready.", ["lunch is ready"]),
     ("Tell Alice and give the parcel to the boss.", []),
+    # an "and" before the report's verb joins its subjects; one after it ends the report
+    ("Tell the boss that Alice and the visitor are waiting.", ["Alice and the visitor are waiting"]),
+    ("Tell the boss the parcel and the letter have arrived.", ["the parcel and the letter have arrived"]),
+    ("Tell the boss that the visitor has arrived and give the parcel to Alice.", ["the visitor has arrived"]),
 ])
 def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, command, reports):
     """`notify(who, message)` speaks as `say(text)` does: its keywords are speech verbs."""
@@ -185,6 +189,8 @@ def test_a_report_says_whom_it_is_said_to(front_office):
     # no keyword before the report: the pronoun between is whom it is said to
     ("Find the visitor and let them know the meeting starts in five minutes.",
      'seek(visitor) notify(visitor, "the meeting starts in five minutes")'),
+    # what a report says is not read again as a clause of its own ("... | and the visitor are waiting")
+    ("Tell the boss that Alice and the visitor are waiting.", 'notify(manager, "alice and the visitor are waiting")'),
     # each addressee is told, the first too though the report is after the second
     ("Tell Alice and the boss that the visitor has arrived.",
      'notify(alice, "the visitor has arrived") notify(manager, "the visitor has arrived")'),

@@ -167,6 +167,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     for index, (start_at, end_at) in enumerate(spans):
         made_by.extend([index - 1] * (len(actions) - len(made_by)))
         clause = command[start_at:end_at]
+        if any(r.start < start_at and end_at <= r.end for r in reports):
+            continue  # said in a report an earlier clause began ("that Ben | and Anna are waiting")
         said = _report_in(reports, start_at, end_at) or _report_after(reports, command, end_at, resolver.mentions(command))
         # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
         tokens = [m for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]

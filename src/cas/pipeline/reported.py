@@ -29,7 +29,9 @@ Where reported speech is, from the domain and English function words only:
   "that": "tell the nurse the patient needs water". Without one nothing is reported: "tell my nephew
   the story", "answer the door", "say goodbye to the guests" keep their entities.
 - The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
-  may be the next step: "ask them to hold and hand the phone to my friend").
+  may be the next step: "ask them to hold and hand the phone to my friend"), except an "and" that
+  comes before the report's first finite verb and after which one comes: "tell her that Ben and Anna
+  are waiting" reports "Ben and Anna are waiting".
 
 The words of the reports also make what the robot may say (with "you" and "your", since a report
 about "them" is said to them), instead of every word of the command. `PipelineConfig.reported`
@@ -175,7 +177,7 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
     word = tokens[j][0]
     if word in COMPLEMENTIZERS or word in SUBJECTS:
         return j + 1 if word == "that" else j  # "that" opens the report; "where the bathroom is" is one
-    if addressed and word in DETERMINERS and _finite_verb_follows(tokens, j + 1):
+    if addressed and word in DETERMINERS and (_finite_verb_follows(tokens, j + 1) or _joined_subject(tokens, j + 1)):
         return j
     if word == "to" and j + 1 < len(tokens):
         nxt = tokens[j + 1]
@@ -201,6 +203,14 @@ def _clause_end(tokens: list[tuple[str, int, int]], k: int) -> int:
 def _finite_verb_follows(tokens: list[tuple[str, int, int]], k: int) -> bool:
     """Whether a word of `FINITE_VERBS` comes at or after token `k`, before the clause ends."""
     return any(tokens[m][0] in FINITE_VERBS for m in range(k, _clause_end(tokens, k)))
+
+
+def _joined_subject(tokens: list[tuple[str, int, int]], k: int) -> bool:
+    """Whether the clause from token `k` ends at an "and" with no finite verb before it and one after
+    it, in the next clause: "Ben | and Anna are waiting", "the printer | and the projector are broken"."""
+    end = _clause_end(tokens, k)
+    return end < len(tokens) and tokens[end][0] == "and" and not _finite_verb_follows(tokens, k) \
+        and _finite_verb_follows(tokens, end + 1)
 
 
 def _let_know(tokens: list[tuple[str, int, int]], i: int) -> int | None:
@@ -237,7 +247,11 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
         if begin is None or begin >= len(tokens):
             i += length
             continue
-        end = _clause_end(tokens, begin)
+        # "that Ben and Anna are waiting": an "and" before the report's verb joins its subjects
+        part = begin
+        while _joined_subject(tokens, part):
+            part = _clause_end(tokens, part) + 1
+        end = _clause_end(tokens, part)
         if end > begin:
             whom = tuple(dict.fromkeys(m.entity for m in mentions if tokens[i][2] <= m.start < tokens[begin][1]
                                        and _word_before(command, m.start) not in WHEREABOUTS))
