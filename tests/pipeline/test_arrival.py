@@ -96,7 +96,7 @@ def test_what_a_speech_verb_says_is_no_thing_to_fetch():
 
 
 def test_out_of_says_where_a_thing_comes_from():
-    from cas.pipeline.arrival import only_after
+    from cas.pipeline.wording import only_after
 
     lab = load_domain(DOMAINS / "lab" / "lab.yaml")
     command = "Take the sample rack out of the freezer and put it in the centrifuge."

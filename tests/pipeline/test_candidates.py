@@ -286,8 +286,8 @@ def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():
 def test_sources_verifier_flags_a_thing_left_where_the_command_says_it_comes_from(home_domain):
     """"from the kitchen" says where the soda comes from: a program that places it there scores 0; an
     entity also named otherwise ("... back on the table") is no source only."""
-    from cas.pipeline.arrival import only_after
     from cas.pipeline.resolve import resolver_for
+    from cas.pipeline.wording import only_after
 
     command = "Get the soda from the kitchen and put it on the table."
     sources = only_after(command, resolver_for(home_domain).mentions(command), "from")
@@ -665,3 +665,17 @@ actions:
     assert reading(cafe, "Bring a coffee to the manager.") == ["pick_up(coffee)"]
     assert reading(cafe, "Bring a coffee to table 1.") == ["serve(coffee, table_1)"]
     assert reading(cafe, "Put the coffee and the tea on table 1.") == ["serve(coffee, table_1)", "serve(tea, table_1)"]
+
+
+def test_a_pronoun_s_place_is_never_where_the_command_says_the_thing_comes_from():
+    """"Grab the package from the mail room and put it on Ben's desk": the mail room is where the
+    package comes from, so no later step leaves it there (the one that takes the package and Ben does)."""
+    from cas.domain.load import load_domain
+
+    office = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "office" / "office.yaml")
+    assert reading(office, "Grab the package from the mail room and put it on Ben's desk.") == \
+        ["pick_up(package)", "give(package, ben)"]
+    assert reading(office, "Grab the package from the mail room and put it in the meeting room.") == \
+        ["pick_up(package)", "drop_off(package, meeting_room)"]
+    # a place named otherwise still is the pronoun's
+    assert reading(office, "Take the mail to reception and leave it there.") == ["pick_up(mail)", "drop_off(mail, reception)"]

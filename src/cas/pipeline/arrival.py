@@ -75,7 +75,7 @@ from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import comes_from, preposition_before, words_before
+from cas.pipeline.wording import preposition_before, words_before
 
 ARRIVE = ("auto", "on", "off")
 # a place after one of these is where the robot ends up, so it goes there after the clause's steps
@@ -331,16 +331,6 @@ def _puts_somewhere(domain: Domain, command: str, thing: Mention) -> bool:
              if words[-len(form.split()):] == form.split()]
     schemas = [s for found in verbs for s in found]
     return bool(schemas) and all(len(s.params) > 1 and domain.fits(thing.entity, s.params[0]) for s in schemas)
-
-
-def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
-    """The entities every mention of which comes right after `preposition` ("from the kitchen"; "out
-    of" for `from`: "take the rack out of the freezer")."""
-    seen: dict[str, bool] = {}
-    for mention in mentions:
-        here = comes_from(command, mention) if preposition == "from" else preposition_before(command, mention) == preposition
-        seen[mention.entity] = seen.get(mention.entity, True) and here
-    return [entity for entity, only in seen.items() if only]
 
 
 def _said(domain: Domain, command: str, mention: Mention, actions: Sequence[Action]) -> bool:

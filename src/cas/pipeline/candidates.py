@@ -26,7 +26,7 @@ from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import comes_from
+from cas.pipeline.wording import comes_from, only_after
 
 GENERATORS = ("model", "retrieval", "keywords", "template")  # template: cas.pipeline.templates
 
@@ -163,6 +163,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     # clause of entities alone to complete ("... and the sample rack in the freezer")
     pending: tuple[list[list], list[Mention]] | None = None
     spans = clause_spans(command)
+    # what the command names only as where things come from ("from the mail room"): no pronoun's place
+    sources = frozenset(only_after(command, resolver.mentions(command), "from"))
     made_by: list[int] = []  # the clause each step was read from, for `clause_order`
     for index, (start_at, end_at) in enumerate(spans):
         made_by.extend([index - 1] * (len(actions) - len(made_by)))
@@ -220,7 +222,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)]) if forms \
                 else any(w in PRONOUNS for w in words)
             action = _bind_clause(domain, schemas, _sources_last(clause, mentions), tail, recent, speech,
-                                  lead or None, refers)
+                                  lead or None, refers, sources)
             if action is not None:
                 break
             tried.append(schemas)
@@ -396,7 +398,8 @@ def _object_of(domain: Domain, actions: list[Action]) -> str | None:
 
 
 def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, recent: list[str],
-                 speech: str, lead: str | None = None, refers: bool = False) -> Action | None:
+                 speech: str, lead: str | None = None, refers: bool = False,
+                 sources: frozenset[str] = frozenset()) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
     entities used, then the narrowest parameter types (as post-processing chooses). `lead`: what a
     pronoun object stands for, offered first (before the entities the clause names). A parameter the
@@ -404,7 +407,10 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
     the verb, or `refers` (a possessive inside the keyword: "take their order"), or a pronoun object
     inside the keyword stands for no `lead` the action can take ("switch it on" after "put the plates
     in the incubator": the plates are no machine, the incubator is), or the verb ends a clause that names
-    nothing ("go to room 205, knock, and ...": the room it went to is knocked on)."""
+    nothing ("go to room 205, knock, and ...": the room it went to is knocked on). Of those, none of
+    `sources` (what the command names only as where things come from) fills a parameter after the
+    first: "grab the package from the mail room and put it on Ben's desk" leaves nothing in the mail
+    room."""
     said_pronoun = refers or any(w in PRONOUNS for w in tail.split()) or (not mentions and not tail.strip() and lead is None)
     best: tuple[tuple, Action] | None = None
     for order, schema in enumerate(schemas):
@@ -413,7 +419,7 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
         values: list[str] = []
         specificity = 0
         ok = True
-        for param in schema.params:
+        for k, param in enumerate(schema.params):
             if param.is_text:
                 text = speech
                 if not text:
@@ -423,7 +429,7 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
                 continue
             pick = next((e for e in pool if domain.fits(e, param)), None)
             if pick is None and pronoun:
-                pick = next((e for e in reversed(recent) if domain.fits(e, param)), None)
+                pick = next((e for e in reversed(recent) if domain.fits(e, param) and not (k and e in sources)), None)
             if pick is None:
                 ok = param.optional
                 break

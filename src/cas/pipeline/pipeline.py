@@ -17,7 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError
 from cas.llm.base import LLM, load_seconds
-from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, only_after, places
+from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
@@ -40,6 +40,7 @@ from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.unknown import unknown_words
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
+from cas.pipeline.wording import only_after
 from cas.sim.repair import made_runnable, writes_every_step
 from cas.sim.state import faults
 

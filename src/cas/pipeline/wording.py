@@ -9,6 +9,7 @@ the word before the mention, with the determiners and the particles that say not
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 from cas.pipeline.reported import DETERMINERS
 from cas.pipeline.resolve import Mention
@@ -38,4 +39,14 @@ def comes_from(text: str, mention: Mention) -> bool:
     return words[-1:] == ["from"] or words[-2:] == ["out", "of"]
 
 
-__all__ = ["SKIPPED", "comes_from", "preposition_before", "words_before"]
+def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> list[str]:
+    """The entities every mention of which comes right after `preposition` ("from the kitchen"; "out
+    of" for `from`: "take the rack out of the freezer")."""
+    seen: dict[str, bool] = {}
+    for mention in mentions:
+        here = comes_from(command, mention) if preposition == "from" else preposition_before(command, mention) == preposition
+        seen[mention.entity] = seen.get(mention.entity, True) and here
+    return [entity for entity, only in seen.items() if only]
+
+
+__all__ = ["SKIPPED", "comes_from", "only_after", "preposition_before", "words_before"]
