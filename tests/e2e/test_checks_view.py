@@ -30,8 +30,8 @@ def page(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("checks-view")
     llm = ScriptedLLM(by_fragment({ENTITY_PROMPT_MARKER: "soda, lamp", **PROGRAMS}))
     # the repairs of the home default would mend these programs (the lamp turned off, the dropped
-    # clause translated); the panel must be seen with the wrong ones
-    model = "default+clauses=off+opposites=off"
+    # clause translated, the soda taken before it is delivered); the panel must be seen with the wrong ones
+    model = "default+clauses=off+opposites=off+fetch=off"
     with serve(create_app(model=model, llm=llm, db_path=tmp / "e.db")) as url, browser_page(tmp / "profile") as p:
         p.goto(url + "/")
         p.wait_for_selector("body[data-ready=true]", timeout=30_000)

@@ -32,7 +32,9 @@ def test_insert_restore_export_delete_and_errors(tmp_path, monkeypatch):
 
     monkeypatch.setattr(checks, "_pddl_checker", lambda: check_program)
     llm = two_step_llm("soda", "deliver(soda, user)\nwait()\nsay(\"<img src=x onerror=window.__xss=1>\")")
-    with serve(create_app(llm=llm, db_path=tmp_path / "e.db")) as url, browser_page(tmp_path / "profile") as page:
+    # `+fetch` would take the soda before the delivery itself; the implied step is inserted by hand here
+    with serve(create_app(model="default+fetch=off", llm=llm, db_path=tmp_path / "e.db")) as url, \
+            browser_page(tmp_path / "profile") as page:
         page.goto(url + "/")
         page.wait_for_selector("body[data-ready=true]", timeout=30_000)
         page.fill("#command", "Give me the soda")

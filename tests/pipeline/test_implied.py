@@ -136,7 +136,7 @@ def test_the_verifiers_no_longer_count_the_implied_fridge_against_the_plan(home_
     wins where it does more of what the command asks."""
     chosen = {}
     for implied in (DEFAULT_IMPLIED, ON):
-        cfg = PipelineConfig(generators=("model", "keywords"), implied=implied)
+        cfg = PipelineConfig(generators=("model", "keywords"), implied=implied, fetch="off")  # the plans as chosen
         result = Pipeline(home_domain, two_step_llm("", SODA_PLAN), cfg).translate("Bring me a soda")
         chosen[implied] = result
     off, on = chosen[DEFAULT_IMPLIED], chosen[ON]

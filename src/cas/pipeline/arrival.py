@@ -198,7 +198,7 @@ def arrivals_of(domain: Domain) -> Arrivals:
         fetch = max(fetches, key=lambda name: fetches[name]) if fetches else None
         return Arrivals(writes_way, any(w for w, _ in counts.values()),
                         frozenset(name for name, (w, wo) in counts.items() if wo > w), fetch,
-                        _carried(domain, fetch, nav.name, where), _sited(domain, nav.name, where))
+                        carried_actions(domain, fetch, nav.name, where), _sited(domain, nav.name, where))
 
     return domain.derived("arrivals", build)
 
@@ -218,7 +218,7 @@ def _sited(domain: Domain, nav: str, where: frozenset[str]) -> tuple[tuple[str, 
     return tuple((name, next(iter(at))) for name, at in seen.items() if len(at) == 1 and None not in at)  # type: ignore[misc]
 
 
-def _carried(domain: Domain, fetch: str | None, nav: str, where: frozenset[str]) -> frozenset[str]:
+def carried_actions(domain: Domain, fetch: str | None, nav: str, where: frozenset[str]) -> frozenset[str]:
     """The actions that the worked examples do to a thing (their first entity that is no place) only
     after their fetch step took it: "Take the medicine from the pharmacy to room 101" does
     `pick(medicine)` before `drop_off(medicine, room_101)`, so `drop_off` is carried."""

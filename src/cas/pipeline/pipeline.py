@@ -24,6 +24,7 @@ from cas.pipeline.coordination import expand_coordination, one_at_a_time
 from cas.pipeline.coverage import cover_clauses, in_order
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
+from cas.pipeline.fetching import as_fetch, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.opposites import forbidden_steps, turned_round
 from cas.pipeline.parse import parse_output
@@ -131,6 +132,11 @@ class PipelineConfig:
     # auto, which is on in a domain with a navigation action and either no PDDL model or one whose
     # people write every step (measured: docs/pipeline-settings.md).
     arrive: str = "auto"
+    # The fetch step put before a step the worked examples only do to a thing after taking it, where
+    # nothing took it ("give the order sheet to the packer": `pick(order_sheet)` first;
+    # cas.pipeline.fetching): on, off, or auto, which is on where the way to places is off (that way
+    # fetches things where they are found).
+    fetch: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -221,6 +227,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["recipients"] = _switch(options["recipients"], "recipients")
         if "arrive" in options:
             changes["arrive"] = as_arrive(options["arrive"])
+        if "fetch" in options:
+            changes["fetch"] = as_fetch(options["fetch"])
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -284,6 +292,7 @@ class PipelineResult:
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
     given: list[Action] = field(default_factory=list)  # steps giving a thing to whom it is for (cas.pipeline.recipients)
     arrived: list[Action] = field(default_factory=list)  # the way to a place, put in (cas.pipeline.arrival)
+    fetched: list[Action] = field(default_factory=list)  # the taking before a step that needs it (cas.pipeline.fetching)
     reported_speech: list[str] = field(default_factory=list)  # what the command says to say (cas.pipeline.reported)
     reported_entities: list[str] = field(default_factory=list)  # entities named only there, so not acted on
     unknown_words: list[str] = field(default_factory=list)  # things the command names that no entity is (cas.pipeline.unknown)
@@ -314,6 +323,7 @@ class PipelineResult:
             "runnable": self.runnable,
             "given": [a.to_dict() for a in self.given],
             "arrived": [a.to_dict() for a in self.arrived],
+            "fetched": [a.to_dict() for a in self.fetched],
             "reported_speech": self.reported_speech,
             "reported_entities": self.reported_entities,
             "unknown_words": self.unknown_words,
@@ -441,6 +451,9 @@ class Pipeline:
             actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
             handed = [Removal(format_sequence([a]), "it leaves at a place what the command has given to someone", a)
                       for a in replaced]
+        fetched: list[Action] = []
+        if actions and self.fetches():
+            actions, fetched = with_fetches(self.domain, actions, limit)
         arrivals: list[Action] = []
         went_on: list[Action] = []
         before_the_way = actions
@@ -490,6 +503,7 @@ class Pipeline:
             runnable=runnable,
             given=gave,
             arrived=arrivals,
+            fetched=fetched,
             reported_speech=[r.text for r in inference.reports],
             reported_entities=inference.reported_only,
             unknown_words=unknown_words(self.domain, command, inference.mentions, inference.reports),
@@ -554,6 +568,13 @@ class Pipeline:
         if self.config.arrive != "auto":
             return self.config.arrive == "on"
         return arrives_by_default(self.domain)
+
+    def fetches(self) -> bool:
+        """Whether the fetch step is put before a carried step on a thing nothing took (`fetch`; auto:
+        where the way to places, which fetches things where they are found, is off)."""
+        if self.config.fetch != "auto":
+            return self.config.fetch == "on"
+        return not self.arrives()
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the

@@ -1,0 +1,100 @@
+"""The step people write before another even in key steps only: taking a thing before a step that
+needs it in hand, going to where a step of no parameters is done (`+fetch`).
+
+"Give the order sheet to the packer" on a warehouse robot is, as its people write it, `pick(order_sheet)
+hand(order_sheet, packer)`: every worked example that hands or leaves a thing picks it up first, even
+where the command says no "pick up". A domain whose people write the way to each place gets that step
+from the way to places (cas.pipeline.arrival, where things are fetched where they are found); one
+whose people write key steps only, with a PDDL model whose planner fills in the way (the home, a
+warehouse), had nothing to put it in.
+
+From the worked examples alone:
+
+- **The fetch step** is the action of one entity that the examples do to a thing right before their
+  next step on it, where that step takes the thing and something more (`pick(tape) hand(tape,
+  packer)`: `pick`); the one done so most often.
+- **A carried action** is one that the examples do to a thing (its first entity that is no place) only
+  after the fetch step took it (`hand`, `place`), as cas.pipeline.arrival reads it.
+
+A carried step on a thing that no earlier step of the program took (the fetch step, or a carried step
+on it) gets the fetch step right before it (`hand(order_sheet, packer)` -> `pick(order_sheet)
+hand(order_sheet, packer)`; "scan the pallet and bring it to the driver": `scan(pallet) pick(pallet)
+hand(pallet, driver)`), where the fetch is admissible for the thing and the program stays within its
+step limit.
+
+An action of no parameters that every worked example does right after going to one place (`charge()`
+at the charging bay: cas.pipeline.arrival's `sited`) gets the way there where the step before it is no
+move there ("store the pallet in aisle two and recharge").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.pipeline.arrival import arrivals_of, carried_actions, first_place, navigation_action, places
+
+FETCH = ("auto", "on", "off")
+
+
+def as_fetch(value: str) -> str:
+    """`+fetch=auto|on|off` checked (one message for the library and the CLI)."""
+    from cas.errors import BadInputError
+
+    if value not in FETCH:
+        raise BadInputError(f"+fetch={value}: use {', '.join(FETCH)}")
+    return value
+
+
+def fetch_reading(domain: Domain) -> tuple[str | None, frozenset[str]]:
+    """The domain's fetch step and its carried actions, read once from the worked examples (module
+    docstring); (None, empty) where the examples show none."""
+    def build() -> tuple[str | None, frozenset[str]]:
+        nav = navigation_action(domain)
+        where = places(domain)
+        votes: dict[str, int] = {}
+        for example in domain.examples:
+            for before, step in zip(example.actions, example.actions[1:]):
+                thing = next((a for a in step.args if a in domain.entities and a not in where), None)
+                if thing is not None and len(step.args) > 1 and before.args == (thing,) \
+                        and (nav is None or before.name != nav.name) and before.name != step.name:
+                    votes[before.name] = votes.get(before.name, 0) + 1
+        fetch = max(votes, key=lambda name: votes[name]) if votes else None
+        return fetch, carried_actions(domain, fetch, nav.name if nav else "", where)
+
+    return domain.derived("fetch-reading", build)
+
+
+def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
+    """`actions` with the fetch step put before each carried step on a thing no earlier step took, and
+the way before each step of no parameters done at one place, at most `limit` steps; and the steps
+added."""
+    fetch, carried = fetch_reading(domain)
+    nav = navigation_action(domain)
+    sited = dict(arrivals_of(domain).sited) if nav is not None else {}
+    where = places(domain)
+    out = list(actions)
+    added: list[Action] = []
+    taken: set[str] = set()
+    i = 0
+    while i < len(out):
+        step = out[i]
+        thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
+        before: Action | None = None
+        if fetch is not None and step.name in carried and thing is not None and thing not in taken:
+            before = Action(fetch, (thing,))
+        elif nav is not None and step.name in sited and not step.args \
+                and not (i and out[i - 1].name == nav.name and first_place(domain, out[i - 1], where) == sited[step.name]):
+            before = Action(nav.name, (sited[step.name],))
+        if before is not None and len(out) < limit and domain.check(before) is None:
+            out.insert(i, before)
+            added.append(before)
+            i += 1
+        if thing is not None and (step.name == fetch or step.name in carried):
+            taken.add(thing)
+        i += 1
+    return out, added
+
+
+__all__ = ["FETCH", "as_fetch", "fetch_reading", "with_fetches"]

@@ -1,0 +1,86 @@
+"""The step people write before another even in key steps only (cas.pipeline.fetching, `+fetch=`): the
+fetch before a step the worked examples only do to a thing after taking it, and the way to where a
+step of no parameters is done; on the warehouse example domain (PDDL, key steps) and domains written here."""
+
+from pathlib import Path
+
+import pytest
+
+from cas.actions import parse_sequence
+from cas.domain.load import load_domain
+from cas.errors import BadInputError
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.fetching import fetch_reading, with_fetches
+from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+
+DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
+
+
+@pytest.fixture(scope="module")
+def warehouse():
+    return load_domain(DOMAINS / "warehouse" / "warehouse.yaml")
+
+
+def fetched(domain, program: str, limit: int = 8) -> str:
+    return " ".join(map(str, with_fetches(domain, parse_sequence(program), limit)[0]))
+
+
+def test_the_fetch_step_and_the_carried_actions_are_read_from_the_worked_examples(warehouse, tmp_path):
+    assert fetch_reading(warehouse) == ("pick", frozenset({"place", "hand"}))
+    # the office's examples go somewhere between the taking and the giving: the way to places fetches there
+    assert fetch_reading(load_domain(DOMAINS / "office" / "office.yaml")) == (None, frozenset())
+    path = tmp_path / "shelf.yaml"
+    path.write_text("""name: shelf
+types: {item: null, person: null}
+entities: {item: [box], person: [clerk]}
+actions:
+  pick: {params: [{name: what, types: [item]}], keywords: [pick up]}
+  hand: {params: [{name: what, types: [item]}, {name: who, types: [person]}], keywords: [give]}
+examples:
+  - {command: Give the box to the clerk., actions: 'hand(box, clerk)'}
+""")
+    assert fetch_reading(load_domain(path)) == (None, frozenset())  # no example takes a thing first
+
+
+def test_a_carried_step_on_a_thing_nothing_took_gets_the_fetch_first(warehouse):
+    assert fetched(warehouse, "hand(order_sheet, packer)") == "pick(order_sheet) hand(order_sheet, packer)"
+    # a step that does not take it (a scan) is no taking
+    assert fetched(warehouse, "scan(small_box) place(small_box, aisle_2)") == \
+        "scan(small_box) pick(small_box) place(small_box, aisle_2)"
+    # taken already, or beyond the step limit: as it was
+    assert fetched(warehouse, "pick(tape) hand(tape, packer)") == "pick(tape) hand(tape, packer)"
+    assert fetched(warehouse, "hand(order_sheet, packer)", limit=1) == "hand(order_sheet, packer)"
+
+
+def test_a_step_of_no_parameters_done_at_one_place_gets_the_way_there(warehouse):
+    assert fetched(warehouse, "pick(pallet) place(pallet, aisle_2) charge()") == \
+        "pick(pallet) place(pallet, aisle_2) move_to(charging_bay) charge()"
+    assert fetched(warehouse, "move_to(charging_bay) charge()") == "move_to(charging_bay) charge()"
+
+
+def test_the_pipeline_option_and_what_it_reports(warehouse):
+    """auto is on where the way to places is off (the warehouse: PDDL, key steps); the steps added are
+    reported under `fetched`; `+fetch=off` leaves the program as the model wrote it."""
+    assert config_from_options({"fetch": "off"}).fetch == "off"
+    with pytest.raises(BadInputError, match=r"\+fetch=sometimes: use auto, on, off"):
+        config_from_options({"fetch": "sometimes"})
+    llm = ScriptedLLM(["hand(labels, packer)"])
+    result = Pipeline(warehouse, llm, PipelineConfig()).translate("Give the labels to the packer.")
+    assert [str(a) for a in result.actions] == ["pick(labels)", "hand(labels, packer)"]
+    assert result.to_dict()["fetched"] == [{"name": "pick", "args": ["labels"]}]
+    off = Pipeline(warehouse, llm, PipelineConfig(fetch="off")).translate("Give the labels to the packer.")
+    assert [str(a) for a in off.actions] == ["hand(labels, packer)"]
+    # where the way to places is on, it fetches things itself (the office), and this is off
+    office = load_domain(DOMAINS / "office" / "office.yaml")
+    assert not Pipeline(office, llm, PipelineConfig()).fetches()
+
+
+@pytest.mark.model
+def test_the_real_generic_default_fetches_before_the_hand_over(warehouse):
+    """Through the real embedded model, `default` in the warehouse (no `default_model`) gives what it is
+    asked to give with the taking first."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(warehouse, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Hand the shipping labels to the supervisor.").actions]
+    assert "hand(labels, supervisor)" in steps and steps.index("pick(labels)") < steps.index("hand(labels, supervisor)")
