@@ -678,4 +678,18 @@ def test_a_pronoun_s_place_is_never_where_the_command_says_the_thing_comes_from(
     assert reading(office, "Grab the package from the mail room and put it in the meeting room.") == \
         ["pick_up(package)", "drop_off(package, meeting_room)"]
     # a place named otherwise still is the pronoun's
-    assert reading(office, "Take the mail to reception and leave it there.") == ["pick_up(mail)", "drop_off(mail, reception)"]
+    assert reading(office, "Pick up the mail, go to reception and leave it there.") == \
+        ["pick_up(mail)", "go_to(reception)", "drop_off(mail, reception)"]
+
+
+def test_a_fetch_verb_that_sends_its_thing_somewhere_is_the_kin_that_takes_both():
+    """"Take them to the shipping area" where "take" only picks up: `place(tape, shipping_area)`; to a
+    person, the hand-over; a place the thing is in ("in aisle 1") keeps the pick-up."""
+    from cas.domain.load import load_domain
+
+    warehouse = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "warehouse" / "warehouse.yaml")
+    assert reading(warehouse, "Fetch the tape and take it to the shipping area.") == \
+        ["pick(tape)", "place(tape, shipping_area)"]
+    assert reading(warehouse, "Take the tape to the packer.") == ["hand(tape, packer)"]
+    assert reading(warehouse, "Pick up the small box in aisle 1.") == ["pick(small_box)"]
+    assert reading(warehouse, "Take the pallet from the loading dock.") == ["pick(pallet)"]

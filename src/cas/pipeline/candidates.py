@@ -26,7 +26,7 @@ from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import comes_from, only_after
+from cas.pipeline.wording import comes_from, only_after, preposition_before
 
 GENERATORS = ("model", "retrieval", "keywords", "template")  # template: cas.pipeline.templates
 
@@ -226,6 +226,10 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             if action is not None:
                 break
             tried.append(schemas)
+        if action is not None and said is None:
+            # "take them to the shipping area" where "take" only picks up: the action that takes the same
+            # thing and where the clause sends it (`place(tape, shipping_area)`)
+            action = _sent_on(domain, action, clause, mentions, tail, recent, lead or None) or action
         if action is None and said is None and tried and mentions:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
@@ -272,6 +276,23 @@ def _same_object_actions(domain: Domain, schemas: list[ActionSchema], arity: int
                 and len(other.params) == (arity or len(schema.params)) and not any(p.is_text for p in other.params)
                 and other.params[0].types == schema.params[0].types]
     return kin
+
+
+_SENT = frozenset({"to", "into", "onto"})  # "take them to the shipping area": where the thing is sent
+
+
+def _sent_on(domain: Domain, action: Action, clause: str, mentions: list[Mention], tail: str,
+             recent: list[str], lead: str | None) -> Action | None:
+    """The same-object kin of a step that leaves out a place the clause sends its thing to ("take them
+    to the shipping area", where `take` is `pick(item)`: `place(tape, shipping_area)`), where the kin
+    takes the thing and every entity the clause names; else None. A place after "from" or "in" is
+    where the thing is, and keeps the step ("pick up the box in aisle 1")."""
+    sent = [m for m in mentions if m.entity not in action.args and preposition_before(clause, m) in _SENT]
+    if not sent or not action.args:
+        return None
+    kin = _bind_all(domain, _same_object_actions(domain, [domain.actions[action.name]], arity=len(action.args) + len(sent)),
+                    mentions, tail, recent, lead)
+    return kin if kin is not None and kin.args[0] == action.args[0] else None
 
 
 def _only_fitting(domain: Domain, schemas: list[ActionSchema], mentions: list[Mention], tail: str,
