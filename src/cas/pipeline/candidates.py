@@ -150,13 +150,19 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     table two wants a salad": `say("table two wants a salad")`), else to its remaining words. A verb
     none of whose actions can take what its clause names is read as the action that takes the same
     first thing and all of those ("bring it to reception" where `bring` only gives to a person:
-    `put_down(package, reception)`; `_same_object_actions`), or, where no such action takes them all, as
-    the action that takes the thing alone ("bring a coffee to the manager" where nothing gives to a
-    person: `pick_up(coffee)`). A clause whose verb comes after a negation ("don't turn on the lamp")
-    makes no step. The clauses' steps come in the order they happen (`clause_order`)."""
+    `put_down(package, reception)`; `_same_object_actions`), or as the one action that takes them all
+    ("find the intern and bring her to the meeting room": `escort`; `_only_fitting`), or, where no such
+    action takes them all, as the action that takes the thing alone ("bring a coffee to the manager"
+    where nothing gives to a person: `pick_up(coffee)`); a fetch verb that sends its thing "to" a place
+    is the kin that takes both (`_sent_on`), and a clause with no verb the domain knows that names two
+    things or more is the one action that takes them all. Addressees joined by "and" are each told what
+    the report after the last says (`_report_after`). A clause whose verb comes after a negation
+    ("don't turn on the lamp") makes no step. The clauses' steps come in the order they happen
+    (`clause_order`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
-    reports = reported_speech(domain, command, resolver.mentions(command))
+    named = resolver.mentions(command)
+    reports = reported_speech(domain, command, named)
     actions: list[Action] = []
     recent: list[str] = []  # entities named so far, most recent last (pronoun antecedents)
     # a clause whose verb found no entities to bind ("put the buffer"), and what it named, for the next
@@ -164,14 +170,14 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     pending: tuple[list[list], list[Mention]] | None = None
     spans = clause_spans(command)
     # what the command names only as where things come from ("from the mail room"): no pronoun's place
-    sources = frozenset(only_after(command, resolver.mentions(command), "from"))
+    sources = frozenset(only_after(command, named, "from"))
     made_by: list[int] = []  # the clause each step was read from, for `clause_order`
     for index, (start_at, end_at) in enumerate(spans):
         made_by.extend([index - 1] * (len(actions) - len(made_by)))
         clause = command[start_at:end_at]
         if any(r.start < start_at and end_at <= r.end for r in reports):
             continue  # said in a report an earlier clause began ("that Ben | and Anna are waiting")
-        said = _report_in(reports, start_at, end_at) or _report_after(reports, command, end_at, resolver.mentions(command))
+        said = _report_in(reports, start_at, end_at) or _report_after(reports, command, end_at, named)
         # the verb is looked for before what is said ("... know the kitchen closes": no `close`)
         tokens = [m for m in _WORD.finditer(clause) if said is None or start_at + m.start() < said.start]
         words = [m.group().lower() for m in tokens]
@@ -382,7 +388,9 @@ def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None,
     if action is None:
         return []
     first = next((a for a in action.args if a in {p.entity for p in pending[1]}), None)
-    others = [m.entity for m in mentions if m not in rest and first is not None and m.entity != first]
+    if first is None:
+        return [action]
+    others = [m.entity for m in mentions if m not in rest and m.entity != first]
     copies = [Action(action.name, tuple(other if a == first else a for a in action.args)) for other in others]
     return [action, *(c for c in dict.fromkeys(copies) if domain.check(c) is None)]
 
