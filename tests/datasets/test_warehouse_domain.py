@@ -38,3 +38,18 @@ def test_the_held_out_set_shares_no_command_with_the_dev_set():
     keys = [{command_key(c) for i in load_dataset(str(FOLDER / f"{records}.jsonl")) for c in i.commands}
             for records in ("dev", "reference")]
     assert not keys[0] & keys[1]
+
+
+@pytest.mark.model
+def test_the_warehouse_transcript_in_the_docs_is_what_the_real_model_gives(warehouse):
+    """docs/examples.md shows the picking up before the hand-over and the way to the charging bay:
+    the real default gives those lines."""
+    import re
+
+    from cas.datasets.pools import pipeline_from_spec
+
+    doc = (FOLDER.parents[2] / "docs" / "examples.md").read_text(encoding="utf-8")
+    shown = re.search(r'\$ cas translate --domain examples/domains/warehouse/warehouse.yaml "([^"]+)"\n(.*?)\n```', doc, re.S)
+    assert shown is not None
+    pipeline = pipeline_from_spec(warehouse, "default", use_cache=False)
+    assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")
