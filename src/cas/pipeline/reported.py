@@ -142,14 +142,8 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
 def _after_mention(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int | None:
     """The token index after an entity addressee at token `d` (after its determiners) and where it
     is, or None where no mention begins there."""
-    while d < len(tokens) and (tokens[d][0] in DETERMINERS or tokens[d][0] in PRE_NOUN):
-        d += 1
-    end = _mention_end(mentions, tokens[d][1]) if d < len(tokens) else None
-    if end is None:
-        return None
-    while d < len(tokens) and tokens[d][2] <= end:
-        d += 1
-    return _after_whereabouts(tokens, d, mentions)
+    past = _past_mention(tokens, d, mentions, DETERMINERS | PRE_NOUN)
+    return None if past is None else _after_whereabouts(tokens, past, mentions)
 
 
 def _after_whereabouts(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int:
@@ -157,15 +151,22 @@ def _after_whereabouts(tokens: list[tuple[str, int, int]], d: int, mentions: Seq
     101 | to take his pills"), else `d`."""
     if d >= len(tokens) or tokens[d][0] not in WHEREABOUTS:
         return d
-    k = d + 1
-    while k < len(tokens) and tokens[k][0] in DETERMINERS:
-        k += 1
-    end = _mention_end(mentions, tokens[k][1]) if k < len(tokens) else None
+    past = _past_mention(tokens, d + 1, mentions, DETERMINERS)
+    return d if past is None else past
+
+
+def _past_mention(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention],
+                  skipped: frozenset[str]) -> int | None:
+    """The token index after a mention that begins at token `d`, once the words of `skipped` there are
+    passed, or None where none begins there."""
+    while d < len(tokens) and tokens[d][0] in skipped:
+        d += 1
+    end = _mention_end(mentions, tokens[d][1]) if d < len(tokens) else None
     if end is None:
-        return d
-    while k < len(tokens) and tokens[k][2] <= end:
-        k += 1
-    return k
+        return None
+    while d < len(tokens) and tokens[d][2] <= end:
+        d += 1
+    return d
 
 
 def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence[Mention],
@@ -253,19 +254,24 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
             part = _clause_end(tokens, part) + 1
         end = _clause_end(tokens, part)
         if end > begin:
-            whom = tuple(dict.fromkeys(m.entity for m in mentions if tokens[i][2] <= m.start < tokens[begin][1]
-                                       and _word_before(command, m.start) not in WHEREABOUTS))
+            whom = _addressed(tokens, i + 1, begin, mentions)
             reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]], whom))
         i = max(end, i + 1)
     return reports
 
 
-def _word_before(command: str, start: int) -> str:
-    """The word right before character `start`, lower case, determiners skipped ("in" for "in the room")."""
-    words = [t[0] for t in _tokens(command[:start])]
-    while words and words[-1] in DETERMINERS:
-        words.pop()
-    return words[-1] if words else ""
+def _addressed(tokens: list[tuple[str, int, int]], start: int, end: int, mentions: Sequence[Mention]) -> tuple[str, ...]:
+    """The entities whose mentions begin at tokens `start` to `end` (the addressee, between the speech
+    verb and the report), but for one after "in" or "at" past its determiners: where they are."""
+    whom: list[str] = []
+    for t in range(start, end):
+        mention = next((m for m in mentions if m.start == tokens[t][1]), None)
+        before = t - 1
+        while before >= 0 and tokens[before][0] in DETERMINERS:
+            before -= 1
+        if mention is not None and (before < 0 or tokens[before][0] not in WHEREABOUTS):
+            whom.append(mention.entity)
+    return tuple(dict.fromkeys(whom))
 
 
 def outside_reports(mentions: Sequence[Mention], reports: Sequence[Report]) -> list[Mention]:
