@@ -75,7 +75,7 @@ from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import preposition_before, words_before
+from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 ARRIVE = ("auto", "on", "off")
 # a place after one of these is where the robot ends up, so it goes there after the clause's steps
@@ -327,8 +327,7 @@ def _puts_somewhere(domain: Domain, command: str, thing: Mention) -> bool:
     """Whether the verb right before a mention is a keyword only of actions that take it and something
     more ("drop off the towels": `unload(towels, guest)`), so a place after it is where it goes."""
     words = words_before(command, thing)
-    verbs = [schemas for form, schemas in postprocessor_for(domain).by_keyword.items()
-             if words[-len(form.split()):] == form.split()]
+    verbs = [schemas for form, schemas in postprocessor_for(domain).by_keyword.items() if ends_with(words, form)]
     schemas = [s for found in verbs for s in found]
     return bool(schemas) and all(len(s.params) > 1 and domain.fits(thing.entity, s.params[0]) for s in schemas)
 

@@ -47,7 +47,7 @@ from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import SKIPPED, comes_from, preposition_before, words_before
+from cas.pipeline.wording import SKIPPED, comes_from, ends_with, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _WORD = re.compile(r"[a-z']+")
@@ -233,7 +233,7 @@ def _left_there(domain: Domain, command: str, mentions: Sequence[Mention], place
     if not before or place_link(command, before[-1], place) not in ("in", "at"):
         return False
     words = words_before(command, before[-1])
-    return any(words[-len(k.split()):] == k.split() for k in domain.actions[giving].keywords)
+    return any(ends_with(words, k) for k in domain.actions[giving].keywords)
 
 
 def _indirect_objects(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> dict[int, int]:
@@ -248,10 +248,10 @@ def _indirect_objects(domain: Domain, command: str, mentions: Sequence[Mention],
         between = _WORD.findall(command[whom.end:thing.start].lower())
         if whom.entity in where or whom.entity == thing.entity or any(w not in SKIPPED for w in between):
             continue
-        before = " ".join(words_before(command, whom))
+        before = words_before(command, whom)
         verbs = [s for s in domain.actions.values() if s.params and domain.fits(thing.entity, s.params[0])
                  and (s.name == fetch or domain.check(Action(s.name, (thing.entity, whom.entity))) is None)]
-        if any(before == k or before.endswith(" " + k) for s in verbs for k in s.keywords):
+        if any(ends_with(before, k) for s in verbs for k in s.keywords):
             out[i] = i + 1
     return out
 

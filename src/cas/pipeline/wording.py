@@ -26,6 +26,13 @@ def words_before(text: str, mention: Mention) -> list[str]:
     return words
 
 
+def ends_with(words: Sequence[str], phrase: str) -> bool:
+    """Whether `words` end with the words of `phrase`: a keyword right before a mention ("please pick
+    up" ends with `pick up`)."""
+    parts = phrase.split()
+    return list(words[-len(parts):]) == parts
+
+
 def preposition_before(text: str, mention: Mention) -> str:
     """The word before a mention, determiners and particles skipped ("from the kitchen": `from`)."""
     words = words_before(text, mention)
@@ -49,4 +56,4 @@ def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> l
     return [entity for entity, only in seen.items() if only]
 
 
-__all__ = ["SKIPPED", "comes_from", "only_after", "preposition_before", "words_before"]
+__all__ = ["SKIPPED", "comes_from", "ends_with", "only_after", "preposition_before", "words_before"]
