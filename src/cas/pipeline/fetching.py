@@ -68,32 +68,29 @@ def fetch_reading(domain: Domain) -> tuple[str | None, frozenset[str]]:
 
 def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
     """`actions` with the fetch step put before each carried step on a thing no earlier step took, and
-the way before each step of no parameters done at one place, at most `limit` steps; and the steps
-added."""
+    the way before each step of no parameters done at one place, at most `limit` steps; and the steps
+    added."""
     fetch, carried = fetch_reading(domain)
     nav = navigation_action(domain)
-    sited = dict(arrivals_of(domain).sited) if nav is not None else {}
+    sited = dict(arrivals_of(domain).sited)
     where = places(domain)
-    out = list(actions)
+    out: list[Action] = []
     added: list[Action] = []
     taken: set[str] = set()
-    i = 0
-    while i < len(out):
-        step = out[i]
+    for step in actions:
         thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
         before: Action | None = None
         if fetch is not None and step.name in carried and thing is not None and thing not in taken:
             before = Action(fetch, (thing,))
         elif nav is not None and step.name in sited and not step.args \
-                and not (i and out[i - 1].name == nav.name and first_place(domain, out[i - 1], where) == sited[step.name]):
+                and not (out and out[-1].name == nav.name and first_place(domain, out[-1], where) == sited[step.name]):
             before = Action(nav.name, (sited[step.name],))
-        if before is not None and len(out) < limit and domain.check(before) is None:
-            out.insert(i, before)
+        if before is not None and len(actions) + len(added) < limit and domain.check(before) is None:
+            out.append(before)
             added.append(before)
-            i += 1
+        out.append(step)
         if thing is not None and (step.name == fetch or step.name in carried):
             taken.add(thing)
-        i += 1
     return out, added
 
 
