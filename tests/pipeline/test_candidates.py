@@ -693,3 +693,21 @@ def test_a_fetch_verb_that_sends_its_thing_somewhere_is_the_kin_that_takes_both(
     assert reading(warehouse, "Take the tape to the packer.") == ["hand(tape, packer)"]
     assert reading(warehouse, "Pick up the small box in aisle 1.") == ["pick(small_box)"]
     assert reading(warehouse, "Take the pallet from the loading dock.") == ["pick(pallet)"]
+
+
+def test_a_verb_of_going_right_before_another_verb_reads_the_second():
+    """"Go fetch the tape", "go knock on room 102": the going is the way to the step, not the step (the
+    way to places writes it where people do). A verb of going is one the domain reads "go" as; a word
+    inside a mention is no verb."""
+    from cas.domain.load import load_domain
+
+    root = Path(__file__).resolve().parents[2] / "examples" / "domains"
+    warehouse = load_domain(root / "warehouse" / "warehouse.yaml")
+    assert reading(warehouse, "Go fetch the tape.") == ["pick(tape)"]
+    assert reading(warehouse, "Go get the labels from the office.") == ["pick(labels)"]
+    assert reading(warehouse, "Put the small box in the shipping area and go charge.") == \
+        ["place(small_box, shipping_area)", "charge()"]
+    assert reading(warehouse, "Head over to aisle one.") == ["move_to(aisle_1)"]  # no verb after it
+    assert reading(warehouse, "Go to the office.") == ["move_to(office)"]
+    hotel = load_domain(root / "hotel" / "hotel.yaml")
+    assert reading(hotel, "Go knock on room 102.") == ["knock(room_102)"]

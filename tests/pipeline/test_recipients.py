@@ -46,6 +46,18 @@ def test_whom_a_fetch_verb_names_before_the_thing_is_whom_it_is_for(lab, home_do
         "go_to(office) pick(notebook)"  # joined by "and": two things to fetch, no one it is for
 
 
+def test_an_object_pronoun_before_the_thing_is_whom_it_stands_for(lab):
+    """"Find the student and fetch her the notebook": the pronoun is the latest one named before it
+    whom the thing can be given to; no place ("go to the office and fetch it the notebook" gives
+    nothing), and not after a verb that neither fetches nor gives."""
+    assert give(lab, "Find the student and fetch her the notebook.", "find(student) go_to(office) pick(notebook)")[0] == \
+        "find(student) go_to(office) pick(notebook) hand_over(notebook, student)"
+    assert give(lab, "Go to the office and fetch them the notebook.", "go_to(office) pick(notebook)")[0] == \
+        "go_to(office) pick(notebook)"
+    assert give(lab, "Find the student and show her the notebook.", "find(student) go_to(office) pick(notebook)")[0] == \
+        "find(student) go_to(office) pick(notebook)"
+
+
 def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home_domain):
     # a step on the recipient alone is no giving: "take the plates to the incubator and start it"
     assert give(lab, "Take the plates to the incubator and start it.", "go_to(bench_room) pick(plates) start(incubator)")[0] == \

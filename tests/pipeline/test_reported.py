@@ -166,6 +166,11 @@ def front_office(tmp_path_factory):
     ("Tell the boss that Alice and the visitor are waiting.", ["Alice and the visitor are waiting"]),
     ("Tell the boss the parcel and the letter have arrived.", ["the parcel and the letter have arrived"]),
     ("Tell the boss that the visitor has arrived and give the parcel to Alice.", ["the visitor has arrived"]),
+    # a name or a count with no determiner, and its finite verb, after the addressee: the report
+    ("Tell the boss Alice is waiting in the kitchen.", ["Alice is waiting in the kitchen"]),
+    ("Let the boss know reception needs coffee.", ["reception needs coffee"]),
+    ("Tell Alice two visitors are here.", ["two visitors are here"]),
+    ("Tell the boss Alice.", []),  # no verb: nothing is reported
 ])
 def test_a_speech_action_that_also_takes_the_addressee_reports(front_office, command, reports):
     """`notify(who, message)` speaks as `say(text)` does: its keywords are speech verbs."""
@@ -194,6 +199,8 @@ def test_a_report_says_whom_it_is_said_to(front_office):
     # each addressee is told, the first too though the report is after the second
     ("Tell Alice and the boss that the visitor has arrived.",
      'notify(alice, "the visitor has arrived") notify(manager, "the visitor has arrived")'),
+    # a report whose subject is a name: said, not acted on
+    ("Tell the boss Alice is waiting in the kitchen.", 'notify(manager, "alice is waiting in the kitchen")'),
 ])
 def test_the_keyword_reading_fills_the_addressee_and_the_report(front_office, command, program):
     assert " ".join(map(str, keyword_candidate(front_office, command).actions)) == program

@@ -190,6 +190,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             readings = post.readings_at(words, start, split)
             if readings:
                 break
+        start, readings = _past_going(post, words, tokens, mentions, start, readings, split)
         negated = negation_at(words)
         if readings and negated is not None and negated < start:  # "don't turn on the lamp": no step
             pending = None
@@ -261,6 +262,25 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     rank = {clause: at for at, clause in enumerate(clause_order(command, spans))}
     actions = [a for _, a in sorted(zip(made_by, actions), key=lambda pair: rank[pair[0]])]
     return Candidate("keywords", tuple(actions), raw=command)
+
+
+def _past_going(post, words: list[str], tokens, mentions: list[Mention], start: int,
+                readings: list[tuple[int, list[str]]], split) -> tuple[int, list[tuple[int, list[str]]]]:
+    """Where a verb of going comes right before another verb ("go fetch the tape", "come help me", "go
+    knock on room 102"), the second verb and its readings: the going is the way to what it is done to,
+    which the domain's way to places writes where its people do (`+arrive`). A verb of going is one the
+    domain reads "go" as. A word inside a mention is no verb ("go clean dishes" names the clean dishes);
+    elsewhere `start` and `readings` as they are."""
+    if not readings:
+        return start, readings
+    length, forms = readings[-1]  # the keyword as written, not one whose parts have words between
+    going = {s.name for f in post.keywords_at(["go"], 0)[1] for s in post.candidates(f)}
+    after = start + length
+    if not going or after >= len(words) or not going & {s.name for f in forms for s in post.candidates(f)} \
+            or any(m.start <= tokens[after].start() < m.end for m in mentions):
+        return start, readings
+    then = post.readings_at(words, after, split)
+    return (after, then) if then else (start, readings)
 
 
 def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:

@@ -50,6 +50,7 @@ from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
+_RECIPIENT_PRONOUN = re.compile(r"\b(?:him|her|them)\b", re.I)  # whom a thing is fetched for ("get her some coffee")
 _WORD = re.compile(r"[a-z']+")
 FOR = "for"
 TO = "to"  # "take the gloves to the professor": whom, where the entity is no place
@@ -77,6 +78,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
+    # "get her some coffee": the pronoun is whom, as a name would be
+    mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
     indirect = _indirect_objects(domain, command, mentions, where)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
@@ -253,6 +256,25 @@ def _indirect_objects(domain: Domain, command: str, mentions: Sequence[Mention],
                  and (s.name == fetch or domain.check(Action(s.name, (thing.entity, whom.entity))) is None)]
         if any(ends_with(before, k) for s in verbs for k in s.keywords):
             out[i] = i + 1
+    return out
+
+
+def _pronoun_recipients(domain: Domain, command: str, mentions: Sequence[Mention], where: frozenset[str]) -> list[Mention]:
+    """An object pronoun right before a thing ("bring the visitor to the meeting room and get her some
+    coffee", "fetch him the chart"), as a mention of whom it stands for: the latest entity named before
+    it that is no place and that a giving action can give the thing to. Whether a verb of fetching or
+    giving comes before it is `_indirect_objects`' to read, as for a name."""
+    out = []
+    for pronoun in _RECIPIENT_PRONOUN.finditer(command):
+        thing = next((m for m in mentions if m.start >= pronoun.end()), None)
+        if thing is None or any(w not in SKIPPED for w in _WORD.findall(command[pronoun.end():thing.start].lower())):
+            continue
+        whom = next((m for m in reversed(mentions) if m.end <= pronoun.start() and m.entity not in where
+                     and m.entity != thing.entity
+                     and any(domain.check(Action(s.name, (thing.entity, m.entity))) is None for s in _giving_actions(domain))),
+                    None)
+        if whom is not None:
+            out.append(Mention(whom.entity, pronoun.start(), pronoun.end(), pronoun.group()))
     return out
 
 

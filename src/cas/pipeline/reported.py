@@ -26,7 +26,8 @@ Where reported speech is, from the domain and English function words only:
   kitchen"), or a subject
   ("they", "it's", "my", "there's"). After an addressee, a noun phrase opens one too when a finite
   verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
-  "that": "tell the nurse the patient needs water". Without one nothing is reported: "tell my nephew
+  "that": "tell the nurse the patient needs water", and so does a name or a count without a
+  determiner ("tell the chef table one is waiting", "let the housekeeper know room 101 needs towels"). Without one nothing is reported: "tell my nephew
   the story", "answer the door", "say goodbye to the guests" keep their entities.
 - The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
   may be the next step: "ask them to hold and hand the phone to my friend"), except an "and" that
@@ -178,7 +179,10 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
     word = tokens[j][0]
     if word in COMPLEMENTIZERS or word in SUBJECTS:
         return j + 1 if word == "that" else j  # "that" opens the report; "where the bathroom is" is one
-    if addressed and word in DETERMINERS and (_finite_verb_follows(tokens, j + 1) or _joined_subject(tokens, j + 1)):
+    # after an addressee, a noun phrase with its finite verb: "the patient needs water", and one with no
+    # determiner, a name or a count ("table one is waiting", "room 101 needs towels", "two guests are here")
+    opens_phrase = word in DETERMINERS or word in PRE_NOUN or any(m.start == tokens[j][1] for m in mentions)
+    if addressed and opens_phrase and (_finite_verb_follows(tokens, j + 1) or _joined_subject(tokens, j + 1)):
         return j
     if word == "to" and j + 1 < len(tokens):
         nxt = tokens[j + 1]
