@@ -56,6 +56,11 @@ def test_an_object_pronoun_before_the_thing_is_whom_it_stands_for(lab):
         "go_to(office) pick(notebook)"
     assert give(lab, "Find the student and show her the notebook.", "find(student) go_to(office) pick(notebook)")[0] == \
         "find(student) go_to(office) pick(notebook)"
+    # "her" before the thing itself is a possessive: the name before it is whom
+    assert give(lab, "Get the professor her notebook.", "go_to(office) pick(notebook)")[0] == \
+        "go_to(office) pick(notebook) hand_over(notebook, professor)"
+    assert give(lab, "Find the student and get her notebook.", "find(student) go_to(office) pick(notebook)")[0] == \
+        "find(student) go_to(office) pick(notebook)"
 
 
 def test_to_a_person_is_whom_it_is_for_and_to_a_place_is_where_it_goes(lab, home_domain):

@@ -50,6 +50,7 @@ from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
+_ARTICLES = frozenset({"the", "a", "an", "some"})
 _RECIPIENT_PRONOUN = re.compile(r"\b(?:him|her|them)\b", re.I)  # whom a thing is fetched for ("get her some coffee")
 _WORD = re.compile(r"[a-z']+")
 FOR = "for"
@@ -267,7 +268,11 @@ def _pronoun_recipients(domain: Domain, command: str, mentions: Sequence[Mention
     out = []
     for pronoun in _RECIPIENT_PRONOUN.finditer(command):
         thing = next((m for m in mentions if m.start >= pronoun.end()), None)
-        if thing is None or any(w not in SKIPPED for w in _WORD.findall(command[pronoun.end():thing.start].lower())):
+        between = _WORD.findall(command[pronoun.end():thing.start].lower()) if thing is not None else []
+        # "her" is whom only before an article ("get her some coffee"); before the thing it is a
+        # possessive ("get the professor her notebook")
+        if thing is None or any(w not in SKIPPED for w in between) or \
+                (pronoun.group().lower() == "her" and not (between and between[0] in _ARTICLES)):
             continue
         whom = next((m for m in reversed(mentions) if m.end <= pronoun.start() and m.entity not in where
                      and m.entity != thing.entity
