@@ -66,6 +66,20 @@ def test_what_is_to_be_said_asks_for_no_action(home_domain):
     assert left_out(home_domain, command_parts(home_domain, command), program) == []  # "switch off" read as a verb
 
 
+def test_a_part_that_reports_something_is_done_by_speech_alone(home_domain):
+    """"Give the mail to my roommate and tell them the car is in the garage": the giving is a step on
+    the roommate, but it tells them nothing; a part that asks to speak without a report is done by a
+    step on whom it names, as before ("greet my roommate" after "go to" them)."""
+    command = "Give the mail to my roommate and tell them the car is in the garage"
+    report = (command.index("the car"), len(command))
+    parts = command_parts(home_domain, command, [report])
+    assert [p.says for p in parts] == [False, True]
+    assert left_out(home_domain, parts, acts("grab(mail) deliver(mail, roommate)")) == [1]
+    assert left_out(home_domain, parts, acts('grab(mail) deliver(mail, roommate) say("the car is in the garage")')) == []
+    greet = command_parts(home_domain, "Give the mail to my roommate and greet them")
+    assert left_out(home_domain, greet, acts("grab(mail) deliver(mail, roommate)")) == []
+
+
 def test_an_entity_name_is_no_verb(home_domain):
     """"the clean dishes" names an entity: its "clean" does not ask for `wipe`."""
     command = "Wipe the countertop and then put the clean dishes in the kitchen cabinets"

@@ -13,7 +13,9 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   for "walk to...", any speech for "greet them") and uses none of the entities it names (a pronoun
   names what the part before named: "find them" after "my roommate's keys" is done by `grab(keys)`;
   but where the part names something of its own, that is what must be used: "bring them to me" after
-  "find my keys" is not done by `grab(keys)`).
+  "find my keys" is not done by `grab(keys)`). A part that asks to speak and reports something is done
+  by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
+  the mail.
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
   for the way there, where the program never goes to that place; that step is made from the domain's
   navigation action, with no model call. Two more parts are never left out. One that asks only for
@@ -47,6 +49,7 @@ from cas.domain.model import Domain
 from cas.pipeline.arrival import places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.parts import Part, asked, command_parts, kin, stem
+from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import preposition_before
 
@@ -85,6 +88,7 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
     wants = [asked(domain, p) for p in parts]
+    speaking = set(speech_actions(domain))
     out = []
     for i, part in enumerate(parts):
         words = _WORD.findall(part.text.lower())
@@ -100,7 +104,11 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         # what the part itself names; what its pronoun stands for only where it names nothing else
         # ("bring them to me" after "find my keys" is not done by the keys' own step)
         own = {stem(e) for e in part.evidence.entities if e not in part.antecedents}
-        if kin(domain, wants[i]) & names or (own or {stem(e) for e in part.antecedents}) & used:
+        if kin(domain, wants[i]) & names:
+            continue
+        # a part that reports something is done by speech alone: "give the mail to my roommate and tell
+        # them the car is in the garage" is not told by the giving
+        if not (part.says and wants[i] & speaking) and (own or {stem(e) for e in part.antecedents}) & used:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
                 not _navigation(domain, a) for later in wants[i + 1:] for a in later):

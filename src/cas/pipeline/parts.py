@@ -43,6 +43,7 @@ class Part:
     evidence: Evidence  # its asked actions (`verb_actions`), their opposites, the entities it names
     antecedents: tuple[str, ...] = ()  # what its pronoun names: the entities of the last part that named any
     rank: int = 0  # where its steps come among the parts' (`clause_order`: "... after you rinse it" first)
+    says: bool = False  # reported speech begins in it ("tell them the car is in the garage")
 
 
 def _split_keywords(domain: Domain, words: list[str]) -> list[str]:
@@ -97,7 +98,7 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
             antecedents = tuple(e for e in recent if e not in own)
             named = tuple(own) + antecedents
             ev = replace(ev, entities=named, allowed=ev.allowed | frozenset(named))
-        out.append(Part(a, b, command[a:b], ev, antecedents, rank[index]))
+        out.append(Part(a, b, command[a:b], ev, antecedents, rank[index], any(a <= r < b for r, _ in reported)))
         recent = own or recent
     return out
 
