@@ -1,5 +1,6 @@
-"""The example domains written as a YAML file with no PDDL (examples/domains/restaurant, hotel, office
-and ward), their development sets and the restaurant's, hotel's and office's held-out reference sets: every
+"""The example domains written as a YAML file with no PDDL (examples/domains/restaurant, hotel, office,
+library and ward), their development sets and the restaurant's, hotel's, office's and library's held-out
+reference sets: every
 reference action one the domain admits, maintainer-written, and no command a worked example of the
 file or in both of a domain's sets (settings of the generic default are chosen on the dev sets)."""
 
@@ -17,7 +18,8 @@ FOLDER = DOMAINS / "restaurant"
 
 @pytest.mark.parametrize("name, records", [("restaurant", "dev"), ("restaurant", "reference"), ("ward", "dev"),
                                            ("hotel", "dev"), ("hotel", "reference"),
-                                           ("office", "dev"), ("office", "reference")])
+                                           ("office", "dev"), ("office", "reference"),
+                                           ("library", "dev"), ("library", "reference")])
 def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example(name, records):
     folder = DOMAINS / name
     items = load_dataset(str(folder / f"{records}.jsonl"))
@@ -30,7 +32,7 @@ def test_every_reference_action_is_admissible_and_no_command_is_a_worked_example
     assert len(mine) == len(items) and not mine & {command_key(e.command) for e in domain.examples}
 
 
-@pytest.mark.parametrize("name", ["restaurant", "hotel", "office", "lab"])  # the lab has PDDL: tests/datasets/test_lab_domain.py
+@pytest.mark.parametrize("name", ["restaurant", "hotel", "office", "library", "lab"])  # the lab has PDDL: tests/datasets/test_lab_domain.py
 def test_a_held_out_reference_set_shares_no_command_with_its_dev_set(name):
     keys = [{command_key(c) for i in load_dataset(str(DOMAINS / name / f"{records}.jsonl")) for c in i.commands}
             for records in ("dev", "reference")]
