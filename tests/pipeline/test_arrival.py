@@ -468,3 +468,16 @@ def test_things_coordinated_before_a_verb_s_object_in_a_place_are_there_too():
         {"projector": "meeting_room", "lights": "meeting_room"}
     assert arrive(office, command, "switch_on(lights) switch_on(projector)")[0] == \
         "go_to(meeting_room) switch_on(lights) switch_on(projector)"
+
+
+def test_the_thing_for_someone_looked_for_is_fetched_before_the_search():
+    """"Find the intern and give her the visitor badge": the robot takes the badge at reception first,
+    then looks for her, then gives it; a person the file places is gone to as before ("find Ben",
+    in his office, then the laptop, which is found nowhere, is picked up there)."""
+    office = load_domain(DOMAINS / "office" / "office.yaml")
+    assert arrive(office, "Find the intern and give her the visitor badge.", "find(intern) give(badge, intern)")[0] == \
+        "go_to(reception) pick_up(badge) find(intern) give(badge, intern)"
+    assert arrive(office, "Look for the intern and bring her a coffee.", "find(intern) give(coffee, intern)")[0] == \
+        "go_to(kitchen) pick_up(coffee) find(intern) give(coffee, intern)"
+    assert arrive(office, "Find Ben and give him the laptop.", "find(ben) give(laptop, ben)")[0] == \
+        "go_to(office_b) find(ben) pick_up(laptop) give(laptop, ben)"

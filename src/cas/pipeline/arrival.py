@@ -35,7 +35,9 @@ command only:
   before the way there ("the pasta and a glass of wine to the window table": both fetched, then both
   served), and a thing for someone nobody places, given after the robot went somewhere, is fetched
   before the way there, since the one it is for is where the robot went ("knock on room 101 and give
-  the guest the newspaper"), and a person with a `location` whom the command addresses ("tell the
+  the guest the newspaper"), and one given to someone nobody places whom the steps right before only
+  look for is fetched before the search ("find the intern and give her the badge": the badge first,
+  then the search), and a person with a `location` whom the command addresses ("tell the
   chef that ...") is gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
   on is fetched, then the robot goes where the person it is given to is. This reading also goes with
   the examples' way of writing.
@@ -457,6 +459,17 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
                 ways_added.extend(trip)
                 seen.update(first.args)
                 continue
+            # the thing for someone nobody places is fetched before the robot looks for them ("find the
+            # intern and give her the badge": the badge first, then the search, then the giving)
+            meeting = _meeting(steps, step, nav.name, where, found) if first is not None and place != here else 0
+            if first is not None and meeting:
+                trip = [*([Action(nav.name, (place,))] if place else []), first]
+                steps[len(steps) - meeting:len(steps) - meeting] = trip
+                ways_added.extend(trip)
+                seen.update(first.args)
+                if place:
+                    came_from, here = here, place
+                continue
             if place != here:
                 if steps and steps[-1].name == nav.name:  # it went there for nothing: it goes on from where it was
                     idle = steps.pop()
@@ -479,6 +492,21 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
         return out, added, moved
     return steps, added + ways_added, dropped + moved
+
+
+def _meeting(steps: Sequence[Action], step: Action, nav: str, where: frozenset[str],
+             found: Callable[[str], str | None]) -> int:
+    """How many of the last steps deal only with one to whom `step` gives its thing, who is no place
+    and whom nothing places (`find(intern)` before `give(badge, intern)`): where the thing is fetched
+    before them."""
+    n = 0
+    while n < len(steps):
+        last = steps[-1 - n]
+        if last.name == nav or len(last.args) != 1 or last.args[0] not in step.args[1:] \
+                or last.args[0] in where or found(last.args[0]):
+            break
+        n += 1
+    return n
 
 
 def _departure(steps: Sequence[Action], nav: str, place: str) -> int | None:
