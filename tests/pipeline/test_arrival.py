@@ -481,3 +481,10 @@ def test_the_thing_for_someone_looked_for_is_fetched_before_the_search():
         "go_to(kitchen) pick_up(coffee) find(intern) give(coffee, intern)"
     assert arrive(office, "Find Ben and give him the laptop.", "find(ben) give(laptop, ben)")[0] == \
         "go_to(office_b) find(ben) pick_up(laptop) give(laptop, ben)"
+
+
+def test_a_place_named_after_a_negation_is_not_gone_to(inn):
+    """"Don't go to the laundry, go to the front desk": the laundry is where the robot is not to go."""
+    assert arrive(inn, "Don't go to the laundry, go to the front desk.", "navigate(front_desk)")[0] == "navigate(front_desk)"
+    assert arrive(inn, "Don't go to the laundry; take the key to room one.", "load(key)")[0] == \
+        "navigate(front_desk) load(key) navigate(room_1)"

@@ -12,7 +12,8 @@ where the way to a place is no key step. Three readings put the way in, from the
 command only:
 
 - **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
-  is `pick_up(pasta) ...`): the robot goes there. After "to", "into", "towards" or "for" it goes there
+  is `pick_up(pasta) ...`): the robot goes there, unless the place comes after a negation in its clause
+  ("don't go to the laundry, go to the front desk") or after the copula of a condition. After "to", "into", "towards" or "for" it goes there
   after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
   word ("from", "at", "in", or none) before them, and before the first step on a thing the command
   says is there, in whichever clause ("pick up the keys and the documents from reception"). A step
@@ -74,7 +75,7 @@ from cas.actions import Action
 from cas.domain.model import ANY, ActionSchema, Domain
 from cas.pipeline.candidates import clause_order, clause_spans
 from cas.pipeline.coordination import coordinated_groups
-from cas.pipeline.postprocess import postprocessor_for
+from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.reported import Report
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import ends_with, preposition_before, words_before
@@ -381,7 +382,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
     for mention in outside:
-        if mention.entity in used or len(out) >= limit:
+        if mention.entity in used or len(out) >= limit or _forbidden(command, spans, mention):
             continue
         if arrivals.before_steps and any(place == mention.entity and thing in used for thing, place in told.items()):
             continue  # where a thing the program acts on is: the robot goes there for the step on it
@@ -492,6 +493,14 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
         return out, added, moved
     return steps, added + ways_added, dropped + moved
+
+
+def _forbidden(command: str, spans: Sequence[tuple[int, int]], mention: Mention) -> bool:
+    """Whether a mention comes after a negation in its clause ("don't go to the laundry, go to the front
+    desk"), or after the copula of a condition ("if the door is open"): no place to go to for its own
+    sake."""
+    start, _ = spans[clause_index(spans, mention.start)]
+    return negation_at(re.findall(r"[a-z'\u2019]+", command[start:mention.start].lower())) is not None
 
 
 def _meeting(steps: Sequence[Action], step: Action, nav: str, where: frozenset[str],
