@@ -26,7 +26,7 @@ from pathlib import Path
 
 SETS = [("virtualhome-eup", "validation"), ("virtualhome-eup", "dev"), ("home-reference", None),
         ("virtualhome-home", "validation"), ("examples/datasets/home-dev-commands.jsonl", None)] + \
-       [(f"examples/domains/{d}/{f}.jsonl", None) for d in ("restaurant", "hotel", "office", "warehouse", "lab", "tabletop", "ward")
+       [(f"examples/domains/{d}/{f}.jsonl", None) for d in ("restaurant", "hotel", "office", "warehouse", "library", "lab", "tabletop", "ward")
         for f in ("dev", "reference") if not (d == "ward" and f == "reference")]
 
 

@@ -126,3 +126,19 @@ def test_the_office_transcript_in_the_docs_is_what_the_real_model_gives():
     assert shown is not None
     pipeline = pipeline_from_spec(load_domain(str(DOMAINS / "office" / "office.yaml")), "default", use_cache=False)
     assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")
+
+
+@pytest.mark.model
+def test_the_library_transcript_in_the_docs_is_what_the_real_model_gives():
+    """docs/examples.md shows the library default fetching for a person it names with no "to" and
+    telling another what the command reports without a "that": the real default gives those lines."""
+    import re
+
+    from cas.datasets.pools import pipeline_from_spec
+
+    doc = (DOMAINS.parents[1] / "docs" / "examples.md").read_text(encoding="utf-8")
+    shown = re.search(r'\$ cas translate --domain examples/domains/library/library.yaml "([^"]+)"\n(.*?)\n```', doc, re.S)
+    assert shown is not None
+    library = load_domain(str(DOMAINS / "library" / "library.yaml"))
+    pipeline = pipeline_from_spec(library, "default", use_cache=False)
+    assert [str(a) for a in pipeline.translate(shown.group(1)).actions] == shown.group(2).split("\n")

@@ -97,6 +97,23 @@ def test_the_pipeline_option(office):
         config_from_options({"references": "maybe"})
 
 
+def test_a_quantified_type_name_means_the_entities_of_that_type(office):
+    """"Every room", "both rooms", "every item": a type's name after a quantifier or a count; without
+    one it names nothing ("the room"), and a count takes the first ones."""
+    assert named(office, "Go to every room.") == ["lab", "office", "hall"]
+    assert named(office, "Go to both rooms.") == ["lab", "office"]
+    assert named(office, "Bring every item to the hall.") == ["blue_folder", "stapler", "hall"]
+    assert named(office, "Go to the room.") == []
+    assert named(office, "Go to every room.", references=False) == []
+    # a word the head-noun reading gave one entity: "all the tables" of a restaurant is every table
+    from pathlib import Path
+
+    restaurant = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "restaurant" / "restaurant.yaml")
+    assert named(restaurant, "Clear all the tables.") == ["table_1", "table_2", "window_table"]
+    assert named(restaurant, "Clear the table.") == ["window_table"]
+    assert named(restaurant, "Clear the window table.") == ["window_table"]
+
+
 def test_the_shipped_home_reads_the_room_lamp_and_both_guests():
     home = load_domain("home")
     assert "bedroom_lamp" in named(home, "Turn on the bedroom light.")

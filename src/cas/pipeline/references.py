@@ -3,7 +3,7 @@
 
 The resolver (`cas.pipeline.resolve`) maps each mention to one entity by its words alone: "the lamp"
 is whichever entity the domain gives the alias `lamp`, and "both guests" is one guest. A person's
-program uses the lamp of the room they named and each of the guests. Three readings correct that. All
+program uses the lamp of the room they named and each of the guests. Four readings correct that. All
 are derived from the domain's names and initial facts; none is written for a particular home:
 
 - **Numbered instances** (entities named `<stem>_<n>`: `guest_1`, `guest_2`...). An ordinal just before
@@ -21,6 +21,9 @@ are derived from the domain's names and initial facts; none is written for a par
   of the command names in words of its own ("from the storage room to the bench" names two rooms,
   though the gloves it fetches are in the storage room). A quantified plural with no such relation
   means every sibling ("both bedrooms").
+- **Type names**: a type's name (or its plural) that no entity's name or alias claims, after a count
+  or a quantifier, means the entities of exactly that type ("clear all the tables": every table;
+  "both rooms": the first two), whatever entity the word alone was read as; these are read no further.
 - **Head nouns**: the last word of a multi-word name (`duck` of `rubber_duck`) names that entity when
   no other entity ends in it and the word is not already a name, an alias or an action keyword. A head
   that several entities share counts only where a relation singles some out ("the cabinet in the
@@ -38,7 +41,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from cas.domain.model import Domain
 from cas.domain.names import normalize, plural, singular, singular_word
@@ -70,6 +73,9 @@ class ReferenceIndex:
     related: dict[str, frozenset[str]]  # entity -> the entities a static fact or its name relates it to
     head_words: dict[str, list[str]]  # a head noun no name or alias claims -> the entities ending in it
     one_word: frozenset[str]  # single-word names that are the head of other names too (`table`)
+    # a type's name no entity's name or alias claims, and its plural -> the entities of exactly that type
+    # (`tables` -> table_1, table_2, window_table), where it has two or more
+    of_type: dict[str, list[str]] = field(default_factory=dict)
 
 
 def _stem(name: str) -> str:
@@ -114,8 +120,16 @@ def _build(domain: Domain) -> ReferenceIndex:
             if form not in taken:
                 head_words[form] = group
     one_word = frozenset(n for n in names if "_" not in n and n in siblings)
+    of_type: dict[str, list[str]] = {}
+    for type_name in domain.types:
+        members = [n for n in names if type_name in domain.entities[n].types]
+        word = normalize(type_name.replace("_", " "))
+        if len(members) > 1 and " " not in word:
+            for form in (word, plural(word)):
+                if form not in taken:
+                    of_type[form] = members
     return ReferenceIndex({stem: [n for _, n in sorted(members)] for stem, members in numbered.items() if len(members) > 1},
-                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word)
+                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word, of_type)
 
 
 def _keywords(domain: Domain) -> list[str]:
@@ -188,6 +202,7 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     words = _Words.of(command, mentions)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
     out.sort(key=lambda m: m.start)
+    out, typed = _of_a_type(index, command, words, out)
 
     def relating(found: list[Mention]) -> set[str]:
         return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
@@ -198,7 +213,9 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     found = out
     for _ in range(2):
         named = relating(found)
-        refined = [r for mention in out for r in _by_relation(index, words, mention, named, elsewhere(mention))]
+        refined = [r for mention in out
+                   for r in ([mention] if (mention.entity, mention.start) in typed
+                             else _by_relation(index, words, mention, named, elsewhere(mention)))]
         found = refined
     return list(dict.fromkeys(refined))
 
@@ -226,6 +243,33 @@ def _numbered(index: ReferenceIndex, words: _Words, mentions: list[Mention]) -> 
         out.extend(Mention(m, mention.start, mention.end, mention.text) for m in picked)
         named.update(picked)
     return out
+
+
+def _of_a_type(index: ReferenceIndex, command: str, words: _Words,
+               mentions: list[Mention]) -> tuple[list[Mention], set[tuple[str, int]]]:
+    """`mentions` with a quantified type name read as the entities of that type: "clear all the
+    tables" (every table), "serve both drinks" (the first two), whichever entity the word alone
+    was read as, or none; and those read so, as (entity, start), which no later reading rereads. A
+    word without a count or quantifier before it stays what it was."""
+    if not index.of_type:
+        return mentions, set()
+    out: list[Mention] = []
+    covered = set()
+    for match in _WORD.finditer(command.lower()):
+        members = index.of_type.get(match.group())
+        count = _count(words.before(match.start())) if members else None
+        if members is None or not (count == "every" or (isinstance(count, int) and count > 1)):
+            continue
+        at = [m for m in mentions if m.start <= match.start() < m.end]
+        if any(normalize(m.text) != match.group() for m in at):
+            continue  # part of a longer name ("the window table")
+        picked = members if count == "every" else members[:int(count)]
+        out.extend(Mention(e, match.start(), match.end(), command[match.start():match.end()]) for e in picked)
+        covered.update(id(m) for m in at)
+    if not out:
+        return mentions, set()
+    return sorted([m for m in mentions if id(m) not in covered] + out, key=lambda m: m.start), \
+        {(m.entity, m.start) for m in out}
 
 
 def _head_mentions(index: ReferenceIndex, command: str, mentions: list[Mention]) -> list[Mention]:
