@@ -254,7 +254,7 @@ def _of_a_type(index: ReferenceIndex, command: str, words: _Words,
     if not index.of_type:
         return mentions, set()
     out: list[Mention] = []
-    covered = set()
+    covered: set[int] = set()
     for match in _WORD.finditer(command.lower()):
         members = index.of_type.get(match.group())
         count = _count(words.before(match.start())) if members else None
