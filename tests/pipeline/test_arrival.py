@@ -488,3 +488,15 @@ def test_a_place_named_after_a_negation_is_not_gone_to(inn):
     assert arrive(inn, "Don't go to the laundry, go to the front desk.", "navigate(front_desk)")[0] == "navigate(front_desk)"
     assert arrive(inn, "Don't go to the laundry; take the key to room one.", "load(key)")[0] == \
         "navigate(front_desk) load(key) navigate(room_1)"
+
+
+def test_a_person_stays_where_they_are_found_or_where_a_step_took_them():
+    """"Bring Anna her laptop and a coffee": after the kitchen the robot goes back to Anna's office
+    with the coffee (a person is not carried along as a thing is); "escort the visitor to the meeting
+    room and then get her some coffee": the coffee goes to the meeting room, where she is now."""
+    office = load_domain(DOMAINS / "office" / "office.yaml")
+    assert arrive(office, "Bring Anna her laptop and a coffee.", "pick_up(laptop) give(laptop, anna) give(coffee, anna)")[0] == \
+        "pick_up(laptop) go_to(office_a) give(laptop, anna) go_to(kitchen) pick_up(coffee) go_to(office_a) give(coffee, anna)"
+    assert arrive(office, "Escort the visitor to the meeting room and then get her some coffee.",
+                  "escort(visitor, meeting_room) pick_up(coffee) give(coffee, visitor)")[0] == \
+        "go_to(reception) escort(visitor, meeting_room) go_to(kitchen) pick_up(coffee) go_to(meeting_room) give(coffee, visitor)"

@@ -693,6 +693,8 @@ def test_a_fetch_verb_that_sends_its_thing_somewhere_is_the_kin_that_takes_both(
     assert reading(warehouse, "Take the tape to the packer.") == ["hand(tape, packer)"]
     assert reading(warehouse, "Pick up the small box in aisle 1.") == ["pick(small_box)"]
     assert reading(warehouse, "Take the pallet from the loading dock.") == ["pick(pallet)"]
+    # where it comes from is no parameter of the step that sends it on
+    assert reading(warehouse, "Take the pallet from the loading dock to aisle 2.") == ["place(pallet, aisle_2)"]
 
 
 def test_a_verb_of_going_right_before_another_verb_reads_the_second():

@@ -40,7 +40,10 @@ command only:
   look for is fetched before the search ("find the intern and give her the badge": the badge first,
   then the search), and a person with a `location` whom the command addresses ("tell the
   chef that ...") is gone to as a place the command names. Each entity of a step is gone to where it is: the thing it acts
-  on is fetched, then the robot goes where the person it is given to is. This reading also goes with
+  on is fetched, then the robot goes where the person it is given to is. What the fetch step cannot
+  take (a person, a fixture) stays where it is found, or where a step with a place took it ("escort
+  the visitor to the meeting room"), and the robot goes back there for a later step on it ("bring
+  Anna her laptop and a coffee": to her office again with the coffee). This reading also goes with
   the examples' way of writing.
 - **Where the command says a thing or person is** (`command_locations`), for that command only:
   "the bags from the lobby" (and every thing coordinated before it: "the keys and the documents from
@@ -416,6 +419,10 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     here: str | None = None
     came_from: str | None = None  # where the robot was before the last step that moved it
     seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
+
+    def fetchable(name: str) -> bool:  # a thing the robot takes along, not a person or a fixture
+        return arrivals.fetch is not None and domain.check(Action(arrivals.fetch, (name,))) is None
+
     sited = dict(arrivals.sited)
     for step in out:
         target = first_place(domain, step, where) or sited.get(step.name)
@@ -427,7 +434,10 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             steps.append(step)
             came_from, here = here, target
             continue
-        located = [a for a in step.args if a not in seen and a not in where and found(a)]
+        # what an earlier step acted on is with the robot or where it was wanted; but one the fetch step
+        # cannot take stays where it is found, or where a step took it: "bring Anna her laptop and a
+        # coffee" goes back to Anna's office with the coffee
+        located = [a for a in step.args if a not in where and found(a) and (a not in seen or not fetchable(a))]
         carried = _unfetched(domain, step, arrivals, seen, where, found)
         if carried is not None:  # taken where the robot was before it went to the step's place
             went = bool(steps) and steps[-1].name == nav.name and first_place(domain, steps[-1], where) == target
@@ -488,6 +498,9 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
                 seen.update(first.args)
         steps.append(step)
         seen.update(step.args)
+        if step.name != nav.name and (place := first_place(domain, step, where)) is not None:
+            # "escort the visitor to the meeting room": she is there now
+            told.update((a, place) for a in step.args if a not in where)
         if target is not None and target != here:  # a step at a place, with no way there ("seat the guests at table one"), ends there
             came_from, here = here, target
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it

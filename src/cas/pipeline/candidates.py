@@ -311,13 +311,16 @@ def _sent_on(domain: Domain, action: Action, clause: str, mentions: list[Mention
              recent: list[str], lead: str | None) -> Action | None:
     """The same-object kin of a step that leaves out a place the clause sends its thing to ("take them
     to the shipping area", where `take` is `pick(item)`: `place(tape, shipping_area)`), where the kin
-    takes the thing and every entity the clause names; else None. A place after "from" or "in" is
-    where the thing is, and keeps the step ("pick up the box in aisle 1")."""
+    takes the thing and every entity the clause names but where it comes from; else None. A place
+    after "from" or "in" is where the thing is, and keeps the step ("pick up the box in aisle 1")."""
     sent = [m for m in mentions if m.entity not in action.args and preposition_before(clause, m) in _SENT]
     if not sent or not action.args:
         return None
+    # where the thing comes from is no parameter of the step that sends it on ("take the package from
+    # reception to Ben's office")
+    kept = [m for m in mentions if not comes_from(clause, m)]
     kin = _bind_all(domain, _same_object_actions(domain, [domain.actions[action.name]], arity=len(action.args) + len(sent)),
-                    mentions, tail, recent, lead)
+                    kept, tail, recent, lead)
     return kin if kin is not None and kin.args[0] == action.args[0] else None
 
 
