@@ -112,6 +112,11 @@ def test_a_quantified_type_name_means_the_entities_of_that_type(office):
     assert named(restaurant, "Clear all the tables.") == ["table_1", "table_2", "window_table"]
     assert named(restaurant, "Clear the table.") == ["window_table"]
     assert named(restaurant, "Clear the window table.") == ["window_table"]
+    # a head noun two names end in, however short; its plural needs no quantifier
+    warehouse = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "warehouse" / "warehouse.yaml")
+    assert named(warehouse, "Scan both boxes.") == ["small_box", "large_box"]
+    assert named(warehouse, "Scan the boxes.") == ["small_box", "large_box"]
+    assert named(warehouse, "Scan the box.") == []  # which one: nothing says
 
 
 def test_the_shipped_home_reads_the_room_lamp_and_both_guests():

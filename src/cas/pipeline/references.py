@@ -24,6 +24,8 @@ are derived from the domain's names and initial facts; none is written for a par
 - **Type names**: a type's name (or its plural) that no entity's name or alias claims, after a count
   or a quantifier, means the entities of exactly that type ("clear all the tables": every table;
   "both rooms": the first two), whatever entity the word alone was read as; these are read no further.
+  So does a head noun that the names of two or more entities end in, however short ("scan both
+  boxes": `small_box`, `large_box`), and its plural needs no quantifier ("scan the boxes").
 - **Head nouns**: the last word of a multi-word name (`duck` of `rubber_duck`) names that entity when
   no other entity ends in it and the word is not already a name, an alias or an action keyword. A head
   that several entities share counts only where a relation singles some out ("the cabinet in the
@@ -74,8 +76,10 @@ class ReferenceIndex:
     head_words: dict[str, list[str]]  # a head noun no name or alias claims -> the entities ending in it
     one_word: frozenset[str]  # single-word names that are the head of other names too (`table`)
     # a type's name no entity's name or alias claims, and its plural -> the entities of exactly that type
-    # (`tables` -> table_1, table_2, window_table), where it has two or more
+    # (`tables` -> table_1, table_2, window_table), where it has two or more; and a head noun that two
+    # or more names end in, however short (`boxes` -> small_box, large_box)
     of_type: dict[str, list[str]] = field(default_factory=dict)
+    plural_heads: frozenset[str] = frozenset()  # those head nouns' plurals: "scan the boxes" is every box
 
 
 def _stem(name: str) -> str:
@@ -128,8 +132,17 @@ def _build(domain: Domain) -> ReferenceIndex:
             for form in (word, plural(word)):
                 if form not in taken:
                     of_type[form] = members
+    plural_heads = set()
+    for head, group in by_head.items():
+        if len(group) > 1 and head not in keywords and all("_" in _stem(n) for n in group):
+            for form in (head, plural(head)):
+                if form not in taken and form not in of_type:
+                    of_type[form] = group
+            if all(_stem(n).split("_")[-1] == head for n in group):  # "boxes" of small_box; not "cabinets"
+                plural_heads.add(plural(head))
     return ReferenceIndex({stem: [n for _, n in sorted(members)] for stem, members in numbered.items() if len(members) > 1},
-                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word, of_type)
+                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word, of_type,
+                          frozenset(plural_heads) - taken)
 
 
 def _keywords(domain: Domain) -> list[str]:
@@ -258,6 +271,8 @@ def _of_a_type(index: ReferenceIndex, command: str, words: _Words,
     for match in _WORD.finditer(command.lower()):
         members = index.of_type.get(match.group())
         count = _count(words.before(match.start())) if members else None
+        if count is None and match.group() in index.plural_heads:
+            count = "every"  # "scan the boxes"
         if members is None or not (count == "every" or (isinstance(count, int) and count > 1)):
             continue
         at = [m for m in mentions if m.start <= match.start() < m.end]
