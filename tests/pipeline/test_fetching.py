@@ -76,6 +76,19 @@ def test_the_pipeline_option_and_what_it_reports(warehouse):
 
 
 @pytest.mark.model
+def test_a_robot_that_holds_one_thing_takes_each_coordinated_thing_in_turn(warehouse):
+    """"Fetch the small box and the tape and take them to the shipping area": the warehouse robot picks
+    one thing up only with its hand empty (its PDDL's `handempty`), so each is taken and put down in turn,
+    as its people write, though no way to a zone is written; without the PDDL model's say the order stays."""
+    command = "Fetch the small box and the tape and take them to the shipping area."
+    answer = ["pick(small_box)\npick(tape)\nplace(small_box, shipping_area)\nplace(tape, shipping_area)"]
+    result = Pipeline(warehouse, ScriptedLLM(answer), PipelineConfig()).translate(command)
+    assert [str(a) for a in result.actions] == \
+        ["pick(small_box)", "place(small_box, shipping_area)", "pick(tape)", "place(tape, shipping_area)"]
+    off = Pipeline(warehouse, ScriptedLLM(answer), PipelineConfig(fetch="off")).translate(command)
+    assert [str(a) for a in off.actions] == answer[0].split("\n")
+
+
 def test_the_real_generic_default_fetches_before_the_hand_over(warehouse):
     """Through the real embedded model, `default` in the warehouse (no `default_model`) gives what it is
     asked to give with the taking first."""

@@ -459,7 +459,9 @@ class Pipeline:
         before_the_way = actions
         if actions and self.arrives():
             actions, arrivals, went_on = self._with_the_way(command, inference, actions, limit)
-        if coordinated and actions and self.repairs_runs():  # a robot that holds one thing: each in turn
+        # a robot that holds one thing: each coordinated thing in turn, where the PDDL runs that better
+        # (whoever wrote the copies: coordination, or the keyword reading of "the small box and the tape")
+        if actions and (self.repairs_runs() or (self.fetches() and bool(self.domain.pddl))):
             alone = one_at_a_time(self.domain, command, inference.mentions, before_the_way)
             if alone != before_the_way:
                 other = self._with_the_way(command, inference, alone, limit) if self.arrives() else (alone, [], [])
