@@ -78,6 +78,11 @@ def test_a_part_that_reports_something_is_done_by_speech_alone(home_domain):
     assert left_out(home_domain, parts, acts('grab(mail) deliver(mail, roommate) say("the car is in the garage")')) == []
     greet = command_parts(home_domain, "Give the mail to my roommate and greet them")
     assert left_out(home_domain, greet, acts("grab(mail) deliver(mail, roommate)")) == []
+    # "tell" is also the story action: a story read is no telling of what the part reports
+    command = "Tell my nephew it's time for bed and read him Snow White"
+    parts = command_parts(home_domain, command, [(command.index("it's"), command.index(" and"))])
+    assert left_out(home_domain, parts, acts("approach(nephew) tell(snow_white)")) == [0]
+    assert left_out(home_domain, parts, acts('approach(nephew) say("time for bed") tell(snow_white)')) == []
 
 
 def test_an_entity_name_is_no_verb(home_domain):

@@ -15,7 +15,7 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   but where the part names something of its own, that is what must be used: "bring them to me" after
   "find my keys" is not done by `grab(keys)`). A part that asks to speak and reports something is done
   by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
-  the mail.
+  the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean.
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
   for the way there, where the program never goes to that place; that step is made from the domain's
   navigation action, with no model call. Two more parts are never left out. One that asks only for
@@ -104,11 +104,13 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         # what the part itself names; what its pronoun stands for only where it names nothing else
         # ("bring them to me" after "find my keys" is not done by the keys' own step)
         own = {stem(e) for e in part.evidence.entities if e not in part.antecedents}
-        if kin(domain, wants[i]) & names:
-            continue
         # a part that reports something is done by speech alone: "give the mail to my roommate and tell
-        # them the car is in the garage" is not told by the giving
-        if not (part.says and wants[i] & speaking) and (own or {stem(e) for e in part.antecedents}) & used:
+        # them the car is in the garage" is not told by the giving, nor "tell my nephew it's time for
+        # bed" by the story its "tell" may also mean
+        says = part.says and bool(wants[i] & speaking)
+        if kin(domain, wants[i] & speaking if says else wants[i]) & names:
+            continue
+        if not says and (own or {stem(e) for e in part.antecedents}) & used:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
                 not _navigation(domain, a) for later in wants[i + 1:] for a in later):
