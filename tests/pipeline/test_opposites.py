@@ -4,7 +4,7 @@ plainly asks for its opposite, names its entity, and the step is the program's l
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.opposites import turned_round
+from cas.pipeline.opposites import turned_round, undone_at_once
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.resolve import resolver_for
@@ -97,3 +97,20 @@ def test_what_the_command_forbids_is_asked_for_by_no_part_and_taken_out(home_dom
     assert any(r.reason == "the command says not to do it, or that it holds already" for r in on.removed)
     off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"opposites": "off"})).translate(command)
     assert [str(a) for a in off.actions] == ["vacuum(hallway)", "open(front_door)"]
+
+
+def test_a_step_the_asked_next_step_undoes_is_taken_out(home_domain):
+    """"Close the front door" as `open(front_door) close(front_door)`: the opening is undone at once;
+    an opening the command asks for too stays, and so does one with a step between (the way in)."""
+    def undone(command, program):
+        parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
+        kept, out = undone_at_once(home_domain, parts, list(parse_sequence(program)))
+        return [str(a) for a in kept], [str(a) for a in out]
+
+    assert undone("Turn the living room lamp off and close the front door",
+                  "deactivate(living_room_lamp) open(front_door) close(front_door)") == (
+        ["deactivate(living_room_lamp)", "close(front_door)"], ["open(front_door)"])
+    assert undone("Open the front door and then close it", "open(front_door) close(front_door)")[1] == []
+    assert undone("Put the groceries in the fridge and close it",
+                  "open(refrigerator) place(groceries, refrigerator) close(refrigerator)")[1] == []
+

@@ -13,6 +13,8 @@ wants, so where it is plain the step is turned round:
   program has no step of that opposite at all, (2) the command names the step's entity, and (3) it is
   the program's last step on that entity. So `open(refrigerator)` before `place(groceries,
   refrigerator)` for "put the groceries in the fridge and close it" stays: it is the way in, not the end.
+- A step the very next step undoes (`undone_at_once`), where the command asks for that next step and
+  not for this one ("close the front door" as `open(front_door) close(front_door)`), is taken out.
 - A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
   negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
   names, where no part asks for that action. The pipeline reports it among the removals, with why.
@@ -66,4 +68,21 @@ def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
     return program, out
 
 
-__all__ = ["forbidden_steps", "turned_round"]
+def undone_at_once(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program without each step the very next step undoes, where the command asks for that next
+    step and not for this one ("close the front door" as `open(front_door) close(front_door)`), and
+    those steps. An opening the command asks for too stays ("open the door, then close it")."""
+    wanted = set().union(*(asked(domain, p) for p in parts))
+    program: list[Action] = []
+    out: list[Action] = []
+    for i, step in enumerate(actions):
+        after = actions[i + 1] if i + 1 < len(actions) else None
+        if after is not None and after.args == step.args and after.name in wanted and step.name not in wanted \
+                and entity_args(domain, [step]) and opposite(domain, after.name, step.name):
+            out.append(step)
+        else:
+            program.append(step)
+    return program, out
+
+
+__all__ = ["forbidden_steps", "turned_round", "undone_at_once"]

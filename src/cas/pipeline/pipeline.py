@@ -26,7 +26,7 @@ from cas.pipeline.entities import EntityInference, EntitySource, as_source, infe
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
 from cas.pipeline.implied import implied_entities
-from cas.pipeline.opposites import forbidden_steps, turned_round
+from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground, without_loops
@@ -426,6 +426,8 @@ class Pipeline:
             actions, turned = turned_round(self.domain, parts, inference.mentions, actions)
             actions, taken_out = forbidden_steps(self.domain, parts, actions)
             forbidden = [Removal(format_sequence([a]), "the command says not to do it, or that it holds already", a) for a in taken_out]
+            actions, undone = undone_at_once(self.domain, parts, actions)
+            forbidden += [Removal(format_sequence([a]), "the next step, which the command asks for, undoes it", a) for a in undone]
         completions_added: list[Action] = []
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
