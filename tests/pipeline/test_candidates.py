@@ -208,16 +208,6 @@ def test_speech_verifier_flags_an_echo_of_the_command(home_domain):
     assert score(home_domain, ev, echo, DEFAULT_WEIGHTS)["speech"] == 0.0
     other = Candidate("b", acts('say("Here is your soda")'))
     assert score(home_domain, ev, other, DEFAULT_WEIGHTS)["speech"] == 1.0
-    # most of the command's words, one of them a verb it asks a step with: the command repeated
-    command = "Give my nephew the toy elephant and read him Paddington"
-    ev = evidence(home_domain, command, ["nephew", "toy_elephant", "paddington"])
-    assert score(home_domain, ev, Candidate("c", acts('say("Give the toy elephant and read Paddington.")')),
-                 DEFAULT_WEIGHTS)["speech"] == 0.0
-    assert score(home_domain, ev, Candidate("d", acts('say("Here is your toy elephant.")')), DEFAULT_WEIGHTS)["speech"] == 1.0
-    # the command's verbs inside what it reports are what is to be said
-    command = "Tell my roommate to close the front door"
-    ev = command_evidence(home_domain, command, ["roommate"], reports=[["close", "the", "front", "door"]])
-    assert score(home_domain, ev, Candidate("e", acts('say("close the front door")')), DEFAULT_WEIGHTS)["speech"] == 1.0
 
 
 def test_asked_verifier_flags_speech_where_every_clause_asks_for_a_silent_action(home_domain):

@@ -23,8 +23,7 @@ split (docs/pipeline-settings.md).
   against.
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
-- `speech`: 0 when a say/ask merely repeats the command (nearly all its words, or `REPEATED_WORDS` or
-  more of its words, one of them a verb the command asks a step with outside what it reports), else 1.
+- `speech`: 0 when a say/ask merely repeats the command, else 1.
 - `asked`: 0 when the program speaks where the command asks for no speech: every clause of it has a
   keyword of an action that says nothing ("look for the nurse at the front desk": `find`), none of one
   that speaks, and it reports nothing; else 1. A clause with no keyword ("greet the guests", "ask the
@@ -74,7 +73,6 @@ from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clause_order, claus
 from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.resolve import resolver_for
 
-REPEATED_WORDS = 3  # speech this long made of the command's words, with one of its step verbs, repeats it
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "order",
              "repeats", "nonempty", "consensus", "neighbours", "states")
 DEFAULT_WEIGHTS: dict[str, float] = {"entities": 1.0, "focus": 0.5, "verbs": 1.0, "executable": 0.5,
@@ -250,17 +248,9 @@ def spoken(domain: Domain, actions: Sequence[Action]) -> list[str]:
 
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
     command = set(_WORD.findall(ev.command.lower()))
-    # the verbs the command asks its steps with, outside what it reports: speech of the command's own
-    # words that says one of them repeats the command ("give my nephew the toy elephant and read him
-    # Paddington" said as "give the toy elephant and read Paddington")
-    reported = {w for report in ev.reports for w in report}
-    verbs = {w for name in ev.verb_actions for k in domain.actions[name].keywords for w in k.lower().split()} \
-        & (command - reported)
     for text in spoken(domain, cand.actions):
         said = set(_WORD.findall(text.lower()))
         if said and command and len(said & command) / len(said | command) >= 0.8:
-            return 0.0
-        if len(said) >= REPEATED_WORDS and len(said & command) >= 0.8 * len(said) and said & verbs:
             return 0.0
     return 1.0
 
