@@ -13,15 +13,16 @@ command only:
 
 - **A place the command names and the program leaves out** (`go_to(kitchen)` above, where the program
   is `pick_up(pasta) ...`): the robot goes there, unless the place comes after a negation in its clause
-  ("don't go to the laundry, go to the front desk") or after the copula of a condition. After "to", "into", "towards" or "for" it goes there
-  after the steps of that clause ("take the sample to the lab": pick up, then go); after any other
-  word ("from", "at", "in", or none) before them, and before the first step on a thing the command
-  says is there, in whichever clause ("pick up the keys and the documents from reception"). A step
-  that says what the command reports belongs to the report's clause ("..., then let the professor
-  know it has started"). A clause with no step of its own ("..., then come back to the front desk")
-  goes at the end. A place named only inside what is to be said ("tell the chef that table two wants
-  a salad") is not one, nor is what a speech verb says where a step of the program says it ("announce
-  room service", where room service is also the name of the tray the restaurant has).
+  ("don't go to the laundry, go to the front desk") or after the copula of a condition. After "to",
+  "into", "towards" or "for" it goes there after the steps of that clause ("take the sample to the
+  lab": pick up, then go); after any other word ("from", "at", "in", or none) before them, and before
+  the first step on a thing the command says is there, in whichever clause ("pick up the keys and the
+  documents from reception"). A step that says what the command reports belongs to the report's
+  clause ("..., then let the professor know it has started"). A clause with no step of its own
+  ("..., then come back to the front desk") goes at the end. A place named only inside what is to be
+  said ("tell the chef that table two wants a salad") is not one, nor is what a speech verb says
+  where a step of the program says it ("announce room service", where room service is also the name
+  of the tray the restaurant has).
 - **A step at a place the robot is not at** (`serve(pasta, window_table)` right after `pick_up(pasta)`):
   the robot goes there first, where the domain's worked examples write the way so (an example that
   goes to a place right before a step there). An action the examples show at a place more often
