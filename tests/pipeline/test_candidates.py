@@ -713,3 +713,14 @@ def test_a_verb_of_going_right_before_another_verb_reads_the_second():
     assert reading(warehouse, "Go to the office.") == ["move_to(office)"]
     hotel = load_domain(root / "hotel" / "hotel.yaml")
     assert reading(hotel, "Go knock on room 102.") == ["knock(room_102)"]
+
+
+def test_a_pronoun_finds_the_owner_a_possessive_names_inside_a_mention():
+    """"Go to Ben's office and ask him if he needs anything": "him" is Ben, whom only the office's
+    name names; the place stays the latest thing named, for a pronoun that fits a place."""
+    from cas.domain.load import load_domain
+
+    office = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "office" / "office.yaml")
+    assert reading(office, "Go to Ben's office and ask him if he needs anything.") == \
+        ["go_to(office_b)", 'tell(ben, "if he needs anything")']
+    assert reading(office, "Take the mail to Ben's office and leave it there.") == ["drop_off(mail, office_b)"]

@@ -157,8 +157,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     is the kin that takes both (`_sent_on`), and a clause with no verb the domain knows that names two
     things or more is the one action that takes them all. Addressees joined by "and" are each told what
     the report after the last says (`_report_after`). A clause whose verb comes after a negation
-    ("don't turn on the lamp") makes no step. The clauses' steps come in the order they happen
-    (`clause_order`)."""
+    ("don't turn on the lamp") makes no step. A pronoun may stand for whom a possessive inside a
+    mention names ("go to Ben's office and ask him ..."). The clauses' steps come in the order they
+    happen (`clause_order`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
     named = resolver.mentions(command)
@@ -194,7 +195,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         negated = negation_at(words)
         if readings and negated is not None and negated < start:  # "don't turn on the lamp": no step
             pending = None
-            recent.extend(m.entity for m in mentions)
+            recent.extend(_named_with_owners(resolver, mentions))
             continue
         if not readings and said is None:
             joined = _completed(domain, pending, mentions, clause)  # "put the buffer and the sample rack in the freezer"
@@ -208,7 +209,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
                 if not actions or step != actions[-1]:
                     actions.append(step)
             pending = None if joined else pending
-            recent.extend(m.entity for m in mentions)
+            recent.extend(_named_with_owners(resolver, mentions))
             continue
         pending = None
         tried: list[list] = []
@@ -255,13 +256,28 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
-        recent.extend(m.entity for m in mentions)
+        recent.extend(_named_with_owners(resolver, mentions))
     made_by.extend([len(spans) - 1] * (len(actions) - len(made_by)))
     # each clause's steps were read in the order of the words, so a pronoun finds what it stands for; they
     # happen in the clauses' own order ("return to the dock after putting the buffer away")
     rank = {clause: at for at, clause in enumerate(clause_order(command, spans))}
     actions = [a for _, a in sorted(zip(made_by, actions), key=lambda pair: rank[pair[0]])]
     return Candidate("keywords", tuple(actions), raw=command)
+
+
+_POSSESSIVE = re.compile(r"\b([A-Za-z]+)'s\b")
+
+
+def _named_with_owners(resolver, mentions: list[Mention]) -> list[str]:
+    """The entities of `mentions`, each after whoever a possessive inside its words names ("Ben's
+    office": ben, then office_b), so a later pronoun finds its owner ("go to Ben's office and ask him
+    ..."), the place still the latest thing named."""
+    out: list[str] = []
+    for m in mentions:
+        for owner in _POSSESSIVE.finditer(m.text):
+            out += [o.entity for o in resolver.mentions(owner.group(1)) if o.entity != m.entity]
+        out.append(m.entity)
+    return out
 
 
 def _past_going(post, words: list[str], tokens, mentions: list[Mention], start: int,
