@@ -162,6 +162,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     happen (`clause_order`)."""
     post = postprocessor_for(domain)
     resolver = resolver_for(domain)
+    # the actions a verb of going may be: those the domain reads "go" as, read once per domain
+    going = domain.derived("going-actions", lambda: frozenset(
+        s.name for f in post.keywords_at(["go"], 0)[1] for s in post.candidates(f)))
     named = resolver.mentions(command)
     reports = reported_speech(domain, command, named)
     actions: list[Action] = []
@@ -191,7 +194,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             readings = post.readings_at(words, start, split)
             if readings:
                 break
-        start, readings = _past_going(post, words, tokens, mentions, start, readings, split)
+        start, readings = _past_going(post, going, words, tokens, mentions, start, readings, split)
         negated = negation_at(words)
         if readings and negated is not None and negated < start:  # "don't turn on the lamp": no step
             pending = None
@@ -280,17 +283,16 @@ def _named_with_owners(resolver, mentions: list[Mention]) -> list[str]:
     return out
 
 
-def _past_going(post, words: list[str], tokens, mentions: list[Mention], start: int,
+def _past_going(post, going: frozenset[str], words: list[str], tokens, mentions: list[Mention], start: int,
                 readings: list[tuple[int, list[str]]], split) -> tuple[int, list[tuple[int, list[str]]]]:
     """Where a verb of going comes right before another verb ("go fetch the tape", "come help me", "go
     knock on room 102"), the second verb and its readings: the going is the way to what it is done to,
-    which the domain's way to places writes where its people do (`+arrive`). A verb of going is one the
-    domain reads "go" as. A word inside a mention is no verb ("go clean dishes" names the clean dishes);
-    elsewhere `start` and `readings` as they are."""
+    which the domain's way to places writes where its people do (`+arrive`). A verb of going is one of
+    the actions `going` (those the domain reads "go" as). A word inside a mention is no verb ("go clean
+    dishes" names the clean dishes); elsewhere `start` and `readings` as they are."""
     if not readings:
         return start, readings
     length, forms = readings[-1]  # the keyword as written, not one whose parts have words between
-    going = {s.name for f in post.keywords_at(["go"], 0)[1] for s in post.candidates(f)}
     after = start + length
     if not going or after >= len(words) or not going & {s.name for f in forms for s in post.candidates(f)} \
             or any(m.start <= tokens[after].start() < m.end for m in mentions):

@@ -48,7 +48,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.arrival import places
 from cas.pipeline.candidates import entity_args, keyword_candidate
-from cas.pipeline.parts import Part, asked, command_parts, kin, stem
+from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import preposition_before
@@ -183,7 +183,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         text = standalone(parts[i], mentions)
         sent.append(text)
         own = command_parts(domain, text)
-        wanted = set().union(*(asked(domain, p) for p in own))
+        wanted = asked_by_any(domain, own)
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already

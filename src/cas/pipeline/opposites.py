@@ -27,7 +27,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.parts import Part, asked
+from cas.pipeline.parts import Part, asked_by_any
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
 
@@ -36,7 +36,7 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
                  ) -> tuple[list[Action], list[Action]]:
     """The program with each plainly opposite step turned round (module docstring), and the new steps.
     `parts`: the command's (`command_parts`, with reported speech); `mentions`: the entities it names."""
-    wanted = set().union(*(asked(domain, p) for p in parts))
+    wanted = asked_by_any(domain, parts)
     names = {a.name for a in actions}
     named = {m.entity for m in mentions}
     program, turned = list(actions), []
@@ -56,7 +56,7 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
 
 def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without the steps the command forbids (module docstring), and those steps."""
-    wanted = set().union(*(asked(domain, p) for p in parts))
+    wanted = asked_by_any(domain, parts)
     program, out = [], []
     for step in actions:
         args = set(entity_args(domain, [step]))
@@ -72,7 +72,7 @@ def undone_at_once(domain: Domain, parts: Sequence[Part], actions: Sequence[Acti
     """The program without each step the very next step undoes, where the command asks for that next
     step and not for this one ("close the front door" as `open(front_door) close(front_door)`), and
     those steps. An opening the command asks for too stays ("open the door, then close it")."""
-    wanted = set().union(*(asked(domain, p) for p in parts))
+    wanted = asked_by_any(domain, parts)
     program: list[Action] = []
     out: list[Action] = []
     for i, step in enumerate(actions):

@@ -108,6 +108,11 @@ def asked(domain: Domain, part: Part) -> set[str]:
     return {name for name in part.evidence.verb_actions if not domain.actions[name].extraneous}
 
 
+def asked_by_any(domain: Domain, parts: Sequence[Part]) -> set[str]:
+    """The actions any of the parts asks for (`asked`)."""
+    return set().union(*(asked(domain, p) for p in parts))
+
+
 def kin(domain: Domain, names: frozenset[str] | set[str]) -> set[str]:
     """The actions that do what these do, as far as the domain file says (module docstring)."""
     def kind(name: str) -> set[str]:

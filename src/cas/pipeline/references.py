@@ -78,7 +78,7 @@ class ReferenceIndex:
     # a type's name no entity's name or alias claims, and its plural -> the entities of exactly that type
     # (`tables` -> table_1, table_2, window_table), where it has two or more; and a head noun that two
     # or more names end in, however short (`boxes` -> small_box, large_box)
-    of_type: dict[str, list[str]] = field(default_factory=dict)
+    group_words: dict[str, list[str]] = field(default_factory=dict)
     plural_heads: frozenset[str] = frozenset()  # those head nouns' plurals: "scan the boxes" is every box
 
 
@@ -124,24 +124,24 @@ def _build(domain: Domain) -> ReferenceIndex:
             if form not in taken:
                 head_words[form] = group
     one_word = frozenset(n for n in names if "_" not in n and n in siblings)
-    of_type: dict[str, list[str]] = {}
+    group_words: dict[str, list[str]] = {}
     for type_name in domain.types:
         members = [n for n in names if type_name in domain.entities[n].types]
         word = normalize(type_name.replace("_", " "))
         if len(members) > 1 and " " not in word:
             for form in (word, plural(word)):
                 if form not in taken:
-                    of_type[form] = members
+                    group_words[form] = members
     plural_heads = set()
     for head, group in by_head.items():
         if len(group) > 1 and head not in keywords and all("_" in _stem(n) for n in group):
             for form in (head, plural(head)):
-                if form not in taken and form not in of_type:
-                    of_type[form] = group
+                if form not in taken and form not in group_words:
+                    group_words[form] = group
             if all(_stem(n).split("_")[-1] == head for n in group):  # "boxes" of small_box; not "cabinets"
                 plural_heads.add(plural(head))
     return ReferenceIndex({stem: [n for _, n in sorted(members)] for stem, members in numbered.items() if len(members) > 1},
-                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word, of_type,
+                          siblings, {k: frozenset(v) for k, v in related.items()}, head_words, one_word, group_words,
                           frozenset(plural_heads) - taken)
 
 
@@ -215,7 +215,7 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     words = _Words.of(command, mentions)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
     out.sort(key=lambda m: m.start)
-    out, typed = _of_a_type(index, command, words, out)
+    out, typed = _quantified_groups(index, command, words, out)
 
     def relating(found: list[Mention]) -> set[str]:
         return {m.entity for m in found if m.entity and not any(a <= m.start < b for a, b in said)}
@@ -258,32 +258,32 @@ def _numbered(index: ReferenceIndex, words: _Words, mentions: list[Mention]) -> 
     return out
 
 
-def _of_a_type(index: ReferenceIndex, command: str, words: _Words,
+def _quantified_groups(index: ReferenceIndex, command: str, words: _Words,
                mentions: list[Mention]) -> tuple[list[Mention], set[tuple[str, int]]]:
     """`mentions` with a quantified type name read as the entities of that type: "clear all the
     tables" (every table), "serve both drinks" (the first two), whichever entity the word alone
     was read as, or none; and those read so, as (entity, start), which no later reading rereads. A
     word without a count or quantifier before it stays what it was."""
-    if not index.of_type:
+    if not index.group_words:
         return mentions, set()
     out: list[Mention] = []
-    covered: set[int] = set()
+    covered: set[int] = set()  # indexes of the mentions read as a group
     for match in _WORD.finditer(command.lower()):
-        members = index.of_type.get(match.group())
+        members = index.group_words.get(match.group())
         count = _count(words.before(match.start())) if members else None
         if count is None and match.group() in index.plural_heads:
             count = "every"  # "scan the boxes"
         if members is None or not (count == "every" or (isinstance(count, int) and count > 1)):
             continue
-        at = [m for m in mentions if m.start <= match.start() < m.end]
-        if any(normalize(m.text) != match.group() for m in at):
+        at = [i for i, m in enumerate(mentions) if m.start <= match.start() < m.end]
+        if any(normalize(mentions[i].text) != match.group() for i in at):
             continue  # part of a longer name ("the window table")
         picked = members if count == "every" else members[:int(count)]
         out.extend(Mention(e, match.start(), match.end(), command[match.start():match.end()]) for e in picked)
-        covered.update(id(m) for m in at)
+        covered.update(at)
     if not out:
         return mentions, set()
-    return sorted([m for m in mentions if id(m) not in covered] + out, key=lambda m: m.start), \
+    return sorted([m for i, m in enumerate(mentions) if i not in covered] + out, key=lambda m: m.start), \
         {(m.entity, m.start) for m in out}
 
 

@@ -27,8 +27,9 @@ Where reported speech is, from the domain and English function words only:
   ("they", "it's", "my", "there's"). After an addressee, a noun phrase opens one too when a finite
   verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
   "that": "tell the nurse the patient needs water", and so does a name or a count without a
-  determiner ("tell the chef table one is waiting", "let the housekeeper know room 101 needs towels"). Without one nothing is reported: "tell my nephew
-  the story", "answer the door", "say goodbye to the guests" keep their entities.
+  determiner ("tell the chef table one is waiting", "let the housekeeper know room 101 needs
+  towels"). Without one nothing is reported: "tell my nephew the story", "answer the door", "say
+  goodbye to the guests" keep their entities.
 - The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
   may be the next step: "ask them to hold and hand the phone to my friend"), except an "and" that
   comes before the report's first finite verb and after which one comes: "tell her that Ben and Anna
