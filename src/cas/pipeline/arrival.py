@@ -225,6 +225,13 @@ def _sited(domain: Domain, nav: str, where: frozenset[str]) -> tuple[tuple[str, 
     return tuple((name, next(iter(at))) for name, at in seen.items() if len(at) == 1 and None not in at)  # type: ignore[misc]
 
 
+def thing_of(domain: Domain, step: Action, where: frozenset[str], instances: bool = True) -> str | None:
+    """What a step acts on: its first entity that is no place; a further instance (`plate_2`) counts
+    unless `instances` is off (the worked examples are read by the file's own entities)."""
+    known = domain.entity if instances else domain.entities.get
+    return next((a for a in step.args if known(a) is not None and a not in where), None)
+
+
 def carried_actions(domain: Domain, fetch: str | None, nav: str, where: frozenset[str]) -> frozenset[str]:
     """The actions that the worked examples do to a thing (their first entity that is no place) only
     after their fetch step took it: "Take the medicine from the pharmacy to room 101" does
@@ -238,7 +245,7 @@ def carried_actions(domain: Domain, fetch: str | None, nav: str, where: frozense
             if step.name == fetch:
                 fetched.update(step.args)
                 continue
-            thing = next((a for a in step.args if a in domain.entities and a not in where), None)
+            thing = thing_of(domain, step, where, instances=False)
             if step.name != nav and thing is not None:
                 counts.setdefault(step.name, [0, 0])[0 if thing in fetched else 1] += 1
     return frozenset(name for name, (after, before) in counts.items() if after and not before)
@@ -249,7 +256,7 @@ def _unfetched(domain: Domain, step: Action, arrivals: Arrivals, seen: set[str],
     """The fetch of the thing a carried step acts on, where nothing before took it and no place is known
     for it (`found`: a known one is the fetch of the reading by location), as in "deliver the medication
     to room 101": `pick(medicine)` first; else None."""
-    thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
+    thing = thing_of(domain, step, where)
     fetch = arrivals.fetch
     if thing is None or thing in seen or found(thing) or fetch is None or step.name not in arrivals.carried:
         return None

@@ -33,7 +33,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.arrival import arrivals_of, carried_actions, first_place, navigation_action, places
+from cas.pipeline.arrival import arrivals_of, carried_actions, first_place, navigation_action, places, thing_of
 
 FETCH = ("auto", "on", "off")
 
@@ -56,7 +56,7 @@ def fetch_reading(domain: Domain) -> tuple[str | None, frozenset[str]]:
         votes: dict[str, int] = {}
         for example in domain.examples:
             for before, step in zip(example.actions, example.actions[1:]):
-                thing = next((a for a in step.args if a in domain.entities and a not in where), None)
+                thing = thing_of(domain, step, where, instances=False)
                 if thing is not None and len(step.args) > 1 and before.args == (thing,) \
                         and (nav is None or before.name != nav.name) and before.name != step.name:
                     votes[before.name] = votes.get(before.name, 0) + 1
@@ -78,7 +78,7 @@ def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple
     added: list[Action] = []
     taken: set[str] = set()
     for step in actions:
-        thing = next((a for a in step.args if domain.entity(a) is not None and a not in where), None)
+        thing = thing_of(domain, step, where)
         before: Action | None = None
         if fetch is not None and step.name in carried and thing is not None and thing not in taken:
             before = Action(fetch, (thing,))
