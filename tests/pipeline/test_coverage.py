@@ -6,9 +6,11 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import cover_clauses, left_out, standalone
+from cas.pipeline.coverage import carried_things, cover_clauses, left_out, standalone
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.reported import reported_speech
+from cas.pipeline.resolve import resolver_for
 
 
 def acts(text):
@@ -104,6 +106,23 @@ def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
     clauses = clauses_of(home_domain, "Find my keys and bring them to me")
     assert left_out(home_domain, clauses, acts("grab(keys)")) == [1]
     assert left_out(home_domain, clauses, acts("grab(keys) deliver(keys, user)")) == []
+
+
+def test_a_reporting_parts_pronoun_is_whom_it_is_said_to_not_what_was_carried(home_domain):
+    """"Give the rubber duck to my nephew and tell him it's bath time": "him" is the nephew, not the duck
+    the program carries (`carried_things`)."""
+    command = "Give the rubber duck to my nephew and tell him it's bath time"
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    parts = command_parts(home_domain, command, said, mentions)
+    assert parts[1].says
+    carried = carried_things(home_domain, acts("grab(rubber_duck) deliver(rubber_duck, nephew)"))
+    assert carried == ["rubber_duck"]
+    assert standalone(parts[1], carried=carried) == "tell nephew it's bath time"
+    assert standalone(parts[1]) == "tell rubber duck and nephew it's bath time"  # nothing carried: every antecedent
+    # a part that reports nothing keeps every antecedent ("bring them to me" is the keys)
+    keys = clauses_of(home_domain, "Pick up the keys and bring them to me")
+    assert standalone(keys[1], carried=["keys"]) == "bring keys to me"
 
 
 def test_an_after_part_goes_before_the_part_it_follows(home_domain):

@@ -46,6 +46,29 @@ def test_whom_a_fetch_verb_names_before_the_thing_is_whom_it_is_for(lab, home_do
         "go_to(office) pick(notebook)"  # joined by "and": two things to fetch, no one it is for
 
 
+def test_nothing_is_left_back_where_the_command_says_it_comes_from(home_domain):
+    """"Fetch my keys from the bedside table" is no `deliver(keys, bedside_table)`: after a verb that
+    brings a thing back, it goes to the speaker ("me" names `user`); after another, the step goes; where
+    the command names whom, to them ("get me a soda": the home's `grab` is its fetch step)."""
+    assert give(home_domain, "Fetch my keys from the bedside table", "grab(keys) deliver(keys, bedside_table)") == \
+        ("grab(keys) deliver(keys, user)", ["deliver(keys, user)"])
+    assert give(home_domain, "Take the dishes from the table", "grab(clean_dishes) deliver(clean_dishes, table)") == \
+        ("grab(clean_dishes)", [])
+    assert give(home_domain, "Go get me a soda from the fridge",
+                "grab(soda) open(refrigerator) deliver(soda, refrigerator)") == \
+        ("grab(soda) open(refrigerator) deliver(soda, user)", ["deliver(soda, user)"])
+    # a place named only after "to" is where the command sends it; one named after "from" and then
+    # given onwards keeps its step
+    assert give(home_domain, "Take the keys from the desk to the table", "grab(keys) place(keys, table)")[0] == \
+        "grab(keys) place(keys, table)"
+    assert give(home_domain, "Get the soda from the fridge and put it on the table",
+                "grab(soda) place(soda, refrigerator) place(soda, table)")[0] == \
+        "grab(soda) place(soda, refrigerator) place(soda, table)"  # not the last step on the soda: the editor's to mend
+    _, _, taken = given(home_domain, "Take the dishes from the table", resolver_for(home_domain).mentions(
+        "Take the dishes from the table"), parse_sequence("grab(clean_dishes) deliver(clean_dishes, table)"), 8)
+    assert [str(a) for a in taken] == ["deliver(clean_dishes, table)"]
+
+
 def test_an_object_pronoun_before_the_thing_is_whom_it_stands_for(lab):
     """"Find the student and fetch her the notebook": the pronoun is the latest one named before it
     whom the thing can be given to; no place ("go to the office and fetch it the notebook" gives
@@ -201,4 +224,4 @@ def test_the_giving_replaces_a_step_that_leaves_the_thing_where_the_recipient_is
     llm = ScriptedLLM(lambda p: "pick(blanket)\nnavigate(room_102)\ndrop_off(blanket, room_102)\n\n")
     result = Pipeline(ward, llm, PipelineConfig(generators=("model",), recipients=True)).translate(command)
     assert "drop_off(blanket, room_102)" not in [str(a) for a in result.actions]
-    assert any(r.text == "drop_off(blanket, room_102)" and "given to someone" in r.reason for r in result.removed)
+    assert any(r.text == "drop_off(blanket, room_102)" and "gives it to someone" in r.reason for r in result.removed)

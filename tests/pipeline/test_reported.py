@@ -102,7 +102,9 @@ def test_the_edits_grammar_offers_neither_the_reported_nor_a_neighbours_other_in
         result = Pipeline(home, llm, config, examples=pool).translate(command)
         grammar = llm.params[0].grammar
         entity_rules = "\n".join(line for line in grammar.splitlines() if line.startswith("ent-"))
-        assert [str(a) for a in result.actions] == ['approach(roommate)', 'say("you have a phone call")']
+        # said to the listener where the report is read (cas.pipeline.listener), as the model said it where not
+        said = "You have a phone call." if reported else "you have a phone call"
+        assert [str(a) for a in result.actions] == ['approach(roommate)', f'say("{said}")']
         assert ('"phone"' in entity_rules) is offered
         assert '"roommate_2"' not in entity_rules  # the command named `roommate`: references keep the neighbour's out
         assert ('"Find"' in grammar) is not reported  # the speech words: the report's, or all the command's
@@ -213,7 +215,8 @@ def test_what_is_reported_asks_for_no_action_of_its_own(front_office):
     llm = ScriptedLLM(["goto(mailroom)\ngrasp(package)\ndeliver(package, alice)"])
     config = config_from_options({"generators": "model,keywords"})
     result = Pipeline(front_office, llm, config).translate(command)
-    assert [str(a) for a in result.actions] == ['notify(alice, "collect her package from the mailroom")'], result.to_dict()["candidates"]
+    # the keyword reading's report, said to Alice (cas.pipeline.listener)
+    assert [str(a) for a in result.actions] == ['notify(alice, "Collect your package from the mailroom.")'], result.to_dict()["candidates"]
     assert result.to_dict()["reported_entities"] == ["package", "mailroom"]
     mentions = resolver_for(front_office).mentions(command)
     spans = [(r.start, r.end) for r in reported_speech(front_office, command, mentions)]

@@ -53,7 +53,7 @@ DEFAULT_MODEL = settings.DEFAULT_MODEL
 # and the example pool (`examples=DATASET@SPLIT`), read by whoever builds the pipeline.
 SPEC_OPTIONS = ("adapter", "mode", "shots", "steps", "similarity", "generators", "candidates", "retrieved", "entities", "implied",
                 "references", "coordination", "loops", "reported", "verifiers", "examples", "grammar", "statics", "settle", "voters", "complete", "clauses",
-                "opposites", "runnable", "roles", "recipients", "arrive", "fetch", "via", "constraint")
+                "opposites", "runnable", "roles", "recipients", "arrive", "fetch", "order", "via", "constraint")
 
 
 def spec_options(spec: str) -> tuple[str, dict[str, str]]:

@@ -48,6 +48,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.arrival import places
 from cas.pipeline.candidates import entity_args, keyword_candidate
+from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
@@ -138,17 +139,28 @@ def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: S
     return kept
 
 
-def standalone(part: Part, mentions: Sequence[Mention] = ()) -> str:
+def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[str] = ()) -> str:
     """A part as a command of its own: each of the command's `mentions` in it replaced by its entity's
     name (what it meant in the whole command: "the lamp" of the bedroom is `bedroom lamp`), and each
-    object pronoun by the names of what it stands for."""
+    object pronoun by the names of what it stands for. In a part that reports something, the pronoun
+    is whom it is said to, not a thing the program carries (`carried`): "give the rubber duck to my
+    nephew and tell him it's bath time" sends "tell nephew it's bath time"."""
     text = part.text
     for m in sorted((m for m in mentions if part.start <= m.start and m.end <= part.end), key=lambda m: -m.start):
         text = text[:m.start - part.start] + m.entity.replace("_", " ") + text[m.end - part.start:]
     if not part.antecedents:
         return text
-    words = " and ".join(e.replace("_", " ") for e in part.antecedents)
+    meant = [e for e in part.antecedents if e not in carried] if part.says else []
+    words = " and ".join(e.replace("_", " ") for e in meant or part.antecedents)
     return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
+
+
+def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
+    """What a program carries: the first entity of each step that takes two ("deliver(rubber_duck,
+    nephew)": the duck), and what its fetch step takes (`grab(keys)`)."""
+    fetch, _ = fetch_reading(domain)
+    return list(dict.fromkeys(args[0] for step in actions if (args := entity_args(domain, [step]))
+                              and (len(args) > 1 or step.name == fetch)))
 
 
 def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], i: int) -> int:
@@ -180,7 +192,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             program[at:at] = steps
             added.extend(steps)
             continue
-        text = standalone(parts[i], mentions)
+        text = standalone(parts[i], mentions, carried_things(domain, program))
         sent.append(text)
         own = command_parts(domain, text)
         wanted = asked_by_any(domain, own)

@@ -26,7 +26,9 @@ from cas.pipeline.entities import EntityInference, EntitySource, as_source, infe
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
 from cas.pipeline.implied import implied_entities
+from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
+from cas.pipeline.ordering import runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground, without_loops
@@ -137,6 +139,10 @@ class PipelineConfig:
     # cas.pipeline.fetching): on, off, or auto, which is on where the way to places is off (that way
     # fetches things where they are found).
     fetch: str = "auto"
+    # The program's own steps moved earlier where the domain's PDDL model then runs them better ("take
+    # the leftovers out of the fridge": the fridge opened before the grab; cas.pipeline.ordering;
+    # measured: docs/pipeline-settings.md).
+    order: bool = False
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -229,6 +235,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["arrive"] = as_arrive(options["arrive"])
         if "fetch" in options:
             changes["fetch"] = as_fetch(options["fetch"])
+        if "order" in options:
+            changes["order"] = _switch(options["order"], "order")
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -451,7 +459,7 @@ class Pipeline:
         handed: list[Removal] = []
         if cfg.recipients and actions:
             actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
-            handed = [Removal(format_sequence([a]), "it leaves at a place what the command has given to someone", a)
+            handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, or where it comes from", a)
                       for a in replaced]
         fetched: list[Action] = []
         if actions and self.fetches():
@@ -471,11 +479,16 @@ class Pipeline:
                     actions, arrivals, went_on = other
         idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a)
                 for a in went_on]
+        if cfg.order and actions:
+            actions, moved = runnable_order(self.domain, actions)
+            reordered += [a for a in moved if a not in reordered]
         runnable: list[dict] = []
         if actions and self.repairs_runs():
             told = command_locations(self.domain, command, inference.mentions, places(self.domain))
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill", moved=told)
             actions, runnable = repaired.actions, repaired.changes
+        if cfg.reported and actions:
+            actions = spoken(self.domain, command, actions, inference.reports)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(

@@ -46,6 +46,7 @@ from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
+from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, preposition_before, words_before
 
@@ -54,6 +55,8 @@ _ARTICLES = frozenset({"the", "a", "an", "some"})
 _RECIPIENT_PRONOUN = re.compile(r"\b(?:him|her|them)\b", re.I)  # whom a thing is fetched for ("get her some coffee")
 _WORD = re.compile(r"[a-z']+")
 FOR = "for"
+SPEAKER = "me"  # whom the command's speaker is, where the domain's entities name them ("me": the home's `user`)
+BRINGS_BACK = frozenset({"fetch", "get", "bring"})  # verbs whose thing goes back to whom asks ("fetch my keys")
 TO = "to"  # "take the gloves to the professor": whom, where the entity is no place
 # what stands between two coordinated things: "and", a comma, and a determiner ("chips and a soda")
 _JOIN = re.compile(r"\s*(,\s*and|,|and)\s+((the|a|an|some|my|your|our|his|her|their)\s+)?")
@@ -79,6 +82,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
+    sources = {m.entity for m in mentions} - {m.entity for m in not_sources}
     # "get her some coffee": the pronoun is whom, as a name would be
     mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
     indirect = _indirect_objects(domain, command, mentions, where)
@@ -123,7 +127,9 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             theirs = told.get(mention.entity) or locations(domain).get(mention.entity)
             # ... but never where it comes from (`not_sources`)
             named = {m.entity for m in not_sources} - {theirs}
-            leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where)
+            # (a place the navigation action does not take, as in a home whose `move_to` takes anything,
+            # is still no place to leave the thing where it comes from: "get me a soda from the fridge")
+            leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where | sources)
                        and out[j].args[1] not in named]
             out[at:at] = steps
             for j in reversed(leaving):  # left at a place, where it is given to someone instead
@@ -131,7 +137,35 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             added.extend(steps)
             break
     out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
-    return out, added + usual, replaced
+    out, back, taken_back = _not_back_where_it_came_from(domain, command, mentions, out, sources)
+    return out, added + usual + back, replaced + taken_back
+
+
+def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
+                                 sources: set[str]) -> tuple[list[Action], list[Action], list[Action]]:
+    """`actions` where no step leaves a thing where the command says it comes from, and only there
+    ("fetch my keys from the bedside table" as `grab(keys) deliver(keys, bedside_table)`, a small
+    editor's copy of its neighbour's `deliver(x, user)` with the one place the command names): after a
+    verb that brings a thing back to whom asks (`BRINGS_BACK`: "fetch", "get", "bring"), it is given to
+    the speaker (whom "me" names, where the domain names one and the step's action takes them);
+    otherwise the step goes. With the steps put in and those taken out."""
+    out, added, taken = list(actions), [], []
+    speaker = next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None)
+    giving = {s.name for s in _giving_actions(domain)}
+    nav = navigation_action(domain)
+    for j, step in reversed(list(enumerate(out))):
+        if step.name not in giving or (nav is not None and step.name == nav.name) or len(step.args) != 2 \
+                or step.args[1] not in sources or step.args[0] in sources \
+                or any(step.args[0] in later.args for later in out[j + 1:]):
+            continue
+        thing = next((m for m in mentions if m.entity == step.args[0]), None)
+        back = Action(step.name, (step.args[0], speaker)) if speaker is not None else None
+        taken.append(out.pop(j))
+        if thing is not None and back is not None and back not in out and domain.check(back) is None \
+                and set(words_before(command, thing)[-2:]) & BRINGS_BACK:
+            out.insert(j, back)
+            added.append(back)
+    return out, added, taken
 
 
 def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str, where: frozenset[str],
@@ -246,7 +280,9 @@ def _indirect_objects(domain: Domain, command: str, mentions: Sequence[Mention],
     right after the verb, then the thing with only determiners between). The verb is a keyword of
     the domain's fetch step (cas.pipeline.arrival) or of an action that gives the thing to them, so
     "show me the photo" says nothing of giving."""
-    fetch = arrivals_of(domain).fetch
+    # the fetch step the way to places reads, or, in a domain whose examples write no way (the home),
+    # the one its examples do right before acting on the thing elsewhere ("get me a soda": `grab`)
+    fetch = arrivals_of(domain).fetch or fetch_reading(domain)[0]
     out: dict[int, int] = {}
     for i, (whom, thing) in enumerate(zip(mentions, mentions[1:])):
         between = _WORD.findall(command[whom.end:thing.start].lower())

@@ -1,0 +1,196 @@
+"""What the robot says, in the words it says them to the listener (`PipelineConfig.reported`).
+
+"Tell my roommate she has a package" reports "she has a package"; the robot says it to the roommate,
+so a person's program says `say("You have a package.")`. The grammar lets a small model say only the
+report's words and "you"/"your" (cas.pipeline.reported), and it often cuts or garbles them
+(`say("your package has a package.")`, `ask("she!")`). So a speech step that says a report (the
+report its words overlap most) says the report turned to whom it is said to, as the home's people
+write it: a sentence, capitalised, with its mark.
+
+- A **statement** ("she has a package", "that dinner is ready", "their mother is on the phone"):
+  the third person turned to the second: he, she, they -> you; him, them, her (an object) -> you;
+  his, their, her (before a noun) -> your; himself... -> yourself; the verb right after a turned
+  subject agrees ("she has" -> "you have", "he is" -> "you are", "she wants" -> "you want"). Said by
+  a `say`: "You have a package."
+- **Whether** ("ask my roommate whether she has seen my phone", "if they want some leftovers"), or a
+  statement said by a question action: the question itself, its auxiliary first ("Have you seen my
+  phone?", "Is the car ready?"), or "do" where the listener is its subject and it has none ("Do you
+  want some leftovers?").
+- An **infinitive** ("remind my roommate to take out the trash", "ask him to come down"): what to do,
+  turned the same way ("tell him to clean his room": "Clean your room."); a question asks it:
+  "Could you come down?"
+- A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
+  answers; the step's own words stay.
+
+The question action is the speech action that a keyword "ask" reads as, or whose text parameter is a
+`question`. What is said is English; a domain's own language is not read here.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.pipeline.reported import Report, speech_actions
+
+_TOKEN = re.compile(r"[A-Za-z0-9']+|[^\sA-Za-z0-9']")
+SUBJECTS = frozenset({"he", "she", "they"})
+OBJECTS = {"him": "you", "them": "you", "himself": "yourself", "herself": "yourself",
+           "themselves": "yourself", "themself": "yourself"}
+POSSESSIVES = {"his": "your", "their": "your", "theirs": "yours", "hers": "yours"}
+# the verb after a turned subject: "she has" -> "you have"; a verb of the third person in -s loses it
+AGREEMENT = {"is": "are", "was": "were", "has": "have", "does": "do", "isn't": "aren't", "wasn't": "weren't",
+             "hasn't": "haven't", "doesn't": "don't", "'s": "'re"}
+AUXILIARIES = frozenset({"are", "were", "have", "do", "did", "can", "could", "will", "would", "should", "must",
+                         "may", "might", "shall", "aren't", "weren't", "haven't", "don't", "didn't", "can't",
+                         "couldn't", "won't", "wouldn't", "shouldn't"})
+# what comes first in a question about someone else ("is the car ready")
+FRONTED = frozenset({"is", "are", "was", "were", "can", "could", "will", "would", "should", "has", "have"})
+# "has" asks first only as an auxiliary: "has she seen my phone"; "she has a cold" asks "do you have"
+PARTICIPLE = re.compile(r"^(been|seen|done|gone|had|got|gotten|made|taken|given|eaten|heard|found|left|read|\w+ed)$")
+WHETHER = frozenset({"whether", "if"})
+WH = frozenset({"where", "what", "who", "whom", "whose", "which", "why", "how", "when", "where's", "what's",
+                "who's", "how's"})
+QUESTION_WORDS = frozenset({"ask"})
+NOT_THIRD_PERSON_S = frozenset({"is", "was", "has", "does", "this", "us", "its", "yes", "gas", "bus", "less",
+                                "always", "towards", "news", "plus", "thus", "perhaps"})
+
+
+def question_actions(domain: Domain) -> set[str]:
+    """The speech actions that ask: a keyword "ask", or a text parameter named `question`."""
+    return {name for name in speech_actions(domain)
+            if QUESTION_WORDS & {w for k in domain.actions[name].keywords for w in k.lower().split()}
+            or any(p.is_text and p.name == "question" for p in domain.actions[name].params)}
+
+
+def _base(verb: str) -> str:
+    """A verb of the third person without its -s: "wants" -> "want", "goes" -> "go", "tries" -> "try"."""
+    low = verb.lower()
+    if low in AGREEMENT:
+        return AGREEMENT[low]
+    if low in NOT_THIRD_PERSON_S or not low.endswith("s") or low.endswith("ss") or len(low) < 3:
+        return verb
+    if low.endswith("ies") and len(low) > 4:
+        return verb[:-3] + "y"
+    if low.endswith(("ches", "shes", "sses", "xes", "zes", "oes")):
+        return verb[:-2]
+    return verb[:-1]
+
+
+def _turned(words: list[str]) -> list[str]:
+    """The words with the third person turned to the listener's second (module docstring)."""
+    out: list[str] = []
+    for k, word in enumerate(words):
+        low = word.lower()
+        nxt = words[k + 1].lower() if k + 1 < len(words) else ""
+        if low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
+            out.append("you")
+        elif low in OBJECTS:
+            out.append(OBJECTS[low])
+        elif low in POSSESSIVES:
+            out.append(POSSESSIVES[low])
+        elif low == "her":  # a possessive before a word, an object at the end or before a preposition
+            out.append("your" if nxt and nxt.isalpha() and nxt not in {"to", "for", "in", "at", "on", "and"} else "you")
+        elif low in {"he's", "she's"}:
+            out.append("you're")
+        elif low in {"he'll", "she'll", "they'll"}:
+            out.append("you'll")
+        elif low in {"he'd", "she'd", "they'd"}:
+            out.append("you'd")
+        elif low == "they're":
+            out.append("you're")
+        elif low == "they've":
+            out.append("you've")
+        elif k > 0 and words[k - 1].lower() in SUBJECTS:
+            out.append(_base(word))
+        else:
+            out.append(word)
+    return out
+
+
+def _sentence(words: list[str], mark: str) -> str:
+    """Words as one sentence: capitalised, joined with punctuation closed up, ending in `mark` unless
+    it ends in a mark already."""
+    text = ""
+    for word in words:
+        text += word if (not text or not word[0].isalnum() and word[0] not in "'") else " " + word
+    text = text.strip()
+    if not text:
+        return text
+    text = text[0].upper() + text[1:]
+    return text if text[-1] in ".!?" else text + mark
+
+
+def _question(words: list[str]) -> list[str]:
+    """"you want some leftovers" -> "do you want some leftovers"; "you have seen my phone" -> "have you
+    seen my phone"; "you are hungry" -> "are you hungry" (words already turned)."""
+    if len(words) < 2:
+        return words
+    if words[0].lower() != "you":  # "the car is ready" -> "is the car ready"
+        verb = next((k for k, w in enumerate(words[:5]) if w.lower() in FRONTED), None)
+        return words if verb is None or verb == 0 else [words[verb], *words[:verb], *words[verb + 1:]]
+    verb = words[1].lower()
+    if verb in AUXILIARIES - {"have", "haven't"} or (verb in {"have", "haven't"} and len(words) > 2
+                                                       and PARTICIPLE.match(words[2].lower())):
+        return [words[1], "you", *words[2:]]
+    return ["do", *words]
+
+
+def said_to_listener(report: str, before: str, question: bool) -> str | None:
+    """What the robot says for `report` (the words of the command right `before` it tell how it is
+    reported), or None where it does not say it as it is (a wh- report; module docstring)."""
+    words = _TOKEN.findall(report)
+    while words and not words[-1][0].isalnum():
+        words.pop()
+    if not words:
+        return None
+    first = words[0].lower()
+    if first in WH:
+        return None
+    if first == "that":
+        words = words[1:]
+    if before == "to" or first == "to":  # "remind them to take out the trash": what to do
+        words = _turned(words[1:] if first == "to" else words)
+        return _sentence(["could", "you", *words], "?") if question else _sentence(words, ".")
+    asks = first in WHETHER
+    if asks:
+        words = words[1:]
+    words = _turned(words)
+    if asks or question:
+        return _sentence(_question(words), "?")
+    return _sentence(words, ".")
+
+
+def _overlap(text: str, report: str) -> int:
+    said = {w.lower() for w in _TOKEN.findall(text) if w[0].isalnum()}
+    return len(said & {w.lower() for w in _TOKEN.findall(report) if w[0].isalnum()})
+
+
+def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Sequence[Report]) -> list[Action]:
+    """`actions` with each speech step that says a report (the one its words share most words with,
+    at least one) saying it to the listener (`said_to_listener`); the rest as they are."""
+    if not reports:
+        return list(actions)
+    speaking = set(speech_actions(domain))
+    asking = question_actions(domain)
+    out = []
+    for step in actions:
+        texts = [k for k, p in enumerate(domain.actions[step.name].params) if p.is_text] \
+            if step.name in speaking else []
+        if not texts or texts[0] >= len(step.args):
+            out.append(step)
+            continue
+        at = texts[0]
+        best = max(reports, key=lambda r: _overlap(step.args[at], r.text))
+        if _overlap(step.args[at], best.text) == 0:
+            out.append(step)
+            continue
+        before = re.findall(r"[a-z']+", command[:best.start].lower())[-1:]
+        said = said_to_listener(best.text, before[0] if before else "", step.name in asking)
+        out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
+    return out
+
+
+__all__ = ["question_actions", "said_to_listener", "spoken"]

@@ -1,0 +1,81 @@
+"""What the robot says, turned to whom it says it (cas.pipeline.listener)."""
+
+import pytest
+
+from cas.actions import Action
+from cas.domain.load import load_domain
+from cas.pipeline.listener import question_actions, said_to_listener, spoken
+from cas.pipeline.pipeline import Pipeline, config_from_options
+from cas.pipeline.reported import reported_speech
+from cas.pipeline.resolve import resolver_for
+from cas.pipeline.scripted import ScriptedLLM
+
+
+@pytest.fixture(scope="module")
+def home():
+    return load_domain("home")
+
+
+@pytest.mark.parametrize("report, before, question, said", [
+    ("she has a package", "roommate", False, "You have a package."),
+    ("they have a phone call", "them", False, "You have a phone call."),
+    ("her taxi is here", "friend", False, "Your taxi is here."),
+    ("their mother is on the phone", "roommate", False, "Your mother is on the phone."),
+    ("he is late for his appointment", "that", False, "You are late for your appointment."),
+    ("she goes to bed at nine", "that", False, "You go to bed at nine."),
+    ("they're leaving soon", "that", False, "You're leaving soon."),
+    ("dinner is ready", "that", False, "Dinner is ready."),
+    ("it's bath time", "him", False, "It's bath time."),
+    ("Ben is waiting for her", "that", False, "Ben is waiting for you."),
+    # whether, and a statement asked: the question itself
+    ("whether she wants tea", "ask", True, "Do you want tea?"),
+    ("whether she has seen my phone", "roommate", True, "Have you seen my phone?"),
+    ("whether she has a cold", "roommate", True, "Do you have a cold?"),
+    ("if she would like some popcorn", "friend", True, "Would you like some popcorn?"),
+    ("whether he is hungry", "nephew", True, "Are you hungry?"),
+    ("whether the car is ready", "friend", True, "Is the car ready?"),
+    # an infinitive: what to do, or asked
+    ("take out the trash", "to", False, "Take out the trash."),
+    ("clean his room", "to", False, "Clean your room."),
+    ("come down", "to", True, "Could you come down?"),
+])
+def test_a_report_is_said_to_the_listener(report, before, question, said):
+    assert said_to_listener(report, before, question) == said
+
+
+def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
+    assert said_to_listener("where the bathroom is", "guest", False) is None
+    assert said_to_listener("", "", False) is None
+
+
+def test_the_question_action_is_read_from_the_domain(home):
+    assert question_actions(home) == {"ask"}  # `ask(question: text)`; `say` is a statement
+    office = load_domain("examples/domains/office/office.yaml")
+    assert question_actions(office) <= {name for name, s in office.actions.items() if any(p.is_text for p in s.params)}
+
+
+def test_only_a_speech_step_that_says_a_report_is_turned(home):
+    command = "Tell my roommate she has a package and say goodbye"
+    reports = reported_speech(home, command, resolver_for(home).mentions(command))
+    steps = [Action("approach", ("roommate",)), Action("say", ("your package has a package.",)),
+             Action("say", ("goodbye",))]
+    out = spoken(home, command, steps, reports)
+    assert out[:2] == [steps[0], Action("say", ("You have a package.",))] and out[2] == steps[2]
+    assert spoken(home, "Say goodbye", steps, []) == steps  # nothing reported: nothing turned
+
+
+def test_the_pipeline_says_the_report_to_the_listener_and_the_ablation_keeps_the_models_words(home):
+    command = "Ask my roommate whether she has seen my phone"
+    for reported, said in (("on", "Have you seen my phone?"), ("off", "has she seen your phone?")):
+        llm = ScriptedLLM(['approach(roommate)\nask("has she seen your phone?")'])
+        result = Pipeline(home, llm, config_from_options({"reported": reported})).translate(command)
+        assert [str(a) for a in result.actions] == ["approach(roommate)", f'ask("{said}")']
+
+
+def test_the_real_default_says_the_report_to_the_listener(home):
+    """Through the real embedded model and the home's default: the roommate hears "you"."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Tell my roommate she has a package").actions]
+    assert steps[-1] == 'say("You have a package.")' and "approach(roommate)" in steps
