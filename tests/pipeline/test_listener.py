@@ -4,7 +4,7 @@ import pytest
 
 from cas.actions import Action
 from cas.domain.load import load_domain
-from cas.pipeline.listener import question_actions, said_to_listener, spoken
+from cas.pipeline.listener import question_actions, said_to_listener, speech_style, spoken
 from cas.pipeline.pipeline import Pipeline, config_from_options
 from cas.pipeline.reported import reported_speech
 from cas.pipeline.resolve import resolver_for
@@ -17,41 +17,53 @@ def home():
 
 
 @pytest.mark.parametrize("report, before, question, said", [
-    ("she has a package", "roommate", False, "You have a package."),
-    ("they have a phone call", "them", False, "You have a phone call."),
-    ("her taxi is here", "friend", False, "Your taxi is here."),
-    ("their mother is on the phone", "roommate", False, "Your mother is on the phone."),
-    ("he is late for his appointment", "that", False, "You are late for your appointment."),
-    ("she goes to bed at nine", "that", False, "You go to bed at nine."),
-    ("they're leaving soon", "that", False, "You're leaving soon."),
-    ("dinner is ready", "that", False, "Dinner is ready."),
-    ("it's bath time", "him", False, "It's bath time."),
-    ("Ben is waiting for her", "that", False, "Ben is waiting for you."),
-    # whether, and a statement asked: the question itself
+    ("she has a package", "tell my roommate", False, "You have a package."),
+    ("they have a phone call", "tell them", False, "You have a phone call."),
+    ("her taxi is here", "tell my friend", False, "Your taxi is here."),
+    ("their mother is on the phone", "let my roommate know", False, "Your mother is on the phone."),
+    ("he is late for his appointment", "tell him that", False, "You are late for your appointment."),
+    ("she goes to bed at nine", "remind her that", False, "You go to bed at nine."),
+    ("they're leaving soon", "tell them that", False, "You're leaving soon."),
+    ("dinner is ready", "tell the guests that", False, "Dinner is ready."),
+    ("it's bath time", "tell him", False, "It's bath time."),
+    ("Ben is waiting for her", "tell her that", False, "Ben is waiting for you."),
+    # whether, and a statement asked: the question itself, whichever action says it
     ("whether she wants tea", "ask", True, "Do you want tea?"),
-    ("whether she has seen my phone", "roommate", True, "Have you seen my phone?"),
-    ("whether she has a cold", "roommate", True, "Do you have a cold?"),
-    ("if she would like some popcorn", "friend", True, "Would you like some popcorn?"),
-    ("whether he is hungry", "nephew", True, "Are you hungry?"),
-    ("whether the car is ready", "friend", True, "Is the car ready?"),
-    # an infinitive: what to do, or asked
-    ("take out the trash", "to", False, "Take out the trash."),
-    ("clean his room", "to", False, "Clean your room."),
-    ("come down", "to", True, "Could you come down?"),
+    ("whether she wants tea", "ask", False, "Do you want tea?"),
+    ("whether she has seen my phone", "ask my roommate", True, "Have you seen my phone?"),
+    ("whether she has a cold", "ask my roommate", True, "Do you have a cold?"),
+    ("if she would like some popcorn", "ask my friend", True, "Would you like some popcorn?"),
+    ("whether he is hungry", "ask my nephew", True, "Are you hungry?"),
+    ("whether the car is ready", "ask my friend", True, "Is the car ready?"),
+    # an infinitive: what to do, asked by a question action, or requested
+    ("take out the trash", "remind my roommate to", False, "Take out the trash."),
+    ("clean his room", "tell my nephew to", False, "Clean your room."),
+    ("come down", "ask him to", True, "Could you come down?"),
+    ("come to reception", "ask the intern to", False, "Please come to reception."),
 ])
 def test_a_report_is_said_to_the_listener(report, before, question, said):
-    assert said_to_listener(report, before, question) == said
+    assert said_to_listener(report, before.split(), question) == said
+
+
+def test_what_is_said_is_written_as_the_domains_examples_write_it():
+    """An office file writes `tell(ben, "the meeting has been moved to three")`: no capital, no mark."""
+    office = load_domain("examples/domains/office/office.yaml")
+    assert speech_style(office) == (False, False) and speech_style(load_domain("home")) == (True, True)
+    assert said_to_listener("that her visitor has arrived", ["tell", "anna"], False, (False, False)) == \
+        "your visitor has arrived"
+    assert said_to_listener("whether he needs anything", ["ask", "ben"], False, (False, False)) == \
+        "do you need anything?"  # a question keeps its mark
 
 
 def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
-    assert said_to_listener("where the bathroom is", "guest", False) is None
-    assert said_to_listener("", "", False) is None
+    assert said_to_listener("where the bathroom is", ["tell", "the", "guest"], False) is None
+    assert said_to_listener("", [], False) is None
 
 
 def test_the_question_action_is_read_from_the_domain(home):
     assert question_actions(home) == {"ask"}  # `ask(question: text)`; `say` is a statement
     office = load_domain("examples/domains/office/office.yaml")
-    assert question_actions(office) <= {name for name, s in office.actions.items() if any(p.is_text for p in s.params)}
+    assert "ask" in office.actions["tell"].keywords and question_actions(office) == set()  # its one speech action
 
 
 def test_only_a_speech_step_that_says_a_report_is_turned(home):

@@ -219,6 +219,61 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
     return program, added, sent
 
 
+def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program with each step that nothing asks for, on what one part alone names where that part
+    only sends the robot there, as the way there (the one navigation action it asks for that takes
+    the same arguments), put where that part's steps go (`insert_at`); and the new steps. A small editor guesses what to do at a place the command only
+    sends the robot to: "Go to the kitchen, get some chips and bring them to me" as `grab(chips)
+    deliver(chips, user) vacuum(kitchen)` is `move_to(kitchen) grab(chips) deliver(chips, user)`. Only
+    a step no part asks for (nor its kin), the program's last on its entities, where the program has
+    no step of that action on them; a step on something the command does not name (the fridge opened
+    for the soda) is never touched."""
+    wanted = kin(domain, asked_by_any(domain, parts))
+    program, made = list(actions), []
+    for step in actions:
+        args = entity_args(domain, [step])
+        if step.name in wanted or not args:
+            continue
+        naming = [i for i, p in enumerate(parts) if set(args) & set(p.evidence.entities)]
+        if len(naming) != 1 or not set(args) <= set(parts[naming[0]].evidence.entities):
+            continue
+        # a part that only sends the robot somewhere ("go to" reads `move_to` or `approach`): the way
+        # that takes these arguments
+        asks = asked(domain, parts[naming[0]])
+        if not asks or not all(_navigation(domain, a) for a in asks):
+            continue
+        fits = [a for a in (Action(name, step.args) for name in sorted(asks)) if domain.check(a) is None]
+        instead = fits[0] if len(fits) == 1 else None
+        at = program.index(step)
+        if instead is None or instead in program \
+                or any(set(args) & set(entity_args(domain, [later])) for later in program[at + 1:]):
+            continue
+        program.pop(at)
+        where = insert_at(domain, program, parts, naming[0])
+        program.insert(where, instead)
+        made.append(instead)
+    return program, made
+
+
+def rebound(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program with each one-entity step on what the part that asks for its action names: "Grab
+    the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is `vacuum(kitchen)`
+    (the editor bound the verb to the wrong place). Only where exactly one part asks for the action,
+    the step's entity is not among what that part names, that part names exactly one entity the
+    action takes, and no step of the action is on it already. With the new steps."""
+    program, made = list(actions), []
+    for at, step in enumerate(actions):
+        args = entity_args(domain, [step])
+        asking = [p for p in parts if step.name in asked(domain, p)]
+        if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in asking[0].evidence.entities:
+            continue
+        fits = [e for e in dict.fromkeys(asking[0].evidence.entities) if domain.check(Action(step.name, (e,))) is None]
+        if len(fits) == 1 and Action(step.name, (fits[0],)) not in program:
+            program[at] = Action(step.name, (fits[0],))
+            made.append(program[at])
+    return program, made
+
+
 def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program with its parts' steps in the order the parts happen (`Part.rank`: "before you vacuum
     the hallway, close the front door" closes first), and the steps moved. A step belongs to the first
@@ -244,4 +299,4 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     return program, [actions[at] for k, at in enumerate(order) if at != k]
 
 
-__all__ = ["cover_clauses", "doing", "in_order", "insert_at", "left_out", "standalone"]
+__all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out", "rebound", "standalone"]

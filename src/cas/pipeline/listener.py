@@ -4,8 +4,9 @@
 so a person's program says `say("You have a package.")`. The grammar lets a small model say only the
 report's words and "you"/"your" (cas.pipeline.reported), and it often cuts or garbles them
 (`say("your package has a package.")`, `ask("she!")`). So a speech step that says a report (the
-report its words overlap most) says the report turned to whom it is said to, as the home's people
-write it: a sentence, capitalised, with its mark.
+report its words overlap most) says the report turned to whom it is said to, written as the domain's
+worked examples write speech (`speech_style`: the home's people write a sentence, capitalised, with
+its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has been moved")`).
 
 - A **statement** ("she has a package", "that dinner is ready", "their mother is on the phone"):
   the third person turned to the second: he, she, they -> you; him, them, her (an object) -> you;
@@ -17,13 +18,16 @@ write it: a sentence, capitalised, with its mark.
   phone?", "Is the car ready?"), or "do" where the listener is its subject and it has none ("Do you
   want some leftovers?").
 - An **infinitive** ("remind my roommate to take out the trash", "ask him to come down"): what to do,
-  turned the same way ("tell him to clean his room": "Clean your room."); a question asks it:
-  "Could you come down?"
+  turned the same way ("tell him to clean his room": "Clean your room."); a question action asks it
+  ("Could you come down?"), and another says what "ask ... to" asks with "please" ("Please come to
+  reception.").
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
   answers; the step's own words stay.
 
-The question action is the speech action that a keyword "ask" reads as, or whose text parameter is a
-`question`. What is said is English; a domain's own language is not read here.
+A question action is a speech action named "ask..." or whose text parameter is a `question` (the
+home's `ask`); a domain whose one speech action also reads "ask" (`tell`, `announce`) says statements
+with it, and asks only what "whether" or "if" reports. What is said is English; a domain's own
+language is not read here.
 """
 
 from __future__ import annotations
@@ -53,16 +57,35 @@ PARTICIPLE = re.compile(r"^(been|seen|done|gone|had|got|gotten|made|taken|given|
 WHETHER = frozenset({"whether", "if"})
 WH = frozenset({"where", "what", "who", "whom", "whose", "which", "why", "how", "when", "where's", "what's",
                 "who's", "how's"})
-QUESTION_WORDS = frozenset({"ask"})
+QUESTION_WORDS = ("ask",)
 NOT_THIRD_PERSON_S = frozenset({"is", "was", "has", "does", "this", "us", "its", "yes", "gas", "bus", "less",
                                 "always", "towards", "news", "plus", "thus", "perhaps"})
 
 
 def question_actions(domain: Domain) -> set[str]:
-    """The speech actions that ask: a keyword "ask", or a text parameter named `question`."""
+    """The speech actions that only ask: named "ask...", or whose text parameter is a `question` (a
+    domain's one speech action, `tell` or `announce`, may have "ask" among its keywords and still say
+    statements)."""
     return {name for name in speech_actions(domain)
-            if QUESTION_WORDS & {w for k in domain.actions[name].keywords for w in k.lower().split()}
+            if name.lower().startswith(QUESTION_WORDS)
             or any(p.is_text and p.name == "question" for p in domain.actions[name].params)}
+
+
+def speech_style(domain: Domain) -> tuple[bool, bool]:
+    """How the domain's worked examples write what is said: (capitalised, with its closing mark). The
+    home's people write `say("Dinner is ready.")`, an office file `tell(ben, "the meeting has been
+    moved")`; a domain with no speech in its examples gets sentences."""
+    def build() -> tuple[bool, bool]:
+        speaking = set(speech_actions(domain))
+        texts = [arg for ex in domain.examples for step in ex.actions if step.name in speaking
+                 for p, arg in zip(domain.actions[step.name].params, step.args) if p.is_text and arg]
+        if not texts:
+            return True, True
+        capitals = sum(1 for t in texts if t[0].isupper())
+        marks = sum(1 for t in texts if t[-1] in ".!?")
+        return 2 * capitals >= len(texts), 2 * marks >= len(texts)
+
+    return domain.derived("speech-style", build)
 
 
 def _base(verb: str) -> str:
@@ -110,17 +133,21 @@ def _turned(words: list[str]) -> list[str]:
     return out
 
 
-def _sentence(words: list[str], mark: str) -> str:
-    """Words as one sentence: capitalised, joined with punctuation closed up, ending in `mark` unless
-    it ends in a mark already."""
+def _sentence(words: list[str], mark: str, style: tuple[bool, bool] = (True, True)) -> str:
+    """Words as one sentence, joined with punctuation closed up, in the domain's `style`
+    (`speech_style`: capitalised, ending in `mark` unless it ends in a mark already)."""
     text = ""
     for word in words:
         text += word if (not text or not word[0].isalnum() and word[0] not in "'") else " " + word
     text = text.strip()
     if not text:
         return text
-    text = text[0].upper() + text[1:]
-    return text if text[-1] in ".!?" else text + mark
+    capitalised, marked = style
+    if capitalised:
+        text = text[0].upper() + text[1:]
+    elif text.split()[0] in ("Could", "Do", "Is", "Are", "Have", "Would"):  # the question's own opening
+        text = text[0].lower() + text[1:]
+    return text if text[-1] in ".!?" or not (marked or mark == "?") else text + mark
 
 
 def _question(words: list[str]) -> list[str]:
@@ -138,9 +165,12 @@ def _question(words: list[str]) -> list[str]:
     return ["do", *words]
 
 
-def said_to_listener(report: str, before: str, question: bool) -> str | None:
-    """What the robot says for `report` (the words of the command right `before` it tell how it is
-    reported), or None where it does not say it as it is (a wh- report; module docstring)."""
+def said_to_listener(report: str, before: Sequence[str], question: bool,
+                     style: tuple[bool, bool] = (True, True)) -> str | None:
+    """What the robot says for `report` with a question action or not, in the domain's `style`
+    (`speech_style`), or None where it does not say it as it is (a wh- report; module docstring).
+    `before`: the words of the command's clause before the report, which tell how it is reported
+    ("to": an infinitive; "ask ... to": a request)."""
     words = _TOKEN.findall(report)
     while words and not words[-1][0].isalnum():
         words.pop()
@@ -151,16 +181,19 @@ def said_to_listener(report: str, before: str, question: bool) -> str | None:
         return None
     if first == "that":
         words = words[1:]
-    if before == "to" or first == "to":  # "remind them to take out the trash": what to do
+    if before[-1:] == ["to"] or first == "to":  # "remind them to take out the trash": what to do
         words = _turned(words[1:] if first == "to" else words)
-        return _sentence(["could", "you", *words], "?") if question else _sentence(words, ".")
+        if question:
+            return _sentence(["could", "you", *words], "?", style)
+        # "ask the intern to come to reception" is a request: "please come to reception"
+        return _sentence(["please", *words] if QUESTION_WORDS[0] in before else words, ".", style)
     asks = first in WHETHER
     if asks:
         words = words[1:]
     words = _turned(words)
     if asks or question:
-        return _sentence(_question(words), "?")
-    return _sentence(words, ".")
+        return _sentence(_question(words), "?", style)
+    return _sentence(words, ".", style)
 
 
 def _overlap(text: str, report: str) -> int:
@@ -175,6 +208,7 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
         return list(actions)
     speaking = set(speech_actions(domain))
     asking = question_actions(domain)
+    style = speech_style(domain)
     out = []
     for step in actions:
         texts = [k for k, p in enumerate(domain.actions[step.name].params) if p.is_text] \
@@ -187,8 +221,8 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
         if _overlap(step.args[at], best.text) == 0:
             out.append(step)
             continue
-        before = re.findall(r"[a-z']+", command[:best.start].lower())[-1:]
-        said = said_to_listener(best.text, before[0] if before else "", step.name in asking)
+        clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
+        said = said_to_listener(best.text, re.findall(r"[a-z']+", clause), step.name in asking, style)
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
 

@@ -10,11 +10,13 @@ wants, so where it is plain the step is turned round:
   (cas.pipeline.verifiers.opposite: the same parameters, descriptions that differ by on/off,
   open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
-  program has no step of that opposite at all, (2) the command names the step's entity, and (3) it is
+  program has no step of that opposite on the same arguments (so "turn off every lamp" as
+  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command names the step's entity, and (3) it is
   the program's last step on that entity. So `open(refrigerator)` before `place(groceries,
   refrigerator)` for "put the groceries in the fridge and close it" stays: it is the way in, not the end.
-- A step the very next step undoes (`undone_at_once`), where the command asks for that next step and
-  not for this one ("close the front door" as `open(front_door) close(front_door)`), is taken out.
+- A step the step right next to it undoes or is undone by (`undone_at_once`), where the command asks
+  for that neighbour and not for this one ("close the front door" as `open(front_door)
+  close(front_door)`, "open the front door for the guest" as the same two), is taken out.
 - A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
   negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
   names, where no part asks for that action. The pipeline reports it among the removals, with why.
@@ -37,13 +39,13 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
     """The program with each plainly opposite step turned round (module docstring), and the new steps.
     `parts`: the command's (`command_parts`, with reported speech); `mentions`: the entities it names."""
     wanted = asked_by_any(domain, parts)
-    names = {a.name for a in actions}
     named = {m.entity for m in mentions}
     program, turned = list(actions), []
     for i, step in enumerate(actions):
         if step.name in wanted:
             continue
-        turn = [a for a in wanted if a not in names and opposite(domain, a, step.name)]
+        # (1): no step of the opposite on the same arguments
+        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name)]
         args = entity_args(domain, [step])
         if len(turn) != 1 or not args or not set(args) <= named:
             continue
@@ -69,16 +71,21 @@ def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
 
 
 def undone_at_once(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
-    """The program without each step the very next step undoes, where the command asks for that next
-    step and not for this one ("close the front door" as `open(front_door) close(front_door)`), and
-    those steps. An opening the command asks for too stays ("open the door, then close it")."""
+    """The program without each step that the step right next to it undoes or is undone by, where the
+    command asks for that neighbour and not for this one ("close the front door" as `open(front_door)
+    close(front_door)`; "open the front door for the guest" as `open(front_door) close(front_door)`),
+    and those steps. A step the command asks for too stays ("open the door, then close it")."""
     wanted = asked_by_any(domain, parts)
+
+    def undone_by(step: Action, other: Action | None) -> bool:
+        return other is not None and other.args == step.args and other.name in wanted and step.name not in wanted \
+            and bool(entity_args(domain, [step])) and opposite(domain, other.name, step.name)
+
     program: list[Action] = []
     out: list[Action] = []
     for i, step in enumerate(actions):
         after = actions[i + 1] if i + 1 < len(actions) else None
-        if after is not None and after.args == step.args and after.name in wanted and step.name not in wanted \
-                and entity_args(domain, [step]) and opposite(domain, after.name, step.name):
+        if undone_by(step, after) or (program and undone_by(step, program[-1])):
             out.append(step)
         else:
             program.append(step)

@@ -21,7 +21,7 @@ from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
-from cas.pipeline.coverage import cover_clauses, in_order
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
@@ -295,7 +295,10 @@ class PipelineResult:
     completed: list[Action] = field(default_factory=list)  # steps added from the neighbours (cas.pipeline.completion)
     clauses_added: list[Action] = field(default_factory=list)  # steps of clauses the program left out (cas.pipeline.coverage)
     reordered: list[Action] = field(default_factory=list)  # steps moved to the order the clauses happen (cas.pipeline.coverage)
-    turned: list[Action] = field(default_factory=list)  # steps turned round to the opposite the command asks for (cas.pipeline.opposites)
+    # steps turned round to the opposite the command asks for (cas.pipeline.opposites), or into the one
+    # action a part asks for where the program guessed another, or bound to what that part names
+    # (cas.pipeline.coverage: asked_instead, rebound)
+    turned: list[Action] = field(default_factory=list)
     swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles (cas.pipeline.roles)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
     given: list[Action] = field(default_factory=list)  # steps giving a thing to whom it is for (cas.pipeline.recipients)
@@ -444,6 +447,9 @@ class Pipeline:
         reordered: list[Action] = []
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
+            actions, instead = asked_instead(self.domain, parts, actions)
+            actions, bound = rebound(self.domain, parts, actions)
+            turned += instead + bound
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
