@@ -6,7 +6,7 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import carried_things, cover_clauses, left_out, standalone
+from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, left_out, rebound, standalone
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
@@ -305,3 +305,34 @@ def test_an_extraneous_verb_at_a_place_the_program_never_goes_to_asks_for_the_wa
     # a wait that names no place asks for nothing
     assert left_out(home_domain, command_parts(home_domain, "Turn the lamp on, then wait a moment"),
                     acts("activate(living_room_lamp)")) == []
+
+
+def test_a_guess_at_a_place_the_command_only_sends_the_robot_to_becomes_the_way_there(home_domain):
+    """"Go to the kitchen, get some chips and bring them to me" as `grab(chips) deliver(chips, user)
+    vacuum(kitchen)`: nothing asks to vacuum, and the kitchen is only where "go to" sends the robot."""
+    command = "Go to the kitchen, get some chips and bring them to me"
+    parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
+    program, made = asked_instead(home_domain, parts, acts("grab(chips) deliver(chips, user) vacuum(kitchen)"))
+    assert [str(a) for a in program] == ["move_to(kitchen)", "grab(chips)", "deliver(chips, user)"]
+    assert [str(a) for a in made] == ["move_to(kitchen)"]
+    # a step a part asks for, a step on what the command does not name, and a part that asks for more
+    # than the way stay as they are
+    for program in ("move_to(kitchen) grab(chips) deliver(chips, user)", "open(refrigerator) grab(chips) deliver(chips, user)"):
+        assert asked_instead(home_domain, parts, acts(program))[1] == []
+    take = "Take the toy elephant to the bedroom"
+    parts = command_parts(home_domain, take, (), resolver_for(home_domain).mentions(take))
+    assert asked_instead(home_domain, parts, acts("grab(toy_elephant) place(toy_elephant, bedroom)"))[1] == []
+
+
+def test_a_step_is_bound_to_what_the_part_that_asks_for_it_names(home_domain):
+    """"Grab the broom from the garage and sweep the kitchen" as `vacuum(garage)`: the sweeping is the
+    kitchen's."""
+    command = "Grab the broom from the garage and sweep the kitchen"
+    parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
+    program, made = rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"))
+    assert [str(a) for a in program] == ["grab(broom)", "vacuum(kitchen)"] and [str(a) for a in made] == ["vacuum(kitchen)"]
+    assert rebound(home_domain, parts, acts("grab(broom) vacuum(kitchen)"))[1] == []
+    # two parts ask for it: which is whose is not plain
+    both = "Vacuum the kitchen and vacuum the hallway"
+    parts = command_parts(home_domain, both, (), resolver_for(home_domain).mentions(both))
+    assert rebound(home_domain, parts, acts("vacuum(garage)"))[1] == []

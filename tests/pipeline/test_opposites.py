@@ -114,3 +114,17 @@ def test_a_step_the_asked_next_step_undoes_is_taken_out(home_domain):
     assert undone("Put the groceries in the fridge and close it",
                   "open(refrigerator) place(groceries, refrigerator) close(refrigerator)")[1] == []
 
+    # the other way round: the asked step, then a step that undoes it at once
+    assert undone("Open the front door for the guest", "open(front_door) close(front_door)") == (
+        ["open(front_door)"], ["close(front_door)"])
+    assert undone("Put the cake in the fridge", "open(refrigerator) grab(cake) place(cake, refrigerator) "
+                  "close(refrigerator)")[1] == []  # nothing asks for the opening: the way in, closed after
+
+
+def test_a_step_is_turned_where_its_opposite_is_only_on_other_arguments(home_domain):
+    """"Turn off every lamp" as `deactivate(bedroom_lamp) activate(living_room_lamp)`: the deactivation
+    of another lamp does not keep the activation of this one."""
+    program, turned = turn(home_domain, "Turn off the bedroom lamp and the living room lamp",
+                           "deactivate(bedroom_lamp) activate(living_room_lamp)")
+    assert program == ["deactivate(bedroom_lamp)", "deactivate(living_room_lamp)"]
+    assert turned == ["deactivate(living_room_lamp)"]

@@ -46,7 +46,7 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.arrival import places
+from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
@@ -258,14 +258,18 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
 def rebound(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program with each one-entity step on what the part that asks for its action names: "Grab
     the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is `vacuum(kitchen)`
-    (the editor bound the verb to the wrong place). Only where exactly one part asks for the action,
+    (the editor bound the verb to the wrong place). Not the way to a place: "fetch towels for the guest
+    in room 101 and then return to the lobby" goes to room 101 though only "return" asks to go
+    anywhere. Only where exactly one part asks for the action,
     the step's entity is not among what that part names, that part names exactly one entity the
     action takes, and no step of the action is on it already. With the new steps."""
     program, made = list(actions), []
+    nav = navigation_action(domain)
     for at, step in enumerate(actions):
         args = entity_args(domain, [step])
         asking = [p for p in parts if step.name in asked(domain, p)]
-        if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in asking[0].evidence.entities:
+        if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in asking[0].evidence.entities \
+                or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):  # the way
             continue
         fits = [e for e in dict.fromkeys(asking[0].evidence.entities) if domain.check(Action(step.name, (e,))) is None]
         if len(fits) == 1 and Action(step.name, (fits[0],)) not in program:
