@@ -329,9 +329,18 @@ def test_a_step_is_bound_to_what_the_part_that_asks_for_it_names(home_domain):
     kitchen's."""
     command = "Grab the broom from the garage and sweep the kitchen"
     parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
-    program, made = rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"))
+    program, made = rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"), ["garage"])
     assert [str(a) for a in program] == ["grab(broom)", "vacuum(kitchen)"] and [str(a) for a in made] == ["vacuum(kitchen)"]
-    assert rebound(home_domain, parts, acts("grab(broom) vacuum(kitchen)"))[1] == []
+    assert rebound(home_domain, parts, acts("grab(broom) vacuum(kitchen)"), ["garage"])[1] == []
+    # the garage named for its own sake ("from" not read as its source) is not the editor's slip
+    assert rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"))[1] == []
+    # an entity the command does not name at all is: "turn on the lamp in the master bedroom"
+    # (the pipeline reads "the lamp in the master bedroom" as that room's lamp: cas.pipeline.references)
+    lamp = "Turn on the lamp in the master bedroom and open the door"
+    llm = ScriptedLLM(["activate(living_room_lamp)\nopen(front_door)"])
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(lamp)
+    assert [str(a) for a in result.actions] == ["activate(master_bedroom_lamp)", "open(front_door)"]
+    assert [str(a) for a in result.turned] == ["activate(master_bedroom_lamp)"]
     # two parts ask for it: which is whose is not plain
     both = "Vacuum the kitchen and vacuum the hallway"
     parts = command_parts(home_domain, both, (), resolver_for(home_domain).mentions(both))

@@ -255,20 +255,25 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
     return program, made
 
 
-def rebound(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+def rebound(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
+            sources: Sequence[str] = ()) -> tuple[list[Action], list[Action]]:
     """The program with each one-entity step on what the part that asks for its action names: "Grab
     the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is `vacuum(kitchen)`
     (the editor bound the verb to the wrong place). Not the way to a place: "fetch towels for the guest
     in room 101 and then return to the lobby" goes to room 101 though only "return" asks to go
-    anywhere. Only where exactly one part asks for the action,
+    anywhere. Nor a step on something the command names for its own sake (VirtualHome's "turn to the
+    television and point the remote control" points at the television): only one on what the
+    command does not name, or names only as where something comes from (`sources`: "from the
+    garage"). Only where exactly one part asks for the action,
     the step's entity is not among what that part names, that part names exactly one entity the
     action takes, and no step of the action is on it already. With the new steps."""
     program, made = list(actions), []
     nav = navigation_action(domain)
+    named = {e for p in parts for e in p.evidence.entities if e not in p.antecedents} - set(sources)
     for at, step in enumerate(actions):
         args = entity_args(domain, [step])
         asking = [p for p in parts if step.name in asked(domain, p)]
-        if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in asking[0].evidence.entities \
+        if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in named \
                 or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):  # the way
             continue
         fits = [e for e in dict.fromkeys(asking[0].evidence.entities) if domain.check(Action(step.name, (e,))) is None]

@@ -448,7 +448,7 @@ class Pipeline:
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
             actions, instead = asked_instead(self.domain, parts, actions)
-            actions, bound = rebound(self.domain, parts, actions)
+            actions, bound = rebound(self.domain, parts, actions, only_after(command, inference.mentions, "from"))
             turned += instead + bound
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
