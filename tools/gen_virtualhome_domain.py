@@ -129,7 +129,7 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
 # Editors with a YAML language server complete and check the file against the format's JSON Schema.
 SCHEMA_LINE = "# yaml-language-server: $schema=domain.schema.json"
 DEFAULT_MODEL = ("smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words"
-                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on")
+                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off")
 
 
 def render() -> str:
@@ -145,7 +145,8 @@ def render() -> str:
     w(f'{len(arities)} actions over {len(objects)} household objects and rooms."\n')
     w("# `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on\n")
     w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;\n")
-    w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on).\n")
+    w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are\n")
+    w("# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split).\n")
     w(f"default_model: {DEFAULT_MODEL}\n")
     w("plan_style: key_steps   # people write the key steps and leave the obvious ones out\n\n")
     w("types:\n  object: null\n  room: object\n\n")

@@ -324,24 +324,28 @@ def test_a_guess_at_a_place_the_command_only_sends_the_robot_to_becomes_the_way_
     assert asked_instead(home_domain, parts, acts("grab(toy_elephant) place(toy_elephant, bedroom)"))[1] == []
 
 
-def test_a_step_is_bound_to_what_the_part_that_asks_for_it_names(home_domain):
+def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain):
     """"Grab the broom from the garage and sweep the kitchen" as `vacuum(garage)`: the sweeping is the
-    kitchen's."""
+    kitchen's, the garage only where the broom comes from."""
+    def bind(command, program, sources=()):
+        mentions = resolver_for(home_domain).mentions(command)
+        parts = command_parts(home_domain, command, (), mentions)
+        out, made = rebound(home_domain, command, parts, acts(program), mentions, sources)
+        return [str(a) for a in out], [str(a) for a in made]
+
     command = "Grab the broom from the garage and sweep the kitchen"
-    parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
-    program, made = rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"), ["garage"])
-    assert [str(a) for a in program] == ["grab(broom)", "vacuum(kitchen)"] and [str(a) for a in made] == ["vacuum(kitchen)"]
-    assert rebound(home_domain, parts, acts("grab(broom) vacuum(kitchen)"), ["garage"])[1] == []
-    # the garage named for its own sake ("from" not read as its source) is not the editor's slip
-    assert rebound(home_domain, parts, acts("grab(broom) vacuum(garage)"))[1] == []
-    # an entity the command does not name at all is: "turn on the lamp in the master bedroom"
-    # (the pipeline reads "the lamp in the master bedroom" as that room's lamp: cas.pipeline.references)
+    assert bind(command, "grab(broom) vacuum(garage)", ["garage"]) == (["grab(broom)", "vacuum(kitchen)"], ["vacuum(kitchen)"])
+    assert bind(command, "grab(broom) vacuum(kitchen)", ["garage"])[1] == []
+    # the garage named for its own sake is not the editor's slip
+    assert bind(command, "grab(broom) vacuum(garage)")[1] == []
+    # two parts ask for it: which is whose is not plain
+    assert bind("Vacuum the kitchen and vacuum the hallway", "vacuum(garage)")[1] == []
+    # an entity after a preposition is no object of the verb
+    assert bind("Give the candy to my nephew", "grab(candy) deliver(candy, user)")[1] == []
+    # an entity the command does not name at all is, where the pipeline reads "the lamp in the master
+    # bedroom" as that room's lamp (cas.pipeline.references)
     lamp = "Turn on the lamp in the master bedroom and open the door"
     llm = ScriptedLLM(["activate(living_room_lamp)\nopen(front_door)"])
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(lamp)
     assert [str(a) for a in result.actions] == ["activate(master_bedroom_lamp)", "open(front_door)"]
     assert [str(a) for a in result.turned] == ["activate(master_bedroom_lamp)"]
-    # two parts ask for it: which is whose is not plain
-    both = "Vacuum the kitchen and vacuum the hallway"
-    parts = command_parts(home_domain, both, (), resolver_for(home_domain).mentions(both))
-    assert rebound(home_domain, parts, acts("vacuum(garage)"))[1] == []

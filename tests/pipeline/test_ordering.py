@@ -40,6 +40,19 @@ def test_a_domain_without_pddl_keeps_its_order():
     assert runnable_order(office, steps) == (steps, [])
 
 
+def test_auto_is_on_where_people_write_key_steps_in_a_domain_with_pddl(home):
+    from cas.errors import BadInputError
+
+    assert Pipeline(home, ScriptedLLM([]), config_from_options({})).orders()  # the home: PDDL, key steps
+    assert not Pipeline(load_domain("examples/domains/tabletop/tabletop.yaml"), ScriptedLLM([]),
+                        config_from_options({})).orders()  # every step made runnable: +runnable orders them
+    office = load_domain("examples/domains/office/office.yaml")
+    assert not Pipeline(office, ScriptedLLM([]), config_from_options({})).orders()  # no PDDL
+    assert Pipeline(office, ScriptedLLM([]), config_from_options({"order": "on"})).orders()
+    with pytest.raises(BadInputError, match="order"):
+        config_from_options({"order": "sometimes"})
+
+
 def test_the_setting_reorders_and_reports_the_steps_moved(home):
     command = "Take the leftovers out of the fridge and put them on the table"
     for order, first in (("on", "open(refrigerator)"), ("off", "grab(leftovers)")):
@@ -47,3 +60,11 @@ def test_the_setting_reorders_and_reports_the_steps_moved(home):
         result = Pipeline(home, llm, config_from_options({"order": order})).translate(command)
         assert str(result.actions[0]) == first
         assert ("open(refrigerator)" in [str(a) for a in result.reordered]) is (order == "on")
+
+
+def test_virtualhomes_default_leaves_the_editors_order_alone():
+    """VirtualHome's people write key steps and it has PDDL, but its small editor's doubled steps made
+    the reordering shuffle them on the dev split: its default says so (docs/pipeline-settings.md)."""
+    from cas.pipeline.pipeline import resolve_default
+
+    assert "+order=off" in resolve_default("default", load_domain("virtualhome"))

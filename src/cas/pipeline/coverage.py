@@ -13,7 +13,9 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   for "walk to...", any speech for "greet them") and uses none of the entities it names (a pronoun
   names what the part before named: "find them" after "my roommate's keys" is done by `grab(keys)`;
   but where the part names something of its own, that is what must be used: "bring them to me" after
-  "find my keys" is not done by `grab(keys)`). A part that asks to speak and reports something is done
+  "find my keys" is not done by `grab(keys)`; and a part that asks for more than the way somewhere
+  is not done by the way to what it names: "take the mail to my roommate" is not done by
+  `approach(roommate)`). A part that asks to speak and reports something is done
   by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
   the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean.
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
@@ -52,7 +54,7 @@ from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import preposition_before
+from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
@@ -88,6 +90,9 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         return []
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
+    # going to someone is not doing what a part asks with them: "take the mail to my roommate and ask
+    # whether she wants tea" as `approach(roommate) ask(...)` has not taken the mail
+    done_on = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)])}
     wants = [asked(domain, p) for p in parts]
     speaking = set(speech_actions(domain))
     out = []
@@ -111,7 +116,8 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         says = part.says and bool(wants[i] & speaking)
         if kin(domain, wants[i] & speaking if says else wants[i]) & names:
             continue
-        if not says and (own or {stem(e) for e in part.antecedents}) & used:
+        doing = used if all(_navigation(domain, a) for a in wants[i]) else done_on
+        if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
                 not _navigation(domain, a) for later in wants[i + 1:] for a in later):
@@ -255,30 +261,35 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
     return program, made
 
 
-def rebound(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
-            sources: Sequence[str] = ()) -> tuple[list[Action], list[Action]]:
-    """The program with each one-entity step on what the part that asks for its action names: "Grab
-    the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is `vacuum(kitchen)`
-    (the editor bound the verb to the wrong place). Not the way to a place: "fetch towels for the guest
-    in room 101 and then return to the lobby" goes to room 101 though only "return" asks to go
-    anywhere. Nor a step on something the command names for its own sake (VirtualHome's "turn to the
-    television and point the remote control" points at the television): only one on what the
+def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequence[Action],
+            mentions: Sequence[Mention], sources: Sequence[str] = ()) -> tuple[list[Action], list[Action]]:
+    """The program with each one-entity step on the object of the verb that asks for its action:
+    "Grab the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is
+    `vacuum(kitchen)` (the editor bound the verb to the wrong place). Only where exactly one part asks
+    for the action and names, right after one of its keywords (determiners skipped), exactly one
+    entity it takes, and no step of it is on that entity already; and only a step on what the
     command does not name, or names only as where something comes from (`sources`: "from the
-    garage"). Only where exactly one part asks for the action,
-    the step's entity is not among what that part names, that part names exactly one entity the
-    action takes, and no step of the action is on it already. With the new steps."""
+    garage"). So not a step on something the command names for its own sake (VirtualHome's "turn to
+    the television and point the remote control" points at the television), nor onto an entity
+    after a preposition ("read a story to the children" reads the book; "wash my hands with soap"),
+    nor the way to a place ("fetch towels for the guest in room 101 and then return to the lobby"
+    goes to room 101 though only "return" asks to go anywhere). With the new steps."""
     program, made = list(actions), []
     nav = navigation_action(domain)
-    named = {e for p in parts for e in p.evidence.entities if e not in p.antecedents} - set(sources)
+    named = {m.entity for m in mentions} - set(sources)
     for at, step in enumerate(actions):
         args = entity_args(domain, [step])
         asking = [p for p in parts if step.name in asked(domain, p)]
         if len(args) != 1 or len(step.args) != 1 or len(asking) != 1 or args[0] in named \
-                or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):  # the way
+                or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):
             continue
-        fits = [e for e in dict.fromkeys(asking[0].evidence.entities) if domain.check(Action(step.name, (e,))) is None]
-        if len(fits) == 1 and Action(step.name, (fits[0],)) not in program:
-            program[at] = Action(step.name, (fits[0],))
+        part, keywords = asking[0], domain.actions[step.name].keywords
+        objects = [m.entity for m in mentions if part.start <= m.start and m.end <= part.end
+                   and any(ends_with(words_before(command, m), k.lower()) for k in keywords)
+                   and domain.check(Action(step.name, (m.entity,))) is None]
+        objects = list(dict.fromkeys(objects))
+        if len(objects) == 1 and Action(step.name, (objects[0],)) not in program:
+            program[at] = Action(step.name, (objects[0],))
             made.append(program[at])
     return program, made
 

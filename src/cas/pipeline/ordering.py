@@ -10,6 +10,11 @@ hallway" stays in the command's order though the robot may stand nearer the hall
 or taken out, and where the steps run as well in either order (two lamps, two rooms vacuumed) the
 command's order stays. The steps moved are reported
 (`PipelineResult.reordered`, with the parts' own reordering).
+
+`auto` is on where the domain has a PDDL model and its people write key steps (the home): where they
+write every step, the repair of steps that cannot run (`+runnable`) puts in and orders what is
+missing already, and this reordering measured level there (VirtualHome's development split) or
+closer in steps and farther in final state (the tabletop's); docs/pipeline-settings.md.
 """
 
 from __future__ import annotations
@@ -20,6 +25,17 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.arrival import navigation_action
 from cas.sim.state import check_program
+
+ORDER = ("auto", "on", "off")  # auto: where the domain has PDDL and its people write key steps
+
+
+def as_order(value: str) -> str:
+    """`+order=auto|on|off` checked (one message for the library and the CLI)."""
+    from cas.errors import BadInputError
+
+    if value not in ORDER:
+        raise BadInputError(f"+order={value}: use {', '.join(ORDER)}")
+    return value
 
 
 def _faults(domain: Domain, actions: Sequence[Action]) -> tuple[int, int]:
@@ -56,4 +72,4 @@ def runnable_order(domain: Domain, actions: Sequence[Action]) -> tuple[list[Acti
     return program, moved
 
 
-__all__ = ["runnable_order"]
+__all__ = ["ORDER", "as_order", "runnable_order"]

@@ -28,7 +28,7 @@ from cas.pipeline.fetching import as_fetch, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
-from cas.pipeline.ordering import runnable_order
+from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.postprocess import ground, without_loops
@@ -140,9 +140,10 @@ class PipelineConfig:
     # fetches things where they are found).
     fetch: str = "auto"
     # The program's own steps moved earlier where the domain's PDDL model then runs them better ("take
-    # the leftovers out of the fridge": the fridge opened before the grab; cas.pipeline.ordering;
-    # measured: docs/pipeline-settings.md).
-    order: bool = False
+    # the leftovers out of the fridge": the fridge opened before the grab; cas.pipeline.ordering): on,
+    # off, or auto, which is on where the domain has PDDL and its people write key steps (measured:
+    # docs/pipeline-settings.md).
+    order: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
     via: str | None = None
@@ -153,6 +154,8 @@ class PipelineConfig:
         as_similarity(self.similarity)
         as_runnable(self.runnable)
         as_arrive(self.arrive)
+        as_fetch(self.fetch)
+        as_order(self.order)
         if self.shots < 0 or (self.max_steps is not None and self.max_steps < 1):
             raise BadInputError("shots must be >= 0 and max_steps >= 1")
         unknown = [g for g in self.generators if g not in GENERATORS]
@@ -236,7 +239,7 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
         if "fetch" in options:
             changes["fetch"] = as_fetch(options["fetch"])
         if "order" in options:
-            changes["order"] = _switch(options["order"], "order")
+            changes["order"] = as_order(options["order"])
         if "verifiers" in options:
             changes["verifier_weights"] = tuple(parse_weights(options["verifiers"]).items())
     except ValueError as exc:
@@ -448,7 +451,8 @@ class Pipeline:
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
             actions, instead = asked_instead(self.domain, parts, actions)
-            actions, bound = rebound(self.domain, parts, actions, only_after(command, inference.mentions, "from"))
+            actions, bound = rebound(self.domain, command, parts, actions, inference.mentions,
+                                     only_after(command, inference.mentions, "from"))
             turned += instead + bound
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
@@ -485,7 +489,7 @@ class Pipeline:
                     actions, arrivals, went_on = other
         idle = [Removal(format_sequence([a]), "the robot does nothing there (it goes on elsewhere at once, or is there already)", a)
                 for a in went_on]
-        if cfg.order and actions:
+        if actions and self.orders():
             actions, moved = runnable_order(self.domain, actions)
             reordered += [a for a in moved if a not in reordered]
         runnable: list[dict] = []
@@ -591,6 +595,13 @@ class Pipeline:
         if self.config.arrive != "auto":
             return self.config.arrive == "on"
         return arrives_by_default(self.domain)
+
+    def orders(self) -> bool:
+        """Whether the program's steps are put in an order the PDDL runs better (`order`; auto: where
+        the domain has PDDL and its steps are not made runnable one by one, `repairs_runs`)."""
+        if self.config.order != "auto":
+            return self.config.order == "on"
+        return bool(self.domain.pddl) and not self.repairs_runs()
 
     def fetches(self) -> bool:
         """Whether the fetch step is put before a carried step on a thing nothing took (`fetch`; auto:

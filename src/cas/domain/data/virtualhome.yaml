@@ -6,8 +6,9 @@ name: virtualhome
 description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 2018): 77 actions over 322 household objects and rooms."
 # `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on
 # the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;
-# a sentence the chosen edit leaves out is translated on its own (+clauses=on).
-default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on
+# a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are
+# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split).
+default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off
 plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
 types:
