@@ -69,6 +69,26 @@ def test_nothing_is_left_back_where_the_command_says_it_comes_from(home_domain):
     assert [str(a) for a in taken] == ["deliver(clean_dishes, table)"]
 
 
+def test_a_thing_goes_where_the_command_sends_it_not_to_someone_it_never_names(home_domain):
+    """"Take the apple and the banana to the kitchen" as `deliver(apple, roommate)`: the editor copied
+    its neighbour's roommate; the command sends both to the kitchen. Given to one it names as well, the
+    step to the unnamed one goes."""
+    assert give(home_domain, "Take the apple and the banana to the kitchen",
+                "grab(apple) grab(banana) deliver(apple, roommate) deliver(banana, roommate)") == \
+        ("grab(apple) grab(banana) deliver(apple, kitchen) deliver(banana, kitchen)",
+         ["deliver(apple, kitchen)", "deliver(banana, kitchen)"])
+    assert give(home_domain, "Bring me the apple", "grab(apple) deliver(apple, roommate)")[0] == \
+        "grab(apple) deliver(apple, user)"
+    # where it comes from is passed over; a recipient the command names, and a thing sent "to" nothing
+    # after it, stay
+    assert give(home_domain, "Take the apple from the table to the kitchen", "grab(apple) place(apple, bedroom)")[0] == \
+        "grab(apple) place(apple, kitchen)"
+    assert give(home_domain, "Take the apple to my roommate", "grab(apple) deliver(apple, roommate)")[0] == \
+        "grab(apple) deliver(apple, roommate)"
+    assert give(home_domain, "Put the apple away", "grab(apple) place(apple, kitchen_cabinets)")[0] == \
+        "grab(apple) place(apple, kitchen_cabinets)"
+
+
 def test_an_object_pronoun_before_the_thing_is_whom_it_stands_for(lab):
     """"Find the student and fetch her the notebook": the pronoun is the latest one named before it
     whom the thing can be given to; no place ("go to the office and fetch it the notebook" gives

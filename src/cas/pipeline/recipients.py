@@ -138,7 +138,55 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             break
     out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
     out, back, taken_back = _not_back_where_it_came_from(domain, command, mentions, out, sources)
-    return out, added + usual + back, replaced + taken_back
+    out, sent, unsent = _where_the_command_sends_it(domain, command, mentions, out)
+    return out, added + usual + back + sent, replaced + taken_back + unsent
+
+
+def _where_the_command_sends_it(domain: Domain, command: str, mentions: Sequence[Mention],
+                                actions: list[Action]) -> tuple[list[Action], list[Action], list[Action]]:
+    """`actions` where a thing is given to, or left at, what the command sends it to, not someone it
+    never names: "take the apple and the banana to the kitchen" as `deliver(apple, roommate)` (a small
+    editor's copy of its neighbour's recipient) is `deliver(apple, kitchen)`; and where the program
+    gives the thing to one the command names too ("bring me the apple" as `deliver(apple, roommate)
+    deliver(apple, user)`), the step to the unnamed one goes. Only a step of two entities whose first
+    the command names and whose second it does not; the entity it is sent to is the first after "to"
+    past the thing and the things joined to it ("the apple and the banana to the kitchen"), and the
+    step's action must take the two. With the steps put in and those taken out."""
+    named = {m.entity for m in mentions}
+    out, made, taken = list(actions), [], []
+    for step in actions:
+        if len(step.args) != 2 or step.args[0] not in named or step.args[1] in named \
+                or step.args[1] not in domain.entities:
+            continue
+        to = _sent_to(command, mentions, step.args[0])
+        instead = Action(step.name, (step.args[0], to)) if to is not None else None
+        at = out.index(step)
+        if instead is not None and instead not in out and domain.check(instead) is None:
+            out[at] = instead
+            made.append(instead)
+            taken.append(step)
+        elif any(s.args[0] == step.args[0] and s.args[1] in named for s in out if len(s.args) == 2 and s is not step
+                 and s.name == step.name):
+            taken.append(out.pop(at))  # given to one it names as well: not also to one it does not
+    return out, made, taken
+
+
+def _sent_to(command: str, mentions: Sequence[Mention], thing: str) -> str | None:
+    """What the command sends `thing` to: the entity right after "to", past the thing's mention, the
+    things joined to it by "and" or a comma, and where it comes from ("the apple from the table to the
+    kitchen"); None where none is."""
+    for k, mention in enumerate(mentions):
+        if mention.entity != thing:
+            continue
+        while k + 1 < len(mentions) and _JOIN.fullmatch(command[mentions[k].end:mentions[k + 1].start].lower()):
+            k += 1
+        while k + 1 < len(mentions) and comes_from(command, mentions[k + 1]):  # "from the table to ..."
+            k += 1
+        between = [w for w in _WORD.findall(command[mentions[k].end:mentions[k + 1].start].lower())
+                   if w not in SKIPPED] if k + 1 < len(mentions) else []
+        if between == [TO]:
+            return mentions[k + 1].entity
+    return None
 
 
 def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
