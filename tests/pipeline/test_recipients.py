@@ -202,6 +202,9 @@ def test_a_thing_taken_to_a_place_goes_to_whom_the_examples_give_things_there():
     # a thing left "in" a room by the giving action's own verb is taken there too; picked up "in" one, not
     assert give(hotel, "Drop off the towels in room 101.", "load(towels) navigate(room_101)")[1] == ["unload(towels, guest)"]
     assert give(hotel, "Pick up the towels in room 101.", "navigate(room_101) load(towels)")[1] == []
+    # a thing fetched "for" such a place is for whom the examples give things there
+    assert give(hotel, "Fetch a pillow for room 102.", "navigate(laundry) load(pillow) navigate(room_102) knock(room_102)")[1] == \
+        ["unload(pillow, guest)"]
     # a recipient named is given to, not the usual one
     assert give(hotel, "Bring towels to the manager in room 101.", "load(towels) navigate(room_101)")[1] == \
         ["unload(towels, manager)"]

@@ -46,6 +46,19 @@ def test_the_example_said_the_same_way_is_adapted_with_the_way_to_where_the_thin
     assert adapted(hotel, "Tell the receptionist that room 205 is ready.") == 'navigate(front_desk) announce("room 205 is ready")'
 
 
+def test_a_command_is_read_again_without_where_its_thing_comes_from(hotel):
+    """"Bring the newspaper from the front desk to room 101" is the example "Bring fresh towels to room
+    102" said with a source: read without it, the way goes where the command says the thing is."""
+    assert adapted(hotel, "Bring the newspaper from the front desk to room 101") == \
+        "navigate(front_desk) load(newspaper) navigate(room_101) knock(room_101) unload(newspaper, guest)"
+    # towels are found in the laundry, but the command says the front desk
+    assert adapted(hotel, "Bring the towels from the front desk to room 101").startswith("navigate(front_desk) load(towels)")
+    # the luggage is found nowhere the file says; where the command says, it is
+    assert adapted(hotel, "Bring the luggage from the front desk to room 205") == \
+        "navigate(front_desk) load(luggage) navigate(room_205) knock(room_205) unload(luggage, guest)"
+    assert adapted(hotel, "Bring the luggage from the front desk to room 205 now") is None  # said otherwise still
+
+
 def test_no_template_where_the_command_is_said_otherwise_or_names_nothing(hotel):
     for command in ("Take fresh towels to room 102.",      # another verb
                     "Bring fresh towels to room 102 now.",  # another word

@@ -30,7 +30,7 @@ visitor some water", "fetch the doctor the chart" (`_indirect_objects`).
 their worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a guest its
 command does not name. Where the examples agree on whom things are given at a kind of place (the type
 of the place: `usual_recipients`), a thing the program acts on and never gives, taken to such a place
-after "to" (or left "in" or "at" it by the giving action's own verb: "drop off the towels in room
+after "to" or fetched "for" it (or left "in" or "at" it by the giving action's own verb: "drop off the towels in room
 101"), is given to them there, unless the command names someone the giving action takes.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
@@ -277,7 +277,7 @@ def _kind(domain: Domain, name: str) -> str:
 def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
                             limit: int) -> tuple[list[Action], list[Action]]:
     """"Bring an extra pillow to room 101": a thing the program acts on and never gives, taken to a place
-    after "to" where the examples give things to someone the command does not name (`usual_recipients`),
+    after "to" (or fetched "for" it: "fetch a pillow for room 102") where the examples give things to someone the command does not name (`usual_recipients`),
     is given to them there: after the program's steps at that place, or where it has none, after its
     last step on the thing with the way there first."""
     usual, where, nav = usual_recipients(domain), places(domain), navigation_action(domain)
@@ -291,7 +291,7 @@ def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Men
         if kind not in usual:
             continue
         name, whom = usual[kind]
-        if preposition_before(command, place) != TO and not _left_there(domain, command, mentions, place, name):
+        if preposition_before(command, place) not in (TO, FOR) and not _left_there(domain, command, mentions, place, name):
             continue
         if any(domain.fits(m.entity, domain.actions[name].params[1]) for m in mentions):
             return actions, []  # the command names whom: the reading of "for"/"to" decides

@@ -23,6 +23,10 @@ example's program is adapted:
 - free text says the command's words where it said the example's ("room 101 is ready" for "room 102
   is ready").
 
+A command no example has the shape of is read again without where its things come from ("bring the
+newspaper from the front desk to room 101" as "bring the newspaper to room 101"), the way then going
+where the command says they are (`command_locations`) rather than where the file does.
+
 Every adapted step must be admissible (types); else the example does not fit. When one fits, its
 program is chosen with no model call, and the repairs after the choice run on it as on any other.
 """
@@ -34,8 +38,9 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, Example
-from cas.pipeline.arrival import locations
+from cas.pipeline.arrival import command_locations, locations, places
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.wording import comes_from
 
 _WORD = re.compile(r"[a-z0-9']+")
 # left out of a shape: they change nothing of what a person writes ("bring a towel" is "bring the towel")
@@ -88,23 +93,42 @@ def template_program(domain: Domain, command: str, examples: Sequence[Example] |
     if not mentions:
         return None  # nothing to adapt: the example's program is retrieval, not a template
     pool = domain.examples if examples is None else examples
-    for general in (False, True):  # the very types first, then the root types
-        for example, theirs in _shapes(domain, pool, general).get(shape(domain, command, mentions, general), []):
-            adapted = _adapted(domain, example, theirs, mentions)
-            if adapted is not None:
-                return adapted, example
+    # then said without where its things come from ("bring the newspaper from the front desk to room
+    # 101" as "bring the newspaper to room 101"), the way going where the command says they are
+    sources = [m for m in mentions if comes_from(command, m)]
+    readings = [(command, mentions, {})]
+    if sources:
+        told = command_locations(domain, command, mentions, places(domain))
+        readings.append((_without(command, sources), None, told))
+    for text, said, told in readings:
+        ours = said if said is not None else _mentions(domain, text)
+        for general in (False, True):  # the very types first, then the root types
+            for example, theirs in _shapes(domain, pool, general).get(shape(domain, text, ours, general), []):
+                adapted = _adapted(domain, example, theirs, ours, told)
+                if adapted is not None:
+                    return adapted, example
     return None
 
 
+def _without(command: str, sources: Sequence[Mention]) -> str:
+    """The command without each "from <source>" (or "out of <source>") phrase."""
+    text = command
+    for m in sorted(sources, key=lambda m: -m.start):
+        head = re.search(r"\b(?:from|out\s+of)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?$", text[:m.start], re.I)
+        text = text[:head.start() if head else m.start].rstrip() + " " + text[m.end:].lstrip()
+    return text.strip()
+
+
 def _adapted(domain: Domain, example: Example, theirs: Sequence[Mention],
-             ours: Sequence[Mention]) -> tuple[Action, ...] | None:
+             ours: Sequence[Mention], told: dict[str, str] | None = None) -> tuple[Action, ...] | None:
     mapping: dict[str, str] = {}
     for old, new in zip(theirs, ours):
         if mapping.setdefault(old.entity, new.entity) != new.entity:
             return None  # one entity twice in the example, two in the command
     if len(set(mapping.values())) != len(mapping):
         return None  # two in the example, one twice in the command
-    found = locations(domain)
+    found = locations(domain)  # where the example's things are found: the file's
+    here = {**found, **(told or {})}  # where the command's are: where it says, else the file's
     words = {old.text.lower(): new.text for old, new in zip(theirs, ours)}
     steps: list[Action] = []
     for step in example.actions:
@@ -116,10 +140,10 @@ def _adapted(domain: Domain, example: Example, theirs: Sequence[Mention],
                 source = next((old for old in mapping if found.get(old) == arg), None)
                 if source is None:
                     args.append(arg)
-                elif found.get(mapping[source]) is None:
+                elif here.get(mapping[source]) is None:
                     return None  # the way to where the example's thing was; the command's is found nowhere
                 else:
-                    args.append(found[mapping[source]])
+                    args.append(here[mapping[source]])
             else:
                 args.append(_said(arg, words))
         adapted = Action(step.name, tuple(args))
