@@ -27,6 +27,9 @@ def home():
     ("dinner is ready", "tell the guests that", False, "Dinner is ready."),
     ("it's bath time", "tell him", False, "It's bath time."),
     ("Ben is waiting for her", "tell her that", False, "Ben is waiting for you."),
+    ("table two wants their pasta without cheese", "tell the chef that", False,
+     "Table two wants their pasta without cheese."),  # theirs: the subject is someone else
+    ("they want their pasta", "tell them", False, "You want your pasta."),
     # whether, and a statement asked: the question itself, whichever action says it
     ("whether she wants tea", "ask", True, "Do you want tea?"),
     ("whether she wants tea", "ask", False, "Do you want tea?"),

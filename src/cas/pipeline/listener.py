@@ -9,7 +9,8 @@ worked examples write speech (`speech_style`: the home's people write a sentence
 its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has been moved")`).
 
 - A **statement** ("she has a package", "that dinner is ready", "their mother is on the phone"):
-  the third person turned to the second: he, she, they -> you; him, them, her (an object) -> you;
+  the third person turned to the second (where the subject is someone else, a plural pronoun is
+  theirs: "table two wants their pasta" stays): he, she, they -> you; him, them, her (an object) -> you;
   his, their, her (before a noun) -> your; himself... -> yourself; the verb right after a turned
   subject agrees ("she has" -> "you have", "he is" -> "you are", "she wants" -> "you want"). Said by
   a `say`: "You have a package."
@@ -102,13 +103,23 @@ def _base(verb: str) -> str:
     return verb[:-1]
 
 
-def _turned(words: list[str]) -> list[str]:
-    """The words with the third person turned to the listener's second (module docstring)."""
+PLURAL = frozenset({"they", "them", "their", "theirs", "themselves", "they're", "they'll", "they'd", "they've"})
+
+
+def _turned(words: list[str], imperative: bool = False) -> list[str]:
+    """The words with the third person turned to the listener's second (module docstring). Where the
+    subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays; a
+    singular one is still the listener ("the patient is asking for her"). `imperative`: the words say
+    what to do, so every one is the listener's ("clean their room")."""
+    first = words[0].lower() if words else ""
+    theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're"}
     out: list[str] = []
     for k, word in enumerate(words):
         low = word.lower()
         nxt = words[k + 1].lower() if k + 1 < len(words) else ""
-        if low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
+        if theirs and low in PLURAL:
+            out.append(word)
+        elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
         elif low in OBJECTS:
             out.append(OBJECTS[low])
@@ -182,7 +193,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if first == "that":
         words = words[1:]
     if before[-1:] == ["to"] or first == "to":  # "remind them to take out the trash": what to do
-        words = _turned(words[1:] if first == "to" else words)
+        words = _turned(words[1:] if first == "to" else words, imperative=True)
         if question:
             return _sentence(["could", "you", *words], "?", style)
         # "ask the intern to come to reception" is a request: "please come to reception"
