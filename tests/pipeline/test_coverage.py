@@ -6,7 +6,7 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, left_out, rebound, standalone
+from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, insert_at, left_out, rebound, standalone
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
@@ -319,9 +319,23 @@ def test_a_guess_at_a_place_the_command_only_sends_the_robot_to_becomes_the_way_
     # than the way stay as they are
     for program in ("move_to(kitchen) grab(chips) deliver(chips, user)", "open(refrigerator) grab(chips) deliver(chips, user)"):
         assert asked_instead(home_domain, parts, acts(program))[1] == []
+    # what the program does elsewhere on what another part names is no guess at one place ("vacuum"
+    # here is inside the name "vacuum cleaner", so no part asks for it)
+    run = "Could you run the vacuum cleaner through the kitchen and then down the hallway?"
+    parts_run = command_parts(home_domain, run, (), resolver_for(home_domain).mentions(run))
+    assert asked_instead(home_domain, parts_run, acts("vacuum(kitchen) vacuum(hallway)"))[1] == []
     take = "Take the toy elephant to the bedroom"
     parts = command_parts(home_domain, take, (), resolver_for(home_domain).mentions(take))
     assert asked_instead(home_domain, parts, acts("grab(toy_elephant) place(toy_elephant, bedroom)"))[1] == []
+
+
+def test_a_left_out_parts_steps_go_before_a_step_only_a_later_part_asks_for(home_domain):
+    """"Give my friend the leftovers and say goodbye" as `approach(friend) say(...)`: the giving goes in
+    before the `say`, which only the later part asks for, though the `say` names no entity."""
+    command = "Give my friend the leftovers and say goodbye."
+    parts = command_parts(home_domain, command, (), resolver_for(home_domain).mentions(command))
+    assert insert_at(home_domain, acts('approach(friend) say("goodbye")'), parts, 0) == 1
+    assert insert_at(home_domain, acts('approach(friend)'), parts, 0) == 1  # nothing later: at the end
 
 
 def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain):

@@ -172,14 +172,19 @@ def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
 def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], i: int) -> int:
     """Where part `i`'s steps go: before the first step whose entities are all first named in a part
     whose steps come later (`Part.rank`: the steps of a later part of the command, or of the part an
-    "after ..." part follows), else at the end."""
+    "after ..." part follows), or, for a step on no entity, whose action only later parts ask for
+    ("give my friend the leftovers and say goodbye": before the `say`), else at the end."""
     first: dict[str, int] = {}
     for part in sorted(parts, key=lambda p: p.rank):
         for e in part.evidence.entities:
             first.setdefault(e, part.rank)
+    rank = parts[i].rank
     for at, action in enumerate(actions):
         args = entity_args(domain, [action])
-        if args and all(first.get(a, -1) > parts[i].rank for a in args):
+        if args and all(first.get(a, -1) > rank for a in args):
+            return at
+        askers = [p.rank for p in parts if action.name in asked(domain, p)]
+        if not args and askers and min(askers) > rank:
             return at
     return len(actions)
 
@@ -232,13 +237,19 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
     sends the robot to: "Go to the kitchen, get some chips and bring them to me" as `grab(chips)
     deliver(chips, user) vacuum(kitchen)` is `move_to(kitchen) grab(chips) deliver(chips, user)`. Only
     a step no part asks for (nor its kin), the program's last on its entities, where the program has
-    no step of that action on them; a step on something the command does not name (the fridge opened
-    for the soda) is never touched."""
+    no step of that action on them nor one on other entities (then it is what the program does, not a
+    guess at a place); a step on something the command does not name (the fridge opened for the
+    soda) is never touched."""
     wanted = kin(domain, asked_by_any(domain, parts))
     program, made = list(actions), []
     for step in actions:
         args = entity_args(domain, [step])
         if step.name in wanted or not args:
+            continue
+        # the program does it elsewhere too, on what another part names: no guess at one place ("run the
+        # vacuum cleaner through the kitchen and then down the hallway", where "vacuum" is in a name)
+        if any(other.name == step.name and other is not step and set(entity_args(domain, [other])) - set(args)
+               for other in actions):
             continue
         naming = [i for i, p in enumerate(parts) if set(args) & set(p.evidence.entities)]
         if len(naming) != 1 or not set(args) <= set(parts[naming[0]].evidence.entities):
