@@ -34,6 +34,8 @@ def test_the_way_to_a_place_does_not_reorder_the_commands_steps(home):
 
 
 def test_a_domain_without_pddl_keeps_its_order():
+    tabletop = load_domain("examples/domains/tabletop/tabletop.yaml")
+    assert not Pipeline(tabletop, ScriptedLLM([]), config_from_options({"runnable": "off"})).orders()  # the domain's style decides
     office = load_domain("examples/domains/office/office.yaml")
     assert not office.pddl
     steps = parse_sequence("give(water, ben) pick_up(water)")  # no model says it cannot run: left to the other repairs
@@ -46,6 +48,8 @@ def test_auto_is_on_where_people_write_key_steps_in_a_domain_with_pddl(home):
     assert Pipeline(home, ScriptedLLM([]), config_from_options({})).orders()  # the home: PDDL, key steps
     assert not Pipeline(load_domain("examples/domains/tabletop/tabletop.yaml"), ScriptedLLM([]),
                         config_from_options({})).orders()  # every step made runnable: +runnable orders them
+    tabletop = load_domain("examples/domains/tabletop/tabletop.yaml")
+    assert not Pipeline(tabletop, ScriptedLLM([]), config_from_options({"runnable": "off"})).orders()  # the domain's style decides
     office = load_domain("examples/domains/office/office.yaml")
     assert not Pipeline(office, ScriptedLLM([]), config_from_options({})).orders()  # no PDDL
     assert Pipeline(office, ScriptedLLM([]), config_from_options({"order": "on"})).orders()

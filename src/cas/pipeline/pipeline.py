@@ -598,10 +598,11 @@ class Pipeline:
 
     def orders(self) -> bool:
         """Whether the program's steps are put in an order the PDDL runs better (`order`; auto: where
-        the domain has PDDL and its steps are not made runnable one by one, `repairs_runs`)."""
+        the domain has PDDL and its people write key steps, read once from the domain file; where they
+        write every step, `+runnable` orders what it puts in, and turning it off orders nothing)."""
         if self.config.order != "auto":
             return self.config.order == "on"
-        return bool(self.domain.pddl) and not self.repairs_runs()
+        return bool(self.domain.pddl) and not writes_every_step(self.domain)
 
     def fetches(self) -> bool:
         """Whether the fetch step is put before a carried step on a thing nothing took (`fetch`; auto:
