@@ -72,3 +72,16 @@ def test_virtualhomes_default_leaves_the_editors_order_alone():
     from cas.pipeline.pipeline import resolve_default
 
     assert "+order=off" in resolve_default("default", load_domain("virtualhome"))
+
+
+def test_only_a_step_that_may_enable_the_one_before_it_is_tried(home):
+    """The PDDL says `open` makes true what `grab` asks for, and not the other way round; `grab` and
+    `deliver` each make what the other asks for, so their order is the editor's and no planner call
+    is made for it."""
+    from cas.pipeline.ordering import enablers
+
+    found = enablers(home)
+    assert "open" in found["grab"] and "grab" not in found["open"]
+    assert "deliver" in found["grab"] and "grab" in found["deliver"]
+    assert not found["move_to"] and "move_to" not in found["vacuum"]  # the way is never tried
+    assert _order(home, "deliver(soda, user) grab(soda)") == ("deliver(soda, user) grab(soda)", [])

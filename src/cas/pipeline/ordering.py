@@ -38,29 +38,81 @@ def as_order(value: str) -> str:
     return value
 
 
+def _moving(domain: Domain) -> set[str]:
+    """The actions that take the robot somewhere: `role: navigation` or `search`, or the navigation
+    action the keywords read."""
+    nav = navigation_action(domain)
+    return {name for name, schema in domain.actions.items() if schema.role in ("navigation", "search")} \
+        | ({nav.name} if nav is not None else set())
+
+
 def _faults(domain: Domain, actions: Sequence[Action]) -> tuple[int, int]:
     """(the steps that cannot run, the steps a planner fills in before them that do not move the robot:
     an `open` missing before a `grab`, not a `move_to`)."""
-    nav = navigation_action(domain)
-    moving = {name for name, schema in domain.actions.items() if schema.role in ("navigation", "search")} \
-        | ({nav.name} if nav is not None else set())
+    moving = _moving(domain)
     steps = check_program(domain, actions)
     return (sum(1 for s in steps if s.status == "impossible"),
             sum(1 for s in steps for a in s.implied if a.name not in moving))
 
 
+def _literals(node: tuple, positive: bool = True) -> set[tuple[str, bool]]:
+    """The (predicate, truth) pairs a precondition (`precondition_ir`'s form) tests anywhere in it."""
+    kind = node[0]
+    if kind == "atom":
+        return {(node[1], positive)}
+    if kind == "not":
+        return _literals(node[1], not positive)
+    if kind in ("and", "or"):
+        return set().union(*(_literals(n, positive) for n in node[1]))
+    if kind == "imp":
+        return _literals(node[1], not positive) | _literals(node[2], positive)
+    if kind in ("exists", "forall"):
+        return _literals(node[2], positive)
+    return set()
+
+
+def enablers(domain: Domain) -> dict[str, frozenset[str]]:
+    """For each action, the actions whose effects make true something its precondition asks to be
+    true (`open` for `grab`: `is_open`; `grab` for `place`: `holding`), read once from the PDDL model:
+    only a step that may enable the step right before it is worth moving before it. The way to a
+    place is left out, as `_faults` leaves it out."""
+    def build() -> dict[str, frozenset[str]]:
+        from cas.domain.pddl import precondition_ir, semantics
+
+        problem = semantics(domain).problem
+        moving = _moving(domain)
+        makes = {a.name: {(e.fluent.fluent().name, True) for e in a.effects if e.value.is_true()}
+                 for a in problem.actions if a.name not in moving}
+        tests = {a.name: _literals(precondition_ir(a)) for a in problem.actions}
+        return {a: frozenset(b for b, made in makes.items() if made & tests[a]) for a in tests}
+
+    return domain.derived("order-enablers", build)
+
+
 def runnable_order(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """`actions` with each step moved one place earlier while the PDDL model runs them better (module
-    docstring), and the steps moved; as they are in a domain without PDDL or with fewer than two steps."""
+    docstring), and the steps moved; as they are in a domain without PDDL or with fewer than two steps.
+    Only a step whose action can make true what the step right before it asks for (`enablers`), where
+    that step's action cannot do the same for it (`grab` and `deliver` each make what the other asks
+    for: their order is the editor's), is tried there, so most programs cost no planner call."""
     program = list(actions)
     if not domain.pddl or len(program) < 2:
+        return program, []
+    enabling = enablers(domain)
+
+    def worth(at: int) -> bool:  # the step may enable the one before it, and not the other way round
+        before, step = program[at - 1].name, program[at].name
+        return program[at] != program[at - 1] and step in enabling.get(before, ()) \
+            and before not in enabling.get(step, ())
+
+    if not any(worth(at) for at in range(1, len(program))):
         return program, []
     moved: list[Action] = []
     best = _faults(domain, program)
     for _ in range(len(program)):  # each pass moves one step; a step moves at most once a pass
         tries = []
         for at in range(1, len(program)):
-            if program[at] == program[at - 1]:
+            if not worth(at):
                 continue
             swapped = program[:at - 1] + [program[at], program[at - 1]] + program[at + 1:]
             tries.append((_faults(domain, swapped), at, swapped))
@@ -72,4 +124,4 @@ def runnable_order(domain: Domain, actions: Sequence[Action]) -> tuple[list[Acti
     return program, moved
 
 
-__all__ = ["ORDER", "as_order", "runnable_order"]
+__all__ = ["ORDER", "as_order", "enablers", "runnable_order"]
