@@ -39,6 +39,13 @@ Then the parts' steps are put in the order the parts happen (`in_order`): "befor
 hallway, close the front door" is `close(front_door) vacuum(hallway)` however the edit ordered them,
 and "return to the dock after putting the buffer away" puts the buffer away first (`clause_order` in
 cas.pipeline.candidates). The steps moved are reported (`PipelineResult.reordered`).
+
+Before the left-out parts are sent, two slips of the editor's steps on what the parts name are put
+right (both reported under `PipelineResult.turned`): a step nothing asks for, on what only a part that
+sends the robot somewhere names, is the way there (`asked_instead`: "go to the kitchen, get some
+chips..." with `vacuum(kitchen)`), and a one-entity step on what the command does not name is bound
+to the object of the verb that asks for its action (`rebound`: "grab the broom from the garage and
+sweep the kitchen" with `vacuum(garage)`).
 """
 
 from __future__ import annotations
@@ -233,8 +240,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
 def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program with each step that nothing asks for, on what one part alone names where that part
     only sends the robot there, as the way there (the one navigation action it asks for that takes
-    the same arguments), put where that part's steps go (`insert_at`); and the new steps. A small editor guesses what to do at a place the command only
-    sends the robot to: "Go to the kitchen, get some chips and bring them to me" as `grab(chips)
+    the same arguments), put where that part's steps go (`insert_at`); and the new steps. A small
+    editor guesses what to do at a place the command only sends the robot to: "Go to the kitchen, get
+    some chips and bring them to me" as `grab(chips)
     deliver(chips, user) vacuum(kitchen)` is `move_to(kitchen) grab(chips) deliver(chips, user)`. Only
     a step no part asks for (nor its kin), the program's last on its entities, where the program has
     no step of that action on them nor one on other entities (then it is what the program does, not a
@@ -330,4 +338,5 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     return program, [actions[at] for k, at in enumerate(order) if at != k]
 
 
-__all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out", "rebound", "standalone"]
+__all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out", "rebound",
+           "standalone"]

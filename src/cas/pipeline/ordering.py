@@ -8,13 +8,15 @@ better (fewer steps that cannot run, then fewer steps a planner fills in that ar
 place), again until no such move helps. The way is not counted: "vacuum the bedroom and then the
 hallway" stays in the command's order though the robot may stand nearer the hallway. Nothing is added
 or taken out, and where the steps run as well in either order (two lamps, two rooms vacuumed) the
-command's order stays. The steps moved are reported
-(`PipelineResult.reordered`, with the parts' own reordering).
+command's order stays. The steps moved are reported (`PipelineResult.reordered`, with the parts' own
+reordering). The planner is asked only where a step may enable the one right before it (`enablers`),
+so a program the reordering cannot help costs no grounding.
 
-`auto` is on where the domain has a PDDL model and its people write key steps (the home): where they
-write every step, the repair of steps that cannot run (`+runnable`) puts in and orders what is
-missing already, and this reordering measured level there (VirtualHome's development split) or
-closer in steps and farther in final state (the tabletop's); docs/pipeline-settings.md.
+`auto` is on where the domain has a PDDL model and its people write key steps (the home, the
+warehouse): where they write every step, the repair of steps that cannot run (`+runnable`) puts in
+and orders what is missing already, and this reordering was closer in steps and farther in final
+state on the tabletop's development set. VirtualHome's people write key steps, but its default says
+`+order=off` (its editor's doubled steps were only shuffled); docs/pipeline-settings.md.
 """
 
 from __future__ import annotations

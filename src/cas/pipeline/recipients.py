@@ -30,8 +30,17 @@ visitor some water", "fetch the doctor the chart" (`_indirect_objects`).
 their worked example "Bring fresh towels to room 102" ends with `unload(towels, guest)`, a guest its
 command does not name. Where the examples agree on whom things are given at a kind of place (the type
 of the place: `usual_recipients`), a thing the program acts on and never gives, taken to such a place
-after "to" or fetched "for" it (or left "in" or "at" it by the giving action's own verb: "drop off the towels in room
-101"), is given to them there, unless the command names someone the giving action takes.
+after "to" or fetched "for" it (or left "in" or "at" it by the giving action's own verb: "drop off the
+towels in room 101"), is given to them there, unless the command names someone the giving action
+takes.
+
+Two slips of a small editor that copies its neighbour's program are put right last. A step that
+leaves a thing where the command says it comes from, and only there ("fetch my keys from the bedside
+table" as `deliver(keys, bedside_table)`), goes, and after "fetch", "get" or "bring" the thing is
+given to the speaker instead (whom "me" names, where the domain names one). And a thing given to
+someone the command never names goes where the command sends it ("take the apple and the banana to
+the kitchen" as `deliver(apple, roommate)`: `deliver(apple, kitchen)`), or, where the program also
+gives it to one the command names, that step alone stays.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
@@ -277,9 +286,10 @@ def _kind(domain: Domain, name: str) -> str:
 def _to_the_usual_recipient(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
                             limit: int) -> tuple[list[Action], list[Action]]:
     """"Bring an extra pillow to room 101": a thing the program acts on and never gives, taken to a place
-    after "to" (or fetched "for" it: "fetch a pillow for room 102") where the examples give things to someone the command does not name (`usual_recipients`),
-    is given to them there: after the program's steps at that place, or where it has none, after its
-    last step on the thing with the way there first."""
+    after "to" (or fetched "for" it: "fetch a pillow for room 102") where the examples give things to
+    someone the command does not name (`usual_recipients`), is given to them there: after the
+    program's steps at that place, or where it has none, after its last step on the thing with the
+    way there first."""
     usual, where, nav = usual_recipients(domain), places(domain), navigation_action(domain)
     if not usual or nav is None or len(actions) >= limit:
         return actions, []
