@@ -50,7 +50,7 @@ def test_the_generic_default_has_the_keyword_reading_through_the_real_model():
     assert {c["source"] for c in result.candidates} == {"model", "keywords"}
     assert "take_order(window_table)" in [str(a) for a in result.actions]
     said = pipeline.translate("Tell the chef that table two wants another salad.")
-    assert 'say("table two wants another salad")' in [str(a) for a in said.actions]
+    assert 'say("Table two wants another salad.")' in [str(a) for a in said.actions]
 
 
 @pytest.mark.model

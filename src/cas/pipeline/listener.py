@@ -167,8 +167,8 @@ def _question(words: list[str]) -> list[str]:
     if len(words) < 2:
         return words
     if words[0].lower() != "you":  # "the car is ready" -> "is the car ready"
-        verb = next((k for k, w in enumerate(words[:5]) if w.lower() in FRONTED), None)
-        return words if verb is None or verb == 0 else [words[verb], *words[:verb], *words[verb + 1:]]
+        at = next((k for k, w in enumerate(words[:5]) if w.lower() in FRONTED), None)
+        return words if at is None or at == 0 else [words[at], *words[:at], *words[at + 1:]]
     verb = words[1].lower()
     if verb in AUXILIARIES - {"have", "haven't"} or (verb in {"have", "haven't"} and len(words) > 2
                                                        and PARTICIPLE.match(words[2].lower())):

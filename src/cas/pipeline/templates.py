@@ -96,7 +96,7 @@ def template_program(domain: Domain, command: str, examples: Sequence[Example] |
     # then said without where its things come from ("bring the newspaper from the front desk to room
     # 101" as "bring the newspaper to room 101"), the way going where the command says they are
     sources = [m for m in mentions if comes_from(command, m)]
-    readings = [(command, mentions, {})]
+    readings: list[tuple[str, list[Mention] | None, dict[str, str]]] = [(command, mentions, {})]
     if sources:
         told = command_locations(domain, command, mentions, places(domain))
         readings.append((_without(command, sources), None, told))
