@@ -45,9 +45,13 @@ SUBJECTS = frozenset({"he", "she", "they"})
 OBJECTS = {"him": "you", "them": "you", "himself": "yourself", "herself": "yourself",
            "themselves": "yourself", "themself": "yourself"}
 POSSESSIVES = {"his": "your", "their": "your", "theirs": "yours", "hers": "yours"}
+CONTRACTIONS = {"he's": "you're", "she's": "you're", "they're": "you're", "they've": "you've", "he'll": "you'll",
+                "she'll": "you'll", "they'll": "you'll", "he'd": "you'd", "she'd": "you'd", "they'd": "you'd"}
+# what may be someone else's where the report's subject is someone else ("table two wants their pasta")
+PLURAL = frozenset({"they", "them", "their", "theirs", "themselves", "they're", "they'll", "they'd", "they've"})
 # the verb after a turned subject: "she has" -> "you have"; a verb of the third person in -s loses it
 AGREEMENT = {"is": "are", "was": "were", "has": "have", "does": "do", "isn't": "aren't", "wasn't": "weren't",
-             "hasn't": "haven't", "doesn't": "don't", "'s": "'re"}
+             "hasn't": "haven't", "doesn't": "don't"}
 AUXILIARIES = frozenset({"are", "were", "have", "do", "did", "can", "could", "will", "would", "should", "must",
                          "may", "might", "shall", "aren't", "weren't", "haven't", "don't", "didn't", "can't",
                          "couldn't", "won't", "wouldn't", "shouldn't"})
@@ -103,9 +107,6 @@ def _base(verb: str) -> str:
     return verb[:-1]
 
 
-PLURAL = frozenset({"they", "them", "their", "theirs", "themselves", "they're", "they'll", "they'd", "they've"})
-
-
 def _turned(words: list[str], imperative: bool = False) -> list[str]:
     """The words with the third person turned to the listener's second (module docstring). Where the
     subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays; a
@@ -127,16 +128,8 @@ def _turned(words: list[str], imperative: bool = False) -> list[str]:
             out.append(POSSESSIVES[low])
         elif low == "her":  # a possessive before a word, an object at the end or before a preposition
             out.append("your" if nxt and nxt.isalpha() and nxt not in {"to", "for", "in", "at", "on", "and"} else "you")
-        elif low in {"he's", "she's"}:
-            out.append("you're")
-        elif low in {"he'll", "she'll", "they'll"}:
-            out.append("you'll")
-        elif low in {"he'd", "she'd", "they'd"}:
-            out.append("you'd")
-        elif low == "they're":
-            out.append("you're")
-        elif low == "they've":
-            out.append("you've")
+        elif low in CONTRACTIONS:
+            out.append(CONTRACTIONS[low])
         elif k > 0 and words[k - 1].lower() in SUBJECTS:
             out.append(_base(word))
         else:
@@ -156,8 +149,6 @@ def _sentence(words: list[str], mark: str, style: tuple[bool, bool] = (True, Tru
     capitalised, marked = style
     if capitalised:
         text = text[0].upper() + text[1:]
-    elif text.split()[0] in ("Could", "Do", "Is", "Are", "Have", "Would"):  # the question's own opening
-        text = text[0].lower() + text[1:]
     return text if text[-1] in ".!?" or not (marked or mark == "?") else text + mark
 
 
