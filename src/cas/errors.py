@@ -13,6 +13,14 @@ class BadInputError(CasError):
     exit_code = 2
 
 
+def checked_option(option: str, value: str, choices: tuple[str, ...]) -> str:
+    """`value` of a `+OPTION=` spec setting, or BadInputError naming the choices: the one message the
+    library and the CLI give for `+arrive`, `+fetch`, `+order`, `+runnable`."""
+    if value not in choices:
+        raise BadInputError(f"+{option}={value}: use {', '.join(choices)}")
+    return value
+
+
 class DomainError(CasError):
     """A domain file is missing, malformed or inconsistent.
 

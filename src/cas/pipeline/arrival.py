@@ -110,11 +110,9 @@ class Arrivals:
 
 def as_arrive(value: str) -> str:
     """`+arrive=auto|on|off` checked (one message for the library and the CLI)."""
-    from cas.errors import BadInputError
+    from cas.errors import checked_option
 
-    if value not in ARRIVE:
-        raise BadInputError(f"+arrive={value}: use {', '.join(ARRIVE)}")
-    return value
+    return checked_option("arrive", value, ARRIVE)
 
 
 def navigation_action(domain: Domain) -> ActionSchema | None:

@@ -40,11 +40,9 @@ FETCH = ("auto", "on", "off")
 
 def as_fetch(value: str) -> str:
     """`+fetch=auto|on|off` checked (one message for the library and the CLI)."""
-    from cas.errors import BadInputError
+    from cas.errors import checked_option
 
-    if value not in FETCH:
-        raise BadInputError(f"+fetch={value}: use {', '.join(FETCH)}")
-    return value
+    return checked_option("fetch", value, FETCH)
 
 
 def fetch_reading(domain: Domain) -> tuple[str | None, frozenset[str]]:

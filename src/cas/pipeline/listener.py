@@ -63,8 +63,8 @@ WHETHER = frozenset({"whether", "if"})
 WH = frozenset({"where", "what", "who", "whom", "whose", "which", "why", "how", "when", "where's", "what's",
                 "who's", "how's"})
 QUESTION_WORDS = ("ask",)
-NOT_THIRD_PERSON_S = frozenset({"is", "was", "has", "does", "this", "us", "its", "yes", "gas", "bus", "less",
-                                "always", "towards", "news", "plus", "thus", "perhaps"})
+NOT_THIRD_PERSON_S = frozenset({"this", "us", "its", "yes", "gas", "bus", "less", "always", "towards", "news",
+                                "plus", "thus", "perhaps"})
 
 
 def question_actions(domain: Domain) -> set[str]:

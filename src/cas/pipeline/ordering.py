@@ -33,11 +33,9 @@ ORDER = ("auto", "on", "off")  # auto: where the domain has PDDL and its people 
 
 def as_order(value: str) -> str:
     """`+order=auto|on|off` checked (one message for the library and the CLI)."""
-    from cas.errors import BadInputError
+    from cas.errors import checked_option
 
-    if value not in ORDER:
-        raise BadInputError(f"+order={value}: use {', '.join(ORDER)}")
-    return value
+    return checked_option("order", value, ORDER)
 
 
 def _moving(domain: Domain) -> set[str]:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
-from cas.errors import BadInputError
+from cas.errors import BadInputError, checked_option
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
@@ -72,9 +72,7 @@ RUNNABLE = ("auto", "on", "fill", "off")  # fill: runnable step by step, detours
 
 def as_runnable(value: str) -> str:
     """`+runnable=auto|on|fill|off` checked (one message for the library and the CLI)."""
-    if value not in RUNNABLE:
-        raise BadInputError(f"+runnable={value}: use {', '.join(RUNNABLE)}")
-    return value
+    return checked_option("runnable", value, RUNNABLE)
 
 
 @dataclass(frozen=True)
@@ -419,12 +417,13 @@ class Pipeline:
             if "keywords" in cfg.generators:
                 candidates.append(keyword_candidate(self.domain, command))
         chosen, scored, evidence = 0, candidates, None
+        sources = only_after(command, inference.mentions, "from")  # where the command says things come from
         votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
             evidence = command_evidence(self.domain, command, inference.entities, unnamed, votes,
                                         [report_words(r) for r in inference.reports],
-                                        sources=only_after(command, inference.mentions, "from"),
+                                        sources=sources,
                                         said=[(r.start, r.end) for r in inference.reports],
                                         addressed=[e for r in inference.reports for e in r.addressed])
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
@@ -451,8 +450,7 @@ class Pipeline:
         clause_raw: dict[str, str] = {}
         if cfg.clauses and actions:
             actions, instead = asked_instead(self.domain, parts, actions)
-            actions, bound = rebound(self.domain, command, parts, actions, inference.mentions,
-                                     only_after(command, inference.mentions, "from"))
+            actions, bound = rebound(self.domain, command, parts, actions, inference.mentions, sources)
             turned += instead + bound
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)

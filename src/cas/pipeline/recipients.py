@@ -57,7 +57,7 @@ from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, f
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.wording import SKIPPED, comes_from, ends_with, preposition_before, words_before
+from cas.pipeline.wording import SKIPPED, comes_from, ends_with, only_after, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
 _ARTICLES = frozenset({"the", "a", "an", "some"})
@@ -91,7 +91,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
-    sources = {m.entity for m in mentions} - {m.entity for m in not_sources}
+    sources = set(only_after(command, mentions, "from"))
     # "get her some coffee": the pronoun is whom, as a name would be
     mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
     indirect = _indirect_objects(domain, command, mentions, where)
@@ -207,7 +207,7 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
     the speaker (whom "me" names, where the domain names one and the step's action takes them);
     otherwise the step goes. With the steps put in and those taken out."""
     out, added, taken = list(actions), [], []
-    speaker = next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None)
+    speaker = domain.derived("speaker", lambda: next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None))
     giving = {s.name for s in _giving_actions(domain)}
     nav = navigation_action(domain)
     for j, step in reversed(list(enumerate(out))):
