@@ -11,9 +11,10 @@ wants, so where it is plain the step is turned round:
   open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
   program has no step of that opposite on the same arguments (so "turn off every lamp" as
-  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command names the step's entity, and (3) it is
-  the program's last step on that entity. So `open(refrigerator)` before `place(groceries,
-  refrigerator)` for "put the groceries in the fridge and close it" stays: it is the way in, not the end.
+  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command
+  names the step's entity, and (3) it is the program's last step on that entity. So
+  `open(refrigerator)` before `place(groceries, refrigerator)` for "put the groceries in the fridge
+  and close it" stays: it is the way in, not the end.
 - A step the step right next to it undoes or is undone by (`undone_at_once`), where the command asks
   for that neighbour and not for this one ("close the front door" as `open(front_door)
   close(front_door)`, "open the front door for the guest" as the same two), is taken out.

@@ -34,7 +34,7 @@ program is chosen with no model call, and the repairs after the choice run on it
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain, Example
@@ -93,21 +93,24 @@ def template_program(domain: Domain, command: str, examples: Sequence[Example] |
     if not mentions:
         return None  # nothing to adapt: the example's program is retrieval, not a template
     pool = domain.examples if examples is None else examples
-    # then said without where its things come from ("bring the newspaper from the front desk to room
-    # 101" as "bring the newspaper to room 101"), the way going where the command says they are
-    sources = [m for m in mentions if comes_from(command, m)]
-    readings: list[tuple[str, list[Mention] | None, dict[str, str]]] = [(command, mentions, {})]
-    if sources:
-        told = command_locations(domain, command, mentions, places(domain))
-        readings.append((_without(command, sources), None, told))
-    for text, said, told in readings:
-        ours = said if said is not None else _mentions(domain, text)
+    for text, ours, told in _readings(domain, command, mentions):
         for general in (False, True):  # the very types first, then the root types
             for example, theirs in _shapes(domain, pool, general).get(shape(domain, text, ours, general), []):
                 adapted = _adapted(domain, example, theirs, ours, told)
                 if adapted is not None:
                     return adapted, example
     return None
+
+
+def _readings(domain: Domain, command: str, mentions: list[Mention]) -> Iterator[tuple[str, list[Mention], dict[str, str]]]:
+    """The command as it is, then, where it says where its things come from, without that ("bring the
+    newspaper from the front desk to room 101" as "bring the newspaper to room 101") with where it says
+    they are: each with its mentions. The second is read only where the first fits no example."""
+    yield command, mentions, {}
+    sources = [m for m in mentions if comes_from(command, m)]
+    if sources:
+        text = _without(command, sources)
+        yield text, _mentions(domain, text), command_locations(domain, command, mentions, places(domain))
 
 
 def _without(command: str, sources: Sequence[Mention]) -> str:
