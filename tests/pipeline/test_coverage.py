@@ -344,7 +344,7 @@ def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain)
     def bind(command, program, sources=()):
         mentions = resolver_for(home_domain).mentions(command)
         parts = command_parts(home_domain, command, (), mentions)
-        out, made = rebound(home_domain, command, parts, acts(program), mentions, sources)
+        out, made, _ = rebound(home_domain, command, parts, acts(program), mentions, sources)
         return [str(a) for a in out], [str(a) for a in made]
 
     command = "Grab the broom from the garage and sweep the kitchen"

@@ -65,6 +65,7 @@ from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
+PERSONAL_PRONOUNS = frozenset({"him", "her"})  # a person, not a thing carried
 
 
 def _navigation(domain: Domain, name: str) -> bool:
@@ -134,19 +135,22 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
 
 
 def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: Sequence[str],
-          referred: Sequence[str] = ()) -> list[Action]:
+          referred: Sequence[str] = (), kinds: Sequence[str] = ()) -> list[Action]:
     """The steps of a part's own translation that do what it asks: an action it asks for (`wanted`) on
     entities it names or its pronoun stands for where the program acted on it already (`referred`), or
     on none, and the first step on each entity it names (the fridge opened for "put the dishes in the
     fridge"; not on what is `referred`: the program has a step on it). The rest is the small model's
     guess, not the part: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the
     parcel" (a word the domain does not know), the door closed again after "get the door", the shoes
-    taken off again for "put them on the shoe rack"."""
+    taken off again for "put them on the shoe rack". An asked action may also be on an entity of a
+    type the part names by the type's word (`kinds`: "tell my nephew a story" as `tell(paddington)`)."""
     named = set(entities) - set(referred)
     kept, touched = [], set[str]()
     for step in steps:
         args = set(entity_args(domain, [step]))
-        if (step.name in wanted and args <= named | set(referred)) or (args & named) - touched:
+        unnamed = args - named - set(referred)
+        if (step.name in wanted and all(any(domain.is_a(e, k) for k in kinds) for e in unnamed)) \
+                or (args & named) - touched:
             kept.append(step)
             touched |= args & named
     return kept
@@ -157,13 +161,15 @@ def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[s
     name (what it meant in the whole command: "the lamp" of the bedroom is `bedroom lamp`), and each
     object pronoun by the names of what it stands for. In a part that reports something, the pronoun
     is whom it is said to, not a thing the program carries (`carried`): "give the rubber duck to my
-    nephew and tell him it's bath time" sends "tell nephew it's bath time"."""
+    nephew and tell him it's bath time" sends "tell nephew it's bath time"; so is "him" or "her" in
+    any part ("give the toy elephant to my nephew and tell him a story")."""
     text = part.text
     for m in sorted((m for m in mentions if part.start <= m.start and m.end <= part.end), key=lambda m: -m.start):
         text = text[:m.start - part.start] + m.entity.replace("_", " ") + text[m.end - part.start:]
     if not part.antecedents:
         return text
-    meant = [e for e in part.antecedents if e not in carried] if part.says else []
+    personal = bool({w.lower() for w in _WORD.findall(part.text)} & PERSONAL_PRONOUNS)
+    meant = [e for e in part.antecedents if e not in carried] if part.says or personal else []
     words = " and ".join(e.replace("_", " ") for e in meant or part.antecedents)
     return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
 
@@ -218,7 +224,8 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
         translated = list(translate(text))
-        done = doing(domain, translated, wanted, named, referred)
+        kinds = [t for t in domain.types if t in {w.lower() for w in _WORD.findall(parts[i].text)}]
+        done = doing(domain, translated, wanted, named, referred, kinds)
         if wanted and not any(step.name in wanted for step in done):
             # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
             # reading (`tell(hamlet)`) after what the translation does; a step on a thing, not the way
@@ -227,7 +234,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
                     and not _navigation(domain, a.name)
                     and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
-            done = doing(domain, translated + read, wanted, named, referred)
+            done = doing(domain, translated + read, wanted, named, referred, kinds)
         steps = [s for s in done if s not in program]
         steps = steps[:max(0, limit - len(program))]
         if steps:
@@ -281,7 +288,7 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
 
 
 def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequence[Action],
-            mentions: Sequence[Mention], sources: Sequence[str] = ()) -> tuple[list[Action], list[Action]]:
+            mentions: Sequence[Mention], sources: Sequence[str] = ()) -> tuple[list[Action], list[Action], list[Action]]:
     """The program with each one-entity step on the object of the verb that asks for its action:
     "Grab the broom from the garage and sweep the kitchen" as `grab(broom) vacuum(garage)` is
     `vacuum(kitchen)` (the editor bound the verb to the wrong place). Only where exactly one part asks
@@ -292,8 +299,11 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
     the television and point the remote control" points at the television), nor onto an entity
     after a preposition ("read a story to the children" reads the book; "wash my hands with soap"),
     nor the way to a place ("fetch towels for the guest in room 101 and then return to the lobby"
-    goes to room 101 though only "return" asks to go anywhere). With the new steps."""
-    program, made = list(actions), []
+    goes to room 101 though only "return" asks to go anywhere). Where the program has the step on
+    the object already, the wrong one goes ("grab the broom from the garage and sweep the hallway" as
+    `vacuum(garage) vacuum(hallway)`; "clean the end table" as `wipe(table) wipe(end_table)`). With
+    the new steps and the steps taken out."""
+    program, made, doubled = list(actions), [], []
     nav = navigation_action(domain)
     named = {m.entity for m in mentions} - set(sources)
     for at, step in enumerate(actions):
@@ -310,7 +320,9 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
         if len(objects) == 1 and Action(step.name, (objects[0],)) not in program:
             program[at] = Action(step.name, (objects[0],))
             made.append(program[at])
-    return program, made
+        elif len(objects) == 1:
+            doubled.append(at)  # `vacuum(garage) vacuum(hallway)`: the step on where the broom comes from goes
+    return [s for at, s in enumerate(program) if at not in doubled], made, [actions[at] for at in doubled]
 
 
 def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:

@@ -22,6 +22,7 @@ from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
+from cas.pipeline.echoes import said_back
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
@@ -448,9 +449,13 @@ class Pipeline:
         clauses_added: list[Action] = []
         reordered: list[Action] = []
         clause_raw: dict[str, str] = {}
+        echoed: list[Action] = []
+        doubled: list[Action] = []
         if cfg.clauses and actions:
+            actions, echoed = said_back(self.domain, parts, actions)
+        if cfg.clauses and (actions or echoed):
             actions, instead = asked_instead(self.domain, parts, actions)
-            actions, bound = rebound(self.domain, command, parts, actions, inference.mentions, sources)
+            actions, bound, doubled = rebound(self.domain, command, parts, actions, inference.mentions, sources)
             turned += instead + bound
             actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
                                                          inference.mentions)
@@ -505,7 +510,11 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + forbidden + handed + idle,
+            removed=list(best.removed) + forbidden
+            + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a) for a in echoed]
+            + [Removal(format_sequence([a]), "it does the asked step on where something comes from, beside the step on what the command asks", a)
+               for a in doubled]
+            + handed + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

@@ -205,20 +205,26 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
     editor's copy of its neighbour's `deliver(x, user)` with the one place the command names): after a
     verb that brings a thing back to whom asks (`BRINGS_BACK`: "fetch", "get", "bring"), it is given to
     the speaker (whom "me" names, where the domain names one and the step's action takes them);
-    otherwise the step goes. With the steps put in and those taken out."""
+    otherwise the step goes. A step whose thing the program uses again is left alone, unless a later
+    step leaves or gives it elsewhere ("move the chips from the countertop to the coffee table" as
+    `place(chips, countertop) place(chips, coffee_table)`): then it goes. With the steps put in and
+    those taken out."""
     out, added, taken = list(actions), [], []
     speaker = domain.derived("speaker", lambda: next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None))
     giving = {s.name for s in _giving_actions(domain)}
     nav = navigation_action(domain)
     for j, step in reversed(list(enumerate(out))):
         if step.name not in giving or (nav is not None and step.name == nav.name) or len(step.args) != 2 \
-                or step.args[1] not in sources or step.args[0] in sources \
-                or any(step.args[0] in later.args for later in out[j + 1:]):
+                or step.args[1] not in sources or step.args[0] in sources:
+            continue
+        onward = any(later.name in giving and len(later.args) == 2 and later.args[0] == step.args[0]
+                     and later.args[1] not in sources for later in out[j + 1:])
+        if not onward and any(step.args[0] in later.args for later in out[j + 1:]):
             continue
         thing = next((m for m in mentions if m.entity == step.args[0]), None)
         back = Action(step.name, (step.args[0], speaker)) if speaker is not None else None
         taken.append(out.pop(j))
-        if thing is not None and back is not None and back not in out and domain.check(back) is None \
+        if not onward and thing is not None and back is not None and back not in out and domain.check(back) is None \
                 and set(words_before(command, thing)[-2:]) & BRINGS_BACK:
             out.insert(j, back)
             added.append(back)
