@@ -5,7 +5,8 @@ elephant to my nephew and tell him a story" as `approach(nephew) say("Give the t
 nephew.")`, "Wait for me at the front door" as `say("Wait for me at the front door.")`. The `speech`
 verifier rules out a candidate that says the whole command back, but every candidate may say a part
 back, and then the part looks done (it has a step). Such a step goes before the left-out parts are
-covered (cas.pipeline.coverage), so the part is then translated on its own and done.
+covered (cas.pipeline.coverage), so the part is then translated on its own and done; where the
+program would be left with no step at all, it stays (something said beats nothing done).
 
 A step says a part back when its free text has nearly the words of the part (the `speech` verifier's
 measure: Jaccard of the word sets at least `ECHO_SIMILARITY`), and the part asks for actions of which

@@ -39,6 +39,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.reported import Report, speech_actions
+from cas.pipeline.resolve import Mention
 
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[^\sA-Za-z0-9']")
 SUBJECTS = frozenset({"he", "she", "they"})
@@ -63,6 +64,7 @@ WHETHER = frozenset({"whether", "if"})
 WH = frozenset({"where", "what", "who", "whom", "whose", "which", "why", "how", "when", "where's", "what's",
                 "who's", "how's"})
 QUESTION_WORDS = ("ask",)
+FIRST_PERSON = frozenset({"i", "me", "my", "myself", "us", "we"})  # the speaker: no "he" or "she" of a report
 NOT_THIRD_PERSON_S = frozenset({"this", "us", "its", "yes", "gas", "bus", "less", "always", "towards", "news",
                                 "plus", "thus", "perhaps"})
 
@@ -168,11 +170,13 @@ def _question(words: list[str]) -> list[str]:
 
 
 def said_to_listener(report: str, before: Sequence[str], question: bool,
-                     style: tuple[bool, bool] = (True, True)) -> str | None:
+                     style: tuple[bool, bool] = (True, True), other: bool = False) -> str | None:
     """What the robot says for `report` with a question action or not, in the domain's `style`
     (`speech_style`), or None where it does not say it as it is (a wh- report; module docstring).
     `before`: the words of the command's clause before the report, which tell how it is reported
-    ("to": an infinitive; "ask ... to": a request)."""
+    ("to": an infinitive; "ask ... to": a request). `other`: the command names someone else of the
+    listener's kind before the report, whom a pronoun subject is ("escort the visitor to office b and
+    tell Ben he is here": "he is here"), so the words stay in the third person."""
     words = _TOKEN.findall(report)
     while words and not words[-1][0].isalnum():
         words.pop()
@@ -192,7 +196,9 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     asks = first in WHETHER
     if asks:
         words = words[1:]
-    words = _turned(words)
+    subject = words[0].lower() if words else ""
+    if not (other and (subject in SUBJECTS or subject in CONTRACTIONS)):
+        words = _turned(words)
     if asks or question:
         return _sentence(_question(words), "?", style)
     return _sentence(words, ".", style)
@@ -203,9 +209,11 @@ def _overlap(text: str, report: str) -> int:
     return len(said & {w.lower() for w in _TOKEN.findall(report) if w[0].isalnum()})
 
 
-def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Sequence[Report]) -> list[Action]:
+def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Sequence[Report],
+           mentions: Sequence[Mention] = ()) -> list[Action]:
     """`actions` with each speech step that says a report (the one its words share most words with,
-    at least one) saying it to the listener (`said_to_listener`); the rest as they are."""
+    at least one) saying it to the listener (`said_to_listener`); the rest as they are. `mentions`:
+    the command's, which tell whether someone else of the listener's kind is named before the report."""
     if not reports:
         return list(actions)
     speaking = set(speech_actions(domain))
@@ -224,9 +232,18 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
             out.append(step)
             continue
         clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
-        said = said_to_listener(best.text, re.findall(r"[a-z']+", clause), step.name in asking, style)
+        said = said_to_listener(best.text, re.findall(r"[a-z']+", clause), step.name in asking, style,
+                                _someone_else(domain, best, mentions))
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
+
+
+def _someone_else(domain: Domain, report: Report, mentions: Sequence[Mention]) -> bool:
+    """Whether the command names, before the report, an entity of an addressee's primary type that is
+    not addressed and not the speaker (the visitor escorted before "tell Ben he is here")."""
+    kinds = {domain.entities[e].type for e in report.addressed if e in domain.entities}
+    return any(m.end <= report.start and m.entity not in report.addressed and m.entity in domain.entities
+               and domain.entities[m.entity].type in kinds and m.text.lower() not in FIRST_PERSON for m in mentions)
 
 
 __all__ = ["question_actions", "said_to_listener", "spoken"]

@@ -452,13 +452,20 @@ class Pipeline:
         echoed: list[Action] = []
         doubled: list[Action] = []
         if cfg.clauses and actions:
-            actions, echoed = said_back(self.domain, parts, actions)
-        if cfg.clauses and (actions or echoed):
-            actions, instead = asked_instead(self.domain, parts, actions)
-            actions, bound, doubled = rebound(self.domain, command, parts, actions, inference.mentions, sources)
-            turned += instead + bound
-            actions, clauses_added, sent = cover_clauses(self.domain, parts, actions, limit, self._clause_steps,
-                                                         inference.mentions)
+            def covered(program: list[Action]):
+                program, instead = asked_instead(self.domain, parts, program)
+                program, bound, taken = rebound(self.domain, command, parts, program, inference.mentions, sources)
+                program, added, sent = cover_clauses(self.domain, parts, program, limit, self._clause_steps,
+                                                     inference.mentions)
+                return program, instead + bound, taken, added, sent
+
+            # speech that says a part back goes, unless nothing is left in its place
+            unechoed, echoed = said_back(self.domain, parts, actions)
+            result = covered(unechoed) if echoed else None
+            if result is None or not result[0]:
+                result, echoed = covered(actions), []
+            actions, bound, doubled, clauses_added, sent = result
+            turned += bound
             clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
             actions, reordered = in_order(self.domain, parts, actions)
         coordinated: list[Action] = []
@@ -472,7 +479,7 @@ class Pipeline:
         handed: list[Removal] = []
         if cfg.recipients and actions:
             actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
-            handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, or where it comes from", a)
+            handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, where it comes from, or where the step before left it", a)
                       for a in replaced]
         fetched: list[Action] = []
         if actions and self.fetches():
@@ -501,7 +508,7 @@ class Pipeline:
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill", moved=told)
             actions, runnable = repaired.actions, repaired.changes
         if cfg.reported and actions:
-            actions = spoken(self.domain, command, actions, inference.reports)
+            actions = spoken(self.domain, command, actions, inference.reports, inference.mentions)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(

@@ -148,7 +148,24 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     out, usual = _to_the_usual_recipient(domain, command, mentions, out, limit)
     out, back, taken_back = _not_back_where_it_came_from(domain, command, mentions, out, sources)
     out, sent, unsent = _where_the_command_sends_it(domain, command, mentions, out)
-    return out, added + usual + back + sent, replaced + taken_back + unsent
+    out, twice = _left_twice(domain, out)
+    return out, added + usual + back + sent, replaced + taken_back + unsent + twice
+
+
+def _left_twice(domain: Domain, actions: list[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without a step that leaves or gives a thing where the step right before on it did
+    already ("leave it on the coffee table" as `place(mail, coffee_table) deliver(mail, coffee_table)`:
+    a small editor's two readings of one verb), and those steps."""
+    giving = {s.name for s in _giving_actions(domain)}
+    out, taken = [], []
+    for step in actions:
+        earlier = next((s for s in reversed(out) if step.args and step.args[0] in s.args), None)
+        if step.name in giving and len(step.args) == 2 and earlier is not None and earlier.name in giving \
+                and earlier.name != step.name and earlier.args == step.args:
+            taken.append(step)
+        else:
+            out.append(step)
+    return out, taken
 
 
 def _where_the_command_sends_it(domain: Domain, command: str, mentions: Sequence[Mention],
