@@ -6,7 +6,8 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, insert_at, left_out, rebound, standalone
+from cas.pipeline.coverage import (asked_instead, carried_things, cover_clauses, doing, insert_at, left_out, rebound,
+                                   standalone)
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
@@ -120,9 +121,20 @@ def test_a_reporting_parts_pronoun_is_whom_it_is_said_to_not_what_was_carried(ho
     assert carried == ["rubber_duck"]
     assert standalone(parts[1], carried=carried) == "tell nephew it's bath time"
     assert standalone(parts[1]) == "tell rubber duck and nephew it's bath time"  # nothing carried: every antecedent
-    # a part that reports nothing keeps every antecedent ("bring them to me" is the keys)
+    # a part that reports nothing keeps every antecedent ("bring them to me" is the keys) ...
     keys = clauses_of(home_domain, "Pick up the keys and bring them to me")
     assert standalone(keys[1], carried=["keys"]) == "bring keys to me"
+    # ... but "him" or "her" is a person, not the thing carried
+    story = clauses_of(home_domain, "Give the toy elephant to my nephew and tell him a story")
+    assert standalone(story[1], carried=["toy_elephant"]) == "tell nephew a story"
+
+
+def test_a_parts_asked_step_may_be_on_an_entity_of_a_type_it_names_by_its_word(home_domain):
+    """"tell nephew a story" as `approach(nephew) tell(paddington)`: the story is one the part asks
+    for by its type's word; a step on an unnamed entity of another type is still the model's guess."""
+    steps = acts("approach(nephew) tell(paddington) grab(phone)")
+    assert doing(home_domain, steps, {"tell"}, ["nephew"], kinds=["story"]) == acts("approach(nephew) tell(paddington)")
+    assert doing(home_domain, steps, {"tell"}, ["nephew"]) == acts("approach(nephew)")
 
 
 def test_an_after_part_goes_before_the_part_it_follows(home_domain):
@@ -349,6 +361,11 @@ def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain)
 
     command = "Grab the broom from the garage and sweep the kitchen"
     assert bind(command, "grab(broom) vacuum(garage)", ["garage"]) == (["grab(broom)", "vacuum(kitchen)"], ["vacuum(kitchen)"])
+    # the step on the object there already: the wrong one goes (where the broom comes from; "table"
+    # the model wrote for the end table the command names)
+    assert bind(command, "grab(broom) vacuum(garage) vacuum(kitchen)", ["garage"]) == (["grab(broom)", "vacuum(kitchen)"], [])
+    assert bind("Fetch the rag and clean the end table", "grab(rag) wipe(table) wipe(end_table)")[0] == \
+        ["grab(rag)", "wipe(end_table)"]
     assert bind(command, "grab(broom) vacuum(kitchen)", ["garage"])[1] == []
     # the garage named for its own sake is not the editor's slip
     assert bind(command, "grab(broom) vacuum(garage)")[1] == []

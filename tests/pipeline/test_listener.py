@@ -94,3 +94,22 @@ def test_the_real_default_says_the_report_to_the_listener(home):
     pipeline = pipeline_from_spec(home, "default", use_cache=False)
     steps = [str(a) for a in pipeline.translate("Tell my roommate she has a package").actions]
     assert steps[-1] == 'say("You have a package.")' and "approach(roommate)" in steps
+
+
+def test_a_pronoun_subject_is_someone_else_named_before_of_the_listeners_kind():
+    """"Escort the visitor to office b and tell Ben he is here": "he" is the visitor, not Ben."""
+    assert said_to_listener("he is here", ["tell", "ben"], False, (False, False), other=True) == "he is here"
+    assert said_to_listener("he is here", ["tell", "ben"], False, (False, False)) == "you are here"
+    # whether, of someone else: asked about them
+    assert said_to_listener("whether she is ready", ["ask", "ben"], False, other=True) == "Is she ready?"
+
+
+def test_someone_else_is_read_from_the_commands_mentions_not_the_speaker():
+    office = load_domain("examples/domains/office/office.yaml")
+    for command, said in (("Escort the visitor to office b and tell Ben he is here", "he is here"),
+                          ("Tell Ben he is late", "you are late"),
+                          ("Give me the badge and tell Ben he is late", "you are late")):  # "me": the speaker
+        mentions = resolver_for(office).mentions(command)
+        reports = reported_speech(office, command, mentions)
+        out = spoken(office, command, [Action("tell", ("ben", "he is"))], reports, mentions)
+        assert out == [Action("tell", ("ben", said))], command

@@ -57,13 +57,19 @@ def test_nothing_is_left_back_where_the_command_says_it_comes_from(home_domain):
     assert give(home_domain, "Go get me a soda from the fridge",
                 "grab(soda) open(refrigerator) deliver(soda, refrigerator)") == \
         ("grab(soda) open(refrigerator) deliver(soda, user)", ["deliver(soda, user)"])
-    # a place named only after "to" is where the command sends it; one named after "from" and then
-    # given onwards keeps its step
+    # a place named only after "to" is where the command sends it; a step leaving it where it comes
+    # from goes where a later step leaves it elsewhere ("move the chips from the countertop to the
+    # coffee table"), and stays where a later step only uses it again
     assert give(home_domain, "Take the keys from the desk to the table", "grab(keys) place(keys, table)")[0] == \
         "grab(keys) place(keys, table)"
     assert give(home_domain, "Get the soda from the fridge and put it on the table",
-                "grab(soda) place(soda, refrigerator) place(soda, table)")[0] == \
-        "grab(soda) place(soda, refrigerator) place(soda, table)"  # not the last step on the soda: the editor's to mend
+                "grab(soda) place(soda, refrigerator) place(soda, table)") == ("grab(soda) place(soda, table)", [])
+    assert give(home_domain, "Move the chips from the countertop to the coffee table",
+                "grab(chips) place(chips, countertop) place(chips, coffee_table)")[0] == \
+        "grab(chips) place(chips, coffee_table)"
+    assert give(home_domain, "Take the soda from the fridge and open it",
+                "grab(soda) place(soda, refrigerator) open(soda)")[0] == \
+        "grab(soda) place(soda, refrigerator) open(soda)"  # used again, left nowhere else: the editor's to mend
     _, _, taken = given(home_domain, "Take the dishes from the table", resolver_for(home_domain).mentions(
         "Take the dishes from the table"), parse_sequence("grab(clean_dishes) deliver(clean_dishes, table)"), 8)
     assert [str(a) for a in taken] == ["deliver(clean_dishes, table)"]
@@ -248,3 +254,15 @@ def test_the_giving_replaces_a_step_that_leaves_the_thing_where_the_recipient_is
     result = Pipeline(ward, llm, PipelineConfig(generators=("model",), recipients=True)).translate(command)
     assert "drop_off(blanket, room_102)" not in [str(a) for a in result.actions]
     assert any(r.text == "drop_off(blanket, room_102)" and "gives it to someone" in r.reason for r in result.removed)
+
+
+def test_a_thing_is_not_left_twice_where_the_step_before_left_it(home_domain):
+    """"Bring the mail in and leave it on the coffee table" as `place(mail, coffee_table)
+    deliver(mail, coffee_table)`: two readings of one verb; the second goes. Two identical steps or a
+    thing taken up again between are not this."""
+    assert give(home_domain, "Bring the mail in and leave it on the coffee table",
+                "grab(mail) place(mail, coffee_table) deliver(mail, coffee_table)")[0] == \
+        "grab(mail) place(mail, coffee_table)"
+    assert give(home_domain, "Put the mail on the coffee table, then take it and give it to my roommate",
+                "place(mail, coffee_table) grab(mail) deliver(mail, roommate)")[0] == \
+        "place(mail, coffee_table) grab(mail) deliver(mail, roommate)"

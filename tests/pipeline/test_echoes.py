@@ -1,0 +1,60 @@
+"""Speech that says a part of the command back instead of doing it (cas.pipeline.echoes)."""
+
+from cas.actions import parse_sequence
+from cas.llm.scripted import ScriptedLLM
+from cas.pipeline.echoes import said_back
+from cas.pipeline.parts import command_parts
+from cas.pipeline.pipeline import Pipeline, config_from_options
+from cas.pipeline.reported import reported_speech
+from cas.pipeline.resolve import resolver_for
+
+
+def parts_of(domain, command):
+    mentions = resolver_for(domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(domain, command, mentions)]
+    return command_parts(domain, command, said, mentions)
+
+
+def test_speech_that_says_a_part_asking_for_no_speech_back_goes(home_domain):
+    command = "Give the toy elephant to my nephew and tell him a story"
+    program = list(parse_sequence('approach(nephew) say("Give the toy elephant to my nephew!")'))
+    kept, gone = said_back(home_domain, parts_of(home_domain, command), program)
+    assert [str(a) for a in kept] == ["approach(nephew)"] and [str(a) for a in gone] == [str(program[1])]
+
+
+def test_speech_a_part_asks_for_or_reports_is_kept(home_domain):
+    for command, program in (("Greet the guest at the front door", 'approach(guest_1) say("Greet the guest at the front door")'),
+                             ("Tell my roommate dinner is ready", 'approach(roommate) say("dinner is ready")'),
+                             ("Give the toy elephant to my nephew", 'approach(nephew) say("Here is your toy elephant.")')):
+        steps = list(parse_sequence(program))
+        assert said_back(home_domain, parts_of(home_domain, command), steps) == (steps, []), command
+
+
+def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_nothing_else_is_left(home_domain):
+    """The part is translated on its own (the second scripted answer); where the echo is the whole
+    program, it stays: something said beats an empty program."""
+    command = "Give the toy elephant to my nephew and tell him a story"
+    llm = ScriptedLLM(['approach(nephew)\nsay("Give the toy elephant to my nephew.")',
+                       "grab(toy_elephant)\ndeliver(toy_elephant, nephew)",
+                       "approach(nephew)\ntell(paddington)"])
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(command)
+    steps = [str(a) for a in result.actions]
+    assert "tell(paddington)" in steps and not any(s.startswith("say(") for s in steps)
+    assert "deliver(toy_elephant, nephew)" in steps
+    assert any("says a part of the command back" in r.reason for r in result.removed)
+    alone = Pipeline(home_domain, ScriptedLLM(['say("Read a bedtime story to my nephew")'] * 3),
+                     config_from_options({"clauses": "on"})).translate("Read a bedtime story to my nephew, maybe Paddington.")
+    assert [str(a) for a in alone.actions] == ['say("Read a bedtime story to my nephew")']
+    off = Pipeline(home_domain, ScriptedLLM(['approach(nephew)\nsay("Give the toy elephant to my nephew.")']),
+                   config_from_options({"clauses": "off"})).translate(command)
+    assert any(str(a).startswith("say(") for a in off.actions)  # the setting off: as the model said
+
+
+def test_the_real_default_tells_the_story_instead_of_saying_the_first_part_back(home_domain):
+    """Through the real embedded model and the home's default."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Give the toy elephant to my nephew and tell him a story").actions]
+    assert "deliver(toy_elephant, nephew)" in steps and any(s.startswith("tell(") for s in steps)
+    assert not any("toy elephant" in s for s in steps if s.startswith("say("))
