@@ -6,8 +6,7 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import (asked_instead, carried_things, cover_clauses, doing, insert_at, left_out, rebound,
-                                   standalone)
+from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, doing, insert_at, left_out, rebound, standalone
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech

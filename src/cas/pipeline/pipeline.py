@@ -479,8 +479,8 @@ class Pipeline:
         handed: list[Removal] = []
         if cfg.recipients and actions:
             actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
-            handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, where it comes from, or where the step before left it", a)
-                      for a in replaced]
+            handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, "
+                              "where it comes from, or where the step before left it", a) for a in replaced]
         fetched: list[Action] = []
         if actions and self.fetches():
             actions, fetched = with_fetches(self.domain, actions, limit)
