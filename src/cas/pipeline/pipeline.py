@@ -19,10 +19,9 @@ from cas.errors import BadInputError, checked_option
 from cas.llm.base import LLM, load_seconds
 from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
+from cas.pipeline.clauses import Mended, mended
 from cas.pipeline.completion import completed
 from cas.pipeline.coordination import expand_coordination, one_at_a_time
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
-from cas.pipeline.echoes import said_back
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
@@ -446,28 +445,11 @@ class Pipeline:
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
-        clauses_added: list[Action] = []
-        reordered: list[Action] = []
-        clause_raw: dict[str, str] = {}
-        echoed: list[Action] = []
-        doubled: list[Action] = []
-        if cfg.clauses and actions:
-            def covered(program: list[Action]):
-                program, instead = asked_instead(self.domain, parts, program)
-                program, bound, taken = rebound(self.domain, command, parts, program, inference.mentions, sources)
-                program, added, sent = cover_clauses(self.domain, parts, program, limit, self._clause_steps,
-                                                     inference.mentions)
-                return program, instead + bound, taken, added, sent
-
-            # speech that says a part back goes, unless nothing is left in its place
-            unechoed, echoed = said_back(self.domain, parts, actions)
-            result = covered(unechoed) if echoed else None
-            if result is None or not result[0]:
-                result, echoed = covered(actions), []
-            actions, bound, doubled, clauses_added, sent = result
-            turned += bound
-            clause_raw = {f"clause@{i}": text for i, text in enumerate(sent, 1)}
-            actions, reordered = in_order(self.domain, parts, actions)
+        by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps) \
+            if cfg.clauses and actions else Mended(actions)
+        actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
+        turned += by_parts.turned
+        clause_raw = {f"clause@{i}": text for i, text in enumerate(by_parts.sent, 1)}
         coordinated: list[Action] = []
         if cfg.coordination:
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
@@ -518,9 +500,11 @@ class Pipeline:
             entities=available,
             actions=actions,
             removed=list(best.removed) + forbidden
-            + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a) for a in echoed]
-            + [Removal(format_sequence([a]), "it does the asked step on where something comes from, beside the step on what the command asks", a)
-               for a in doubled]
+            + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a) for a in by_parts.echoed]
+            + [Removal(format_sequence([a]), "its action's keyword is only in the name of a thing the command names", a)
+               for a in by_parts.misread]
+            + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what the command asks", a)
+               for a in by_parts.doubled]
             + handed + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",

@@ -1,0 +1,64 @@
+"""The repairs of `PipelineConfig.clauses`, in their order, as one step of the pipeline.
+
+1. Steps that read a thing's name as a verb go (cas.pipeline.misread).
+2. Speech that says a part of the command back goes (cas.pipeline.echoes), so the part is done by
+   steps of its own; where that would leave no step at all, the program is mended as it was.
+3. A step nothing asks for on a place only a part that sends the robot there names is the way there
+   (`asked_instead`), and a one-entity step is bound to the object of the verb that asks for it
+   (`rebound`; a wrong twin of a step on the object goes).
+4. The parts the program leaves out are translated on their own and their steps put in
+   (`cover_clauses`), misread names again taken out of what they add; then the parts' steps are put
+   in the order the parts happen (`in_order`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from cas.actions import Action
+from cas.domain.model import Domain
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
+from cas.pipeline.echoes import said_back
+from cas.pipeline.misread import misread_nouns
+from cas.pipeline.parts import Part
+from cas.pipeline.resolve import Mention
+
+
+@dataclass
+class Mended:
+    """The program after the clauses' repairs, and what each repair did."""
+
+    actions: list[Action]
+    turned: list[Action] = field(default_factory=list)  # steps put right (`asked_instead`, `rebound`)
+    added: list[Action] = field(default_factory=list)  # the left-out parts' steps
+    reordered: list[Action] = field(default_factory=list)
+    sent: list[str] = field(default_factory=list)  # the left-out parts as they were translated
+    echoed: list[Action] = field(default_factory=list)  # speech that said a part back
+    doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
+    misread: list[Action] = field(default_factory=list)  # a thing's name read as a verb
+
+
+def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
+           sources: Sequence[str], actions: Sequence[Action], limit: int,
+           translate: Callable[[str], Sequence[Action]]) -> Mended:
+    """`actions` after the clauses' repairs (module docstring); `translate` turns a part into steps."""
+    def covered(program: list[Action], echoed: list[Action], misread: list[Action]) -> Mended:
+        program, instead = asked_instead(domain, parts, program)
+        program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
+        program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
+        # a left-out part's own translation misreads the name too ("put vacuum back in the garage")
+        program, misread_there = misread_nouns(domain, command, parts, mentions, program)
+        return Mended(program, instead + bound, [a for a in added if a not in misread_there], [], sent, echoed,
+                      doubled, misread + misread_there)
+
+    program, misread = misread_nouns(domain, command, parts, mentions, actions)
+    unechoed, echoed = said_back(domain, parts, program)
+    result = covered(unechoed, echoed, misread) if echoed else None
+    if result is None or not result.actions:
+        result = covered(program, [], misread)
+    result.actions, result.reordered = in_order(domain, parts, result.actions)
+    return result
+
+
+__all__ = ["Mended", "mended"]
