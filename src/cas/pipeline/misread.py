@@ -12,20 +12,27 @@ what people leave implied, not a misreading. Where the program would be left wit
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.parts import Part, asked_by_any
+from cas.pipeline.reported import DETERMINERS
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import command_evidence
 
+_WORD = re.compile(r"[a-z']+")
+
 
 def named_only(domain: Domain, command: str, mentions: Sequence[Mention]) -> set[str]:
-    """The actions whose keywords the command says only inside the words that name its entities."""
+    """The actions whose keywords the command says only inside the words that name its entities after
+    a determiner ("the vacuum", "my vacuum": a noun; VirtualHome's "brush teeth" is the verb, though
+    "brush" names the toothbrush too)."""
     blanked = command
     for m in mentions:
-        blanked = blanked[:m.start] + " " * (m.end - m.start) + blanked[m.end:]
+        if set(_WORD.findall(command[:m.start].lower())[-1:]) & DETERMINERS:
+            blanked = blanked[:m.start] + " " * (m.end - m.start) + blanked[m.end:]
     everywhere = command_evidence(domain, command, [], every_reading=True).verb_actions
     outside = command_evidence(domain, blanked, [], every_reading=True).verb_actions
     return set(everywhere - outside)
