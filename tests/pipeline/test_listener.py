@@ -3,6 +3,7 @@
 import pytest
 
 from cas.actions import Action
+from cas.actions import parse_sequence as parse
 from cas.domain.load import load_domain
 from cas.pipeline.listener import question_actions, said_to_listener, speech_style, spoken
 from cas.pipeline.pipeline import Pipeline, config_from_options
@@ -113,3 +114,33 @@ def test_someone_else_is_read_from_the_commands_mentions_not_the_speaker():
         reports = reported_speech(office, command, mentions)
         out = spoken(office, command, [Action("tell", ("ben", "he is"))], reports, mentions)
         assert out == [Action("tell", ("ben", said))], command
+
+
+def test_speech_that_names_only_the_kind_of_speech_says_what_the_examples_say_for_it(home):
+    """"Greet the guest" as `say("greet!")`: the example that greets says "Hello, welcome!"; words of
+    its own ("goodbye") stay, and so does a keyword no example has."""
+    from cas.domain.model import Example
+    from cas.pipeline.phrases import phrased
+
+    examples = [Example("Open the door for the visitors and greet them.",
+                        tuple(parse('open(front_door) approach(guest_1) say("Hello, welcome!")'))),
+                Example("Say hello to my friend.", tuple(parse('approach(friend) say("Hello!")')))]
+    command = "Open the front door and greet the guest"
+    mentions = resolver_for(home).mentions(command)
+    for text in ("greet!", "greet the guest.", "Greet them"):
+        out = phrased(home, command, [Action("approach", ("guest_1",)), Action("say", (text,))], mentions, examples)
+        assert out[1] == Action("say", ("Hello, welcome!",)), text
+    for text in ("goodbye", "Hello there, nice to see you"):
+        assert phrased(home, command, [Action("say", (text,))], mentions, examples) == [Action("say", (text,))]
+    # "shout" is a speech keyword no example has
+    assert phrased(home, "Shout for my roommate", [Action("say", ("shout!",))], [], examples) == [Action("say", ("shout!",))]
+
+
+def test_the_real_default_greets_in_the_examples_words(home):
+    """Through the real embedded model and the home's default: a greeting, not the verb said."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home, "default", use_cache=False)
+    steps = pipeline.translate("Open the front door and greet the guest").actions
+    said = [a.args[0] for a in steps if a.name == "say"]
+    assert said and not any("greet" in s.lower() for s in said)

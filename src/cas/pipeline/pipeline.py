@@ -31,6 +31,7 @@ from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
 from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
+from cas.pipeline.phrases import phrased
 from cas.pipeline.postprocess import ground, without_loops
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
@@ -491,6 +492,7 @@ class Pipeline:
             actions, runnable = repaired.actions, repaired.changes
         if cfg.reported and actions:
             actions = spoken(self.domain, command, actions, inference.reports, inference.mentions)
+            actions = phrased(self.domain, command, actions, inference.mentions, self.examples)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(

@@ -1,0 +1,73 @@
+"""What is said where the command names only the kind of speech (under `PipelineConfig.reported`).
+
+"Greet the guest" reports nothing, so there are no words to say for it; a small model then writes
+the verb as the speech, `say("greet!")` or `say("greet the guest.")`. A person writes what a greeting
+says, and the worked examples show it: the home's "Open the door for the visitors and greet them" is
+`say("Hello, welcome!")`. So a speech step whose text has no word of its own (only the domain's
+keywords, determiners, pronouns and the words of what the command names: "go welcome!") says what the
+pipeline's examples say for the keyword: the text of the same speech action's first step in the
+example whose command has that keyword and shares the most words with this command (the earlier
+example of equals). Where no example has the keyword, or the keyword is not in the command, the
+step stays as it is.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from cas.actions import Action
+from cas.domain.model import Domain, Example
+from cas.pipeline.candidates import PRONOUNS
+from cas.pipeline.reported import DETERMINERS, speech_actions
+from cas.pipeline.resolve import Mention
+
+_WORD = re.compile(r"[a-z']+")
+
+
+def _words(text: str) -> list[str]:
+    return _WORD.findall(text.lower())
+
+
+def speech_keywords(domain: Domain) -> frozenset[str]:
+    """The one-word keywords of the domain's speech actions ("say", "greet", "tell")."""
+    return frozenset(k.lower() for name in speech_actions(domain) for k in domain.actions[name].keywords
+                     if " " not in k)
+
+
+def _said_for(domain: Domain, action: str, keyword: str, command: set[str], examples: Sequence[Example]) -> str | None:
+    """The text of `action`'s first step in the example whose command has `keyword` and most words of
+    `command`; None where none does."""
+    best: tuple[int, str] | None = None
+    for example in examples:
+        words = set(_words(example.command))
+        if keyword not in words:
+            continue
+        texts = [arg for step in example.actions if step.name == action
+                 for param, arg in zip(domain.actions[action].params, step.args) if param.is_text and arg]
+        if texts and (best is None or len(words & command) > best[0]):
+            best = (len(words & command), texts[0])
+    return best[1] if best else None
+
+
+def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention],
+            examples: Sequence[Example]) -> list[Action]:
+    """`actions` with each speech step that says only the kind of speech saying what the examples say
+    for it (module docstring)."""
+    speaking = set(speech_actions(domain))
+    keywords = speech_keywords(domain)
+    asked = set(_words(command))
+    verbs = {k.lower() for schema in domain.actions.values() for k in schema.keywords if " " not in k}
+    empty = verbs | DETERMINERS | PRONOUNS | {w for m in mentions for w in _words(m.text)}
+    out = []
+    for step in actions:
+        at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
+            if step.name in speaking else None
+        words = _words(step.args[at]) if at is not None and at < len(step.args) else []
+        said = [w for w in words if w in keywords and w in asked]
+        text = _said_for(domain, step.name, said[0], asked, examples) if words and said and set(words) <= empty else None
+        out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
+    return out
+
+
+__all__ = ["phrased", "speech_keywords"]
