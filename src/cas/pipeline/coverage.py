@@ -61,6 +61,7 @@ from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.verifiers import opposite
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
@@ -143,10 +144,15 @@ def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: S
     guess, not the part: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the
     parcel" (a word the domain does not know), the door closed again after "get the door", the shoes
     taken off again for "put them on the shoe rack". An asked action may also be on an entity of a
-    type the part names by the type's word (`kinds`: "tell my nephew a story" as `tell(paddington)`)."""
+    type the part names by the type's word (`kinds`: "tell my nephew a story" as `tell(paddington)`).
+    A step a later one undoes, where only that one is asked for, is no step of the part ("lock the
+    front door" as `open(front_door) grab(mail) close(front_door)`)."""
     named = set(entities) - set(referred)
     kept, touched = [], set[str]()
-    for step in steps:
+    for at, step in enumerate(steps):
+        if step.name not in wanted and any(later.args == step.args and later.name in wanted
+                                           and opposite(domain, later.name, step.name) for later in steps[at + 1:]):
+            continue  # "lock the front door" as `open(front_door) close(front_door)`: undone later
         args = set(entity_args(domain, [step]))
         unnamed = args - named - set(referred)
         if (step.name in wanted and all(any(domain.is_a(e, k) for k in kinds) for e in unnamed)) \

@@ -4,11 +4,13 @@
 the verb as the speech, `say("greet!")` or `say("greet the guest.")`. A person writes what a greeting
 says, and the worked examples show it: the home's "Open the door for the visitors and greet them" is
 `say("Hello, welcome!")`. So a speech step whose text has no word of its own (only the domain's
-keywords, determiners, pronouns and the words of what the command names: "go welcome!") says what the
-pipeline's examples say for the keyword: the text of the same speech action's first step in the
-example whose command has that keyword and shares the most words with this command (the earlier
-example of equals). Where no example has the keyword, or the keyword is not in the command, the
-step stays as it is.
+keywords, determiners, pronouns, prepositions and the words of what the command names: "greet the
+guests at the entrance!") says what the pipeline's examples say for the keyword: the text of the
+same speech action's first step in the example whose command has that keyword and shares the most
+words with this command (the earlier example of equals), of the texts written as the domain's
+examples write speech (`speech_style`: a home program mapped from VirtualHome's `greet(child)` says
+`say(child)`, which is no greeting). Where no example has the keyword, or the keyword is not in the
+command, the step stays as it is.
 """
 
 from __future__ import annotations
@@ -19,10 +21,12 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain, Example
 from cas.pipeline.candidates import PRONOUNS
+from cas.pipeline.listener import speech_style
 from cas.pipeline.reported import DETERMINERS, speech_actions
 from cas.pipeline.resolve import Mention
 
 _WORD = re.compile(r"[a-z']+")
+LINKING = frozenset({"at", "in", "on", "to", "for", "with", "and", "of", "by", "from", "please"})  # "greet the guests at the entrance"
 
 
 def _words(text: str) -> list[str]:
@@ -35,16 +39,24 @@ def speech_keywords(domain: Domain) -> frozenset[str]:
                      if " " not in k)
 
 
+def _in_style(text: str, style: tuple[bool, bool]) -> bool:
+    """Whether `text` is written as the domain's own examples write speech (`speech_style`)."""
+    capitalised, marked = style
+    return (not capitalised or text[:1].isupper()) and (not marked or text[-1:] in ".!?")
+
+
 def _said_for(domain: Domain, action: str, keyword: str, command: set[str], examples: Sequence[Example]) -> str | None:
     """The text of `action`'s first step in the example whose command has `keyword` and most words of
-    `command`; None where none does."""
+    `command`, written in the domain's style; None where none is."""
+    style = speech_style(domain)
     best: tuple[int, str] | None = None
     for example in examples:
         words = set(_words(example.command))
         if keyword not in words:
             continue
         texts = [arg for step in example.actions if step.name == action
-                 for param, arg in zip(domain.actions[action].params, step.args) if param.is_text and arg]
+                 for param, arg in zip(domain.actions[action].params, step.args) if param.is_text and arg
+                 and _in_style(arg, style)]
         if texts and (best is None or len(words & command) > best[0]):
             best = (len(words & command), texts[0])
     return best[1] if best else None
@@ -58,7 +70,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     keywords = speech_keywords(domain)
     asked = set(_words(command))
     verbs = {k.lower() for schema in domain.actions.values() for k in schema.keywords if " " not in k}
-    empty = verbs | DETERMINERS | PRONOUNS | {w for m in mentions for w in _words(m.text)}
+    empty = verbs | DETERMINERS | PRONOUNS | LINKING | {w for m in mentions for w in _words(m.text)}
     out = []
     for step in actions:
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \

@@ -44,7 +44,7 @@ from cas.pipeline.transfer import map_program
 from cas.pipeline.translate import Mode, as_mode, generate
 from cas.pipeline.unknown import unknown_words
 from cas.pipeline.verifiers import DEFAULT_WEIGHTS, VERIFIERS, choose, command_evidence, settled
-from cas.pipeline.wording import only_after
+from cas.pipeline.wording import only_after, only_where_things_are
 from cas.sim.repair import made_runnable, writes_every_step
 from cas.sim.state import faults
 
@@ -418,7 +418,9 @@ class Pipeline:
             if "keywords" in cfg.generators:
                 candidates.append(keyword_candidate(self.domain, command))
         chosen, scored, evidence = 0, candidates, None
-        sources = only_after(command, inference.mentions, "from")  # where the command says things come from
+        # where the command says things come from ("from the fridge") or are ("I left them on the desk")
+        sources = list(dict.fromkeys(only_after(command, inference.mentions, "from")
+                                     + only_where_things_are(command, inference.mentions)))
         votes = [c.actions for c in retrieval_candidates(self.domain, nearest, available, voters)] if voters else []
         if cfg.selects and candidates:
             unnamed = [a for ex in examples for a in entity_args(self.domain, ex.actions)] + list(implied)
@@ -461,7 +463,7 @@ class Pipeline:
         gave: list[Action] = []
         handed: list[Removal] = []
         if cfg.recipients and actions:
-            actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit)
+            actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit, sources)
             handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, "
                               "where it comes from, or where the step before left it", a) for a in replaced]
         fetched: list[Action] = []

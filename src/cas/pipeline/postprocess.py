@@ -235,6 +235,9 @@ class PostProcessor:
             specificity += len(self.domain.candidates(param))
         if len(raw_args) > len(schema.params) and not schema.params:
             return _Binding(None, f"{schema.name} takes no arguments")
+        entities = [v for v, p in zip(values, schema.params) if not p.is_text]
+        if len(set(entities)) < len(entities):  # `deliver(toy_elephant, toy_elephant)`: no step acts on a thing with itself
+            return _Binding(None, f"{schema.name} names '{next(e for e in entities if entities.count(e) > 1)}' twice")
         return _Binding(Action(schema.name, tuple(values)), None, specificity)
 
     # --- the whole step ----------------------------------------------------------------------

@@ -77,10 +77,11 @@ def _giving_actions(domain: Domain) -> list[ActionSchema]:
 
 
 def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
-          limit: int) -> tuple[list[Action], list[Action], list[Action]]:
+          limit: int, sources: Sequence[str] | None = None) -> tuple[list[Action], list[Action], list[Action]]:
     """`actions` with the step that gives each fetched thing to whom the command fetches it for
     (module docstring), at most `limit` steps; the steps added; and the program's steps the giving
-    replaced (each left the thing at a place)."""
+    replaced (each left the thing at a place). `sources`: where the command says things come from or
+    are (the pipeline's reading; by default what it names only after "from")."""
     out = list(actions)
     added: list[Action] = []
     replaced: list[Action] = []
@@ -91,7 +92,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
-    sources = set(only_after(command, mentions, "from"))
+    sources = set(only_after(command, mentions, "from") if sources is None else sources)
     # "get her some coffee": the pronoun is whom, as a name would be
     mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
     indirect = _indirect_objects(domain, command, mentions, where)

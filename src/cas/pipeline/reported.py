@@ -60,6 +60,7 @@ SUBJECTS = frozenset({"they", "he", "she", "it", "it's", "we", "i", "you", "ther
 ADDRESSEES = frozenset({"them", "him", "her", "me", "us", "you", "everyone", "everybody"})
 # words that say where an addressee is ("the patient in room 101"), read past to what is said
 WHEREABOUTS = frozenset({"in", "at"})
+PLAIN_SPEECH = ("say", "tell", "ask")  # verbs that report speech in any domain that speaks
 DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "this", "that", "these",
                          "those", "some"})
 # what may stand between a determiner and the person it introduces ("my second roommate", "the other guest")
@@ -100,10 +101,15 @@ def speech_actions(domain: Domain) -> list[str]:
 
 
 def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:
-    """The keywords (as word tuples, longest first) of the domain's speech actions; read once per
+    """The keywords (as word tuples, longest first) of the domain's speech actions, and the plain
+    verbs of speech (`PLAIN_SPEECH`) where the domain has a speech action at all (a file whose one
+    speech action `tell` lists no "ask" still hears "ask the professor whether ..."); read once per
     domain, since every command is searched for them."""
     def build() -> list[tuple[str, ...]]:
-        verbs = {tuple(k.lower().split()) for name in speech_actions(domain) for k in domain.actions[name].keywords}
+        speaking = speech_actions(domain)
+        verbs = {tuple(k.lower().split()) for name in speaking for k in domain.actions[name].keywords}
+        if speaking:
+            verbs |= {(verb,) for verb in PLAIN_SPEECH}
         return sorted(verbs, key=len, reverse=True)
 
     return domain.derived("speech-verbs", build)

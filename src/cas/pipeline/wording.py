@@ -56,4 +56,28 @@ def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> l
     return [entity for entity, only in seen.items() if only]
 
 
-__all__ = ["SKIPPED", "comes_from", "ends_with", "only_after", "preposition_before", "words_before"]
+# a clause that says where something is, not what to do: "I left them on the bedside table", "it's
+# probably in the kitchen", "I think they're on the desk"
+_STATEMENT_OPENERS = frozenset({"i", "i've", "i'm", "it", "it's", "they're", "i'd"})
+_AT_A_PLACE = frozenset({"on", "in", "at", "inside", "under", "by", "near"})
+_CLAUSE_BREAK = re.compile(r"[.;!?,]|\b(?:and|but|then|so|because)\b", re.IGNORECASE)
+
+
+def where_it_is(text: str, mention: Mention) -> bool:
+    """Whether a mention is where the speaker says something is: after "on", "in", "at"... in a clause
+    that opens with "I" or "it" ("I left them on the bedside table"; not "put them on the table")."""
+    clause = _CLAUSE_BREAK.split(text[:mention.start])[-1]
+    words = _WORD.findall(clause.lower())
+    return bool(words) and words[0] in _STATEMENT_OPENERS and preposition_before(text, mention) in _AT_A_PLACE
+
+
+def only_where_things_are(text: str, mentions: Sequence[Mention]) -> list[str]:
+    """The entities every mention of which is where the speaker says something is (`where_it_is`)."""
+    seen: dict[str, bool] = {}
+    for mention in mentions:
+        seen[mention.entity] = seen.get(mention.entity, True) and where_it_is(text, mention)
+    return [entity for entity, only in seen.items() if only]
+
+
+__all__ = ["SKIPPED", "comes_from", "ends_with", "only_after", "only_where_things_are", "preposition_before",
+           "where_it_is", "words_before"]
