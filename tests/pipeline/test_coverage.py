@@ -134,6 +134,9 @@ def test_a_parts_asked_step_may_be_on_an_entity_of_a_type_it_names_by_its_word(h
     steps = acts("approach(nephew) tell(paddington) grab(phone)")
     assert doing(home_domain, steps, {"tell"}, ["nephew"], kinds=["story"]) == acts("approach(nephew) tell(paddington)")
     assert doing(home_domain, steps, {"tell"}, ["nephew"]) == acts("approach(nephew)")
+    # a step a later asked one undoes is none of the part's ("lock the front door")
+    assert doing(home_domain, acts("open(front_door) grab(mail) close(front_door)"), {"close"}, ["front_door"]) == \
+        acts("close(front_door)")
 
 
 def test_an_after_part_goes_before_the_part_it_follows(home_domain):

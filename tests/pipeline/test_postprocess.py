@@ -148,3 +148,10 @@ def test_a_block_of_steps_written_again_right_after_itself_is_said_once(home_dom
     assert any(r.reason == "repeats the steps right before it" for r in on.removed)
     off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"loops": "off"})).translate("Bring me a soda.")
     assert [str(a) for a in off.actions] == ["grab(soda)", "deliver(soda, user)", "grab(soda)", "deliver(soda, user)"]
+
+
+def test_a_step_that_names_one_entity_twice_goes(home_domain):
+    """`deliver(toy_elephant, toy_elephant)`: nothing is given to itself."""
+    actions, removed = ground(home_domain, parse_output("grab(toy_elephant)\ndeliver(toy_elephant, toy_elephant)"))
+    assert actions == [Action("grab", ("toy_elephant",))]
+    assert removed[0].reason == "deliver names 'toy_elephant' twice"

@@ -266,3 +266,18 @@ def test_a_thing_is_not_left_twice_where_the_step_before_left_it(home_domain):
     assert give(home_domain, "Put the mail on the coffee table, then take it and give it to my roommate",
                 "place(mail, coffee_table) grab(mail) deliver(mail, roommate)")[0] == \
         "place(mail, coffee_table) grab(mail) deliver(mail, roommate)"
+
+
+def test_a_place_the_speaker_says_the_thing_is_at_is_no_place_to_bring_it(home_domain):
+    """"Can you bring my keys? I left them on the bedside table": the pipeline's sources include where
+    the speaker says things are; brought to the speaker instead."""
+    command = "Can you bring my keys? I left them on the bedside table"
+    mentions = resolver_for(home_domain).mentions(command)
+    program = parse_sequence("grab(keys) deliver(keys, bedside_table)")
+    assert [str(a) for a in given(home_domain, command, mentions, program, 8)[0]] == \
+        ["grab(keys)", "deliver(keys, bedside_table)"]  # by default only "from" says where
+    assert [str(a) for a in given(home_domain, command, mentions, program, 8, ["bedside_table"])[0]] == \
+        ["grab(keys)", "deliver(keys, user)"]
+    result = Pipeline(home_domain, ScriptedLLM(["grab(keys)\ndeliver(keys, bedside_table)"] * 3),
+                      config_from_options({"recipients": "on"})).translate(command)
+    assert [str(a) for a in result.actions][-1] == "deliver(keys, user)"

@@ -232,3 +232,12 @@ def test_the_real_model_reminds_rather_than_fetches(front_office):
     result = pipeline_from_spec(front_office, "default", use_cache=False).translate(
         "Remind Alice to collect her package from the mailroom.")
     assert [a.name for a in result.actions] == ["notify"] and result.actions[0].args[0] == "alice", result.raw
+
+
+def test_the_plain_verbs_of_speech_are_heard_in_a_domain_whose_speech_action_lacks_them():
+    """The lab's one speech action `tell` lists no "ask": "ask the professor whether ..." still reports."""
+    lab = load_domain("examples/domains/lab/lab.yaml")
+    assert "ask" not in lab.actions["tell"].keywords and ("ask",) in speech_verbs(lab)
+    command = "Ask the professor whether she needs the notebook"
+    reports = reported_speech(lab, command, resolver_for(lab).mentions(command))
+    assert [r.text for r in reports] == ["whether she needs the notebook"] and reports[0].addressed == ("professor",)

@@ -22,3 +22,13 @@ def test_a_source_is_after_from_or_out_of():
     text = "Take the rack out of the freezer and the tubes from some box to the bench."
     assert comes_from(text, mention_of(text, "freezer")) and comes_from(text, mention_of(text, "box"))
     assert not comes_from(text, mention_of(text, "rack")) and not comes_from(text, mention_of(text, "bench"))
+
+
+def test_where_the_speaker_says_a_thing_is_is_read_from_a_statement_not_an_order():
+    from cas.pipeline.wording import only_where_things_are, where_it_is
+
+    text = "Can you bring my keys? I left them on the bedside table"
+    assert where_it_is(text, mention_of(text, "bedside table"))
+    assert not where_it_is("Put them on the bedside table", mention_of("Put them on the bedside table", "bedside table"))
+    said = "Find my phone, it's probably in the kitchen, and put it on the desk"
+    assert only_where_things_are(said, [mention_of(said, "phone"), mention_of(said, "kitchen"), mention_of(said, "desk")]) == ["kitchen"]

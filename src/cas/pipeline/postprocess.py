@@ -3,8 +3,8 @@
 Mapping is keyword-based: a raw verb (VirtualHome's `PutObjBack`, a free `pick up`) is normalised and
 looked up in the keywords of the domain's actions. When a verb is a keyword of several actions, the one
 whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`). Actions are
-removed, each with its reason, when they fail to map, name entities the domain lacks, repeat the
-previous action, or are extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or
+removed, each with its reason, when they fail to map, name entities the domain lacks, name one
+entity twice (`deliver(duck, duck)`), repeat the previous action, or are extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or
 a few words repeated back to back ("it is is is", a greedy small model's loop) are said once, and
 free text of articles, prepositions and conjunctions alone (`speak("the")`, a stutter's remains) says
 nothing: the step goes, with its reason.
