@@ -155,3 +155,10 @@ def test_a_step_that_names_one_entity_twice_goes(home_domain):
     actions, removed = ground(home_domain, parse_output("grab(toy_elephant)\ndeliver(toy_elephant, toy_elephant)"))
     assert actions == [Action("grab", ("toy_elephant",))]
     assert removed[0].reason == "deliver names 'toy_elephant' twice"
+
+
+def test_the_named_action_gives_way_to_a_narrower_one_of_its_role_that_shares_a_keyword(home_domain):
+    """`move_to(friend)`: "go to my friend" is `approach(friend)` too, which takes only people; `find`
+    shares the role but no keyword, and a room is no person."""
+    actions, _ = ground(home_domain, parse_output("move_to(friend)\nmove_to(kitchen)\nfind(friend)"))
+    assert actions == [Action("approach", ("friend",)), Action("move_to", ("kitchen",)), Action("find", ("friend",))]

@@ -2,11 +2,13 @@
 
 Mapping is keyword-based: a raw verb (VirtualHome's `PutObjBack`, a free `pick up`) is normalised and
 looked up in the keywords of the domain's actions. When a verb is a keyword of several actions, the one
-whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`). Actions are
-removed, each with its reason, when they fail to map, name entities the domain lacks, name one
-entity twice (`deliver(duck, duck)`), repeat the previous action, or are extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or
-a few words repeated back to back ("it is is is", a greedy small model's loop) are said once, and
-free text of articles, prepositions and conjunctions alone (`speak("the")`, a stutter's remains) says
+whose parameter types fit the arguments most narrowly wins (`Walk(roommate)` -> `approach`), and so
+does an action of the same role sharing a keyword with the one named (`move_to(friend)` ->
+`approach`). Actions are removed, each with its reason, when they fail to map, name entities the
+domain lacks, name one entity twice (`deliver(duck, duck)`), repeat the previous action, or are
+extraneous (`wait`). Free text (what `say` says) loses a stutter: a word or a few words repeated back
+to back ("it is is is", a greedy small model's loop) are said once, and free text of articles,
+prepositions and conjunctions alone (`speak("the")`, a stutter's remains) says
 nothing: the step goes, with its reason.
 """
 
@@ -188,7 +190,14 @@ class PostProcessor:
             return None, bindings[0].problem
         named = self.by_name.get(verb_forms(verb)[0])
         if named is not None and bindings[0].action is not None and schemas[0] is named:
-            return bindings[0].action, None  # the action of that very name beats a keyword
+            # the action of that very name beats a keyword, unless one of its role that shares a keyword
+            # with it takes the same entities more narrowly (`move_to(friend)` is `approach(friend)`: "go
+            # to my friend" is both; `find(friend)` stays, "find" is no keyword of `approach`)
+            kin = [b for schema in self.domain.actions.values() if named.role and schema is not named
+                   and schema.role == named.role and set(schema.keywords) & set(named.keywords)
+                   and (b := self._bind(schema, args)).action is not None
+                   and b.action.args == bindings[0].action.args and b.specificity < bindings[0].specificity]
+            return min(kin, key=lambda b: b.specificity).action if kin else bindings[0].action, None
         return min(good, key=lambda b: b.specificity).action, None
 
     def _split_free_form(self, phrase: str) -> tuple[str | None, tuple[str, ...]]:
