@@ -337,16 +337,18 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     part that asks for its action (or its kin) and names all its entities; a step that belongs to none
     goes with the step after it (the way to a place goes with what is done there). Where no part's
     order differs from its words', or fewer than two parts have steps, the program is as it was."""
-    if all(p.rank == k for k, p in enumerate(parts)):
-        return list(actions), []
     owner: list[int | None] = []
     for step in actions:
         args = {stem(e) for e in entity_args(domain, [step])}
         owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, asked(domain, p))
                            and args <= {stem(e) for e in p.evidence.entities}), None))
     following: int | None = None
-    for at in reversed(range(len(owner))):  # an unowned step goes with the step after it
-        owner[at] = following = owner[at] if owner[at] is not None else following
+    for at in reversed(range(len(owner))):  # an unowned step goes with the next on its entities, else the step after it
+        if owner[at] is None:
+            mine = set(entity_args(domain, [actions[at]]))
+            owner[at] = next((owner[k] for k in range(at + 1, len(actions)) if owner[k] is not None
+                              and mine & set(entity_args(domain, [actions[k]]))), following)
+        following = owner[at]
     if len({o for o in owner if o is not None}) < 2:
         return list(actions), []
     last = next((o for o in reversed(owner) if o is not None), 0)

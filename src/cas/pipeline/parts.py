@@ -31,6 +31,7 @@ from cas.pipeline.verifiers import Evidence, command_evidence
 
 _WORD = re.compile(r"[a-z']+")
 _GAP = 3  # words a particle verb may have between its parts ("turn the lamp off")
+_PEOPLE = frozenset({"everyone", "everybody", "someone", "somebody", "me", "us", "you"})  # "call everyone to dinner"
 
 
 @dataclass(frozen=True)
@@ -69,10 +70,11 @@ def _part_evidence(domain: Domain, part: str, mentions: Sequence[Mention] | None
 
 def _verb_position(text: str, start: int, end: int) -> bool:
     """Whether a word that names an entity stands where a verb would: no article before it, and an
-    article, a pronoun or nothing after it ("vacuum the hallway", "light the candles"; not "the light")."""
+    article, a pronoun, whom it is done to or nothing after it ("vacuum the hallway", "light the
+    candles", "call everyone to dinner"; not "the light")."""
     before = _WORD.findall(text[:start])[-1:]
     after = _WORD.findall(text[end:])[:1]
-    return not (before and before[0] in ARTICLES) and (not after or after[0] in ARTICLES | PRONOUNS)
+    return not (before and before[0] in ARTICLES) and (not after or after[0] in ARTICLES | PRONOUNS | _PEOPLE)
 
 
 def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, int]] = (),
