@@ -8,7 +8,9 @@
    (`rebound`; a wrong twin of a step on the object goes).
 4. The parts the program leaves out are translated on their own and their steps put in
    (`cover_clauses`), misread names again taken out of what they add; then the parts' steps are put
-   in the order the parts happen (`in_order`).
+   in the order the parts happen (`in_order`): where the command tells another order than its
+   words, and with `+order` on also where it is their order ("put the cake on the table and call
+   everyone to dinner" says it last).
 """
 
 from __future__ import annotations
@@ -41,8 +43,10 @@ class Mended:
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
            sources: Sequence[str], actions: Sequence[Action], limit: int,
-           translate: Callable[[str], Sequence[Action]]) -> Mended:
-    """`actions` after the clauses' repairs (module docstring); `translate` turns a part into steps."""
+           translate: Callable[[str], Sequence[Action]], by_words: bool = False) -> Mended:
+    """`actions` after the clauses' repairs (module docstring); `translate` turns a part into steps;
+    `by_words`: the parts' steps are put in the parts' order even where it is the order of the words
+    (`PipelineConfig.order`)."""
     def covered(program: list[Action], echoed: list[Action], misread: list[Action]) -> Mended:
         program, instead = asked_instead(domain, parts, program)
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
@@ -57,7 +61,7 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     result = covered(unechoed, echoed, misread) if echoed else None
     if result is None or not result.actions:
         result = covered(program, [], misread)
-    result.actions, result.reordered = in_order(domain, parts, result.actions)
+    result.actions, result.reordered = in_order(domain, parts, result.actions, by_words)
     return result
 
 

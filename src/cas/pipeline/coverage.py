@@ -331,12 +331,18 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
     return [s for at, s in enumerate(program) if at not in doubled], made, [actions[at] for at in doubled]
 
 
-def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
+             by_words: bool = False) -> tuple[list[Action], list[Action]]:
     """The program with its parts' steps in the order the parts happen (`Part.rank`: "before you vacuum
-    the hallway, close the front door" closes first), and the steps moved. A step belongs to the first
-    part that asks for its action (or its kin) and names all its entities; a step that belongs to none
-    goes with the step after it (the way to a place goes with what is done there). Where no part's
-    order differs from its words', or fewer than two parts have steps, the program is as it was."""
+    the hallway, close the front door" closes first; "put the cake on the table and call everyone to
+    dinner" says it last), and the steps moved. A step belongs to the first part that asks for its
+    action (or its kin) and names all its entities; a step that belongs to none goes with the next
+    step on one of its entities (`grab(cake)` with `place(cake, table)`), else with the step after it
+    (the way to a place goes with what is done there). Where fewer than two parts have steps, the
+    program is as it was; and so where no part's order differs from its words' and `by_words` is off
+    (`PipelineConfig.order`: on VirtualHome's long descriptions which part a step is of is a guess)."""
+    if not by_words and all(p.rank == k for k, p in enumerate(parts)):
+        return list(actions), []
     owner: list[int | None] = []
     for step in actions:
         args = {stem(e) for e in entity_args(domain, [step])}

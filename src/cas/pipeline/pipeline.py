@@ -448,8 +448,8 @@ class Pipeline:
         if cfg.completion and actions:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
-        by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps) \
-            if cfg.clauses and actions else Mended(actions)
+        by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
+                          by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
         turned += by_parts.turned
         clause_raw = {f"clause@{i}": text for i, text in enumerate(by_parts.sent, 1)}
