@@ -281,6 +281,22 @@ def test_the_parts_steps_are_put_in_the_order_the_parts_happen(home_domain):
     assert in_order(home_domain, plain, acts("close(front_door) vacuum(hallway)"))[1] == []
     # a program with the steps of one part only is left alone
     assert in_order(home_domain, before, acts("vacuum(hallway)"))[1] == []
+    # with `by_words` (`+order` on), the parts' order of words too; a step no part asks for goes with
+    # the next step on its entities
+    assert [str(a) for a in in_order(home_domain, plain, acts("close(front_door) vacuum(hallway)"), by_words=True)[0]] == \
+        ["vacuum(hallway)", "close(front_door)"]
+    cake = clauses_of(home_domain, "Put the cake on the table and call everyone to dinner")
+    assert [str(a) for a in in_order(home_domain, cake, acts('grab(cake) say("Dinner is ready!") place(cake, table)'),
+                                     by_words=True)[0]] == ["grab(cake)", "place(cake, table)", 'say("Dinner is ready!")']
+
+
+def test_a_name_before_whom_it_is_done_to_stands_where_a_verb_does(home_domain):
+    """"call everyone to dinner": "call" names the phone too, but here it is the verb."""
+    from cas.pipeline.parts import asked
+
+    cake = clauses_of(home_domain, "Put the cake on the table and call everyone to dinner")
+    assert "say" in asked(home_domain, cake[1])
+    assert "say" not in asked(home_domain, clauses_of(home_domain, "Bring me the call")[0])
 
 
 def test_the_pipeline_reports_the_steps_it_put_in_order(home_domain):
@@ -290,6 +306,13 @@ def test_the_pipeline_reports_the_steps_it_put_in_order(home_domain):
     off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"clauses": "off"})).translate(command)
     assert [str(a) for a in on.actions] == ["close(front_door)", "vacuum(hallway)"] and on.to_dict()["reordered"]
     assert [str(a) for a in off.actions] == ["vacuum(hallway)", "close(front_door)"] and off.reordered == []
+    # the parts' order of words under `+order` (auto: on in the home), not with it off
+    cake = "Put the cake on the table and call everyone to dinner"
+    said = ['grab(cake)\nsay("Dinner is ready!")\nplace(cake, table)']
+    ordered = Pipeline(home_domain, ScriptedLLM(said), config_from_options({"clauses": "on"})).translate(cake)
+    assert ordered.actions[-1].name == "say" and [a.name for a in ordered.actions[:2]] == ["grab", "place"]
+    kept = Pipeline(home_domain, ScriptedLLM(said), config_from_options({"clauses": "on", "order": "off"})).translate(cake)
+    assert [a.name for a in kept.actions] == ["grab", "say", "place"]
 
 
 def test_a_pronoun_part_s_first_step_on_its_antecedent_goes_in_only_where_the_program_has_none(home_domain):
