@@ -100,8 +100,13 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
     # going to someone is not doing what a part asks with them: "take the mail to my roommate and ask
-    # whether she wants tea" as `approach(roommate) ask(...)` has not taken the mail
+    # whether she wants tea" as `approach(roommate) ask(...)` has not taken the mail; nor is taking a
+    # thing up doing what else a part asks with it: "put the clean dishes in the cabinets" is not done
+    # by `grab(clean_dishes)` (the domain's fetch step, where a part asks for neither it nor its kin)
+    fetch, _ = fetch_reading(domain)
     done_on = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)])}
+    beyond_fetch = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)
+                                                          and a.name != fetch])}
     wants = [asked(domain, p) for p in parts]
     speaking = set(speech_actions(domain))
     out = []
@@ -125,7 +130,8 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         says = part.says and bool(wants[i] & speaking)
         if kin(domain, wants[i] & speaking if says else wants[i]) & names:
             continue
-        doing = used if all(_navigation(domain, a) for a in wants[i]) else done_on
+        doing = used if all(_navigation(domain, a) for a in wants[i]) else \
+            done_on if fetch is None or fetch in kin(domain, wants[i]) else beyond_fetch
         if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
@@ -136,7 +142,7 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
 
 
 def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: Sequence[str],
-          referred: Sequence[str] = (), kinds: Sequence[str] = ()) -> list[Action]:
+          referred: Sequence[str] = (), kinds: Sequence[str] = (), meant: Sequence[str] = ()) -> list[Action]:
     """The steps of a part's own translation that do what it asks: an action it asks for (`wanted`) on
     entities it names or its pronoun stands for where the program acted on it already (`referred`), or
     on none, and the first step on each entity it names (the fridge opened for "put the dishes in the
@@ -144,7 +150,9 @@ def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: S
     guess, not the part: a lamp switched on for "walk to the kitchen", a phone grabbed for "take the
     parcel" (a word the domain does not know), the door closed again after "get the door", the shoes
     taken off again for "put them on the shoe rack". An asked action may also be on an entity of a
-    type the part names by the type's word (`kinds`: "tell my nephew a story" as `tell(paddington)`).
+    type the part names by the type's word (`kinds`: "tell my nephew a story" as `tell(paddington)`),
+    or on one the part may mean by a word of its name (`meant`: "the cabinets", which the resolver
+    left to neither the kitchen's nor the living room's).
     A step a later one undoes, where only that one is asked for, is no step of the part ("lock the
     front door" as `open(front_door) grab(mail) close(front_door)`)."""
     named = set(entities) - set(referred)
@@ -155,7 +163,7 @@ def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: S
             continue  # "lock the front door" as `open(front_door) close(front_door)`: undone later
         args = set(entity_args(domain, [step]))
         unnamed = args - named - set(referred)
-        if (step.name in wanted and all(any(domain.is_a(e, k) for k in kinds) for e in unnamed)) \
+        if (step.name in wanted and all(e in meant or any(domain.is_a(e, k) for k in kinds) for e in unnamed)) \
                 or (args & named) - touched:
             kept.append(step)
             touched |= args & named
@@ -178,6 +186,16 @@ def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[s
     meant = [e for e in part.antecedents if e not in carried] if part.says or personal else []
     words = " and ".join(e.replace("_", " ") for e in meant or part.antecedents)
     return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
+
+
+def _blanked(part: Part, mentions: Sequence[Mention]) -> str:
+    """A part's text with the command's mentions in it blanked."""
+    text = part.text
+    for m in mentions:
+        if part.start <= m.start and m.end <= part.end:
+            a, b = m.start - part.start, m.end - part.start
+            text = text[:a] + " " * (b - a) + text[b:]
+    return text
 
 
 def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
@@ -230,8 +248,12 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
         translated = list(translate(text))
-        kinds = [t for t in domain.types if t in {w.lower() for w in _WORD.findall(parts[i].text)}]
-        done = doing(domain, translated, wanted, named, referred, kinds)
+        unread = {w.lower() for w in _WORD.findall(_blanked(parts[i], mentions))}  # words no mention took
+        # the words an unnamed entity may be meant by: its type's ("a story") or one of its own name's
+        # that the resolver left to no one entity ("the cabinets": the kitchen's or the living room's)
+        kinds = [t for t in domain.types if t in unread]
+        meant = [e for e in domain.entities if set(e.split("_")) & unread]
+        done = doing(domain, translated, wanted, named, referred, kinds, meant)
         if wanted and not any(step.name in wanted for step in done):
             # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
             # reading (`tell(hamlet)`) after what the translation does; a step on a thing, not the way
@@ -240,7 +262,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
                     and not _navigation(domain, a.name)
                     and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
-            done = doing(domain, translated + read, wanted, named, referred, kinds)
+            done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
         steps = [s for s in done if s not in program]
         steps = steps[:max(0, limit - len(program))]
         if steps:
@@ -320,7 +342,7 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
             continue
         part, keywords = asking[0], domain.actions[step.name].keywords
         objects = [m.entity for m in mentions if part.start <= m.start and m.end <= part.end
-                   and any(ends_with(words_before(command, m), k.lower()) for k in keywords)
+                   and any(ends_with(_without_particles(words_before(command, m)), k.lower()) for k in keywords)
                    and domain.check(Action(step.name, (m.entity,))) is None]
         objects = list(dict.fromkeys(objects))
         if len(objects) == 1 and Action(step.name, (objects[0],)) not in program:
@@ -329,6 +351,16 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
         elif len(objects) == 1:
             doubled.append(at)  # `vacuum(garage) vacuum(hallway)`: the step on where the broom comes from goes
     return [s for at, s in enumerate(program) if at not in doubled], made, [actions[at] for at in doubled]
+
+
+_PARTICLES = frozenset({"down", "up", "off", "out", "away"})  # "wipe down the counter": the verb is "wipe"
+
+
+def _without_particles(words: list[str]) -> list[str]:
+    """`words` without the particles right at their end ("wipe down" -> "wipe")."""
+    while words and words[-1] in _PARTICLES:
+        words = words[:-1]
+    return words
 
 
 def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
