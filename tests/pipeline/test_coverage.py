@@ -108,6 +108,17 @@ def test_a_pronoun_is_sent_as_what_was_named_before(home_domain):
     assert left_out(home_domain, clauses, acts("grab(keys) deliver(keys, user)")) == []
 
 
+def test_taking_a_thing_up_does_not_do_a_part_that_asks_for_more_with_it(home_domain):
+    """"put the clean dishes in the cabinets" is not done by `grab(clean_dishes)` (the home's fetch
+    step); a part that asks for taking it is."""
+    command = "Wipe the counter and then put the clean dishes in the cabinets"
+    parts = clauses_of(home_domain, command)
+    assert left_out(home_domain, parts, acts("wipe(countertop) grab(clean_dishes)")) == [1]
+    assert left_out(home_domain, parts, acts("wipe(countertop) place(clean_dishes, kitchen_cabinets)")) == []
+    taking = clauses_of(home_domain, "Wipe the counter and then take the clean dishes")
+    assert left_out(home_domain, taking, acts("wipe(countertop) grab(clean_dishes)")) == []
+
+
 def test_a_reporting_parts_pronoun_is_whom_it_is_said_to_not_what_was_carried(home_domain):
     """"Give the rubber duck to my nephew and tell him it's bath time": "him" is the nephew, not the duck
     the program carries (`carried_things`)."""
@@ -134,6 +145,12 @@ def test_a_parts_asked_step_may_be_on_an_entity_of_a_type_it_names_by_its_word(h
     steps = acts("approach(nephew) tell(paddington) grab(phone)")
     assert doing(home_domain, steps, {"tell"}, ["nephew"], kinds=["story"]) == acts("approach(nephew) tell(paddington)")
     assert doing(home_domain, steps, {"tell"}, ["nephew"]) == acts("approach(nephew)")
+    # an entity the part may mean by a word no mention took ("the cabinets": two entities' word)
+    dishes = clauses_of(home_domain, "put the clean dishes in the cabinets")
+    steps = acts("open(kitchen_cabinets) grab(clean_dishes) place(clean_dishes, kitchen_cabinets)")
+    assert doing(home_domain, steps, {"place"}, ["clean_dishes"], meant=["kitchen_cabinets"]) == steps[1:]
+    assert doing(home_domain, steps, {"place"}, ["clean_dishes"]) == acts("grab(clean_dishes)")
+    assert dishes[0].evidence.entities == ("clean_dishes",)  # the resolver took "cabinets" for no one
     # a step a later asked one undoes is none of the part's ("lock the front door")
     assert doing(home_domain, acts("open(front_door) grab(mail) close(front_door)"), {"close"}, ["front_door"]) == \
         acts("close(front_door)")
@@ -391,6 +408,9 @@ def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain)
     assert bind(command, "grab(broom) vacuum(garage) vacuum(kitchen)", ["garage"]) == (["grab(broom)", "vacuum(kitchen)"], [])
     assert bind("Fetch the rag and clean the end table", "grab(rag) wipe(table) wipe(end_table)")[0] == \
         ["grab(rag)", "wipe(end_table)"]
+    # a particle between the verb and its object ("wipe down the kitchen counter")
+    assert bind("Please wipe down the kitchen counter and then put the clean dishes in the cabinets.",
+                "wipe(countertop) wipe(table) grab(clean_dishes)")[0] == ["wipe(countertop)", "grab(clean_dishes)"]
     assert bind(command, "grab(broom) vacuum(kitchen)", ["garage"])[1] == []
     # the garage named for its own sake is not the editor's slip
     assert bind(command, "grab(broom) vacuum(garage)")[1] == []

@@ -252,7 +252,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         # the words an unnamed entity may be meant by: its type's ("a story") or one of its own name's
         # that the resolver left to no one entity ("the cabinets": the kitchen's or the living room's)
         kinds = [t for t in domain.types if t in unread]
-        meant = [e for e in domain.entities if set(e.split("_")) & unread]
+        # a word of several entities' names, which the resolver cannot pick one of ("cabinets")
+        named_by = {w: [e for e in domain.entities if w in e.split("_")] for w in unread}
+        meant = [e for es in named_by.values() if len(es) > 1 for e in es]
         done = doing(domain, translated, wanted, named, referred, kinds, meant)
         if wanted and not any(step.name in wanted for step in done):
             # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
