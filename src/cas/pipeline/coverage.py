@@ -265,7 +265,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
                     and not _navigation(domain, a.name)
                     and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
-        steps = [s for s in done if s not in program]
+        steps = [s for s in dict.fromkeys(done) if s not in program]  # each once
         steps = steps[:max(0, limit - len(program))]
         if steps:
             at = insert_at(domain, program, parts, i)
