@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from cas.actions import Action
+from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
 from cas.pipeline.echoes import said_back
@@ -39,6 +39,15 @@ class Mended:
     echoed: list[Action] = field(default_factory=list)  # speech that said a part back
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
     misread: list[Action] = field(default_factory=list)  # a thing's name read as a verb
+
+    def removals(self) -> list[Removal]:
+        """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
+        return ([Removal(format_sequence([a]), "its action's keyword is only in the name of a thing the command names", a)
+                 for a in self.misread]
+                + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a)
+                   for a in self.echoed]
+                + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what "
+                           "the command asks", a) for a in self.doubled])
 
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],

@@ -494,7 +494,8 @@ class Pipeline:
             actions, runnable = repaired.actions, repaired.changes
         if cfg.reported and actions:
             actions = spoken(self.domain, command, actions, inference.reports, inference.mentions)
-            actions = phrased(self.domain, command, actions, inference.mentions, self.examples)
+            actions = phrased(self.domain, command, actions, inference.mentions,
+                              self.domain.examples if self.examples is None else self.examples)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -503,13 +504,7 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + forbidden
-            + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a) for a in by_parts.echoed]
-            + [Removal(format_sequence([a]), "its action's keyword is only in the name of a thing the command names", a)
-               for a in by_parts.misread]
-            + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what the command asks", a)
-               for a in by_parts.doubled]
-            + handed + idle,
+            removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

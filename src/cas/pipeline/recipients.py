@@ -77,11 +77,11 @@ def _giving_actions(domain: Domain) -> list[ActionSchema]:
 
 
 def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
-          limit: int, sources: Sequence[str] | None = None) -> tuple[list[Action], list[Action], list[Action]]:
+          limit: int, where_from: Sequence[str] | None = None) -> tuple[list[Action], list[Action], list[Action]]:
     """`actions` with the step that gives each fetched thing to whom the command fetches it for
     (module docstring), at most `limit` steps; the steps added; and the program's steps the giving
-    replaced (each left the thing at a place). `sources`: where the command says things come from or
-    are (the pipeline's reading; by default what it names only after "from")."""
+    replaced (each left the thing at a place). `where_from`: where the command says things come from
+    or are (the pipeline's reading; by default what it names only after "from")."""
     out = list(actions)
     added: list[Action] = []
     replaced: list[Action] = []
@@ -92,7 +92,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     # where a thing comes from is never where the command asks it left ("bring the medication from the
     # pharmacy to the nurse")
     not_sources = [m for m in mentions if not comes_from(command, m)]
-    sources = set(only_after(command, mentions, "from") if sources is None else sources)
+    sources = set(only_after(command, mentions, "from") if where_from is None else where_from)
     # "get her some coffee": the pronoun is whom, as a name would be
     mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
     indirect = _indirect_objects(domain, command, mentions, where)
@@ -158,7 +158,8 @@ def _left_twice(domain: Domain, actions: list[Action]) -> tuple[list[Action], li
     already ("leave it on the coffee table" as `place(mail, coffee_table) deliver(mail, coffee_table)`:
     a small editor's two readings of one verb), and those steps."""
     giving = {s.name for s in _giving_actions(domain)}
-    out, taken = [], []
+    out: list[Action] = []
+    taken: list[Action] = []
     for step in actions:
         earlier = next((s for s in reversed(out) if step.args and step.args[0] in s.args), None)
         if step.name in giving and len(step.args) == 2 and earlier is not None and earlier.name in giving \
