@@ -18,8 +18,8 @@ def parts_of(domain, command):
 def test_speech_that_says_a_part_asking_for_no_speech_back_goes(home_domain):
     command = "Give the toy elephant to my nephew and tell him a story"
     program = list(parse_sequence('approach(nephew) say("Give the toy elephant to my nephew!")'))
-    kept, gone = said_back(home_domain, parts_of(home_domain, command), program)
-    assert [str(a) for a in kept] == ["approach(nephew)"] and [str(a) for a in gone] == [str(program[1])]
+    kept, gone, said = said_back(home_domain, parts_of(home_domain, command), program)
+    assert [str(a) for a in kept] == ["approach(nephew)"] and [str(a) for a in gone] == [str(program[1])] and said == {0}
 
 
 def test_speech_a_part_asks_for_or_reports_is_kept(home_domain):
@@ -27,7 +27,7 @@ def test_speech_a_part_asks_for_or_reports_is_kept(home_domain):
                              ("Tell my roommate dinner is ready", 'approach(roommate) say("dinner is ready")'),
                              ("Give the toy elephant to my nephew", 'approach(nephew) say("Here is your toy elephant.")')):
         steps = list(parse_sequence(program))
-        assert said_back(home_domain, parts_of(home_domain, command), steps) == (steps, []), command
+        assert said_back(home_domain, parts_of(home_domain, command), steps) == (steps, [], set()), command
 
 
 def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_nothing_else_is_left(home_domain):
@@ -45,6 +45,11 @@ def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_
     alone = Pipeline(home_domain, ScriptedLLM(['say("Read a bedtime story to my nephew")'] * 3),
                      config_from_options({"clauses": "on"})).translate("Read a bedtime story to my nephew, maybe Paddington.")
     assert [str(a) for a in alone.actions] == ['say("Read a bedtime story to my nephew")']
+    # where the rest does the part said back, the speech stands for another part ("wake ... up" asks
+    # for speech in words the home's keywords lack): it stays
+    alarm = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm!")'] * 3),
+                     config_from_options({"clauses": "on"})).translate("Turn off the alarm and wake my roommate up.")
+    assert [str(a) for a in alarm.actions][-1] == 'say("Turn off the alarm!")'
     off = Pipeline(home_domain, ScriptedLLM(['approach(nephew)\nsay("Give the toy elephant to my nephew.")']),
                    config_from_options({"clauses": "off"})).translate(command)
     assert any(str(a).startswith("say(") for a in off.actions)  # the setting off: as the model said

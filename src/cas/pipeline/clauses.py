@@ -1,16 +1,15 @@
 """The repairs of `PipelineConfig.clauses`, in their order, as one step of the pipeline.
 
-1. Steps that read a thing's name as a verb go (cas.pipeline.misread).
-2. Speech that says a part of the command back goes (cas.pipeline.echoes), so the part is done by
-   steps of its own; where that would leave no step at all, the program is mended as it was.
-3. A step nothing asks for on a place only a part that sends the robot there names is the way there
+1. Speech that says a part of the command back goes (cas.pipeline.echoes), so the part is done by
+   steps of its own, where the rest of the program leaves that part undone; where that would leave
+   no step at all, the program is mended as it was.
+2. A step nothing asks for on a place only a part that sends the robot there names is the way there
    (`asked_instead`), and a one-entity step is bound to the object of the verb that asks for it
    (`rebound`; a wrong twin of a step on the object goes).
-4. The parts the program leaves out are translated on their own and their steps put in
-   (`cover_clauses`), misread names again taken out of what they add; then the parts' steps are put
-   in the order the parts happen (`in_order`): where the command tells another order than its
-   words, and with `+order` on also where it is their order ("put the cake on the table and call
-   everyone to dinner" says it last).
+3. The parts the program leaves out are translated on their own and their steps put in
+   (`cover_clauses`); then the parts' steps are put in the order the parts happen (`in_order`):
+   where the command tells another order than its words, and with `+order` on also where it is
+   their order ("put the cake on the table and call everyone to dinner" says it last).
 """
 
 from __future__ import annotations
@@ -20,9 +19,8 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, rebound
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
 from cas.pipeline.echoes import said_back
-from cas.pipeline.misread import misread_nouns
 from cas.pipeline.parts import Part
 from cas.pipeline.resolve import Mention
 
@@ -38,14 +36,11 @@ class Mended:
     sent: list[str] = field(default_factory=list)  # the left-out parts as they were translated
     echoed: list[Action] = field(default_factory=list)  # speech that said a part back
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
-    misread: list[Action] = field(default_factory=list)  # a thing's name read as a verb
 
     def removals(self) -> list[Removal]:
         """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
-        return ([Removal(format_sequence([a]), "its action's keyword is only in the name of a thing the command names", a)
-                 for a in self.misread]
-                + [Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a)
-                   for a in self.echoed]
+        return ([Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a)
+                 for a in self.echoed]
                 + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what "
                            "the command asks", a) for a in self.doubled])
 
@@ -56,20 +51,19 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     """`actions` after the clauses' repairs (module docstring); `translate` turns a part into steps;
     `by_words`: the parts' steps are put in the parts' order even where it is the order of the words
     (`PipelineConfig.order`)."""
-    def covered(program: list[Action], echoed: list[Action], misread: list[Action]) -> Mended:
+    def covered(program: list[Action], echoed: list[Action]) -> Mended:
         program, instead = asked_instead(domain, parts, program)
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
-        # a left-out part's own translation misreads the name too ("put vacuum back in the garage")
-        program, misread_there = misread_nouns(domain, command, parts, mentions, program)
-        return Mended(program, instead + bound, [a for a in added if a not in misread_there], [], sent, echoed,
-                      doubled, misread + misread_there)
+        return Mended(program, instead + bound, added, [], sent, echoed, doubled)
 
-    program, misread = misread_nouns(domain, command, parts, mentions, actions)
-    unechoed, echoed = said_back(domain, parts, program)
-    result = covered(unechoed, echoed, misread) if echoed else None
+    program = list(actions)
+    unechoed, echoed, said = said_back(domain, parts, program)
+    # only where the rest leaves the parts said back undone, and only where a step is left
+    result = covered(unechoed, echoed) if echoed and unechoed and said <= set(left_out(domain, parts, unechoed)) \
+        else None
     if result is None or not result.actions:
-        result = covered(program, [], misread)
+        result = covered(program, [])
     result.actions, result.reordered = in_order(domain, parts, result.actions, by_words)
     return result
 

@@ -5,8 +5,11 @@ elephant to my nephew and tell him a story" as `approach(nephew) say("Give the t
 nephew.")`, "Wait for me at the front door" as `say("Wait for me at the front door.")`. The `speech`
 verifier rules out a candidate that says the whole command back, but every candidate may say a part
 back, and then the part looks done (it has a step). Such a step goes before the left-out parts are
-covered (cas.pipeline.coverage), so the part is then translated on its own and done; where the
-program would be left with no step at all, it stays (something said beats nothing done).
+covered (cas.pipeline.coverage), so the part is then translated on its own and done; but only where
+the rest of the program leaves that part undone, and where some step is left. Where the part is done
+by other steps ("Turn off the alarm and wake my roommate up" as `deactivate(clock) approach(roommate)
+say("Turn off the alarm!")`), the speech stands for another part, one that asks for speech in words
+the domain's keywords lack ("wake ... up"), and it stays.
 
 A step says a part back when its free text has nearly the words of the part (the `speech` verifier's
 measure: Jaccard of the word sets at least `ECHO_SIMILARITY`), and the part asks for actions of which
@@ -32,22 +35,25 @@ def _words(text: str) -> set[str]:
     return set(_WORD.findall(text.lower()))
 
 
-def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
+              ) -> tuple[list[Action], list[Action], set[int]]:
     """The program without the speech steps that say a part of the command back (module docstring),
-    and those steps."""
+    those steps, and the indexes of the parts they say."""
     speaking = set(speech_actions(domain))
-    silent_parts = [_words(p.text) for p in parts
-                    if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
-    kept, gone = [], []
+    silent = {k: _words(p.text) for k, p in enumerate(parts)
+              if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking}
+    kept, gone, said_parts = [], [], set()
     for step in actions:
         texts = [_words(arg) for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
             if step.name in speaking else []
-        if any(said and part and len(said & part) / len(said | part) >= ECHO_SIMILARITY
-               for said in texts for part in silent_parts):
+        echoed = {k for said in texts for k, part in silent.items()
+                  if said and part and len(said & part) / len(said | part) >= ECHO_SIMILARITY}
+        if echoed:
             gone.append(step)
+            said_parts |= echoed
         else:
             kept.append(step)
-    return kept, gone
+    return kept, gone, said_parts
 
 
 __all__ = ["ECHO_SIMILARITY", "said_back"]
