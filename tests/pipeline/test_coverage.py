@@ -305,6 +305,10 @@ def test_the_parts_steps_are_put_in_the_order_the_parts_happen(home_domain):
     cake = clauses_of(home_domain, "Put the cake on the table and call everyone to dinner")
     assert [str(a) for a in in_order(home_domain, cake, acts('grab(cake) say("Dinner is ready!") place(cake, table)'),
                                      by_words=True)[0]] == ["grab(cake)", "place(cake, table)", 'say("Dinner is ready!")']
+    # ... but the way to someone goes with what is done there, speech too
+    goodbye = clauses_of(home_domain, "Say goodbye to the guests and open the front door for them.")
+    steps = acts('approach(guest_1) say("Goodbye!") open(front_door)')
+    assert in_order(home_domain, goodbye, steps, by_words=True)[0] == steps
     # ... past speech only: the rag taken up for the wiping stays with it
     rag = clauses_of(home_domain, "Wipe the bedside table and the desk, then drop the rag on the kitchen counter")
     steps = acts("grab(rag) wipe(bedside_table) wipe(desk) place(rag, countertop)")

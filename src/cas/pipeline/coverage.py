@@ -370,9 +370,10 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     """The program with its parts' steps in the order the parts happen (`Part.rank`: "before you vacuum
     the hallway, close the front door" closes first; "put the cake on the table and call everyone to
     dinner" says it last), and the steps moved. A step belongs to the first part that asks for its
-    action (or its kin) and names all its entities; a step that belongs to none goes with the next
-    step that names an entity, past speech (the way to a place goes with what is done there;
-    `grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping after it). Where fewer than two parts have steps, the
+    action (or its kin) and names all its entities; a step that belongs to none goes with the step
+    after it where it is the way somewhere (the way to a place or a person goes with what is done
+    there, speech too), and otherwise with the next step that names an entity, past speech
+    (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping). Where fewer than two parts have steps, the
     program is as it was; and so where no part's order differs from its words' and `by_words` is off
     (`PipelineConfig.order`: on VirtualHome's long descriptions which part a step is of is a guess)."""
     if not by_words and all(p.rank == k for k, p in enumerate(parts)):
@@ -383,10 +384,13 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
         owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, asked(domain, p))
                            and args <= {stem(e) for e in p.evidence.entities}), None))
     following: int | None = None  # the owner of the next step that names an entity
-    for at in reversed(range(len(owner))):  # an unowned step goes with the next step on an entity
-        owner[at] = owner[at] if owner[at] is not None else following
+    after: int | None = None  # the owner of the step right after
+    for at in reversed(range(len(owner))):
+        if owner[at] is None:  # the way goes with what is done there; another step past speech
+            owner[at] = after if _navigation(domain, actions[at].name) else following
         if entity_args(domain, [actions[at]]) or following is None:
             following = owner[at]
+        after = owner[at]
     if len({o for o in owner if o is not None}) < 2:
         return list(actions), []
     last = next((o for o in reversed(owner) if o is not None), 0)
