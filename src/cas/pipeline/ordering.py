@@ -16,7 +16,10 @@ so a program the reordering cannot help costs no grounding.
 warehouse): where they write every step, the repair of steps that cannot run (`+runnable`) puts in
 and orders what is missing already, and this reordering was closer in steps and farther in final
 state on the tabletop's development set. VirtualHome's people write key steps, but its default says
-`+order=off` (its editor's doubled steps were only shuffled); docs/pipeline-settings.md.
+`+order=off` (its editor's doubled steps were only shuffled); docs/pipeline-settings.md. With
+`+clauses`, the same setting also keeps the command's parts' steps in the order of their words
+(`cas.pipeline.coverage.in_order`: "put the cake on the table and call everyone to dinner" says it
+last).
 """
 
 from __future__ import annotations

@@ -141,7 +141,7 @@ class PipelineConfig:
     # The program's own steps moved earlier where the domain's PDDL model then runs them better ("take
     # the leftovers out of the fridge": the fridge opened before the grab; cas.pipeline.ordering): on,
     # off, or auto, which is on where the domain has PDDL and its people write key steps (measured:
-    # docs/pipeline-settings.md).
+    # docs/pipeline-settings.md); with `clauses`, also the parts' steps in the order of their words.
     order: str = "auto"
     # The paper's transfer route (cas.pipeline.transfer): translate in this other domain (the one a model
     # was fine-tuned on, with its example pool) and map the program in through keyword post-processing.
