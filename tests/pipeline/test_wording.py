@@ -30,5 +30,8 @@ def test_where_the_speaker_says_a_thing_is_is_read_from_a_statement_not_an_order
     text = "Can you bring my keys? I left them on the bedside table"
     assert where_it_is(text, mention_of(text, "bedside table"))
     assert not where_it_is("Put them on the bedside table", mention_of("Put them on the bedside table", "bedside table"))
+    # a first-person account of doing, or a request, says nothing of where a thing is
+    for text in ("I sit down on the bedside table", "I need you to put the keys on the bedside table"):
+        assert not where_it_is(text, mention_of(text, "bedside table")), text
     said = "Find my phone, it's probably in the kitchen, and put it on the desk"
     assert only_where_things_are(said, [mention_of(said, "phone"), mention_of(said, "kitchen"), mention_of(said, "desk")]) == ["kitchen"]

@@ -373,9 +373,10 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     action (or its kin) and names all its entities; a step that belongs to none goes with the step
     after it where it is the way somewhere (the way to a place or a person goes with what is done
     there, speech too), and otherwise with the next step that names an entity, past speech
-    (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping). Where fewer than two parts have steps, the
-    program is as it was; and so where no part's order differs from its words' and `by_words` is off
-    (`PipelineConfig.order`: on VirtualHome's long descriptions which part a step is of is a guess)."""
+    (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping).
+    Where fewer than two parts have steps, the program is as it was; and so where no part's order
+    differs from its words' and `by_words` is off (`PipelineConfig.order`: on VirtualHome's long
+    descriptions which part a step is of is a guess)."""
     if not by_words and all(p.rank == k for k, p in enumerate(parts)):
         return list(actions), []
     owner: list[int | None] = []

@@ -2,11 +2,11 @@
 
 A small editor that cannot read one part of a command often has the robot say it: "Give the toy
 elephant to my nephew and tell him a story" as `approach(nephew) say("Give the toy elephant to my
-nephew.")`, "Wait for me at the front door" as `say("Wait for me at the front door.")`. The `speech`
-verifier rules out a candidate that says the whole command back, but every candidate may say a part
-back, and then the part looks done (it has a step). Such a step goes before the left-out parts are
-covered (cas.pipeline.coverage), so the part is then translated on its own and done; but only where
-the rest of the program leaves that part undone, and where some step is left. Where the part is done
+nephew.")`. The `speech` verifier rules out a candidate that says the whole command back, but every
+candidate may say a part back, and then the part looks done (it has a step). Such a step goes before
+the left-out parts are covered (cas.pipeline.coverage), so the part is then translated on its own
+and done; but only where the rest of the program leaves that part undone (so never in a command of
+one part, which the coverage does not split), and where some step is left. Where the part is done
 by other steps ("Turn off the alarm and wake my roommate up" as `deactivate(clock) approach(roommate)
 say("Turn off the alarm!")`), the speech stands for another part, one that asks for speech in words
 the domain's keywords lack ("wake ... up"), and it stays.

@@ -57,18 +57,25 @@ def only_after(command: str, mentions: Sequence[Mention], preposition: str) -> l
 
 
 # a clause that says where something is, not what to do: "I left them on the bedside table", "it's
-# probably in the kitchen", "I think they're on the desk"
+# probably in the kitchen", "I think they're on the desk"; not a first-person account of doing
+# ("I sit down on the toilet", VirtualHome's descriptions) nor a request ("I'd like you to put it on
+# the desk")
 _STATEMENT_OPENERS = frozenset({"i", "i've", "i'm", "it", "it's", "they're", "i'd"})
+_BEING_SOMEWHERE = frozenset({"left", "forgot", "saw", "kept", "is", "are", "was", "were", "be", "it's",
+                              "they're", "that's"})
 _AT_A_PLACE = frozenset({"on", "in", "at", "inside", "under", "by", "near"})
 _CLAUSE_BREAK = re.compile(r"[.;!?,]|\b(?:and|but|then|so|because)\b", re.IGNORECASE)
 
 
 def where_it_is(text: str, mention: Mention) -> bool:
     """Whether a mention is where the speaker says something is: after "on", "in", "at"... in a clause
-    that opens with "I" or "it" ("I left them on the bedside table"; not "put them on the table")."""
+    that opens with "I" or "it" and says something is or was left there, with no "you" in it ("I left
+    them on the bedside table"; not "put them on the table", "I sit down on the toilet" or "I need you
+    to put it on the desk")."""
     clause = _CLAUSE_BREAK.split(text[:mention.start])[-1]
     words = _WORD.findall(clause.lower())
-    return bool(words) and words[0] in _STATEMENT_OPENERS and preposition_before(text, mention) in _AT_A_PLACE
+    return bool(words) and words[0] in _STATEMENT_OPENERS and bool(set(words) & _BEING_SOMEWHERE) \
+        and "you" not in words and preposition_before(text, mention) in _AT_A_PLACE
 
 
 def only_where_things_are(text: str, mentions: Sequence[Mention]) -> list[str]:
