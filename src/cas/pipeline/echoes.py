@@ -11,28 +11,21 @@ by other steps ("Turn off the alarm and wake my roommate up" as `deactivate(cloc
 say("Turn off the alarm!")`), the speech stands for another part, one that asks for speech in words
 the domain's keywords lack ("wake ... up"), and it stays.
 
-A step says a part back when its free text has nearly the words of the part (the `speech` verifier's
-measure: Jaccard of the word sets at least `ECHO_SIMILARITY`), and the part asks for actions of which
-none speaks, and reports nothing. A part that asks for speech ("tell them dinner is ready", "greet
-the guest") may well be said in its own words.
+A step says a part back when its free text has nearly the words of the part (the `speech`
+verifier's measure, `verifiers.says_back`), and the part asks for actions of which none speaks, and
+reports nothing. A part that asks for speech ("tell them dinner is ready", "greet the guest") may well
+be said in its own words.
 """
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
-
-ECHO_SIMILARITY = 0.8  # the `speech` verifier's threshold for speech that repeats the command
-_WORD = re.compile(r"[a-z']+")
-
-
-def _words(text: str) -> set[str]:
-    return set(_WORD.findall(text.lower()))
+from cas.pipeline.verifiers import says_back
 
 
 def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
@@ -40,14 +33,13 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
     """The program without the speech steps that say a part of the command back (module docstring),
     those steps, and the indexes of the parts they say."""
     speaking = set(speech_actions(domain))
-    silent = {k: _words(p.text) for k, p in enumerate(parts)
+    silent = {k: p.text for k, p in enumerate(parts)
               if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking}
     kept, gone, said_parts = [], [], set()
     for step in actions:
-        texts = [_words(arg) for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
+        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
             if step.name in speaking else []
-        echoed = {k for said in texts for k, part in silent.items()
-                  if said and part and len(said & part) / len(said | part) >= ECHO_SIMILARITY}
+        echoed = {k for said in texts for k, part in silent.items() if says_back(said, part)}
         if echoed:
             gone.append(step)
             said_parts |= echoed
@@ -56,4 +48,4 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
     return kept, gone, said_parts
 
 
-__all__ = ["ECHO_SIMILARITY", "said_back"]
+__all__ = ["said_back"]

@@ -34,9 +34,17 @@ def _words(text: str) -> list[str]:
 
 
 def speech_keywords(domain: Domain) -> frozenset[str]:
-    """The one-word keywords of the domain's speech actions ("say", "greet", "tell")."""
-    return frozenset(k.lower() for name in speech_actions(domain) for k in domain.actions[name].keywords
-                     if " " not in k)
+    """The one-word keywords of the domain's speech actions ("say", "greet", "tell"); read once."""
+    return domain.derived("speech-keywords", lambda: frozenset(
+        k.lower() for name in speech_actions(domain) for k in domain.actions[name].keywords if " " not in k))
+
+
+def _no_words_of_its_own(domain: Domain) -> frozenset[str]:
+    """The words speech may have and still say nothing of its own, the command's mentions aside: every
+    one-word keyword of the domain, determiners, pronouns and `LINKING`; read once."""
+    return domain.derived("speech-empty-words", lambda: frozenset(
+        k.lower() for schema in domain.actions.values() for k in schema.keywords if " " not in k)
+        | DETERMINERS | PRONOUNS | LINKING)
 
 
 def _in_style(text: str, style: tuple[bool, bool]) -> bool:
@@ -69,8 +77,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     speaking = set(speech_actions(domain))
     keywords = speech_keywords(domain)
     asked = set(_words(command))
-    verbs = {k.lower() for schema in domain.actions.values() for k in schema.keywords if " " not in k}
-    empty = verbs | DETERMINERS | PRONOUNS | LINKING | {w for m in mentions for w in _words(m.text)}
+    empty = _no_words_of_its_own(domain) | {w for m in mentions for w in _words(m.text)}
     out = []
     for step in actions:
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \

@@ -86,6 +86,12 @@ class PostProcessor:
             for keyword in schema.keywords:
                 for form in verb_forms(keyword):
                     self.by_keyword.setdefault(form, []).append(schema)
+        # for each action, the others of its role that share a keyword with it, read once: the narrower
+        # reading of an action named outright (`move_to(friend)` is `approach(friend)`; `map_action`)
+        self.same_role: dict[str, list[ActionSchema]] = {
+            schema.name: [other for other in domain.actions.values() if other is not schema and schema.role
+                          and other.role == schema.role and set(other.keywords) & set(schema.keywords)]
+            for schema in domain.actions.values()}
         self.max_keyword_words = max((len(k.split()) for k in self.by_keyword), default=1)
         self.first_words = frozenset(k.split()[0] for k in self.by_keyword)
         # the entity names that begin with an -ing word ("washing machine"): that word names, not does
@@ -193,9 +199,7 @@ class PostProcessor:
             # the action of that very name beats a keyword, unless one of its role that shares a keyword
             # with it takes the same entities more narrowly (`move_to(friend)` is `approach(friend)`: "go
             # to my friend" is both; `find(friend)` stays, "find" is no keyword of `approach`)
-            kin = [b for schema in self.domain.actions.values() if named.role and schema is not named
-                   and schema.role == named.role and set(schema.keywords) & set(named.keywords)
-                   and (b := self._bind(schema, args)).action is not None
+            kin = [b for schema in self.same_role[named.name] if (b := self._bind(schema, args)).action is not None
                    and b.action.args == bindings[0].action.args and b.specificity < bindings[0].specificity]
             return min(kin, key=lambda b: b.specificity).action if kin else bindings[0].action, None
         return min(good, key=lambda b: b.specificity).action, None

@@ -246,13 +246,18 @@ def spoken(domain: Domain, actions: Sequence[Action]) -> list[str]:
             for param, arg in zip(domain.actions[action.name].params, action.args) if param.is_text]
 
 
+REPEAT_SIMILARITY = 0.8  # the word Jaccard at which what is said repeats what was heard
+
+
+def says_back(said: str, heard: str) -> bool:
+    """Whether `said` has nearly the words of `heard` (word-set Jaccard at least `REPEAT_SIMILARITY`):
+    speech that repeats the command, or a part of it (cas.pipeline.echoes), instead of doing it."""
+    a, b = set(_WORD.findall(said.lower())), set(_WORD.findall(heard.lower()))
+    return bool(a) and bool(b) and len(a & b) / len(a | b) >= REPEAT_SIMILARITY
+
+
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    command = set(_WORD.findall(ev.command.lower()))
-    for text in spoken(domain, cand.actions):
-        said = set(_WORD.findall(text.lower()))
-        if said and command and len(said & command) / len(said | command) >= 0.8:
-            return 0.0
-    return 1.0
+    return 0.0 if any(says_back(text, ev.command) for text in spoken(domain, cand.actions)) else 1.0
 
 
 def score_asked(domain: Domain, ev: Evidence, cand: Candidate) -> float:
