@@ -41,6 +41,10 @@ def home():
     ("Tell the guest the bathroom is upstairs.", ["the bathroom is upstairs"]),
     ("Tell my roommate the bus leaves at noon.", ["the bus leaves at noon"]),
     ("Tell the guests the movie starts in the living room at eight.", ["the movie starts in the living room at eight"]),
+    # a plural subject's present: "look", not only "looks"
+    ("Tell my roommate the groceries look fresh.", ["the groceries look fresh"]),
+    ("Tell my friend the guests need more chips.", ["the guests need more chips"]),
+    ("Tell my nephew the keys don't fit.", ["the keys don't fit"]),
     # "that" right after the verb opens the report, though an entity follows ("that the kitchen ...")
     ("Say that the kitchen is closed.", ["the kitchen is closed"]),
     ("Tell them that the bathroom is free.", ["the bathroom is free"]),

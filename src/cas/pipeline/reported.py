@@ -71,11 +71,15 @@ ADDRESSEES_JOINED = frozenset({"and", "or", ","})  # "tell Anna and Ben that ...
 # finite verbs that make "the patient in ward A needs water" a clause after an addressee, where "the
 # story" is only an object: auxiliaries, the commonest verbs of what one person tells another, and the
 # present tense of a timetable ("the bus leaves at noon")
+_PRESENT = ("needs", "wants", "looks", "seems", "leaves", "arrives", "starts", "begins", "ends", "opens", "closes")
 FINITE_VERBS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't", "weren't", "has", "have", "had",
                           "hasn't", "haven't", "will", "won't", "would", "can", "can't", "could", "should", "must",
-                          "may", "might", "does", "doesn't", "did", "didn't", "needs", "wants", "looks", "seems",
-                          "says", "called", "arrived", "left", "finished", "leaves", "arrives", "starts", "begins",
-                          "ends", "opens", "closes"})
+                          "may", "might", "does", "doesn't", "did", "didn't", "says", "called", "arrived", "left",
+                          "finished", *_PRESENT})
+# the verbs that make a clause of a report, with the present as a plural subject has it ("the roses look
+# great", "the guests need towels", "the kids don't"); not a noun's end for cas.pipeline.unknown, where
+# "the end table" and "the open box" are names
+REPORT_VERBS = FINITE_VERBS | {"don't", *(verb[:-1] for verb in _PRESENT)}
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
 LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
@@ -213,8 +217,8 @@ def _clause_end(tokens: list[tuple[str, int, int]], k: int) -> int:
 
 
 def _finite_verb_follows(tokens: list[tuple[str, int, int]], k: int) -> bool:
-    """Whether a word of `FINITE_VERBS` comes at or after token `k`, before the clause ends."""
-    return any(tokens[m][0] in FINITE_VERBS for m in range(k, _clause_end(tokens, k)))
+    """Whether a word of `REPORT_VERBS` comes at or after token `k`, before the clause ends."""
+    return any(tokens[m][0] in REPORT_VERBS for m in range(k, _clause_end(tokens, k)))
 
 
 def _joined_subject(tokens: list[tuple[str, int, int]], k: int) -> bool:
