@@ -281,3 +281,21 @@ def test_a_place_the_speaker_says_the_thing_is_at_is_no_place_to_bring_it(home_d
     result = Pipeline(home_domain, ScriptedLLM(["grab(keys)\ndeliver(keys, bedside_table)"] * 3),
                       config_from_options({"recipients": "on"})).translate(command)
     assert [str(a) for a in result.actions][-1] == "deliver(keys, user)"
+
+
+def test_the_way_to_where_a_thing_comes_from_goes_before_taking_it(home_domain, lab):
+    """"Grab the broom from the garage" as `grab(broom) move_to(garage)`: the broom is taken in the
+    garage, so the way there goes first; not where the way is to somewhere else, where the program went
+    there before, or where the thing was used before."""
+    command = "Grab the broom from the garage and sweep the hallway"
+    assert give(home_domain, command, "grab(broom) move_to(garage) vacuum(hallway)")[0] == \
+        "move_to(garage) grab(broom) vacuum(hallway)"
+    assert give(home_domain, command, "grab(broom) move_to(hallway) vacuum(hallway)")[0] == \
+        "grab(broom) move_to(hallway) vacuum(hallway)"
+    assert give(home_domain, command, "move_to(garage) grab(broom) move_to(garage) vacuum(hallway)")[0] == \
+        "move_to(garage) grab(broom) move_to(garage) vacuum(hallway)"
+    assert give(home_domain, "Grab the broom and sweep the garage", "grab(broom) move_to(garage) vacuum(garage)")[0] == \
+        "grab(broom) move_to(garage) vacuum(garage)"  # the garage is no source here
+    # a domain's own navigation action
+    assert give(lab, "Take the gloves from the storage room", "pick(gloves) go_to(storage_room)")[0] == \
+        "go_to(storage_room) pick(gloves)"

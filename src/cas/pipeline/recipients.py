@@ -34,13 +34,15 @@ after "to" or fetched "for" it (or left "in" or "at" it by the giving action's o
 towels in room 101"), is given to them there, unless the command names someone the giving action
 takes.
 
-Two slips of a small editor that copies its neighbour's program are put right last. A step that
+Three slips of a small editor that copies its neighbour's program are put right last. A step that
 leaves a thing where the command says it comes from, and only there ("fetch my keys from the bedside
 table" as `deliver(keys, bedside_table)`), goes, and after "fetch", "get" or "bring" the thing is
 given to the speaker instead (whom "me" names, where the domain names one). And a thing given to
 someone the command never names goes where the command sends it ("take the apple and the banana to
 the kitchen" as `deliver(apple, roommate)`: `deliver(apple, kitchen)`), or, where the program also
-gives it to one the command names, that step alone stays.
+gives it to one the command names, that step alone stays. And the way to where the command says a
+thing comes from, written right after the thing is taken ("grab the broom from the garage" as
+`grab(broom) move_to(garage)`), goes before the taking.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
@@ -150,7 +152,26 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     out, back, taken_back = _not_back_where_it_came_from(domain, command, mentions, out, sources)
     out, sent, unsent = _where_the_command_sends_it(domain, command, mentions, out)
     out, twice = _left_twice(domain, out)
-    return out, added + usual + back + sent, replaced + taken_back + unsent + twice
+    return _there_before_taking(domain, out, sources), added + usual + back + sent, replaced + taken_back + unsent + twice
+
+
+def _there_before_taking(domain: Domain, actions: list[Action], sources: set[str]) -> list[Action]:
+    """`actions` with the way to where the command says a thing comes from put before the first step
+    on the thing, where a small editor wrote it right after ("grab the broom from the garage" as
+    `grab(broom) move_to(garage)`: the robot takes the broom in the garage, so it goes there first).
+    Only where no step before went there, and the step taken is the first on its thing."""
+    nav = navigation_action(domain)
+    going = {name for name, schema in domain.actions.items() if schema.role == "navigation"} | ({nav.name} if nav else set())
+    out = list(actions)
+    for j in range(1, len(out)):
+        step, before = out[j], out[j - 1]
+        if step.name not in going or len(step.args) != 1 or step.args[0] not in sources or not before.args:
+            continue
+        thing = before.args[0]
+        if thing == step.args[0] or thing in sources or any(thing in s.args or s == step for s in out[:j - 1]):
+            continue
+        out[j - 1], out[j] = step, before
+    return out
 
 
 def _left_twice(domain: Domain, actions: list[Action]) -> tuple[list[Action], list[Action]]:
