@@ -599,6 +599,9 @@ actions:
     assert reading(desk, "Pick up the package and bring it to reception.") == ["grasp(package)", "put_down(package, reception)"]
     assert reading(desk, "Bring the package to Alice.") == ["deliver(package, alice)"]  # the verb's own action
     assert reading(desk, "Bring Alice to reception.") == []  # no kin takes a person and a place
+    # where the thing comes from is no parameter of the kin: it takes the thing and where it is sent
+    assert reading(desk, "Bring the package from the mailroom to reception.") == ["put_down(package, reception)"]
+    assert reading(desk, "Bring the package from the mailroom.") == ["grasp(package)"]
     # the verb cut from the place at "and": the kin takes each thing and the place the next clause names
     path.write_text(path.read_text().replace("object: [package]", "object: [package, letter]"))
     desk = load_domain(path)

@@ -244,12 +244,16 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
         if action is None and said is None and tried and mentions:
             # "bring it to reception" where `bring` only gives to a person: the action that takes the same
             # thing and, instead, what the clause names (`put_down(package, reception)`)
-            action = _bind_all(domain, _same_object_actions(domain, tried[0]), mentions, tail, recent, lead or None)
-            if action is None and (lead or len({m.entity for m in mentions}) > 1):
+            # (where the thing comes from is no parameter of the step: "bring the package from the mail
+            # room to Anna's office" is `drop_off(package, office_a)`, "bring the markers from the supply
+            # closet" no `drop_off(markers, supply_closet)`)
+            kept = [m for m in mentions if not comes_from(clause, m)] or mentions
+            action = _bind_all(domain, _same_object_actions(domain, tried[0]), kept, tail, recent, lead or None)
+            if action is None and (lead or len({m.entity for m in kept}) > 1):
                 # "find the intern and bring her to the meeting room": the one action that takes her and
                 # the place (`escort(intern, meeting_room)`); "take a coffee to the window table" where
                 # "take ... to" seats a person: `serve(coffee, window_table)`
-                action = _only_fitting(domain, tried[0], mentions, tail, recent, lead or None)
+                action = _only_fitting(domain, tried[0], kept, tail, recent, lead or None)
             if action is None and len({m.entity for m in mentions}) > 1:
                 # "bring a coffee to the manager" where nothing gives to a person: the thing is fetched
                 # (`pick_up(coffee)`), not left out; a clause that names one thing ("put the buffer")
