@@ -299,3 +299,18 @@ def test_the_way_to_where_a_thing_comes_from_goes_before_taking_it(home_domain, 
     # a domain's own navigation action
     assert give(lab, "Take the gloves from the storage room", "pick(gloves) go_to(storage_room)")[0] == \
         "go_to(storage_room) pick(gloves)"
+
+
+def test_a_thing_taken_where_the_command_sends_it_is_left_there():
+    """"Bring the package from the mail room to Anna's office" as `go_to(mail_room) pick_up(package)
+    go_to(office_a)`: the package is left there (the one action that takes a thing and a place); not
+    where a step gives it already, where the program never goes there, or where the place is where it
+    comes from."""
+    office = load_domain(DOMAINS / "office" / "office.yaml")
+    command = "Bring the package from the mail room to Anna's office"
+    assert give(office, command, "go_to(mail_room) pick_up(package) go_to(office_a)") == (
+        "go_to(mail_room) pick_up(package) go_to(office_a) drop_off(package, office_a)", ["drop_off(package, office_a)"])
+    assert give(office, command, "go_to(mail_room) pick_up(package) go_to(office_a) give(package, anna)")[1] == []
+    assert give(office, command, "go_to(mail_room) pick_up(package)")[1] == []
+    assert give(office, "Bring the package from the mail room", "pick_up(package) go_to(mail_room)")[1] == []
+    assert give(office, command, "go_to(mail_room) pick_up(package) go_to(office_a)", limit=3)[1] == []

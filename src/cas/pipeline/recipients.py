@@ -34,7 +34,7 @@ after "to" or fetched "for" it (or left "in" or "at" it by the giving action's o
 towels in room 101"), is given to them there, unless the command names someone the giving action
 takes.
 
-Three slips of a small editor that copies its neighbour's program are put right last. A step that
+Four slips of a small editor that copies its neighbour's program are put right last. A step that
 leaves a thing where the command says it comes from, and only there ("fetch my keys from the bedside
 table" as `deliver(keys, bedside_table)`), goes, and after "fetch", "get" or "bring" the thing is
 given to the speaker instead (whom "me" names, where the domain names one). And a thing given to
@@ -42,7 +42,9 @@ someone the command never names goes where the command sends it ("take the apple
 the kitchen" as `deliver(apple, roommate)`: `deliver(apple, kitchen)`), or, where the program also
 gives it to one the command names, that step alone stays. And the way to where the command says a
 thing comes from, written right after the thing is taken ("grab the broom from the garage" as
-`grab(broom) move_to(garage)`), goes before the taking.
+`grab(broom) move_to(garage)`), goes before the taking. A thing taken to the place the command sends it
+to and never left there ("bring the package from the mail room to Anna's office" as `go_to(mail_room)
+pick_up(package) go_to(office_a)`) is left there, with the one action that takes the two.
 
 It runs before the way to places and the repair of steps that cannot run, so the new step gets the
 way to its place and the steps its precondition needs (`+arrive`, `+runnable`).
@@ -152,7 +154,40 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     out, back, taken_back = _not_back_where_it_came_from(domain, command, mentions, out, sources)
     out, sent, unsent = _where_the_command_sends_it(domain, command, mentions, out)
     out, twice = _left_twice(domain, out)
-    return _there_before_taking(domain, out, sources), added + usual + back + sent, replaced + taken_back + unsent + twice
+    out, left = _left_where_it_is_sent(domain, command, mentions, out, limit, in_examples)
+    return _there_before_taking(domain, out, sources), added + usual + back + sent + left, \
+        replaced + taken_back + unsent + twice
+
+
+def _left_where_it_is_sent(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
+                           limit: int, in_examples: set[str]) -> tuple[list[Action], list[Action]]:
+    """`actions` with the step that leaves a thing at the place the command sends it to, where the
+    program takes the thing there and stops ("bring the package from the mail room to Anna's office" as
+    `go_to(mail_room) pick_up(package) go_to(office_a)`: `drop_off(package, office_a)` after). Only
+    where no step acts on the thing with another entity, the program goes to the place after its first
+    step on the thing, and one action takes the two (of several, the one the worked examples use, if
+    exactly one); at most `limit` steps. With the steps put in."""
+    nav = navigation_action(domain)
+    if nav is None:
+        return actions, []
+    where = places(domain)
+    out, made = list(actions), []
+    for thing in dict.fromkeys(m.entity for m in mentions):
+        to = _sent_to(command, mentions, thing)
+        on = [j for j, step in enumerate(out) if thing in step.args]
+        if to is None or to not in where or thing in where or not on or len(out) >= limit \
+                or any(len(out[j].args) > 1 for j in on):
+            continue
+        there = [j for j, step in enumerate(out) if j > on[0] and step.name == nav.name and step.args == (to,)]
+        fits = [s.name for s in _giving_actions(domain) if domain.check(Action(s.name, (thing, to))) is None]
+        if len(fits) > 1:
+            fits = [name for name in fits if name in in_examples]
+        if not there or len(fits) != 1:
+            continue
+        step = Action(fits[0], (thing, to))
+        out.insert(there[-1] + 1, step)
+        made.append(step)
+    return out, made
 
 
 def _there_before_taking(domain: Domain, actions: list[Action], sources: set[str]) -> list[Action]:
