@@ -314,3 +314,25 @@ def test_a_thing_taken_where_the_command_sends_it_is_left_there():
     assert give(office, command, "go_to(mail_room) pick_up(package)")[1] == []
     assert give(office, "Bring the package from the mail room", "pick_up(package) go_to(mail_room)")[1] == []
     assert give(office, command, "go_to(mail_room) pick_up(package) go_to(office_a)", limit=3)[1] == []
+
+
+def test_a_thing_left_where_no_recipient_could_be_given_it_is_given_instead(home_domain):
+    """"Get the candy from the kitchen and bring it to my nephew" as `grab(candy) open(kitchen_cabinets)
+    place(candy, kitchen_cabinets) close(kitchen_cabinets) deliver(candy, kitchen)`: the home's way to
+    places takes anything, so it has no places to read, but `place` takes no person: the candy was left
+    somewhere, and is given to the nephew instead; the cabinets opened and closed only for it go too.
+    A pair the program had together, or on what the command names, stays."""
+    command = "Get the candy from the kitchen and bring it to my nephew"
+    program = "grab(candy) open(kitchen_cabinets) place(candy, kitchen_cabinets) close(kitchen_cabinets) deliver(candy, kitchen)"
+    assert give(home_domain, command, program) == ("grab(candy) deliver(candy, nephew)", ["deliver(candy, nephew)"])
+    _, _, taken = given(home_domain, command, resolver_for(home_domain).mentions(command), parse_sequence(program), 8)
+    assert sorted(map(str, taken)) == ["close(kitchen_cabinets)", "deliver(candy, kitchen)", "open(kitchen_cabinets)",
+                                       "place(candy, kitchen_cabinets)"]
+    assert give(home_domain, command, "open(kitchen_cabinets) close(kitchen_cabinets) grab(candy)")[0] == \
+        "open(kitchen_cabinets) close(kitchen_cabinets) grab(candy) deliver(candy, nephew)"
+    named = "Get the candy from the kitchen cabinets and bring it to my nephew"
+    assert give(home_domain, named, "grab(candy) open(kitchen_cabinets) place(candy, kitchen_cabinets) "
+                "close(kitchen_cabinets)")[0] == "grab(candy) open(kitchen_cabinets) deliver(candy, nephew) close(kitchen_cabinets)"
+    # a place the command names for its own sake keeps the leaving
+    assert give(home_domain, "Put the candy on the table for my nephew", "grab(candy) place(candy, table)")[0] == \
+        "grab(candy) place(candy, table) deliver(candy, nephew)"

@@ -465,7 +465,8 @@ class Pipeline:
         if cfg.recipients and actions:
             actions, gave, replaced = given(self.domain, command, inference.mentions, actions, limit, sources)
             handed = [Removal(format_sequence([a]), "it leaves the thing at a place where the command gives it to someone, "
-                              "where it comes from, or where the step before left it", a) for a in replaced]
+                              "where it comes from, or where the step before left it (or opens and closes what only such a step "
+                              "used)", a) for a in replaced]
         fetched: list[Action] = []
         if actions and self.fetches():
             actions, fetched = with_fetches(self.domain, actions, limit)

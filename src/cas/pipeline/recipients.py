@@ -61,6 +61,7 @@ from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, f
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.verifiers import opposite
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, only_after, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})
@@ -143,8 +144,12 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             named = {m.entity for m in not_sources} - {theirs}
             # (a place the navigation action does not take, as in a home whose `move_to` takes anything,
             # is still no place to leave the thing where it comes from: "get me a soda from the fridge")
-            leaving = [j for j in range(len(out)) if _leaves(domain, out, j, {g.args[0] for g in steps}, where | sources)
-                       and out[j].args[1] not in named]
+            leaving: list[int] = []  # from the last: once a later step leaving it goes, the one before is the last
+            for j in reversed(range(len(out))):
+                rest = [s for k, s in enumerate(out) if k not in leaving]
+                if _leaves(domain, rest, j, {g.args[0] for g in steps}, where | sources, mention.entity) \
+                        and out[j].args[1] not in named:
+                    leaving.insert(0, j)
             out[at:at] = steps
             for j in reversed(leaving):  # left at a place, where it is given to someone instead
                 replaced.append(out.pop(j))
@@ -155,8 +160,30 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     out, sent, unsent = _where_the_command_sends_it(domain, command, mentions, out)
     out, twice = _left_twice(domain, out)
     out, left = _left_where_it_is_sent(domain, command, mentions, out, limit, in_examples)
+    out, emptied = _undone_for_nothing(domain, mentions, actions, out)
     return _there_before_taking(domain, out, sources), added + usual + back + sent + left, \
-        replaced + taken_back + unsent + twice
+        replaced + taken_back + unsent + twice + emptied
+
+
+def _undone_for_nothing(domain: Domain, mentions: Sequence[Mention], before: Sequence[Action],
+                        actions: list[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without a step and its opposite right after it (`open(kitchen_cabinets)
+    close(kitchen_cabinets)`) where a step between them went above (the thing left in the cabinets,
+    where it is given to someone instead), on an entity the command does not name: opened for nothing;
+    and those steps. A pair that stood together in the program as it came (`before`) is left alone."""
+    named = {m.entity for m in mentions}
+    together = set(zip(before, before[1:]))
+    out, taken = list(actions), []
+    j = 0
+    while j + 1 < len(out):
+        a, b = out[j], out[j + 1]
+        if a.args and a.args == b.args and a.args[0] not in named and (a, b) not in together \
+                and opposite(domain, a.name, b.name):
+            taken += out[j:j + 2]
+            del out[j:j + 2]
+        else:
+            j += 1
+    return out, taken
 
 
 def _left_where_it_is_sent(domain: Domain, command: str, mentions: Sequence[Mention], actions: list[Action],
@@ -314,7 +341,7 @@ def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str,
     step (`Arrivals.fetch`) takes its place: it was carried there."""
     giving = next(k for k, step in enumerate(out) if thing in step.args and whom in step.args)
     on_thing = [j for j in range(giving) if thing in out[j].args]
-    if not on_thing or not _leaves(domain, out[:giving], on_thing[-1], {thing}, where) \
+    if not on_thing or not _leaves(domain, out[:giving], on_thing[-1], {thing}, where, whom) \
             or out[on_thing[-1]].args[1] in {m.entity for m in in_clause}:
         return [], []
     at = on_thing[-1]
@@ -326,14 +353,22 @@ def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str,
     return [left], []
 
 
-def _leaves(domain: Domain, steps: Sequence[Action], j: int, things: set[str], where: frozenset[str]) -> bool:
+def _leaves(domain: Domain, steps: Sequence[Action], j: int, things: set[str], where: frozenset[str],
+            recipient: str | None = None) -> bool:
     """Whether `steps[j]` leaves one of `things` at a place and is the last step on it: "bring a blanket to
     the patient in room 102" is no `drop_off(blanket, room_102)` once the blanket is handed to the
-    patient."""
+    patient. A place is one of `where`, or, given the `recipient`, what a step of an action that could
+    not take the recipient there puts the thing at (the home, whose way to places takes anything, has
+    no places to read: "get the candy from the kitchen and bring it to my nephew" as `place(candy,
+    kitchen_cabinets)`, where `place` takes no person)."""
     step = steps[j]
     nav = navigation_action(domain)
-    return len(step.args) == 2 and step.args[0] in things and step.args[1] in where and \
-        (nav is None or step.name != nav.name) and not any(step.args[0] in s.args for s in steps[j + 1:])
+    if len(step.args) != 2 or step.args[0] not in things or (nav is not None and step.name == nav.name) \
+            or any(step.args[0] in s.args for s in steps[j + 1:]):
+        return False
+    schema = domain.actions.get(step.name)
+    return step.args[1] in where or (recipient is not None and schema is not None and len(schema.params) == 2
+                                     and not domain.fits(recipient, schema.params[1]))
 
 
 def usual_recipients(domain: Domain) -> dict[str, tuple[str, str]]:
