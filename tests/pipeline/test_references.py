@@ -126,6 +126,15 @@ def test_the_shipped_home_reads_the_room_lamp_and_both_guests():
     assert named(home, "Welcome both guests.") == ["guest_1", "guest_2"]
 
 
+def test_every_member_of_a_group_in_a_place_is_those_the_place_relates_to():
+    """"Close all the cabinets in the kitchen": the kitchen's cabinets (a name and a fact relate them),
+    not the living room's; without the place, or with a place that relates to none, every one."""
+    home = load_domain("home")
+    assert named(home, "Close all the cabinets in the kitchen.") == ["kitchen_cabinets", "kitchen"]
+    assert named(home, "Close all the cabinets.") == ["kitchen_cabinets", "living_room_cabinets"]
+    assert named(home, "Close all the cabinets in the garage.") == ["kitchen_cabinets", "living_room_cabinets", "garage"]
+
+
 @pytest.mark.model
 def test_the_home_default_model_turns_on_the_named_rooms_lamp():
     """Through the real embedded default (the home edit adapter, three edits): the lamp the model may use

@@ -23,7 +23,9 @@ are derived from the domain's names and initial facts; none is written for a par
   means every sibling ("both bedrooms").
 - **Type names**: a type's name (or its plural) that no entity's name or alias claims, after a count
   or a quantifier, means the entities of exactly that type ("clear all the tables": every table;
-  "both rooms": the first two), whatever entity the word alone was read as; these are read no further.
+  "both rooms": the first two), whatever entity the word alone was read as; these are read no further,
+  but for a place named right after them with "in", "at" or "of": of every member, those the place
+  relates to ("close all the cabinets in the kitchen": only the kitchen's).
   So does a head noun that the names of two or more entities end in, however short ("scan both
   boxes": `small_box`, `large_box`), and its plural needs no quantifier ("scan the boxes").
 - **Head nouns**: the last word of a multi-word name (`duck` of `rubber_duck`) names that entity when
@@ -279,12 +281,30 @@ def _quantified_groups(index: ReferenceIndex, command: str, words: _Words,
         if any(normalize(mentions[i].text) != match.group() for i in at):
             continue  # part of a longer name ("the window table")
         picked = members if count == "every" else members[:int(count)]
+        if count == "every":
+            picked = _where_they_are(index, command, mentions, match.end(), picked)
         out.extend(Mention(e, match.start(), match.end(), command[match.start():match.end()]) for e in picked)
         covered.update(at)
     if not out:
         return mentions, set()
     return sorted([m for i, m in enumerate(mentions) if i not in covered] + out, key=lambda m: m.start), \
         {(m.entity, m.start) for m in out}
+
+
+_WHERE_BETWEEN = re.compile(r"\s*(?:in|at|inside|of)\s+(?:the\s+|my\s+|our\s+|your\s+)?", re.I)
+
+
+def _where_they_are(index: ReferenceIndex, command: str, mentions: list[Mention], end: int,
+                    members: list[str]) -> list[str]:
+    """Of a group read as every member ("all the cabinets"), those a static fact or name relates to the
+    place the command names right after it with "in", "at" or "of" ("close all the cabinets in the
+    kitchen": the kitchen's, not the living room's); every member where the place relates to none or
+    to all of them."""
+    place = next((m for m in mentions if m.start >= end), None)
+    if place is None or not _WHERE_BETWEEN.fullmatch(command[end:place.start]):
+        return members
+    there = [e for e in members if place.entity in index.related.get(e, frozenset())]
+    return there if there and len(there) < len(members) else members
 
 
 def _head_mentions(index: ReferenceIndex, command: str, mentions: list[Mention]) -> list[Mention]:
