@@ -296,6 +296,9 @@ def test_the_way_to_where_a_thing_comes_from_goes_before_taking_it(home_domain, 
         "move_to(garage) grab(broom) move_to(garage) vacuum(hallway)"
     assert give(home_domain, "Grab the broom and sweep the garage", "grab(broom) move_to(garage) vacuum(garage)")[0] == \
         "grab(broom) move_to(garage) vacuum(garage)"  # the garage is no source here
+    assert give(home_domain, "Bring the chips from the kitchen to my roommate",
+                "approach(roommate) move_to(kitchen) grab(chips) deliver(chips, roommate)")[0] == \
+        "approach(roommate) move_to(kitchen) grab(chips) deliver(chips, roommate)"  # only the fetch step ('grab')
     # a domain's own navigation action
     assert give(lab, "Take the gloves from the storage room", "pick(gloves) go_to(storage_room)")[0] == \
         "go_to(storage_room) pick(gloves)"

@@ -221,13 +221,16 @@ def _there_before_taking(domain: Domain, actions: list[Action], sources: set[str
     """`actions` with the way to where the command says a thing comes from put before the first step
     on the thing, where a small editor wrote it right after ("grab the broom from the garage" as
     `grab(broom) move_to(garage)`: the robot takes the broom in the garage, so it goes there first).
-    Only where no step before went there, and the step taken is the first on its thing."""
+    Only the domain's fetch step (read from the worked examples), where no step before went there and
+    it is the first step on its thing."""
     nav = navigation_action(domain)
     going = {name for name, schema in domain.actions.items() if schema.role == "navigation"} | ({nav.name} if nav else set())
+    fetches = {fetch_reading(domain)[0], arrivals_of(domain).fetch} - {None}
     out = list(actions)
     for j in range(1, len(out)):
         step, before = out[j], out[j - 1]
-        if step.name not in going or len(step.args) != 1 or step.args[0] not in sources or not before.args:
+        if step.name not in going or len(step.args) != 1 or step.args[0] not in sources or not before.args \
+                or before.name not in fetches:
             continue
         thing = before.args[0]
         if thing == step.args[0] or thing in sources or any(thing in s.args or s == step for s in out[:j - 1]):
