@@ -74,6 +74,9 @@ def test_a_step_joining_one_to_another_is_done_for_each_named_beside_it(home_dom
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)", "deliver(banana, user)")
     assert expand(home_domain, "Get me some water and a banana.", "grab(water) grab(banana) deliver(banana, user)")[0] == \
         "grab(water) grab(banana) deliver(water, user) deliver(banana, user)"
+    # the other taken later: given once taken, not before
+    assert expand(home_domain, "Bring me a soda and some chips.", "grab(soda) deliver(soda, user) grab(chips)") == (
+        "grab(soda) deliver(soda, user) grab(chips) deliver(chips, user)", "deliver(chips, user)")
     # a step on one of them alone is done for the other too, though the program names it elsewhere
     assert expand(home_domain, "Wipe the bedside table and the desk.", "grab(rag) wipe(bedside_table) place(rag, desk)")[0] == \
         "grab(rag) wipe(bedside_table) wipe(desk) place(rag, desk)"

@@ -144,7 +144,8 @@ def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], 
     """"Get me some water and a banana" as `grab(water) grab(banana) deliver(water, user)`: a step that
     joins one coordinated entity to another (`deliver(water, user)`), or acts on it alone (`grab(water)`,
     for another that no step acts on alone), is done for each of the others the program names too, beside
-    it in the command's order, where it has no such step for them (the extensions to `added`)."""
+    it in the command's order, where it has no such step for them (the extensions to `added`); a
+    joining step's copy goes after a later step that acts on the other alone (it is given once taken)."""
     used = {arg for action in program for arg in action.args}
     acted_on_alone = {arg for action in program for arg in action.args if arg in group
                       and [a for a in action.args if domain.entity(a) is not None] == [arg]}
@@ -171,7 +172,17 @@ def _with_shared_steps(domain: Domain, program: list[Action], group: list[str], 
                 copy = Action(step.name, tuple(other if arg == members[0] else arg for arg in step.args))
                 if copy not in program and len(program) + len(before) + len(after) < max_steps:
                     fitted = _fitted(domain, [copy], {other}, statics) or []
-                    (before if group.index(other) < group.index(members[0]) else after).extend(fitted)
+                    # a joining step goes after a later step on the other alone ("bring me a soda and
+                    # some chips" as `grab(soda) deliver(soda, user) grab(chips)`: the chips are given
+                    # once taken)
+                    later = next((j for j in range(i + 1, len(program))
+                                  if [a for a in program[j].args if domain.entity(a) is not None] == [other]),
+                                 None) if others else None
+                    if later is not None and fitted:
+                        program[later + 1:later + 1] = fitted
+                        added.extend(fitted)
+                    else:
+                        (before if group.index(other) < group.index(members[0]) else after).extend(fitted)
         program[i + 1:i + 1] = after
         program[i:i] = before
         added.extend(before + after)
