@@ -6,9 +6,11 @@ from pathlib import Path
 import pytest
 
 from cas.actions import parse_sequence
+from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.coordination import coordinated_groups, expand_coordination
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.resolve import resolver_for
 from cas.pipeline.scripted import two_step_llm
 from tests.office_domain import write_office
 
@@ -174,3 +176,23 @@ def test_the_real_model_s_lab_default_takes_the_two_things_one_at_a_time():
     names = [str(a) for a in result.actions]
     assert "put_in(buffer, freezer)" in names and "put_in(sample_rack, freezer)" in names, names
     assert names.index("put_in(buffer, freezer)") < names.index("pick(sample_rack)"), names
+
+
+def test_things_past_where_one_comes_from_are_coordinated_and_play_one_part(home_domain):
+    """"Bring me a water from the fridge and some crackers": the water and the crackers are joined past
+    where the water comes from, so no step takes one as the other's place (`deliver(water, crackers)`
+    goes, and says so) and both are brought; a place after "from" joined to another place is still
+    a group of places."""
+    from cas.pipeline.coordination import across_parts
+
+    command = "Bring me a water from the fridge and some crackers."
+    mentions = resolver_for(home_domain).mentions(command)
+    assert coordinated_groups(home_domain, command, mentions) == [["water", "crackers"]]
+    kept, taken = across_parts(home_domain, command, mentions, parse_sequence("grab(water) deliver(water, crackers)"))
+    assert (kept, taken) == (parse_sequence("grab(water)"), parse_sequence("deliver(water, crackers)"))
+    command = "Get the chips from the kitchen and the living room."
+    assert coordinated_groups(home_domain, command, resolver_for(home_domain).mentions(command)) == [["kitchen", "living_room"]]
+    result = Pipeline(home_domain, ScriptedLLM(["grab(water)\ndeliver(water, crackers)"] * 3),
+                      config_from_options({})).translate("Bring me a water from the fridge and some crackers.")
+    assert [str(a) for a in result.actions] == ["grab(water)", "grab(crackers)", "deliver(water, user)", "deliver(crackers, user)"]
+    assert any(r.text == "deliver(water, crackers)" and "together" in r.reason for r in result.removed)

@@ -7,7 +7,8 @@ the steps that act on the first are repeated for the other, right after them:
 
 - **Coordinated** means two mentions of entities of one kind (they share a type, or the domain's
   actions take them in the very same parameters: `Domain.alike`), with nothing between them but
-  "and", a comma and articles ("the lamp, the desk and the table"), the second not a word that is
+  "and", a comma and articles ("the lamp, the desk and the table"; past where the first comes from:
+  "a soda from the fridge and some chips"), the second not a word that is
   also an action's keyword ("turn off the lamp and vacuum the living room"), or one mention
   read as several (`cas.pipeline.references`: "both guests", "the lamps in both bedrooms").
 - **The steps that act on it**: the first step that names the entity, and the steps right after it that
@@ -20,6 +21,9 @@ the steps that act on the first are repeated for the other, right after them:
   When a step acts on the second pair together and none on the first ("serve wine to table one and
   coffee to table two" as `pick_up(wine) serve(coffee, table_2)`), the second's steps are repeated
   with the first, before them.
+- A step that takes two coordinated entities in two of its parameters goes first (`across_parts`):
+  they play one part ("bring me a water from the fridge and some crackers" is no `deliver(water,
+  crackers)`).
 - A copy is made only where the other entity fits every place the first one held (the domain's types),
   and only up to the step limit. With `statics`, a copied step that the static part of the PDDL
   preconditions rules out is left out of the copy ("put the elephant in the cabinet and the duck in the
@@ -51,6 +55,7 @@ from cas.domain.model import Domain
 from cas.domain.statics import static_violations
 from cas.pipeline.postprocess import postprocessor_for
 from cas.pipeline.resolve import Mention
+from cas.pipeline.wording import comes_from
 
 CONNECTIVES = frozenset({"and", "the", "a", "an", "some", "my", "your", "our", "their", "his", "her", "both", "also"})
 _TOKEN = re.compile(r"[a-z']+|,")
@@ -62,12 +67,16 @@ def coordinated_groups(domain: Domain, command: str, mentions: Sequence[Mention]
     keywords = postprocessor_for(domain).by_keyword
     groups: list[list[str]] = []
     ordered = sorted(mentions, key=lambda m: (m.start, m.end))
-    for prev, mention in zip(ordered, ordered[1:]):
+    # where a thing comes from stands between it and the next ("a soda from the fridge and some chips")
+    past_sources = [(a, c, True) for a, b, c in zip(ordered, ordered[1:], ordered[2:])
+                    if comes_from(command, b) and not comes_from(command, a) and a.end <= b.start
+                    and not domain.alike(a.entity, b.entity) and _connected(lowered, b, c)]
+    for prev, mention, joined in [*((a, b, False) for a, b in zip(ordered, ordered[1:])), *past_sources]:
         if prev.entity == mention.entity or not domain.alike(prev.entity, mention.entity):
             continue
         if lowered[mention.start:mention.end] in keywords:  # "... and vacuum the living room": a verb
             continue
-        if (prev.start, prev.end) != (mention.start, mention.end) and not _connected(lowered, prev, mention):
+        if not joined and (prev.start, prev.end) != (mention.start, mention.end) and not _connected(lowered, prev, mention):
             continue
         group = next((g for g in groups if g[-1] == prev.entity), None)
         if group is None:
@@ -238,6 +247,20 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
         program[at:at] = copies
         added.extend(copies)
     return program, added
+
+
+def across_parts(domain: Domain, command: str, mentions: Sequence[Mention],
+                 actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program without each step that takes two entities the command coordinates, one in each of
+    two parameters, and those steps: coordinated things play one part ("bring me a water from the
+    fridge and some crackers" is no `deliver(water, crackers)`). Run before `expand_coordination`, which
+    then does for the other what is done for the first."""
+    groups = coordinated_groups(domain, command, mentions)
+    kept: list[Action] = []
+    taken: list[Action] = []
+    for step in actions:
+        (taken if any(len(set(step.args) & set(group)) > 1 for group in groups) else kept).append(step)
+    return kept, taken
 
 
 def _joined(program: Sequence[Action], pair) -> bool:

@@ -21,7 +21,7 @@ from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.clauses import Mended, mended
 from cas.pipeline.completion import completed
-from cas.pipeline.coordination import expand_coordination, one_at_a_time
+from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, with_fetches
@@ -454,7 +454,9 @@ class Pipeline:
         turned += by_parts.turned
         clause_raw = {f"clause@{i}": text for i, text in enumerate(by_parts.sent, 1)}
         coordinated: list[Action] = []
+        across: list[Action] = []
         if cfg.coordination:
+            actions, across = across_parts(self.domain, command, inference.mentions, actions)
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
                                                        limit, cfg.constrained and cfg.statics)
         swapped: list[Action] = []
@@ -505,7 +507,8 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle,
+            removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle +
+            [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across],
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

@@ -59,6 +59,7 @@ from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
 from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
+from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.verifiers import opposite
@@ -131,8 +132,13 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                 fits = [s for s in fits if s.name in in_examples]
             if len(fits) != 1:
                 continue
-            things = [t.entity for t in _coordinated(command, mentions, k)
-                      if t.entity in used and domain.check(Action(fits[0].name, (t.entity, mention.entity))) is None]
+            # joined by "and" or a comma, or coordinated past where one comes from ("a water from the
+            # fridge and some crackers"; cas.pipeline.coordination)
+            joined = [t.entity for t in _coordinated(command, mentions, k)]
+            joined += [e for group in coordinated_groups(domain, command, mentions) if thing.entity in group
+                       for e in group if e not in joined]
+            things = [t for t in joined
+                      if t in used and domain.check(Action(fits[0].name, (t, mention.entity))) is None]
             steps = [Action(fits[0].name, (t, mention.entity)) for t in dict.fromkeys(things)
                      if not any(t in step.args and mention.entity in step.args for step in out)][:limit - len(out)]
             at = max(j for j, s in enumerate(out) if any(t in s.args for t in things)) + 1  # after the last on any
