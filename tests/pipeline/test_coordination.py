@@ -183,6 +183,7 @@ def test_things_past_where_one_comes_from_are_coordinated_and_play_one_part(home
     where the water comes from, so no step takes one as the other's place (`deliver(water, crackers)`
     goes, and says so) and both are brought; a place after "from" joined to another place is still
     a group of places."""
+    from cas.domain.load import load_domain
     from cas.pipeline.coordination import across_parts
 
     command = "Bring me a water from the fridge and some crackers."
@@ -190,6 +191,11 @@ def test_things_past_where_one_comes_from_are_coordinated_and_play_one_part(home
     assert coordinated_groups(home_domain, command, mentions) == [["water", "crackers"]]
     kept, taken = across_parts(home_domain, command, mentions, parse_sequence("grab(water) deliver(water, crackers)"))
     assert (kept, taken) == (parse_sequence("grab(water)"), parse_sequence("deliver(water, crackers)"))
+    # an action that joins things of one kind to each other keeps the step: a block on a block
+    tabletop = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml")
+    command = "Clear the top of the yellow block and the blue block."
+    program = parse_sequence("pick_up(blue_block) stack(blue_block, yellow_block)")
+    assert across_parts(tabletop, command, resolver_for(tabletop).mentions(command), program) == (program, [])
     command = "Get the chips from the kitchen and the living room."
     assert coordinated_groups(home_domain, command, resolver_for(home_domain).mentions(command)) == [["kitchen", "living_room"]]
     result = Pipeline(home_domain, ScriptedLLM(["grab(water)\ndeliver(water, crackers)"] * 3),

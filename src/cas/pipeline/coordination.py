@@ -21,8 +21,8 @@ the steps that act on the first are repeated for the other, right after them:
   When a step acts on the second pair together and none on the first ("serve wine to table one and
   coffee to table two" as `pick_up(wine) serve(coffee, table_2)`), the second's steps are repeated
   with the first, before them.
-- A step that takes two coordinated entities in two of its parameters goes first (`across_parts`):
-  they play one part ("bring me a water from the fridge and some crackers" is no `deliver(water,
+- A step that takes two coordinated entities in two of its parameters of different types goes first
+  (`across_parts`): they play one part ("bring me a water from the fridge and some crackers" is no `deliver(water,
   crackers)`).
 - A copy is made only where the other entity fits every place the first one held (the domain's types),
   and only up to the step limit. With `statics`, a copied step that the static part of the PDDL
@@ -252,14 +252,24 @@ def expand_coordination(domain: Domain, command: str, mentions: Sequence[Mention
 def across_parts(domain: Domain, command: str, mentions: Sequence[Mention],
                  actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without each step that takes two entities the command coordinates, one in each of
-    two parameters, and those steps: coordinated things play one part ("bring me a water from the
-    fridge and some crackers" is no `deliver(water, crackers)`). Run before `expand_coordination`, which
-    then does for the other what is done for the first."""
+    two parameters of different types, and those steps: coordinated things play one part ("bring me a
+    water from the fridge and some crackers" is no `deliver(water, crackers)`, where `deliver` takes an
+    item and anything), unless the action joins things of one kind to each other (a block stacked on a
+    block: "clear the top of the yellow block and the blue block" may stack one on the other). Run
+    before `expand_coordination`, which then does for the other what is done for the first."""
     groups = coordinated_groups(domain, command, mentions)
+
+    def across(step: Action) -> bool:
+        schema = domain.actions.get(step.name)
+        if schema is None or len(schema.params) != len(step.args):
+            return False
+        return any(a in group and b in group and a != b and schema.params[i].types != schema.params[j].types
+                   for group in groups for i, a in enumerate(step.args) for j, b in enumerate(step.args) if i < j)
+
     kept: list[Action] = []
     taken: list[Action] = []
     for step in actions:
-        (taken if any(len(set(step.args) & set(group)) > 1 for group in groups) else kept).append(step)
+        (taken if across(step) else kept).append(step)
     return kept, taken
 
 
