@@ -50,6 +50,15 @@ def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_
     alarm = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm!")'] * 3),
                      config_from_options({"clauses": "on"})).translate("Turn off the alarm and wake my roommate up.")
     assert [str(a) for a in alarm.actions][-1] == 'say("Turn off the alarm!")'
+    # a part with the objects the clauses cut from it ("Fetch the keys | the phone"), said back where
+    # the rest does every part and each asks for steps the keywords read: it stands for nothing, and goes
+    command_keys = "Fetch the keys and the phone and give them to my friend."
+    steps = list(parse_sequence('grab(keys) deliver(keys, friend) say("Fetch the keys and the phone.")'))
+    assert said_back(home_domain, parts_of(home_domain, command_keys), steps)[2] == {0, 1}
+    keys = Pipeline(home_domain, ScriptedLLM(['grab(keys)\ndeliver(keys, friend)\nsay("Fetch the keys and the phone.")'] * 3),
+                    config_from_options({"clauses": "on"})).translate(command_keys)
+    assert not any(str(a).startswith("say(") for a in keys.actions)
+    assert any("says a part of the command back" in r.reason for r in keys.removed)
     off = Pipeline(home_domain, ScriptedLLM(['approach(nephew)\nsay("Give the toy elephant to my nephew.")']),
                    config_from_options({"clauses": "off"})).translate(command)
     assert any(str(a).startswith("say(") for a in off.actions)  # the setting off: as the model said

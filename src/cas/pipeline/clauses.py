@@ -59,8 +59,13 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
 
     program = list(actions)
     unechoed, echoed, said = said_back(domain, parts, program)
-    # only where the rest leaves the parts said back undone, and only where a step is left
-    result = covered(unechoed, echoed) if echoed and unechoed and said <= set(left_out(domain, parts, unechoed)) \
+    # only where the rest leaves the parts said back undone, or where the speech can stand for no other
+    # part (every part is done without it, and each asks for steps the keywords read: "fetch the keys
+    # and the phone and give them to my friend"; not "... and wake my roommate up"); and only where a
+    # step is left
+    left = set(left_out(domain, parts, unechoed)) if echoed and unechoed else set()
+    unread = {k for k, part in enumerate(parts) if not part.evidence.verb_actions} - said
+    result = covered(unechoed, echoed) if echoed and unechoed and (said <= left or not (left or unread)) \
         else None
     if result is None or not result.actions:
         result = covered(program, [])

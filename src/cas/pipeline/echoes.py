@@ -12,9 +12,13 @@ say("Turn off the alarm!")`), the speech stands for another part, one that asks 
 the domain's keywords lack ("wake ... up"), and it stays.
 
 A step says a part back when its free text has nearly the words of the part (the `speech`
-verifier's measure, `verifiers.says_back`), and the part asks for actions of which none speaks, and
-reports nothing. A part that asks for speech ("tell them dinner is ready", "greet the guest") may well
-be said in its own words.
+verifier's measure, `verifiers.says_back`), or of the part with the parts of no verb that the clauses
+cut from it ("Fetch the keys | the phone"), and the part asks for actions of which none speaks, and
+reports nothing. Where the rest does every part, and each part asks for steps the keywords read
+("Fetch the keys and the phone and give them to my friend" as `grab(keys) deliver(keys, friend)
+say("Fetch the keys and the phone.")`), the speech stands for no other part either, and goes. A part
+that asks for speech ("tell them dinner is ready", "greet the guest") may well be said in its own
+words.
 """
 
 from __future__ import annotations
@@ -35,11 +39,21 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
     speaking = set(speech_actions(domain))
     silent = {k: p.text for k, p in enumerate(parts)
               if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking}
+    # a silent part with the verb-less parts after it, which the clauses cut from it ("Fetch the keys |
+    # the phone": its objects joined by "and")
+    spans: dict[int, tuple[set[int], str]] = {}
+    for k in silent:
+        upto = k
+        while upto + 1 < len(parts) and not parts[upto + 1].says and not parts[upto + 1].evidence.verb_actions:
+            upto += 1
+        spans[k] = (set(range(k, upto + 1)), " and ".join(part.text for part in parts[k:upto + 1]))
     kept, gone, said_parts = [], [], set()
     for step in actions:
         texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
             if step.name in speaking else []
         echoed = {k for said in texts for k, part in silent.items() if says_back(said, part)}
+        echoed |= {j for said in texts for k, (covered, text) in spans.items() if len(covered) > 1
+                   and says_back(said, text) for j in covered}
         if echoed:
             gone.append(step)
             said_parts |= echoed
