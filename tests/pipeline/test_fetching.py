@@ -10,7 +10,7 @@ from cas.actions import parse_sequence
 from cas.domain.load import load_domain
 from cas.errors import BadInputError
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.fetching import fetch_reading, with_fetches
+from cas.pipeline.fetching import fetch_reading, taken_again, with_fetches
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 
 DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
@@ -97,3 +97,22 @@ def test_the_real_generic_default_fetches_before_the_hand_over(warehouse):
     pipeline = pipeline_from_spec(warehouse, "default", use_cache=False)
     steps = [str(a) for a in pipeline.translate("Hand the shipping labels to the supervisor.").actions]
     assert "hand(labels, supervisor)" in steps and steps.index("pick(labels)") < steps.index("hand(labels, supervisor)")
+
+
+def test_a_thing_in_hand_is_not_taken_again(home_domain, warehouse):
+    """`grab(popcorn) open(refrigerator) grab(popcorn)`: the popcorn is held; the second grab goes (and
+    the pipeline says so). Taken again after it was left or given, it stays; a domain whose examples
+    show no fetch step (VirtualHome) is left as it is."""
+    program = parse_sequence("grab(popcorn) open(refrigerator) grab(popcorn) deliver(popcorn, user)")
+    assert taken_again(home_domain, program) == (
+        parse_sequence("grab(popcorn) open(refrigerator) deliver(popcorn, user)"), parse_sequence("grab(popcorn)"))
+    left = parse_sequence("grab(popcorn) place(popcorn, table) grab(popcorn)")
+    assert taken_again(home_domain, left) == (left, [])
+    assert taken_again(warehouse, parse_sequence("pick(tape) scan(tape) pick(tape)"))[1] == parse_sequence("pick(tape)")
+    vh = load_domain("virtualhome")
+    twice = parse_sequence("grab(plate) walk(kitchen) grab(plate)")
+    assert taken_again(vh, twice) == (twice, [])
+    result = Pipeline(home_domain, ScriptedLLM(["grab(chips)\nmove_to(living_room)\ngrab(chips)\ndeliver(chips, user)"] * 3),
+                      config_from_options({})).translate("Bring me the chips.")
+    assert [str(a) for a in result.actions].count("grab(chips)") == 1
+    assert any(r.text == "grab(chips)" and "in hand already" in r.reason for r in result.removed)

@@ -92,4 +92,27 @@ def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple
     return out, added
 
 
-__all__ = ["FETCH", "as_fetch", "fetch_reading", "with_fetches"]
+def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without a fetch step on a thing that an earlier fetch step took and no step since has
+    put down, given or otherwise joined to something else (`grab(popcorn) open(refrigerator)
+    grab(popcorn)`: it is in hand already), and those steps. Only in a domain whose worked examples show
+    their fetch step (module docstring); a step of one entity on the thing (`open(soda)`) keeps it held."""
+    fetch, _ = fetch_reading(domain)
+    if fetch is None:
+        return list(actions), []
+    held: set[str] = set()
+    kept: list[Action] = []
+    again: list[Action] = []
+    for step in actions:
+        if step.name == fetch and len(step.args) == 1:
+            if step.args[0] in held:
+                again.append(step)
+                continue
+            held.add(step.args[0])
+        elif len(step.args) > 1:
+            held -= set(step.args)
+        kept.append(step)
+    return kept, again
+
+
+__all__ = ["FETCH", "as_fetch", "fetch_reading", "taken_again", "with_fetches"]

@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, with_fetches
+from cas.pipeline.fetching import as_fetch, taken_again, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -431,7 +431,7 @@ class Pipeline:
                                         addressed=[e for r in inference.reports for e in r.addressed])
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
-        actions: list[Action] = list(best.actions)
+        actions, again = taken_again(self.domain, best.actions)
         limit = cfg.max_steps or self.domain.max_steps
         # the command's parts, read once for both repairs (what each asks for and names)
         parts = command_parts(self.domain, command, [(r.start, r.end) for r in inference.reports], inference.mentions) \
@@ -508,7 +508,8 @@ class Pipeline:
             entities=available,
             actions=actions,
             removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle +
-            [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across],
+            [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
+            [Removal(format_sequence([a]), "the thing is in hand already (taken before, and not left since)", a) for a in again],
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),
