@@ -59,6 +59,14 @@ def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_
                     config_from_options({"clauses": "on"})).translate(command_keys)
     assert not any(str(a).startswith("say(") for a in keys.actions)
     assert any("says a part of the command back" in r.reason for r in keys.removed)
+    # ... but not where another part may be what the speech stands for: one of no keyword the clauses
+    # did not cut from its verb ("cheer my nephew up"), or one asking for speech ("tell me when ...")
+    for command_other, program in (("Turn on the lamp and cheer my nephew up.",
+                                    'activate(living_room_lamp)\napproach(nephew)\nsay("Turn on the lamp and cheer my nephew up.")'),
+                                   ("Wipe the table and tell me when you are finished.",
+                                    'wipe(table)\napproach(user)\nsay("Wipe the table.")')):
+        kept = Pipeline(home_domain, ScriptedLLM([program] * 3), config_from_options({"clauses": "on"})).translate(command_other)
+        assert any(str(a).startswith("say(") for a in kept.actions), command_other
     off = Pipeline(home_domain, ScriptedLLM(['approach(nephew)\nsay("Give the toy elephant to my nephew.")']),
                    config_from_options({"clauses": "off"})).translate(command)
     assert any(str(a).startswith("say(") for a in off.actions)  # the setting off: as the model said

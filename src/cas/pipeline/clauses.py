@@ -22,6 +22,7 @@ from cas.domain.model import Domain
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
 from cas.pipeline.echoes import said_back
 from cas.pipeline.parts import Part
+from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention
 
 
@@ -60,11 +61,14 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     program = list(actions)
     unechoed, echoed, said = said_back(domain, parts, program)
     # only where the rest leaves the parts said back undone, or where the speech can stand for no other
-    # part (every part is done without it, and each asks for steps the keywords read: "fetch the keys
-    # and the phone and give them to my friend"; not "... and wake my roommate up"); and only where a
-    # step is left
+    # part (every part is done without it, and each asks for steps the keywords read that say nothing:
+    # "fetch the keys and the phone and give them to my friend"; not "... and wake my roommate up", nor
+    # "... and tell them when you are done"); and only where a step is left
     left = set(left_out(domain, parts, unechoed)) if echoed and unechoed else set()
-    unread = {k for k, part in enumerate(parts) if not part.evidence.verb_actions} - said
+    speaking = set(speech_actions(domain))
+    # the parts the speech may stand for: one that asks for nothing the keywords read, or for speech
+    unread = {k for k, part in enumerate(parts)
+              if not part.evidence.verb_actions or part.says or part.evidence.verb_actions & speaking} - said
     result = covered(unechoed, echoed) if echoed and unechoed and (said <= left or not (left or unread)) \
         else None
     if result is None or not result.actions:

@@ -27,9 +27,18 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.domain.names import ARTICLES
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.verifiers import says_back
+
+
+def _objects_only(part: Part) -> bool:
+    """Whether a part is only a noun phrase the clauses cut from its verb ("the phone" of "fetch the keys
+    and the phone"): it asks for nothing, reports nothing and begins with an article or a possessive
+    ("invite my friend inside" is a part of its own, which speech may stand for)."""
+    words = part.text.lower().split()
+    return not part.says and not part.evidence.verb_actions and bool(words) and words[0] in ARTICLES
 
 
 def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
@@ -44,7 +53,7 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
     spans: dict[int, tuple[set[int], str]] = {}
     for k in silent:
         upto = k
-        while upto + 1 < len(parts) and not parts[upto + 1].says and not parts[upto + 1].evidence.verb_actions:
+        while upto + 1 < len(parts) and _objects_only(parts[upto + 1]):
             upto += 1
         spans[k] = (set(range(k, upto + 1)), " and ".join(part.text for part in parts[k:upto + 1]))
     kept, gone, said_parts = [], [], set()
