@@ -96,15 +96,16 @@ def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action]
     """`actions` without a fetch step on a thing that an earlier fetch step took and no step since has
     put down, given or otherwise joined to something else (`grab(popcorn) open(refrigerator)
     grab(popcorn)`: it is in hand already), and those steps. Only in a domain whose worked examples show
-    their fetch step (module docstring); a step of one entity on the thing (`open(soda)`) keeps it held."""
-    fetch, _ = fetch_reading(domain)
-    if fetch is None:
+    their fetch step (module docstring, or the way to places' `Arrivals.fetch`); a step of one entity on
+    the thing (`open(soda)`) keeps it held."""
+    fetches = {fetch_reading(domain)[0], arrivals_of(domain).fetch} - {None}
+    if not fetches:
         return list(actions), []
     held: set[str] = set()
     kept: list[Action] = []
     again: list[Action] = []
     for step in actions:
-        if step.name == fetch and len(step.args) == 1:
+        if step.name in fetches and len(step.args) == 1:
             if step.args[0] in held:
                 again.append(step)
                 continue
