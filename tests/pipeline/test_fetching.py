@@ -101,14 +101,18 @@ def test_the_real_generic_default_fetches_before_the_hand_over(warehouse):
 
 def test_a_thing_in_hand_is_not_taken_again(home_domain, warehouse):
     """`grab(popcorn) open(refrigerator) grab(popcorn)`: the popcorn is held; the second grab goes (and
-    the pipeline says so). Taken again after it was left or given, it stays; a domain whose examples
-    show no fetch step (VirtualHome) is left as it is."""
+    the pipeline says so). Taken again after any step on it (left, given, put down), it stays; a domain
+    whose examples show no fetch step (VirtualHome) is left as it is."""
     program = parse_sequence("grab(popcorn) open(refrigerator) grab(popcorn) deliver(popcorn, user)")
     assert taken_again(home_domain, program) == (
         parse_sequence("grab(popcorn) open(refrigerator) deliver(popcorn, user)"), parse_sequence("grab(popcorn)"))
     left = parse_sequence("grab(popcorn) place(popcorn, table) grab(popcorn)")
     assert taken_again(home_domain, left) == (left, [])
-    assert taken_again(warehouse, parse_sequence("pick(tape) scan(tape) pick(tape)"))[1] == parse_sequence("pick(tape)")
+    assert taken_again(warehouse, parse_sequence("pick(tape) pick(labels) pick(tape)"))[1] == parse_sequence("pick(tape)")
+    # any other step on the thing may have let it go: a block put down is picked up again
+    tabletop = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml")
+    down = parse_sequence("pick_up(blue_block) put_down(blue_block) pick_up(blue_block)")
+    assert taken_again(tabletop, down) == (down, [])
     # a domain whose way to places reads the fetch step (the office's `pick_up`)
     office = load_domain(Path(__file__).resolve().parents[2] / "examples" / "domains" / "office" / "office.yaml")
     assert taken_again(office, parse_sequence("pick_up(mail) pick_up(badge) pick_up(mail)"))[1] == parse_sequence("pick_up(mail)")

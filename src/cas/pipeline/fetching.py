@@ -94,10 +94,10 @@ def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple
 
 def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """`actions` without a fetch step on a thing that an earlier fetch step took and no step since has
-    put down, given or otherwise joined to something else (`grab(popcorn) open(refrigerator)
-    grab(popcorn)`: it is in hand already), and those steps. Only in a domain whose worked examples show
-    their fetch step (module docstring, or the way to places' `Arrivals.fetch`); a step of one entity on
-    the thing (`open(soda)`) keeps it held."""
+    named (`grab(popcorn) open(refrigerator) grab(popcorn)`: it is in hand already), and those steps.
+    Any other step on the thing may have let it go (`put_down(blue_block)`, `place(soda, table)`), so
+    the fetch after it stays. Only in a domain whose worked examples show their fetch step (module
+    docstring, or the way to places' `Arrivals.fetch`)."""
     fetches = {fetch_reading(domain)[0], arrivals_of(domain).fetch} - {None}
     if not fetches:
         return list(actions), []
@@ -110,7 +110,7 @@ def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action]
                 again.append(step)
                 continue
             held.add(step.args[0])
-        elif len(step.args) > 1:
+        else:
             held -= set(step.args)
         kept.append(step)
     return kept, again
