@@ -509,7 +509,7 @@ class Pipeline:
             actions=actions,
             removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
-            [Removal(format_sequence([a]), "the thing is in hand already (taken before, and not left since)", a) for a in again],
+            [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again],
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),
