@@ -156,6 +156,14 @@ def arrives_by_default(domain: Domain) -> bool:
     return domain.derived("arrives_by_default", build)
 
 
+def going_actions(domain: Domain, roles: tuple[str, ...] = ("navigation",)) -> frozenset[str]:
+    """The actions that take the robot somewhere: those of the file's `roles` (`navigation`; with
+    `search`, looking for someone too), and the navigation action the keywords read."""
+    nav = navigation_action(domain)
+    return frozenset({name for name, schema in domain.actions.items() if schema.role in roles}
+                     | ({nav.name} if nav is not None else set()))
+
+
 def places(domain: Domain) -> frozenset[str]:
     """The entities the navigation action accepts (empty where there is none)."""
     nav = navigation_action(domain)

@@ -60,7 +60,7 @@ from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
-from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import opposite
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
@@ -188,16 +188,6 @@ def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[s
     return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
 
 
-def _blanked(part: Part, mentions: Sequence[Mention]) -> str:
-    """A part's text with the command's mentions in it blanked."""
-    text = part.text
-    for m in mentions:
-        if part.start <= m.start and m.end <= part.end:
-            a, b = m.start - part.start, m.end - part.start
-            text = text[:a] + " " * (b - a) + text[b:]
-    return text
-
-
 def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
     """What a program carries: the first entity of each step that takes two ("deliver(rubber_duck,
     nephew)": the duck), and what its fetch step takes (`grab(keys)`)."""
@@ -248,7 +238,10 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
         translated = list(translate(text))
-        unread = {w.lower() for w in _WORD.findall(_blanked(parts[i], mentions))}  # words no mention took
+        # the part's words no mention took
+        unread = {w.lower() for w in _WORD.findall(blanked(parts[i].text, [
+            (m.start - parts[i].start, m.end - parts[i].start) for m in mentions
+            if parts[i].start <= m.start and m.end <= parts[i].end]))}
         # the words an unnamed entity may be meant by: its type's ("a story") or one of its own name's
         # that the resolver left to no one entity ("the cabinets": the kitchen's or the living room's)
         kinds = [t for t in domain.types if t in unread]

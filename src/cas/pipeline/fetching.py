@@ -92,13 +92,19 @@ def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple
     return out, added
 
 
+def fetch_steps(domain: Domain) -> frozenset[str]:
+    """The domain's fetch steps: the one its worked examples show (`fetch_reading`) and the one the way
+    to places reads (`Arrivals.fetch`), where there are such."""
+    return frozenset(name for name in (fetch_reading(domain)[0], arrivals_of(domain).fetch) if name is not None)
+
+
 def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """`actions` without a fetch step on a thing that an earlier fetch step took and no step since has
     named (`grab(popcorn) open(refrigerator) grab(popcorn)`: it is in hand already), and those steps.
     Any other step on the thing may have let it go (`put_down(blue_block)`, `place(soda, table)`), so
     the fetch after it stays. Only in a domain whose worked examples show their fetch step (module
     docstring, or the way to places' `Arrivals.fetch`)."""
-    fetches = {fetch_reading(domain)[0], arrivals_of(domain).fetch} - {None}
+    fetches = fetch_steps(domain)
     if not fetches:
         return list(actions), []
     held: set[str] = set()
@@ -116,4 +122,4 @@ def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action]
     return kept, again
 
 
-__all__ = ["FETCH", "as_fetch", "fetch_reading", "taken_again", "with_fetches"]
+__all__ = ["FETCH", "as_fetch", "fetch_reading", "fetch_steps", "taken_again", "with_fetches"]

@@ -28,7 +28,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.arrival import navigation_action
+from cas.pipeline.arrival import going_actions
 from cas.sim.state import check_program
 
 ORDER = ("auto", "on", "off")  # auto: where the domain has PDDL and its people write key steps
@@ -41,12 +41,10 @@ def as_order(value: str) -> str:
     return checked_option("order", value, ORDER)
 
 
-def _moving(domain: Domain) -> set[str]:
+def _moving(domain: Domain) -> frozenset[str]:
     """The actions that take the robot somewhere: `role: navigation` or `search`, or the navigation
     action the keywords read."""
-    nav = navigation_action(domain)
-    return {name for name, schema in domain.actions.items() if schema.role in ("navigation", "search")} \
-        | ({nav.name} if nav is not None else set())
+    return going_actions(domain, ("navigation", "search"))
 
 
 def _faults(domain: Domain, actions: Sequence[Action]) -> tuple[int, int]:

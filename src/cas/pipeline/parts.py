@@ -26,7 +26,7 @@ from cas.domain.model import Domain
 from cas.domain.names import ARTICLES
 from cas.pipeline.candidates import PRONOUNS, clause_order, clause_spans
 from cas.pipeline.postprocess import postprocessor_for
-from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import Evidence, command_evidence
 
 _WORD = re.compile(r"[a-z']+")
@@ -83,9 +83,7 @@ def command_parts(domain: Domain, command: str, reported: Sequence[tuple[int, in
     reported speech, whose words ask for nothing; `mentions`: the command's mentions as the pipeline
     read them (with the whole command's context: "the lamp" of "go to the bedroom, ... turn the lamp
     off" is the bedroom's), else each part is read alone."""
-    read = command
-    for a, b in reported:
-        read = read[:a] + " " * (b - a) + read[b:]
+    read = blanked(command, reported)
     out: list[Part] = []
     recent: list[str] = []
     spans = clause_spans(command)

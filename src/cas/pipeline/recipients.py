@@ -57,10 +57,10 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import ActionSchema, Domain
-from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, locations, navigation_action, place_link, places
+from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, first_place, going_actions, locations, navigation_action, place_link, places
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.coordination import coordinated_groups
-from cas.pipeline.fetching import fetch_reading
+from cas.pipeline.fetching import fetch_reading, fetch_steps
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.verifiers import opposite
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, only_after, preposition_before, words_before
@@ -101,6 +101,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
     sources = set(only_after(command, mentions, "from") if where_from is None else where_from)
     # "get her some coffee": the pronoun is whom, as a name would be
     mentions = sorted([*mentions, *_pronoun_recipients(domain, command, mentions, where)], key=lambda m: m.start)
+    groups = coordinated_groups(domain, command, mentions)  # things coordinated past where one comes from too
     indirect = _indirect_objects(domain, command, mentions, where)
     for i, mention in enumerate(mentions):
         used = {arg for step in out for arg in step.args}
@@ -135,7 +136,7 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
             # joined by "and" or a comma, or coordinated past where one comes from ("a water from the
             # fridge and some crackers"; cas.pipeline.coordination)
             joined = [t.entity for t in _coordinated(command, mentions, k)]
-            joined += [e for group in coordinated_groups(domain, command, mentions) if thing.entity in group
+            joined += [e for group in groups if thing.entity in group
                        for e in group if e not in joined]
             things = [t for t in joined
                       if t in used and domain.check(Action(fits[0].name, (t, mention.entity))) is None]
@@ -229,9 +230,8 @@ def _there_before_taking(domain: Domain, actions: list[Action], sources: set[str
     `grab(broom) move_to(garage)`: the robot takes the broom in the garage, so it goes there first).
     Only the domain's fetch step (read from the worked examples), where no step before went there and
     it is the first step on its thing."""
-    nav = navigation_action(domain)
-    going = {name for name, schema in domain.actions.items() if schema.role == "navigation"} | ({nav.name} if nav else set())
-    fetches = {fetch_reading(domain)[0], arrivals_of(domain).fetch} - {None}
+    going = going_actions(domain)
+    fetches = fetch_steps(domain)
     out = list(actions)
     for j in range(1, len(out)):
         step, before = out[j], out[j - 1]

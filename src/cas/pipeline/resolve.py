@@ -7,6 +7,7 @@ a name (normal form, plural, singular) come from `cas.domain.names`, which the l
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from rapidfuzz import fuzz, process
@@ -23,6 +24,14 @@ class Mention:
     start: int
     end: int
     text: str
+
+
+def blanked(text: str, spans: Iterable[tuple[int, int]]) -> str:
+    """`text` with each character span (start, end) turned to spaces, every other offset where it was:
+    what a command reports, or the words that name entities, read as no words."""
+    for start, end in spans:
+        text = text[:start] + " " * (end - start) + text[end:]
+    return text
 
 
 class EntityResolver:

@@ -71,7 +71,7 @@ from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clause_order, clause_spans, entity_args
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.resolve import resolver_for
+from cas.pipeline.resolve import blanked, resolver_for
 
 VERIFIERS = ("entities", "focus", "verbs", "executable", "speech", "asked", "sources", "reports", "order",
              "repeats", "nonempty", "consensus", "neighbours", "states")
@@ -117,9 +117,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
     looks for its verb before them. `addressed`: whom those reports are said to, dealt with by a
     program that says something (the `entities` verifier)."""
     post = postprocessor_for(domain)
-    unsaid = command  # the command with what it reports blanked out: where its verbs are read
-    for start, end in said:
-        unsaid = unsaid[:start] + " " * (end - start) + unsaid[end:]
+    unsaid = blanked(command, said)  # the command with what it reports blanked out: where its verbs are read
     hits: set[str] = set()
     forbidden: set[str] = set()
     silent = True  # until a clause has no keyword, or one of an action that speaks
