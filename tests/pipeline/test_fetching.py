@@ -123,3 +123,20 @@ def test_a_thing_in_hand_is_not_taken_again(home_domain, warehouse):
                       config_from_options({})).translate("Bring me the chips.")
     assert [str(a) for a in result.actions].count("grab(chips)") == 1
     assert any(r.text == "grab(chips)" and "in hand already" in r.reason for r in result.removed)
+
+
+def test_a_thing_taken_by_one_fetch_step_may_be_done_by_the_other(tmp_path):
+    """A kitchen whose examples boil the pasta before serving it reads `cook` as the examples' fetch
+    step, and its way to places reads `take`: "take the eggs out of the fridge and fry them" cooks what
+    it took, so `cook(eggs)` after `take(eggs)` is no taking again; `take(eggs)` twice still is."""
+    from tests.chef_domain import write_chef
+
+    chef = load_domain(write_chef(tmp_path))
+    fried = parse_sequence("go_to(fridge) take(eggs) cook(eggs)")
+    assert taken_again(chef, fried) == (fried, [])
+    assert taken_again(chef, parse_sequence("take(eggs) take(eggs)"))[1] == parse_sequence("take(eggs)")
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(chef, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Take the eggs out of the fridge and fry them.").actions]
+    assert "take(eggs)" in steps and "cook(eggs)" in steps, steps

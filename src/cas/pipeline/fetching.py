@@ -99,25 +99,28 @@ def fetch_steps(domain: Domain) -> frozenset[str]:
 
 
 def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
-    """`actions` without a fetch step on a thing that an earlier fetch step took and no step since has
-    named (`grab(popcorn) open(refrigerator) grab(popcorn)`: it is in hand already), and those steps.
-    Any other step on the thing may have let it go (`put_down(blue_block)`, `place(soda, table)`), so
-    the fetch after it stays. Only in a domain whose worked examples show their fetch step (module
-    docstring, or the way to places' `Arrivals.fetch`)."""
+    """`actions` without a fetch step on a thing that the same fetch step took before and no step since
+    has named (`grab(popcorn) open(refrigerator) grab(popcorn)`: it is in hand already), and those
+    steps. Any other step on the thing may have let it go (`put_down(blue_block)`, `place(soda,
+    table)`), so the fetch after it stays; so does the domain's other fetch step where its two readings
+    differ (a kitchen whose examples cook the pasta before serving it reads `cook` as one: `take(eggs)
+    cook(eggs)` fries what was taken). Only in a domain whose worked examples show their fetch step
+    (module docstring, or the way to places' `Arrivals.fetch`)."""
     fetches = fetch_steps(domain)
     if not fetches:
         return list(actions), []
-    held: set[str] = set()
+    held: dict[str, str] = {}  # thing -> the fetch step that took it
     kept: list[Action] = []
     again: list[Action] = []
     for step in actions:
         if step.name in fetches and len(step.args) == 1:
-            if step.args[0] in held:
+            if held.get(step.args[0]) == step.name:
                 again.append(step)
                 continue
-            held.add(step.args[0])
+            held[step.args[0]] = step.name
         else:
-            held -= set(step.args)
+            for arg in step.args:
+                held.pop(arg, None)
         kept.append(step)
     return kept, again
 
