@@ -500,3 +500,15 @@ def test_a_person_stays_where_they_are_found_or_where_a_step_took_them():
     assert arrive(office, "Escort the visitor to the meeting room and then get her some coffee.",
                   "escort(visitor, meeting_room) pick_up(coffee) give(coffee, visitor)")[0] == \
         "go_to(reception) escort(visitor, meeting_room) go_to(kitchen) pick_up(coffee) go_to(meeting_room) give(coffee, visitor)"
+
+
+def test_on_a_place_says_where_the_things_before_it_are(tmp_path):
+    """"Chop the onions and the carrots on the counter": both are chopped at the counter, so the way
+    there comes before the first chop, not between; "put the pot on the stove" says where it goes, and
+    no way is put in for it."""
+    from tests.chef_domain import write_chef
+
+    chef = load_domain(write_chef(tmp_path))
+    assert arrive(chef, "Chop the onions and the carrots on the counter.", "chop(onions) chop(carrots)")[0] == \
+        "go_to(counter) chop(onions) chop(carrots)"
+    assert arrive(chef, "Put the pot on the stove.", "put(pot, stove)") == ("put(pot, stove)", [])

@@ -89,8 +89,8 @@ ARRIVE = ("auto", "on", "off")
 TOWARDS = frozenset({"to", "into", "towards", "toward", "for", "onto"})
 # "the guest in room 205": a place after one of these words says where the entity before it is (each
 # reading takes the words it trusts: `place_link`)
-_LINK = re.compile(r"\s+(in|at|inside|from|out of|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
-_INSIDE = frozenset({"in", "at", "inside"})
+_LINK = re.compile(r"\s+(in|at|on|inside|from|out of|near|by)\s+(?:(?:the|a|an|my|your|our|his|her|their)\s+)?")
+_INSIDE = frozenset({"in", "at", "on", "inside"})
 # words before an entity whose "in ..." says where it is ("to the guest in room 205", "for the patient in ...")
 _BEFORE_MODIFIED = frozenset({"to", "for", "with", "from", "near", "beside", "by", "about"})
 
