@@ -144,3 +144,17 @@ def test_the_real_default_greets_in_the_examples_words(home):
     steps = pipeline.translate("Open the front door and greet the guest").actions
     said = [a.args[0] for a in steps if a.name == "say"]
     assert said and not any("greet" in s.lower() for s in said)
+
+
+
+def test_a_report_to_the_speaker_names_its_pronoun_subject(home):
+    """"Let me know when they are ready": they are what was heated, not the one told, so the speaker
+    hears them named as the command named them ("The leftovers are ready.", "my keys" as "your keys");
+    a report to my roommate about "they" is said to the roommate ("You ...")."""
+    for command, said in [("Heat up the leftovers and let me know when they are ready.", 'say("The leftovers are ready.")'),
+                          ("Vacuum the hallway and let me know when it is clean.", 'say("The hallway is clean.")'),
+                          ("Find my keys and tell me when they are found.", 'say("Your keys are found.")'),
+                          ("Let my roommate know they have a package.", 'say("You have a package.")')]:
+        mentions = resolver_for(home).mentions(command)
+        reports = reported_speech(home, command, mentions)
+        assert [str(a) for a in spoken(home, command, parse(f'say("{reports[0].text}")'), reports, mentions)] == [said]

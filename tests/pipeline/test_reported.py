@@ -66,6 +66,16 @@ def home():
     ("Greet the guests when they knock on the door.", []),
     ("Call my roommate to the kitchen.", []),
     ("Vacuum the living room.", []),
+    # an addressee the domain has no entity for, before what opens the report
+    ("Ask my husband whether he wants tea.", ["whether he wants tea"]),
+    ("Tell my son that dinner is ready and then turn off the lamp.", ["dinner is ready"]),
+    ("Tell the new plumber where the leak is.", ["where the leak is"]),
+    # after an addressee, "when" opens what is said, but for a question
+    ("Boil the carrots and let me know when they are soft.", ["they are soft"]),
+    ("Tell my roommate when the cake is ready.", ["the cake is ready"]),
+    ("Ask my roommate when the cake is ready.", []),
+    # what stands for the step done is nothing to say ("report it")
+    ("Vacuum the hallway and tell my roommate so.", []),
 ])
 def test_what_a_speech_verb_reports(home, command, reports):
     assert _reports(home, command) == reports

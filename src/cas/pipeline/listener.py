@@ -232,16 +232,45 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
             out.append(step)
             continue
         clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
-        said = said_to_listener(best.text, re.findall(r"[a-z']+", clause), step.name in asking, style,
-                                _someone_else(domain, best, mentions))
+        said = said_to_listener(_named_for_the_speaker(command, best, mentions), re.findall(r"[a-z']+", clause),
+                                step.name in asking, style, _someone_else(domain, best, mentions))
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
 
 
+def _to_the_speaker(report: Report, mentions: Sequence[Mention]) -> bool:
+    """Whether whom the report is said to is the one who gave the command ("let me know ...")."""
+    return bool(report.addressed) and all(any(m.entity == e and m.end <= report.start and m.text.lower() in FIRST_PERSON
+                                              for m in mentions) for e in report.addressed)
+
+
+_LEADING_PRONOUN = re.compile(r"^(it|they)\b", re.IGNORECASE)
+_THE = {"the": "the", "my": "your", "your": "my", "our": "your"}  # a determiner, as the robot says it back
+
+
+def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Mention]) -> str:
+    """The report, where it is said to the speaker and its subject is "it" or "they", with the subject
+    named as the command last named it before: "vacuum the hallway and let me know when it is clean"
+    says "the hallway is clean" (the speaker knows no "it" of the robot's); else the report."""
+    if not _to_the_speaker(report, mentions) or not _LEADING_PRONOUN.match(report.text):
+        return report.text
+    before = [m for m in mentions if m.end <= report.start and m.entity not in report.addressed
+              and m.text.lower() not in FIRST_PERSON and m.text.lower() not in {"it", "them", "they"}]
+    if not before:
+        return report.text
+    last = before[-1]
+    det = re.findall(r"[a-z']+", command[:last.start].lower())[-1:]  # "the hallway", "my keys" -> "your keys"
+    named = [_THE[det[0]]] if det and det[0] in _THE else []
+    return _LEADING_PRONOUN.sub(" ".join([*named, last.text]), report.text, count=1)
+
+
 def _someone_else(domain: Domain, report: Report, mentions: Sequence[Mention]) -> bool:
     """Whether the command names, before the report, an entity of an addressee's primary type that is
-    not addressed and not the speaker (the visitor escorted before "tell Ben he is here")."""
+    not addressed and not the speaker (the visitor escorted before "tell Ben he is here"), or the one
+    told is the speaker ("let me know when they are ready": they are the eggs, not me)."""
     kinds = {domain.entities[e].type for e in report.addressed if e in domain.entities}
+    if _to_the_speaker(report, mentions):
+        return True
     return any(m.end <= report.start and m.entity not in report.addressed and m.entity in domain.entities
                and domain.entities[m.entity].type in kinds and m.text.lower() not in FIRST_PERSON for m in mentions)
 

@@ -80,7 +80,12 @@ FINITE_VERBS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't
 # great", "the guests need towels", "the kids don't"); not a noun's end for cas.pipeline.unknown, where
 # "the end table" and "the open box" are names
 REPORT_VERBS = FINITE_VERBS | {"don't", *(verb[:-1] for verb in _PRESENT)}
+# verbs whose object is whom it is told, not what ("tell the manager"; "say housekeeping" says it)
+TELLING = frozenset({"tell", "inform", "notify", "remind", "update", "alert", "warn", "let"})
+# what stands for the step done, not for what to say ("report it", "tell him so")
+PLACEHOLDERS = frozenset({"it", "this", "that", "so"})
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
+UNKNOWN_ADDRESSEE = 2  # words of an addressee the domain has no entity for ("my husband", "the new intern")
 LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[.;!?,]")
@@ -141,7 +146,7 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
         return j
     after = _after_mention(tokens, k, mentions)
     if after is None:
-        return j
+        return _after_unknown(tokens, j, k, mentions)
     # "tell Anna and Ben that ...": addressees joined by "and" (or "or", or a comma) are one addressee
     while after < len(tokens) and tokens[after][0] in ADDRESSEES_JOINED:
         further = _after_mention(tokens, after + 1, mentions)
@@ -149,6 +154,24 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
             break
         after = further
     return after
+
+
+def _after_unknown(tokens: list[tuple[str, int, int]], j: int, k: int, mentions: Sequence[Mention]) -> int:
+    """The token index after an addressee the domain has no entity for, at token `k`: a determiner and
+    at most `UNKNOWN_ADDRESSEE` plain words right before what opens a report with a word of its own
+    ("tell my son | that dinner is ready", "ask the plumber | whether ...", "ask my husband | to call
+    me"); `j` where there is none, so "tell my son" alone still addresses nobody."""
+    if k >= len(tokens) or tokens[k][0] not in DETERMINERS:
+        return j
+    for e in range(k + 2, min(len(tokens), k + 2 + UNKNOWN_ADDRESSEE)):
+        word = tokens[e - 1][0]
+        if word in SUBJECTS or word in REPORT_VERBS or word in COMPLEMENTIZERS or word in ".;!?," \
+                or any(m.start == tokens[e - 1][1] for m in mentions):
+            return j
+        opener = tokens[e][0]
+        if (opener in COMPLEMENTIZERS or opener == "to") and _report_start(tokens, e, mentions) is not None:
+            return e
+    return j
 
 
 def _after_mention(tokens: list[tuple[str, int, int]], d: int, mentions: Sequence[Mention]) -> int | None:
@@ -260,6 +283,13 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
         else:
             i += 1
             continue
+        # "let me know when they are ready", "tell me when it's done": after an addressee, "when" opens
+        # what is to be said (that it is so), after a verb of telling (not "ask him when he is back",
+        # nor "greet the guests when they knock")
+        addressed_at = know + 1 if know is not None else (j if j > i + length else None)
+        if begin is None and addressed_at is not None and addressed_at + 1 < len(tokens) \
+                and tokens[addressed_at][0] == "when" and words[i] in TELLING:
+            begin = addressed_at + 1
         if begin is None or begin >= len(tokens):
             i += length
             continue
@@ -268,7 +298,7 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
         while _joined_subject(tokens, part):
             part = _clause_end(tokens, part) + 1
         end = _clause_end(tokens, part)
-        if end > begin:
+        if end > begin and not {t[0] for t in tokens[begin:end]} <= PLACEHOLDERS:  # "report it": nothing said
             whom = _addressed(tokens, i + 1, begin, mentions)
             reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]], whom))
         i = max(end, i + 1)
