@@ -253,7 +253,8 @@ def test_speech_leaves_out_whom_it_is_said_to():
     assert reading(ward, "Remind the patient in room 102 to drink some water.") == ['speak("drink some water")']
     assert reading(ward, "Announce that visiting hours are over.") == ['speak("visiting hours are over")']
     # nothing after whom: the clause's words still make the step
-    assert reading(ward, "Find the doctor, then tell the nurse.") == ["find(doctor)", "speak(nurse)"]
+    # nothing to tell but that the step before is done (cas.pipeline.done)
+    assert reading(ward, "Find the doctor, then tell the nurse.") == ["find(doctor)", 'speak("I have found the doctor")']
 
 
 def test_order_verifier_scores_steps_in_the_command_s_order_of_clauses():
@@ -727,3 +728,61 @@ def test_a_pronoun_finds_the_owner_a_possessive_names_inside_a_mention():
     assert reading(office, "Go to Ben's office and ask him if he needs anything.") == \
         ["go_to(office_b)", 'tell(ben, "if he needs anything")']
     assert reading(office, "Take the mail to Ben's office and leave it there.") == ["drop_off(mail, office_b)"]
+
+
+def test_a_verbless_clause_naming_a_thing_of_the_last_kind_and_where_it_is_does_the_last_step_to_it(tmp_path):
+    """"Wash the knife and the bowl in the sink" cut at "and": the bowl is of the knife's kind, the sink
+    is where they are, so the gapped verb is washing, not the one action that takes a bowl and a sink
+    (`put(bowl, sink)`); so is "grab the eggs and the bread from the pantry". A clause whose
+    entities the last step takes all ("... and the blue block on the yellow block") is read as before."""
+    from cas.domain.load import load_domain
+    from tests.chef_domain import write_chef
+
+    chef = load_domain(write_chef(tmp_path))
+    assert keyword_candidate(chef, "Wash the knife and the bowl in the sink.").actions == acts("wash(knife)", "wash(bowl)")
+    assert keyword_candidate(chef, "Grab the eggs and the bread from the pantry.").actions == acts("take(eggs)", "take(bread)")
+    assert keyword_candidate(chef, "Put the pot on the stove and the plate on the table.").actions == \
+        acts("put(pot, stove)", "put(plate, table)")
+
+
+def test_a_tell_with_nothing_to_tell_says_the_step_before_is_done():
+    """"Clear table 1 and tell the manager" says that table 1 is cleared, not `say("manager")`; "...
+    and report it" reports what was done, not `report("it")`."""
+    root = Path(__file__).resolve().parents[2] / "examples" / "domains"
+    from cas.domain.load import load_domain
+
+    restaurant = load_domain(root / "restaurant" / "restaurant.yaml")
+    assert keyword_candidate(restaurant, "Clear table 1 and tell the manager.").actions == \
+        acts("clear(table_1)", 'say("I have cleared table 1")')
+    warehouse = load_domain(root / "warehouse" / "warehouse.yaml")
+    steps = keyword_candidate(warehouse, "Put the large box in the shipping area and report it.").actions
+    assert steps[-1].name == "report" and steps[-1].args[-1] == "I have put the large box in the shipping area", steps
+    # a tell with something to say says it
+    assert keyword_candidate(restaurant, "Clear table 1 and tell the manager it is free.").actions[-1] == \
+        acts('say("it is free")')[0]
+
+
+def test_speech_of_names_alone_is_no_speech(tmp_path):
+    """`say("the chef")`, `report("it")`, `say("the eggs and bread")`: a small model filling the text of
+    a step it should not have taken; the speech verifier scores it as it scores speech said back."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.verifiers import names_only, score_speech
+    from tests.chef_domain import write_chef
+
+    chef = load_domain(write_chef(tmp_path))
+    assert names_only(chef, "the chef") and names_only(chef, "it") and names_only(chef, "the eggs and bread")
+    assert not names_only(chef, "the eggs are ready") and not names_only(chef, "Dinner is served.")
+    evidence = command_evidence(chef, "Hand the spoon to the chef.", ["spoon", "chef"])
+    assert score_speech(chef, evidence, Candidate("model", acts('say("the chef")'))) == 0.0
+    assert score_speech(chef, evidence, Candidate("model", acts('say("here is the spoon")'))) == 1.0
+
+
+def test_a_thing_the_verbs_action_cannot_take_is_taken_by_the_action_that_takes_more(tmp_path):
+    """"Hand the spoon to the chef" where only food is served to a person: the spoon is taken (`take`
+    takes food and utensils), not left out, and not said (`say("the chef")`)."""
+    from cas.domain.load import load_domain
+    from tests.chef_domain import write_chef
+
+    chef = load_domain(write_chef(tmp_path))
+    assert keyword_candidate(chef, "Hand the spoon to the chef.").actions == acts("take(spoon)")
+    assert keyword_candidate(chef, "Hand the soup to the chef.").actions == acts("serve(soup, chef)")

@@ -23,8 +23,9 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
+from cas.pipeline.done import done_report
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import Report, report_words, reported_speech, speech_actions
+from cas.pipeline.reported import PLACEHOLDERS, TELLING, Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import comes_from, only_after, preposition_before
 
@@ -176,6 +177,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
     # what the command names only as where things come from ("from the mail room"): no pronoun's place
     sources = frozenset(only_after(command, named, "from"))
     made_by: list[int] = []  # the clause each step was read from, for `clause_order`
+    last_done: list[str] = []  # the words, from its verb on, of the last clause that is no speech
     for index, (start_at, end_at) in enumerate(spans):
         made_by.extend([index - 1] * (len(actions) - len(made_by)))
         clause = command[start_at:end_at]
@@ -228,6 +230,12 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # words still make the step
             spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
             speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken) or _speech(tail)
+            content = _speech(spoken).split()
+            if said is None and forms and ((not content and forms[0].split()[0] in TELLING)
+                                           or (content and set(content) <= PLACEHOLDERS)):
+                # "clear table 1 and tell the manager", "... and report it": nothing to tell but that the
+                # step before is done (cas.pipeline.done)
+                speech = done_report(last_done) or speech
             # a possessive inside the keyword ("take their order"), or, where no keyword comes before the
             # report, a pronoun for whom it is said to ("let them know ...")
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)]) if forms \
@@ -263,6 +271,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             pending = (tried, mentions)
         if action is not None and not domain.actions[action.name].extraneous and (not actions or actions[-1] != action):
             actions.append(action)
+        if said is None and tokens and not (action is not None and any(p.is_text for p in domain.actions[action.name].params)):
+            last_done = clause[tokens[start].start():].strip(" .,;!?").split()
         recent.extend(_named_with_owners(resolver, mentions))
     made_by.extend([len(spans) - 1] * (len(actions) - len(made_by)))
     # each clause's steps were read in the order of the words, so a pronoun finds what it stands for; they
@@ -316,13 +326,16 @@ def _sources_last(clause: str, mentions: list[Mention]) -> list[Mention]:
 def _same_object_actions(domain: Domain, schemas: list[ActionSchema], arity: int | None = None) -> list[ActionSchema]:
     """The actions that take what a keyword's actions take first, with as many parameters (or `arity`)
     and no free text: what the verb may mean where the clause names something of another type for the
-    rest (with `arity=1`, what the verb does to the thing alone: fetching it)."""
+    rest (with `arity=1`, what the verb does to the thing alone: fetching it, by an action that takes
+    at least what the verb's takes first: "hand the spoon to the chef" where only food is served to a
+    person is `take(spoon)`, which takes food and utensils)."""
     kin: list[ActionSchema] = []
     for schema in schemas:
         kin += [other for other in domain.actions.values()
                 if other not in schemas and other not in kin and not other.extraneous and schema.params
                 and len(other.params) == (arity or len(schema.params)) and not any(p.is_text for p in other.params)
-                and other.params[0].types == schema.params[0].types]
+                and (other.params[0].types == schema.params[0].types
+                     or (arity == 1 and set(schema.params[0].types) <= set(other.params[0].types)))]
     return kin
 
 
@@ -443,17 +456,28 @@ def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None,
 def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clause: str) -> Action | None:
     """A clause with no verb that names only what the previous clause's verb takes ("put the yellow
     block on the green block and the blue block on the yellow block"): the previous step's action with
-    this clause's entities, every entity parameter filled by them; None where they do not fill it or the
-    clause says more than entities and prepositions ("it's probably in the kitchen")."""
+    this clause's entities, every entity parameter filled by them, or the step on the one thing of the
+    previous step's kind where the rest are more than it takes ("... and the bowl in the sink"); None
+    where they do not fill it or the clause says more than entities and prepositions ("it's probably in
+    the kitchen")."""
     if not actions or not _entities_alone(clause, mentions):
         return None
     schema = domain.actions[actions[-1].name]
     if any(p.is_text for p in schema.params) or not schema.params:
         return None
     action = _bind_clause(domain, [schema], mentions, "", [], "")
-    if action is None or len({m.entity for m in mentions}) > len(action.args):
+    if action is not None and len({m.entity for m in mentions}) <= len(action.args):
+        return action
+    # "wash the knife and the bowl in the sink", "grab the eggs and the bread from the pantry": the one
+    # thing of the kind the previous step acted on is coordinated with it, and the rest says where
+    # both are; the same step on it alone
+    done_on = _object_of(domain, actions)
+    like = [m for m in mentions if done_on is not None and m.entity != done_on and domain.share_type(m.entity, done_on)]
+    if len({m.entity for m in like}) != 1 or like[0].start > min(m.start for m in mentions):
         return None
-    return action
+    alone = _bind_clause(domain, [schema], like[:1], "", [], "")
+    return alone if alone is not None and alone.args == tuple(
+        like[0].entity if a == done_on else a for a in actions[-1].args) else None
 
 
 def _object_pronoun(words: list[str], tokens, start: int, mentions: list[Mention]) -> bool:

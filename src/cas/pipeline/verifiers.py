@@ -23,7 +23,8 @@ split (docs/pipeline-settings.md).
   against.
 - `executable`: the share of steps the domain's PDDL model can run (directly or after filling in
   implied steps); impossible steps count against. Neutral (1) for a domain without PDDL semantics.
-- `speech`: 0 when a say/ask merely repeats the command, else 1.
+- `speech`: 0 when a say/ask merely repeats the command, or says nothing but names and pronouns
+  (`say("the chef")`), else 1.
 - `asked`: 0 when the program speaks where the command asks for no speech: every clause of it has a
   keyword of an action that says nothing ("look for the nurse at the front desk": `find`), none of one
   that speaks, and it reports nothing; else 1. A clause with no keyword ("greet the guests", "ask the
@@ -254,8 +255,23 @@ def says_back(said: str, heard: str) -> bool:
     return bool(a) and bool(b) and len(a & b) / len(a | b) >= REPEAT_SIMILARITY
 
 
+# the words besides names in speech that says nothing ("the eggs and bread", "it", "to the chef")
+_EMPTY_SPEECH_WORDS = frozenset({"the", "a", "an", "some", "my", "your", "his", "her", "their", "our", "and", "or",
+                                 "to", "it", "them", "him", "this", "that"})
+
+
+def names_only(domain: Domain, said: str) -> bool:
+    """Whether `said` is nothing but the names of entities, pronouns and articles (`say("the chef")`,
+    `report("it")`, `say("the eggs and bread")`): a small model's way of filling the text of a step
+    it should not have taken, never what a person has the robot say."""
+    rest = blanked(said.lower(), [(m.start, m.end) for m in resolver_for(domain).mentions(said.lower())])
+    words = _WORD.findall(rest)
+    return bool(_WORD.findall(said)) and all(w in _EMPTY_SPEECH_WORDS for w in words)
+
+
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    return 0.0 if any(says_back(text, ev.command) for text in spoken(domain, cand.actions)) else 1.0
+    return 0.0 if any(says_back(text, ev.command) or names_only(domain, text)
+                      for text in spoken(domain, cand.actions)) else 1.0
 
 
 def score_asked(domain: Domain, ev: Evidence, cand: Candidate) -> float:
