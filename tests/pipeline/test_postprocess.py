@@ -162,3 +162,21 @@ def test_the_named_action_gives_way_to_a_narrower_one_of_its_role_that_shares_a_
     shares the role but no keyword, and a room is no person."""
     actions, _ = ground(home_domain, parse_output("move_to(friend)\nmove_to(kitchen)\nfind(friend)"))
     assert actions == [Action("approach", ("friend",)), Action("move_to", ("kitchen",)), Action("find", ("friend",))]
+
+
+def test_a_step_the_repairs_bring_next_to_its_copy_goes(home_domain):
+    """`place(apple, refrigerator) open(refrigerator) place(apple, refrigerator)` with the opening put
+    first has the place twice back to back: the second goes, reported; apart, both stay."""
+    from cas.actions import parse_sequence
+    from cas.pipeline.postprocess import without_repeats
+
+    kept, removed = without_repeats(parse_sequence("grab(apple) open(refrigerator) place(apple, refrigerator) "
+                                                   "place(apple, refrigerator) close(refrigerator)"))
+    assert " ".join(map(str, kept)) == "grab(apple) open(refrigerator) place(apple, refrigerator) close(refrigerator)"
+    assert [(r.text, r.at) for r in removed] == [("place(apple, refrigerator)", 3)]
+    apart = parse_sequence("grab(apple) place(apple, table) grab(apple)")
+    assert without_repeats(apart) == (apart, [])
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = pipeline_from_spec(home_domain, "default", use_cache=False).translate("Put the apple in the bowl.").actions
+    assert all(a != b for a, b in zip(steps, steps[1:])), steps

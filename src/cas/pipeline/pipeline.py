@@ -32,7 +32,7 @@ from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.phrases import phrased
-from cas.pipeline.postprocess import ground, without_loops
+from cas.pipeline.postprocess import ground, without_loops, without_repeats
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
@@ -499,6 +499,7 @@ class Pipeline:
             actions = spoken(self.domain, command, actions, inference.reports, inference.mentions)
             actions = phrased(self.domain, command, actions, inference.mentions,
                               self.domain.examples if self.examples is None else self.examples)
+        actions, brought_together = without_repeats(actions)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -509,7 +510,8 @@ class Pipeline:
             actions=actions,
             removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
-            [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again],
+            [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again]
+            + brought_together,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
                  **({f"translation@{i + 1}": c.text for i, c in enumerate(completions[1:], 1)} if len(completions) > 1 else {}),

@@ -297,6 +297,21 @@ def without_loops(actions: Sequence[Action]) -> tuple[list[Action], list[Removal
     return kept, removed
 
 
+def without_repeats(actions: Sequence[Action]) -> tuple[list[Action], list[Removal]]:
+    """`actions` with each step that is the very step right before it taken out, and those steps. The
+    repairs after parsing move and add steps, and may bring two copies together that the model wrote
+    apart (`place(apple, refrigerator) open(refrigerator) place(apple, refrigerator)`, the opening put
+    first): nobody writes a step twice back to back, as `process` reads a model's own repeat."""
+    kept: list[Action] = []
+    removed: list[Removal] = []
+    for action in actions:
+        if kept and kept[-1] == action:
+            removed.append(Removal(str(action), "duplicate of the previous action", action, len(kept)))
+            continue
+        kept.append(action)
+    return kept, removed
+
+
 def without_stutter(text: str, longest: int = 4) -> str:
     """`text` with every run of a repeated word or phrase (up to `longest` words, case and end punctuation
     ignored) said once: "it is is is" -> "it is", "the time the time" -> "the time". No one writes a
@@ -327,4 +342,4 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
 
 
 __all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms",
-           "without_loops"]
+           "without_loops", "without_repeats"]
