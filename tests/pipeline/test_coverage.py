@@ -174,9 +174,16 @@ def test_a_translation_that_does_not_do_what_the_part_asks_gets_the_parts_keywor
     # a translation that does it keeps its own steps only
     program, _, _ = cover_clauses(home_domain, parts, acts("activate(bedroom_lamp)"), 8, lambda text: acts("tell(hamlet)"))
     assert [str(a) for a in program] == ["activate(bedroom_lamp)", "tell(hamlet)"]
-    # the way to a place is no step the keyword reading adds: people who write key steps leave it out
-    walk = command_parts(home_domain, "Walk to the kitchen and sort the groceries.")
-    program, _, _ = cover_clauses(home_domain, walk, acts("grab(groceries)"), 8, lambda text: acts("activate(living_room_lamp)"))
+    # the way to a place is a step the keyword reading adds only where people write the way they are
+    # told (the home); VirtualHome's people, who write key steps, leave it out
+    walk = "Walk to the kitchen and sort the groceries."
+    program, _, _ = cover_clauses(home_domain, command_parts(home_domain, walk), acts("grab(groceries)"), 8,
+                                  lambda text: acts("activate(living_room_lamp)"))
+    assert [str(a) for a in program] == ["move_to(kitchen)", "grab(groceries)"]
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    program, _, _ = cover_clauses(vh, command_parts(vh, walk), acts("grab(groceries)"), 8, lambda text: acts("sit(sofa)"))
     assert [str(a) for a in program] == ["grab(groceries)"]
 
 
@@ -243,11 +250,26 @@ def test_real_model_gets_the_part_it_dropped(home_domain):
     assert names.index("activate(master_bedroom_lamp)") < names.index("open(front_door)")
 
 
-def test_the_way_to_a_later_step_is_not_a_left_out_clause(home_domain):
-    """People's programs of key actions leave out "walk to the kitchen" before what is done there."""
+def test_the_way_to_a_later_step_is_left_out_where_the_domains_people_write_it(home_domain):
+    """VirtualHome's people leave "walk to the kitchen" out of their programs of key actions before
+    what is done there, and its worked examples show it; the home's write the way they are told
+    ("go to the bedroom and read Cinderella": `move_to(bedroom) tell(cinderella)`), and a domain whose
+    examples never tell the robot to go somewhere is told by the command itself."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.coverage import ways_written
+
+    vh = load_domain("virtualhome")
+    assert not ways_written(vh) and ways_written(home_domain)
     command = "Walk to the kitchen, open the fridge and go to the bedroom"
-    clauses = clauses_of(home_domain, command)
-    assert left_out(home_domain, clauses, acts("open(refrigerator)")) == [2]  # the last walk leads to nothing
+    assert left_out(home_domain, clauses_of(home_domain, command), acts("open(refrigerator)")) == [0, 2]
+    walk = "Walk to the kitchen, open the fridge and walk to the bedroom"
+    assert left_out(vh, clauses_of(vh, walk), acts("open(fridge)")) == [2]  # the last walk leads to nothing
+    # the home default's translation of the left-out way is its keyword reading, where the model's is not
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False).translate(
+        "Go to the bathroom and open the fridge.").actions]
+    assert steps[:1] == ["move_to(bathroom)"] and "open(refrigerator)" in steps, steps
 
 
 def test_only_the_steps_that_do_the_clause_are_added(home_domain):
@@ -433,3 +455,10 @@ def test_a_step_is_bound_to_the_object_of_the_verb_that_asks_for_it(home_domain)
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(lamp)
     assert [str(a) for a in result.actions] == ["activate(master_bedroom_lamp)", "open(front_door)"]
     assert [str(a) for a in result.turned] == ["activate(master_bedroom_lamp)"]
+
+
+def test_the_way_told_first_goes_before_what_no_part_names(home_domain):
+    """"Go to the kitchen and wash the dishes" as `open(kitchen_cabinets) wipe(kitchen_cabinets)`: the
+    cabinets are no part's, and no part up to the way asks to open or wipe, so the way goes first."""
+    parts = command_parts(home_domain, "Go to the kitchen and wash the dishes.")
+    assert insert_at(home_domain, acts("open(kitchen_cabinets) wipe(kitchen_cabinets)"), parts, 0) == 0

@@ -20,10 +20,12 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean.
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
   for the way there, where the program never goes to that place; that step is made from the domain's
-  navigation action, with no model call. Two more parts are never left out. One that asks only for
-  navigation before a part that asks for something else: "walk to the kitchen, open the fridge" is the
-  way to the fridge, and people leave it out of their programs of key actions. And one that goes on
-  from the part before ("... and to come down"): it is no step of its own.
+  navigation action, with no model call. A part that asks only for navigation before a part that asks
+  for something else ("walk to the kitchen, open the fridge") is left out only in a domain whose people
+  write the way they are told (`ways_written`: the home's "go to the bedroom and read Cinderella" is
+  `move_to(bedroom) tell(cinderella)`); where the worked examples leave it out (VirtualHome's key
+  actions), it is the way to the fridge and never left out. And one that goes on from the part before
+  ("... and to come down") is never left out: it is no step of its own.
 
 A left-out part is translated on its own, by the same pipeline with this setting off, each mention
 replaced by the name of the entity it meant in the whole command ("turn the lamp off" after "go to the
@@ -93,6 +95,30 @@ def _a_place(domain: Domain, part: Part) -> set[str]:
     return {stem(w.args[0]) for w in _ways(domain, part)}
 
 
+def ways_written(domain: Domain) -> bool:
+    """Whether the domain's people write the way where a command tells the robot to go somewhere before
+    it does something else: in most of the worked examples whose command does so ("go to the bedroom
+    and read Cinderella": `move_to(bedroom) tell(cinderella)`), a navigation step takes the place
+    that part names; and where no example's command does, since the command says it. VirtualHome's
+    people leave "walk to the kitchen" out of their programs of key actions, and its examples show it."""
+    def build() -> bool:
+        kept = told = 0
+        for example in domain.examples:
+            parts = command_parts(domain, example.command)
+            wants = [asked(domain, p) for p in parts]
+            for i, part in enumerate(parts):
+                places_named = _a_place(domain, part) or {stem(e) for e in part.evidence.entities}
+                if not wants[i] or not all(_navigation(domain, a) for a in wants[i]) or not places_named \
+                        or not any(not _navigation(domain, a) for later in wants[i + 1:] for a in later):
+                    continue
+                told += 1
+                kept += any(_navigation(domain, a.name) and {stem(e) for e in a.args} & places_named
+                            for a in example.actions)
+        return told == 0 or 2 * kept > told
+
+    return domain.derived("ways-written", build)
+
+
 def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> list[int]:
     """The indexes of the parts (of two or more) the program leaves out (module docstring)."""
     if len(parts) < 2:
@@ -135,7 +161,7 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
-                not _navigation(domain, a) for later in wants[i + 1:] for a in later):
+                not _navigation(domain, a) for later in wants[i + 1:] for a in later) and not ways_written(domain):
             continue  # "walk to the kitchen, open the fridge": the way to what is done there
         out.append(i)
     return out
@@ -200,15 +226,22 @@ def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], 
     """Where part `i`'s steps go: before the first step whose entities are all first named in a part
     whose steps come later (`Part.rank`: the steps of a later part of the command, or of the part an
     "after ..." part follows), or, for a step on no entity, whose action only later parts ask for
-    ("give my friend the leftovers and say goodbye": before the `say`), else at the end."""
+    ("give my friend the leftovers and say goodbye": before the `say`), or, for the way somewhere, a
+    step on what no part names that no part up to it asks for; else at the end."""
     first: dict[str, int] = {}
     for part in sorted(parts, key=lambda p: p.rank):
         for e in part.evidence.entities:
             first.setdefault(e, part.rank)
     rank = parts[i].rank
+    # the way somewhere goes before what no part names and no part up to it asks for ("go to the kitchen
+    # and wash the dishes" as `open(kitchen_cabinets) wipe(kitchen_cabinets)`: the way first)
+    going = all(_navigation(domain, a) for a in asked(domain, parts[i]))
     for at, action in enumerate(actions):
         args = entity_args(domain, [action])
         if args and all(first.get(a, -1) > rank for a in args):
+            return at
+        if going and args and not any(a in first for a in args) \
+                and not any(action.name in asked(domain, p) for p in parts if p.rank <= rank):
             return at
         askers = [p.rank for p in parts if action.name in asked(domain, p)]
         if not args and askers and min(askers) > rank:
@@ -253,10 +286,13 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             # "read Hamlet to my nephew" as `approach(nephew) tell(lord_of_the_rings)`: the part's keyword
             # reading (`tell(hamlet)`) after what the translation does; a step on a thing, not the way
             # to a place or a step on nothing, which people who write key steps leave out ("walk into
-            # the living room", "stand up")
+            # the living room", "stand up"), but where they write the way they are told and the part
+            # tells nothing else ("go to the bathroom and ...": `move_to(bathroom)`)
+            going = all(_navigation(domain, w) for w in wanted) and ways_written(domain)
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
-                    and not _navigation(domain, a.name)
-                    and (args := entity_args(domain, [a])) and not set(args) <= places(domain)]
+                    and ((going and _navigation(domain, a.name)) or (
+                        not _navigation(domain, a.name)
+                        and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
         steps = [s for s in dict.fromkeys(done) if s not in program]  # each once
         steps = steps[:max(0, limit - len(program))]
