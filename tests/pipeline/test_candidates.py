@@ -786,3 +786,14 @@ def test_a_thing_the_verbs_action_cannot_take_is_taken_by_the_action_that_takes_
     chef = load_domain(write_chef(tmp_path))
     assert keyword_candidate(chef, "Hand the spoon to the chef.").actions == acts("take(spoon)")
     assert keyword_candidate(chef, "Hand the soup to the chef.").actions == acts("serve(soup, chef)")
+
+
+def test_of_two_actions_that_use_as_many_entities_the_one_on_the_verbs_object_wins(tmp_path):
+    """"Bring a cart to the customer at the entrance" where "bring" guides a person or hands a thing:
+    both take two of the three things named, and handing acts on the cart the verb brings."""
+    from cas.domain.load import load_domain
+    from tests.store_domain import write_store
+
+    store = load_domain(write_store(tmp_path))
+    assert keyword_candidate(store, "Bring a cart to the customer at the entrance.").actions == acts("hand(cart, customer)")
+    assert keyword_candidate(store, "Bring the customer to the checkout.").actions == acts("guide(customer, checkout)")

@@ -499,7 +499,8 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
                  speech: str, lead: str | None = None, refers: bool = False,
                  sources: frozenset[str] = frozenset()) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
-    entities used, then the narrowest parameter types (as post-processing chooses). `lead`: what a
+    entities used, then one that uses the first of them, then the narrowest parameter types (as
+    post-processing chooses). `lead`: what a
     pronoun object stands for, offered first (before the entities the clause names). A parameter the
     clause fills with nothing takes the latest fitting entity named before it where a pronoun follows
     the verb, or `refers` (a possessive inside the keyword: "take their order"), or a pronoun object
@@ -538,7 +539,9 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
         if not ok:
             continue
         used = len(mentions) - sum(1 for e in pool if e != lead)
-        key = (used, -specificity, -order)
+        # of as many, the one that acts on what the verb does first ("bring a cart to the customer at the
+        # entrance" hands the cart; `guide(customer, entrance)` leaves it out)
+        key = (used, bool(mentions) and mentions[0].entity in values, -specificity, -order)
         if best is None or key > best[0]:
             best = (key, Action(schema.name, tuple(values)))
     return best[1] if best else None
