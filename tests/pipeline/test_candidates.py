@@ -772,6 +772,7 @@ def test_speech_of_names_alone_is_no_speech(tmp_path):
     chef = load_domain(write_chef(tmp_path))
     assert names_only(chef, "the chef") and names_only(chef, "it") and names_only(chef, "the eggs and bread")
     assert not names_only(chef, "the eggs are ready") and not names_only(chef, "Dinner is served.")
+    assert names_only(chef, "a utensil.") and names_only(load_domain("home"), "a story.")
     evidence = command_evidence(chef, "Hand the spoon to the chef.", ["spoon", "chef"])
     assert score_speech(chef, evidence, Candidate("model", acts('say("the chef")'))) == 0.0
     assert score_speech(chef, evidence, Candidate("model", acts('say("here is the spoon")'))) == 1.0

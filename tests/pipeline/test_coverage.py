@@ -462,3 +462,25 @@ def test_the_way_told_first_goes_before_what_no_part_names(home_domain):
     cabinets are no part's, and no part up to the way asks to open or wipe, so the way goes first."""
     parts = command_parts(home_domain, "Go to the kitchen and wash the dishes.")
     assert insert_at(home_domain, acts("open(kitchen_cabinets) wipe(kitchen_cabinets)"), parts, 0) == 0
+
+
+def test_a_step_another_part_asks_for_does_not_do_this_one(tmp_path):
+    """"Clean the entrance, then restock the bread" as `restock(bread, entrance)`: the entrance is used,
+    but by the step the second part asks for, so the first is left out; a step of its own kin on the
+    entity still does it."""
+    from cas.domain.load import load_domain
+    from tests.store_domain import write_store
+
+    store = load_domain(write_store(tmp_path))
+    parts = command_parts(store, "Clean the entrance, then restock the bread.")
+    assert left_out(store, parts, acts("go_to(entrance) pick(bread) restock(bread, entrance)")) == [0]
+    assert left_out(store, parts, acts("clean(entrance) restock(bread, dairy)")) == []
+
+
+def test_speech_that_says_the_left_out_part_back_is_not_put_in(home_domain):
+    """A left-out part's own translation that says the part back (`say("tell my roommate a story.")`)
+    does not do it; the rest of what it does goes in."""
+    parts = command_parts(home_domain, "Switch on the living room lamp and tell my roommate a story.")
+    program, added, _ = cover_clauses(home_domain, parts, acts("activate(living_room_lamp)"), 8,
+                                      lambda text: acts('approach(roommate) say("tell my roommate a story.")'))
+    assert [str(a) for a in program] == ["activate(living_room_lamp)", "approach(roommate)"]

@@ -80,3 +80,15 @@ def test_the_real_default_tells_the_story_instead_of_saying_the_first_part_back(
     steps = [str(a) for a in pipeline.translate("Give the toy elephant to my nephew and tell him a story").actions]
     assert "deliver(toy_elephant, nephew)" in steps and any(s.startswith("tell(") for s in steps)
     assert not any("toy elephant" in s for s in steps if s.startswith("say("))
+
+
+def test_an_echo_goes_where_other_speech_is_left_for_the_part_that_asks_for_speech(home_domain):
+    """"Go to the entrance and greet the guest" as `approach(guest_1) say("Go!") say("Go to the
+    entrance!")`: the greeting may be the first speech; the second says the way back and goes. With
+    no other speech, the echo may be the greeting and stays."""
+    config = config_from_options({"clauses": "on"})
+    command = "Go to the entrance and greet the guest."
+    two = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go!")\nsay("Go to the entrance!")']), config)
+    assert [str(a) for a in two.translate(command).actions] == ["approach(guest_1)", 'say("Go!")']
+    one = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go to the entrance!")']), config)
+    assert 'say("Go to the entrance!")' in [str(a) for a in one.translate(command).actions]

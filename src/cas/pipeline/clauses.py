@@ -69,7 +69,10 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     # the parts the speech may stand for: one that asks for nothing the keywords read, or for speech
     unread = {k for k, part in enumerate(parts)
               if not part.evidence.verb_actions or part.says or part.evidence.verb_actions & speaking} - said
-    result = covered(unechoed, echoed) if echoed and unechoed and (said <= left or not (left or unread)) \
+    # nor where other speech is left for each such part ("go to the entrance and greet the guest" as
+    # `approach(guest_1) say("Go!") say("Go to the entrance!")`: the greeting is the first)
+    spare = bool(unread) and sum(1 for a in unechoed if a.name in speaking) >= len(unread)
+    result = covered(unechoed, echoed) if echoed and unechoed and (said <= left or not (left or unread) or spare) \
         else None
     if result is None or not result.actions:
         result = covered(program, [])

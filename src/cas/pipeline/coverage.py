@@ -63,7 +63,7 @@ from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
-from cas.pipeline.verifiers import opposite
+from cas.pipeline.verifiers import opposite, says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
@@ -158,6 +158,14 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
             continue
         doing = used if all(_navigation(domain, a) for a in wants[i]) else \
             done_on if fetch is None or fetch in kin(domain, wants[i]) else beyond_fetch
+        # nor is a step that another part asks for doing this one where the part's entity is only where
+        # that step puts its own thing: "clean the entrance, then restock the bread" is not cleaned by
+        # `restock(bread, entrance)` (but "unstack the red block and put it on the table" acts on the
+        # red block in `put_down(red_block)`)
+        theirs = set().union(*(kin(domain, w) for j, w in enumerate(wants) if j != i)) - kin(domain, wants[i])
+        if theirs and doing is not used:
+            doing = doing & {stem(e) for a in actions if not _navigation(domain, a.name)
+                             for e in entity_args(domain, [a])[:None if a.name not in theirs else 1]}
         if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
         if all(_navigation(domain, a) for a in wants[i]) and any(
@@ -270,7 +278,10 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
-        translated = list(translate(text))
+        # speech that says the part back is no doing of it ("tell my roommate a story" as
+        # `say("tell my roommate a story.")`)
+        translated = [step for step in translate(text)
+                      if not any(says_back(said, parts[i].text) for said in spoken(domain, [step]))]
         # the part's words no mention took
         unread = {w.lower() for w in _WORD.findall(blanked(parts[i].text, [
             (m.start - parts[i].start, m.end - parts[i].start) for m in mentions

@@ -261,12 +261,13 @@ _EMPTY_SPEECH_WORDS = frozenset({"the", "a", "an", "some", "my", "your", "his", 
 
 
 def names_only(domain: Domain, said: str) -> bool:
-    """Whether `said` is nothing but the names of entities, pronouns and articles (`say("the chef")`,
-    `report("it")`, `say("the eggs and bread")`): a small model's way of filling the text of a step
-    it should not have taken, never what a person has the robot say."""
+    """Whether `said` is nothing but the names of entities or of their types, pronouns and articles
+    (`say("the chef")`, `report("it")`, `say("the eggs and bread")`, `say("a story.")`): a small
+    model's way of filling the text of a step it should not have taken, never what a person has the
+    robot say."""
     rest = blanked(said.lower(), [(m.start, m.end) for m in resolver_for(domain).mentions(said.lower())])
     words = _WORD.findall(rest)
-    return bool(_WORD.findall(said)) and all(w in _EMPTY_SPEECH_WORDS for w in words)
+    return bool(_WORD.findall(said)) and all(w in _EMPTY_SPEECH_WORDS or w.rstrip("s") in domain.types for w in words)
 
 
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
