@@ -158,3 +158,14 @@ def test_a_report_to_the_speaker_names_its_pronoun_subject(home):
         mentions = resolver_for(home).mentions(command)
         reports = reported_speech(home, command, mentions)
         assert [str(a) for a in spoken(home, command, parse(f'say("{reports[0].text}")'), reports, mentions)] == [said]
+
+
+@pytest.mark.parametrize("report, said", [
+    ("you are done", "I am done."),
+    ("that you found their keys", "I found your keys."),
+    ("the package is for you", "The package is for me."),
+    ("you're on your way", "I'm on my way."),
+])
+def test_the_commands_you_is_the_robot_saying_it_of_itself(report, said):
+    """"Tell the gardener when you are done": the robot says "I am done.", not "You are done."."""
+    assert said_to_listener(report, ["tell"], False) == said

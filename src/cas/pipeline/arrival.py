@@ -413,6 +413,11 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         step_clauses = _step_clauses(out, first_clause, said)
         if after:
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
+            # but before a step of the clause that gives its thing to someone the clause names, who is
+            # there ("bring the salad to the table for the diner": `go_to(table) serve(salad, guest)`)
+            here_named = {m.entity for m in outside if clause_index(spans, m.start) == clause}
+            at = next((i for i, c in enumerate(step_clauses[:at]) if c == clause and any(
+                a in here_named and a not in where and not _takeable(domain, arrivals, a) for a in out[i].args[1:])), at)
         else:
             at = next((i for i, c in enumerate(step_clauses) if c >= clause), len(out))
             # before the first step on a thing the command says is there, whichever clause it is in
@@ -435,7 +440,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
 
     def fetchable(name: str) -> bool:  # a thing the robot takes along, not a person or a fixture
-        return arrivals.fetch is not None and domain.check(Action(arrivals.fetch, (name,))) is None
+        return _takeable(domain, arrivals, name)
 
     sited = dict(arrivals.sited)
     for step in out:
@@ -520,6 +525,11 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
         return out, added, moved
     return steps, added + ways_added, dropped + moved
+
+
+def _takeable(domain: Domain, arrivals: Arrivals, name: str) -> bool:
+    """Whether the domain's fetch step can take the entity (a thing, not a person or a fixture)."""
+    return arrivals.fetch is not None and domain.check(Action(arrivals.fetch, (name,))) is None
 
 
 def _forbidden(command: str, spans: Sequence[tuple[int, int]], mention: Mention) -> bool:

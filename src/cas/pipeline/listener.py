@@ -14,6 +14,8 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
   his, their, her (before a noun) -> your; himself... -> yourself; the verb right after a turned
   subject agrees ("she has" -> "you have", "he is" -> "you are", "she wants" -> "you want"). Said by
   a `say`: "You have a package."
+- The command's **"you"** is the robot, which says it of itself: "tell the gardener when you are
+  done" says "I am done." (you -> I as a subject, me as an object; your -> my; "are" after it -> "am").
 - **Whether** ("ask my roommate whether she has seen my phone", "if they want some leftovers"), or a
   statement said by a question action: the question itself, its auxiliary first ("Have you seen my
   phone?", "Is the car ready?"), or "do" where the listener is its subject and it has none ("Do you
@@ -48,6 +50,15 @@ OBJECTS = {"him": "you", "them": "you", "himself": "yourself", "herself": "yours
 POSSESSIVES = {"his": "your", "their": "your", "theirs": "yours", "hers": "yours"}
 CONTRACTIONS = {"he's": "you're", "she's": "you're", "they're": "you're", "they've": "you've", "he'll": "you'll",
                 "she'll": "you'll", "they'll": "you'll", "he'd": "you'd", "she'd": "you'd", "they'd": "you'd"}
+# the robot, whom the command calls "you", as it names itself when it says the report
+ROBOT = {"you": "me", "your": "my", "yours": "mine", "yourself": "myself", "you're": "I'm", "you've": "I've",
+         "you'll": "I'll", "you'd": "I'd"}
+ROBOT_AGREEMENT = {"are": "am", "were": "was", "aren't": "am not", "weren't": "wasn't"}
+# the speaker's first person, said back to them
+SPEAKER = {"my": "your", "mine": "yours", "me": "you", "i": "you", "myself": "yourself", "i'm": "you're",
+           "i've": "you've", "i'll": "you'll", "our": "your", "us": "you"}
+SPEAKER_AGREEMENT = {"am": "are", "was": "were"}
+CLAUSE_OPENERS = frozenset({"that", "if", "whether", "when", "and", "because", "so", "but"})  # "you" after one is a subject
 # what may be someone else's where the report's subject is someone else ("table two wants their pasta")
 PLURAL = frozenset({"they", "them", "their", "theirs", "themselves", "they're", "they'll", "they'd", "they've"})
 # the verb after a turned subject: "she has" -> "you have"; a verb of the third person in -s loses it
@@ -109,18 +120,29 @@ def _base(verb: str) -> str:
     return verb[:-1]
 
 
-def _turned(words: list[str], imperative: bool = False) -> list[str]:
-    """The words with the third person turned to the listener's second (module docstring). Where the
+def _turned(words: list[str], imperative: bool = False, speaker: bool = False) -> list[str]:
+    """The words with the third person turned to the listener's second, and the command's second (the
+    robot) to the robot's first ("you are done" -> "I am done"; module docstring). Where the
     subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays; a
     singular one is still the listener ("the patient is asking for her"). `imperative`: the words say
-    what to do, so every one is the listener's ("clean their room")."""
+    what to do, so every one is the listener's ("clean their room"). `speaker`: the listener is the
+    one who gave the command, whose first person is the listener's second ("my keys" -> "your keys")."""
     first = words[0].lower() if words else ""
-    theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're"}
+    theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're", "you"}
     out: list[str] = []
     for k, word in enumerate(words):
         low = word.lower()
         nxt = words[k + 1].lower() if k + 1 < len(words) else ""
-        if theirs and low in PLURAL:
+        before = words[k - 1].lower() if k else ""
+        if low in ROBOT and not imperative:  # the command's "you" is the robot: "tell them you are done"
+            out.append("I" if low == "you" and (not k or before in CLAUSE_OPENERS) else ROBOT[low])
+        elif before == "you" and out and out[-1] == "I" and low in ROBOT_AGREEMENT:
+            out.append(ROBOT_AGREEMENT[low])
+        elif speaker and low in SPEAKER:  # said back to the one who spoke: "my keys" -> "your keys"
+            out.append(SPEAKER[low])
+        elif speaker and before in {"i", "i'm"} and low in SPEAKER_AGREEMENT:
+            out.append(SPEAKER_AGREEMENT[low])
+        elif theirs and low in PLURAL:
             out.append(word)
         elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
@@ -170,13 +192,14 @@ def _question(words: list[str]) -> list[str]:
 
 
 def said_to_listener(report: str, before: Sequence[str], question: bool,
-                     style: tuple[bool, bool] = (True, True), other: bool = False) -> str | None:
+                     style: tuple[bool, bool] = (True, True), other: bool = False, speaker: bool = False) -> str | None:
     """What the robot says for `report` with a question action or not, in the domain's `style`
     (`speech_style`), or None where it does not say it as it is (a wh- report; module docstring).
     `before`: the words of the command's clause before the report, which tell how it is reported
     ("to": an infinitive; "ask ... to": a request). `other`: the command names someone else of the
     listener's kind before the report, whom a pronoun subject is ("escort the visitor to office b and
-    tell Ben he is here": "he is here"), so the words stay in the third person."""
+    tell Ben he is here": "he is here"), so the words stay in the third person. `speaker`: it is said
+    to the one who gave the command ("my keys" -> "your keys")."""
     words = _TOKEN.findall(report)
     while words and not words[-1][0].isalnum():
         words.pop()
@@ -188,7 +211,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if first == "that":
         words = words[1:]
     if before[-1:] == ["to"] or first == "to":  # "remind them to take out the trash": what to do
-        words = _turned(words[1:] if first == "to" else words, imperative=True)
+        words = _turned(words[1:] if first == "to" else words, imperative=True, speaker=speaker)
         if question:
             return _sentence(["could", "you", *words], "?", style)
         # "ask the intern to come to reception" is a request: "please come to reception"
@@ -198,7 +221,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         words = words[1:]
     subject = words[0].lower() if words else ""
     if not (other and (subject in SUBJECTS or subject in CONTRACTIONS)):
-        words = _turned(words)
+        words = _turned(words, speaker=speaker)
     if asks or question:
         return _sentence(_question(words), "?", style)
     return _sentence(words, ".", style)
@@ -233,7 +256,8 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
             continue
         clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
         said = said_to_listener(_named_for_the_speaker(command, best, mentions), re.findall(r"[a-z']+", clause),
-                                step.name in asking, style, _someone_else(domain, best, mentions))
+                                step.name in asking, style, _someone_else(domain, best, mentions),
+                                _to_the_speaker(best, mentions))
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
 
@@ -245,7 +269,7 @@ def _to_the_speaker(report: Report, mentions: Sequence[Mention]) -> bool:
 
 
 _LEADING_PRONOUN = re.compile(r"^(it|they)\b", re.IGNORECASE)
-_THE = {"the": "the", "my": "your", "your": "my", "our": "your"}  # a determiner, as the robot says it back
+_THE = frozenset({"the", "my", "your", "our"})
 
 
 def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Mention]) -> str:
@@ -259,8 +283,8 @@ def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Ment
     if not before:
         return report.text
     last = before[-1]
-    det = re.findall(r"[a-z']+", command[:last.start].lower())[-1:]  # "the hallway", "my keys" -> "your keys"
-    named = [_THE[det[0]]] if det and det[0] in _THE else []
+    det = re.findall(r"[a-z']+", command[:last.start].lower())[-1:]  # "the hallway", "my keys"
+    named = det if det and det[0] in _THE else []
     return _LEADING_PRONOUN.sub(" ".join([*named, last.text]), report.text, count=1)
 
 
