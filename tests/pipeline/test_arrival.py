@@ -523,3 +523,10 @@ def test_the_way_to_where_a_thing_is_brought_comes_before_giving_it_to_someone_t
     assert arrive(chef, "Bring the salad to the table for the diner.", "serve(salad, guest)")[0] == \
         "go_to(table) serve(salad, guest)"
     assert arrive(chef, "Take the pot to the sink.", "take(pot)")[0] == "take(pot) go_to(sink)"
+
+
+def test_speech_that_names_no_one_belongs_to_the_clause_that_speaks(restaurant):
+    """"Clear table 2, then tell the chef" said as "I have cleared table 2" (cas.pipeline.done) names no
+    entity and says no report: it is the second clause's step, so the way to the chef comes before it."""
+    program, _ = arrive(restaurant, "Clear table 2, then tell the chef.", 'clear(table_2) say("I have cleared table 2")')
+    assert program == 'go_to(table_2) clear(table_2) go_to(kitchen) say("I have cleared table 2")'

@@ -80,7 +80,7 @@ from cas.domain.model import ANY, ActionSchema, Domain
 from cas.pipeline.candidates import clause_order, clause_spans
 from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import Report
+from cas.pipeline.reported import Report, speech_actions, speech_verbs
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
@@ -390,8 +390,13 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     for m in outside:
         first_clause.setdefault(m.entity, clause_index(spans, m.start))
     said = {r.text.lower().strip(): clause_index(spans, r.start) for r in reports}
+    verbs = speech_verbs(domain)
+    talking = [k for k, (start, end) in enumerate(spans)
+               if any(_has_phrase(_WORDS.findall(command[start:end].lower()), verb) for verb in verbs)]
+    speaking = frozenset(speech_actions(domain))
     told = {**object_locations(domain, command, outside, where, actions), **command_locations(domain, command, outside, where)}
-    out, strays = _without_strays(out, nav.name, _step_clauses(out, first_clause, said), clause_order(command, spans))
+    out, strays = _without_strays(out, nav.name, _step_clauses(out, first_clause, said, talking, speaking),
+                                  clause_order(command, spans))
 
     def found(name: str) -> str | None:
         return told.get(name) or _location(domain, name, where)
@@ -410,7 +415,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             if place is None or place in used:
                 continue
         clause = clause_index(spans, mention.start)
-        step_clauses = _step_clauses(out, first_clause, said)
+        step_clauses = _step_clauses(out, first_clause, said, talking, speaking)
         if after:
             at = max((i + 1 for i, c in enumerate(step_clauses) if c <= clause), default=0)
             # but before a step of the clause that gives its thing to someone the clause names, who is
@@ -525,6 +530,14 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     if len(steps) > limit:  # beyond the step limit: the program as the first reading left it
         return out, added, moved
     return steps, added + ways_added, dropped + moved
+
+
+_WORDS = re.compile(r"[a-z']+")
+
+
+def _has_phrase(words: Sequence[str], phrase: tuple[str, ...]) -> bool:
+    """Whether the words hold the phrase's words in a row."""
+    return any(tuple(words[i:i + len(phrase)]) == phrase for i in range(len(words) - len(phrase) + 1))
 
 
 def _takeable(domain: Domain, arrivals: Arrivals, name: str) -> bool:
@@ -643,14 +656,19 @@ def _without_strays(steps: list[Action], nav: str, step_clauses: list[int], orde
     return [s for i, s in enumerate(steps) if i not in strays], [steps[i] for i in strays]
 
 
-def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int], said: dict[str, int]) -> list[int]:
+def _step_clauses(actions: Sequence[Action], first_clause: dict[str, int], said: dict[str, int],
+                  talking: Sequence[int] = (), speaking: frozenset[str] = frozenset()) -> list[int]:
     """Per step, the clause it comes from: the latest clause that first names one of its entities
     ("hand them to the nurse" is the nurse's clause); a step that says what the command reports, the
-    report's clause ("..., then let the professor know it has started"); any other step naming none
-    follows the one before."""
+    report's clause ("..., then let the professor know it has started"); a speech step that says
+    neither, the next clause with a verb of speech (`talking`: "take the order at table one, then tell
+    the chef" says that it is taken in the second); any other step naming none follows the one before."""
     out: list[int] = []
     for step in actions:
         named = [first_clause[a] for a in step.args if a in first_clause]
         named += [said[a.lower().strip()] for a in step.args if a.lower().strip() in said]
-        out.append(max(named) if named else (out[-1] if out else 0))
+        before = out[-1] if out else 0
+        if not named and step.name in speaking:
+            named = [next((k for k in talking if k >= before), before)]
+        out.append(max(named) if named else before)
     return out
