@@ -16,5 +16,6 @@ def test_the_past_participle(verb, done):
 
 def test_the_clause_done_is_told_to_the_listener():
     assert done_report("clear table 1".split()) == "I have cleared table 1"
-    assert done_report("please put my keys back".split()) == "I have put your keys back"
+    assert done_report("please put my keys back".split(), to_speaker=True) == "I have put your keys back"
+    assert done_report("put my keys back".split()) == "I have put my keys back"
     assert done_report("and then".split()) == ""

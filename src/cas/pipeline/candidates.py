@@ -235,7 +235,7 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
                                            or (content and set(content) <= PLACEHOLDERS)):
                 # "clear table 1 and tell the manager", "... and report it": nothing to tell but that the
                 # step before is done (cas.pipeline.done)
-                speech = done_report(last_done) or speech
+                speech = done_report(last_done, to_speaker=any(w in ("me", "us") for w in words[start:])) or speech
             # a possessive inside the keyword ("take their order"), or, where no keyword comes before the
             # report, a pronoun for whom it is said to ("let them know ...")
             refers = any(w in POSSESSIVES for w in words[start + 1:start + max(length, 1)]) if forms \
@@ -500,8 +500,7 @@ def _bind_clause(domain: Domain, schemas, mentions: list[Mention], tail: str, re
                  sources: frozenset[str] = frozenset()) -> Action | None:
     """The best-fitting schema for a clause: every required parameter filled, most of the clause's
     entities used, then one that uses the first of them, then the narrowest parameter types (as
-    post-processing chooses). `lead`: what a
-    pronoun object stands for, offered first (before the entities the clause names). A parameter the
+    post-processing chooses). `lead`: what a pronoun object stands for, offered first (before the entities the clause names). A parameter the
     clause fills with nothing takes the latest fitting entity named before it where a pronoun follows
     the verb, or `refers` (a possessive inside the keyword: "take their order"), or a pronoun object
     inside the keyword stands for no `lead` the action can take ("switch it on" after "put the plates

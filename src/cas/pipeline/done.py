@@ -5,7 +5,8 @@ report it": the speech verb names whom to tell but not what, and what is meant i
 is done. A person writes that (`say("Table 1 is clear")`), not the addressee's name
 (`say("manager")`) or the pronoun (`report("it")`). So the words are the clause before, in the
 present perfect of the robot that did it: "I have cleared table 1", "I have put the cookbook back on
-the shelf", with the speaker's words turned to the listener's ("my keys" -> "your keys").
+the shelf", with the speaker's words turned to the listener's where the speaker is told ("put my keys
+away and let me know": "I have put your keys away").
 
 English only, from a closed list of irregular past participles and the regular spelling rules (a final
 `e` takes `d`, a consonant and `y` take `ied`, one short vowel before one final consonant doubles
@@ -15,6 +16,8 @@ it: "grab" -> "grabbed"); a verb of two words keeps its particle ("turned off th
 from __future__ import annotations
 
 from collections.abc import Sequence
+
+from cas.pipeline.listener import SPEAKER
 
 # the irregular past participles of verbs a person may tell a robot
 _IRREGULAR = {
@@ -30,9 +33,6 @@ _IRREGULAR = {
     "wear": "worn", "win": "won", "wind": "wound", "write": "written",
 }
 _VOWELS = frozenset("aeiou")
-# the speaker's words, as the robot says them back to the one who is told
-_TO_LISTENER = {"my": "your", "me": "you", "i": "you", "mine": "yours", "myself": "yourself", "our": "your",
-                "us": "you", "ours": "yours"}
 # what may come before the verb of the clause that was done ("please clear table 1")
 _LEADS = frozenset({"please", "and", "then", "first", "now", "also", "just"})
 
@@ -52,15 +52,17 @@ def participle(verb: str) -> str:
     return word + "ed"
 
 
-def done_report(words: Sequence[str]) -> str:
+def done_report(words: Sequence[str], to_speaker: bool = False) -> str:
     """"I have ..." for a clause's words from its verb on (any leading "please", "and" passed):
-    ["clear", "table", "1"] -> "I have cleared table 1"; "" where no words are left."""
+    ["clear", "table", "1"] -> "I have cleared table 1"; "" where no words are left. `to_speaker`: it
+    is said to the one who gave the command ("... and let me know"), whose first person is the
+    listener's second ("put my keys away" -> "I have put your keys away")."""
     rest = list(words)
     while rest and rest[0].lower() in _LEADS:
         rest = rest[1:]
     if not rest:
         return ""
-    told = [_TO_LISTENER.get(w.lower(), w) for w in rest[1:]]
+    told = [SPEAKER.get(w.lower(), w) if to_speaker else w for w in rest[1:]]
     return " ".join(["I have", participle(rest[0]), *told])
 
 
