@@ -292,9 +292,9 @@ def _someone_else(domain: Domain, report: Report, mentions: Sequence[Mention]) -
     """Whether the command names, before the report, an entity of an addressee's primary type that is
     not addressed and not the speaker (the visitor escorted before "tell Ben he is here"), or the one
     told is the speaker ("let me know when they are ready": they are the eggs, not me)."""
-    kinds = {domain.entities[e].type for e in report.addressed if e in domain.entities}
     if _to_the_speaker(report, mentions):
         return True
+    kinds = {domain.entities[e].type for e in report.addressed if e in domain.entities}
     return any(m.end <= report.start and m.entity not in report.addressed and m.entity in domain.entities
                and domain.entities[m.entity].type in kinds and m.text.lower() not in FIRST_PERSON for m in mentions)
 

@@ -159,8 +159,8 @@ def _after_addressee(tokens: list[tuple[str, int, int]], j: int, mentions: Seque
 def _after_unknown(tokens: list[tuple[str, int, int]], j: int, k: int, mentions: Sequence[Mention]) -> int:
     """The token index after an addressee the domain has no entity for, at token `k`: a determiner and
     at most `UNKNOWN_ADDRESSEE` plain words right before what opens a report with a word of its own
-    ("tell my son | that dinner is ready", "ask the plumber | whether ...", "ask my husband | to call
-    me"); `j` where there is none, so "tell my son" alone still addresses nobody."""
+    ("tell my son | that dinner is ready", "ask the plumber | whether ...", "ask the plumber | to come
+    in"); `j` where there is none, so "tell my son" alone still addresses nobody."""
     if k >= len(tokens) or tokens[k][0] not in DETERMINERS:
         return j
     for e in range(k + 2, min(len(tokens), k + 2 + UNKNOWN_ADDRESSEE)):
