@@ -484,27 +484,3 @@ def test_speech_that_says_the_left_out_part_back_is_not_put_in(home_domain):
     program, added, _ = cover_clauses(home_domain, parts, acts("activate(living_room_lamp)"), 8,
                                       lambda text: acts('approach(roommate) say("tell my roommate a story.")'))
     assert [str(a) for a in program] == ["activate(living_room_lamp)", "approach(roommate)"]
-
-
-def test_a_noun_read_as_the_verb_goes(home_domain):
-    """"Turn the vacuum off and put it back in the garage" as `vacuum(garage) deactivate(vacuum)`: no
-    part asks to vacuum (the parts read keywords outside the entities), and "vacuum" is the name of a
-    thing the command names, so the step goes, reported; "vacuum the living room" keeps its step, and a
-    program of nothing else is kept as it is."""
-    from cas.pipeline.coverage import named_as_verb
-
-    command = "Turn the vacuum off and put it back in the garage."
-    mentions = resolver_for(home_domain).mentions(command)
-    parts = command_parts(home_domain, command)
-    assert named_as_verb(home_domain, parts, mentions, acts("vacuum(garage) deactivate(vacuum)")) == (
-        acts("deactivate(vacuum)"), acts("vacuum(garage)"))
-    asked = "Vacuum the living room and put the vacuum in the garage."
-    assert named_as_verb(home_domain, command_parts(home_domain, asked), resolver_for(home_domain).mentions(asked),
-                         acts("vacuum(living_room)"))[1] == []
-    alone = "Grab the vacuum."
-    assert named_as_verb(home_domain, command_parts(home_domain, alone), resolver_for(home_domain).mentions(alone),
-                         acts("vacuum(living_room)")) == (acts("vacuum(living_room)"), [])
-    result = Pipeline(home_domain, ScriptedLLM(["vacuum(garage)\ndeactivate(vacuum)"] * 3),
-                      config_from_options({"clauses": "on"})).translate(command)
-    assert "vacuum(garage)" not in [str(a) for a in result.actions]
-    assert any(r.text == "vacuum(garage)" and "name of a thing" in r.reason for r in result.removed)

@@ -3,9 +3,7 @@
 1. Speech that says a part of the command back goes (cas.pipeline.echoes), so the part is done by
    steps of its own, where the rest of the program leaves that part undone; where that would leave
    no step at all, the program is mended as it was.
-2. A step of an action no part asks for whose keyword is a word of an entity the command names goes
-   (`named_as_verb`: "turn the vacuum off" is no `vacuum`); a step nothing asks for on a place only
-   a part that sends the robot there names is the way there
+2. A step nothing asks for on a place only a part that sends the robot there names is the way there
    (`asked_instead`), and a one-entity step is bound to the object of the verb that asks for it
    (`rebound`; a wrong twin of a step on the object goes).
 3. The parts the program leaves out are translated on their own and their steps put in
@@ -21,7 +19,7 @@ from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, named_as_verb, rebound
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
 from cas.pipeline.echoes import said_back
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
@@ -39,16 +37,13 @@ class Mended:
     sent: list[str] = field(default_factory=list)  # the left-out parts as they were translated
     echoed: list[Action] = field(default_factory=list)  # speech that said a part back
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
-    nouns: list[Action] = field(default_factory=list)  # steps of a noun the command names read as the verb
 
     def removals(self) -> list[Removal]:
         """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
         return ([Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a)
                  for a in self.echoed]
                 + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what "
-                           "the command asks", a) for a in self.doubled]
-                + [Removal(format_sequence([a]), "its verb is the name of a thing the command names, and no part asks "
-                           "for it", a) for a in self.nouns])
+                           "the command asks", a) for a in self.doubled])
 
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
@@ -58,11 +53,10 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     `by_words`: the parts' steps are put in the parts' order even where it is the order of the words
     (`PipelineConfig.order`)."""
     def covered(program: list[Action], echoed: list[Action]) -> Mended:
-        program, nouns = named_as_verb(domain, parts, mentions, program)
         program, instead = asked_instead(domain, parts, program)
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
-        return Mended(program, instead + bound, added, [], sent, echoed, doubled, nouns)
+        return Mended(program, instead + bound, added, [], sent, echoed, doubled)
 
     program = list(actions)
     unechoed, echoed, said = said_back(domain, parts, program)

@@ -61,7 +61,7 @@ from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
-from cas.pipeline.reported import DETERMINERS, speech_actions
+from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import opposite, says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
@@ -305,46 +305,13 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
                         not _navigation(domain, a.name)
                         and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
-        # each once, and no noun read as the verb ("put the vacuum back" is no `vacuum`)
-        nouns = nouns_read_as_verbs(domain, parts, mentions, done)
-        steps = [s for s in dict.fromkeys(done) if s not in program and s not in nouns]
+        steps = [s for s in dict.fromkeys(done) if s not in program]  # each once
         steps = steps[:max(0, limit - len(program))]
         if steps:
             at = insert_at(domain, program, parts, i)
             program[at:at] = steps
             added.extend(steps)
     return program, added, sent
-
-
-def nouns_read_as_verbs(domain: Domain, parts: Sequence[Part], mentions: Sequence[Mention],
-                        actions: Sequence[Action]) -> list[Action]:
-    """The steps of an action no part asks for (nor its kin) whose keyword is a word of an entity the
-    command names after a determiner: the noun read as the verb ("turn the vacuum off and put it back in the garage" as
-    `vacuum(garage) deactivate(vacuum)`; the parts read keywords outside the entities, so "vacuum"
-    there asks for nothing)."""
-    wanted = kin(domain, asked_by_any(domain, parts))
-    # a noun after its determiner ("the vacuum"), not a word at a verb's place ("brush teeth")
-    named = {w for m in mentions if _after_determiner(parts, m) for w in _WORD.findall(m.text.lower())}
-    return [step for step in actions if step.name not in wanted and step.name in domain.actions
-            and any(k.lower() in named for k in domain.actions[step.name].keywords if " " not in k)]
-
-
-def _after_determiner(parts: Sequence[Part], mention: Mention) -> bool:
-    """Whether the word right before a mention, in the part that holds it, is a determiner."""
-    for part in parts:
-        if part.start <= mention.start < part.end:
-            before = _WORD.findall(part.text[:mention.start - part.start].lower())
-            return bool(before) and before[-1] in DETERMINERS
-    return False
-
-
-def named_as_verb(domain: Domain, parts: Sequence[Part], mentions: Sequence[Mention], actions: Sequence[Action]
-                  ) -> tuple[list[Action], list[Action]]:
-    """The program without its nouns read as verbs (`nouns_read_as_verbs`), and those steps; the program
-    as it is where they are all of it."""
-    gone = nouns_read_as_verbs(domain, parts, mentions, actions)
-    kept = [step for step in actions if step not in gone]
-    return (kept, gone) if kept else (list(actions), [])
 
 
 def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
