@@ -444,9 +444,6 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     came_from: str | None = None  # where the robot was before the last step that moved it
     seen: set[str] = set()  # what earlier steps acted on: it is with the robot, or was left where it was wanted
 
-    def fetchable(name: str) -> bool:  # a thing the robot takes along, not a person or a fixture
-        return _takeable(domain, arrivals, name)
-
     sited = dict(arrivals.sited)
     for step in out:
         target = first_place(domain, step, where) or sited.get(step.name)
@@ -461,7 +458,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         # what an earlier step acted on is with the robot or where it was wanted; but one the fetch step
         # cannot take stays where it is found, or where a step took it: "bring Anna her laptop and a
         # coffee" goes back to Anna's office with the coffee
-        located = [a for a in step.args if a not in where and found(a) and (a not in seen or not fetchable(a))]
+        located = [a for a in step.args if a not in where and found(a) and (a not in seen or not _takeable(domain, arrivals, a))]
         carried = _unfetched(domain, step, arrivals, seen, where, found)
         if carried is not None:  # taken where the robot was before it went to the step's place
             went = bool(steps) and steps[-1].name == nav.name and first_place(domain, steps[-1], where) == target
@@ -541,7 +538,8 @@ def _has_phrase(words: Sequence[str], phrase: tuple[str, ...]) -> bool:
 
 
 def _takeable(domain: Domain, arrivals: Arrivals, name: str) -> bool:
-    """Whether the domain's fetch step can take the entity (a thing, not a person or a fixture)."""
+    """Whether the domain's fetch step can take the entity: a thing the robot takes along, not a person
+    or a fixture."""
     return arrivals.fetch is not None and domain.check(Action(arrivals.fetch, (name,))) is None
 
 

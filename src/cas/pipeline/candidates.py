@@ -229,8 +229,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             # what follows whom it is said to; where nothing does ("then tell the chef"), the clause's
             # words still make the step
             spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
-            speech = " ".join(report_words(said)).lower() if said is not None else _speech(spoken) or _speech(tail)
-            content = _speech(spoken).split()
+            after_whom = _speech(spoken)
+            speech = " ".join(report_words(said)).lower() if said is not None else after_whom or _speech(tail)
+            content = after_whom.split()
             if said is None and forms and ((not content and forms[0].split()[0] in TELLING)
                                            or (content and set(content) <= PLACEHOLDERS)):
                 # "clear table 1 and tell the manager", "... and report it": nothing to tell but that the

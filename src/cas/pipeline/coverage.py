@@ -95,6 +95,13 @@ def _a_place(domain: Domain, part: Part) -> set[str]:
     return {stem(w.args[0]) for w in _ways(domain, part)}
 
 
+def _the_way_first(domain: Domain, wants: Sequence[set[str]], i: int) -> bool:
+    """Whether part `i` asks only for navigation and a later part asks for something else ("walk to
+    the kitchen, | open the fridge"); `wants`: what each part asks for."""
+    return bool(wants[i]) and all(_navigation(domain, a) for a in wants[i]) and any(
+        not _navigation(domain, a) for later in wants[i + 1:] for a in later)
+
+
 def ways_written(domain: Domain) -> bool:
     """Whether the domain's people write the way where a command tells the robot to go somewhere before
     it does something else: in most of the worked examples whose command does so ("go to the bedroom
@@ -108,8 +115,7 @@ def ways_written(domain: Domain) -> bool:
             wants = [asked(domain, p) for p in parts]
             for i, part in enumerate(parts):
                 places_named = _a_place(domain, part) or {stem(e) for e in part.evidence.entities}
-                if not wants[i] or not all(_navigation(domain, a) for a in wants[i]) or not places_named \
-                        or not any(not _navigation(domain, a) for later in wants[i + 1:] for a in later):
+                if not _the_way_first(domain, wants, i) or not places_named:
                     continue
                 told += 1
                 kept += any(_navigation(domain, a.name) and {stem(e) for e in a.args} & places_named
@@ -168,8 +174,7 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
                              for e in entity_args(domain, [a])[:None if a.name not in theirs else 1]}
         if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
-        if all(_navigation(domain, a) for a in wants[i]) and any(
-                not _navigation(domain, a) for later in wants[i + 1:] for a in later) and not ways_written(domain):
+        if _the_way_first(domain, wants, i) and not ways_written(domain):
             continue  # "walk to the kitchen, open the fridge": the way to what is done there
         out.append(i)
     return out

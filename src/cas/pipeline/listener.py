@@ -255,9 +255,11 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
             out.append(step)
             continue
         clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
-        said = said_to_listener(_named_for_the_speaker(command, best, mentions), re.findall(r"[a-z']+", clause),
-                                step.name in asking, style, _someone_else(domain, best, mentions),
-                                _to_the_speaker(best, mentions))
+        speaker = _to_the_speaker(best, mentions)
+        # said to the speaker, a pronoun subject is what it stands for, not the listener
+        said = said_to_listener(_named_for_the_speaker(command, best, mentions) if speaker else best.text,
+                                re.findall(r"[a-z']+", clause), step.name in asking, style,
+                                speaker or _someone_else(domain, best, mentions), speaker)
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
 
@@ -273,10 +275,10 @@ _THE = frozenset({"the", "my", "your", "our"})
 
 
 def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Mention]) -> str:
-    """The report, where it is said to the speaker and its subject is "it" or "they", with the subject
-    named as the command last named it before: "vacuum the hallway and let me know when it is clean"
-    says "the hallway is clean" (the speaker knows no "it" of the robot's); else the report."""
-    if not _to_the_speaker(report, mentions) or not _LEADING_PRONOUN.match(report.text):
+    """A report said to the speaker, where its subject is "it" or "they", with the subject named as the
+    command last named it before: "vacuum the hallway and let me know when it is clean" says "the
+    hallway is clean" (the speaker knows no "it" of the robot's); else the report."""
+    if not _LEADING_PRONOUN.match(report.text):
         return report.text
     before = [m for m in mentions if m.end <= report.start and m.entity not in report.addressed
               and m.text.lower() not in FIRST_PERSON and m.text.lower() not in {"it", "them", "they"}]
@@ -290,10 +292,7 @@ def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Ment
 
 def _someone_else(domain: Domain, report: Report, mentions: Sequence[Mention]) -> bool:
     """Whether the command names, before the report, an entity of an addressee's primary type that is
-    not addressed and not the speaker (the visitor escorted before "tell Ben he is here"), or the one
-    told is the speaker ("let me know when they are ready": they are the eggs, not me)."""
-    if _to_the_speaker(report, mentions):
-        return True
+    not addressed and not the speaker (the visitor escorted before "tell Ben he is here")."""
     kinds = {domain.entities[e].type for e in report.addressed if e in domain.entities}
     return any(m.end <= report.start and m.entity not in report.addressed and m.entity in domain.entities
                and domain.entities[m.entity].type in kinds and m.text.lower() not in FIRST_PERSON for m in mentions)

@@ -25,6 +25,7 @@ from cas.pipeline.parse import ParsedOutput, RawAction
 from cas.pipeline.resolve import EntityResolver, resolver_for
 
 MAX_TEXT = 200
+DUPLICATE = "duplicate of the previous action"  # the reason a step right after its own copy goes
 # free text made only of these says nothing ("the", "to the"): what is left of a small model's stutter
 _SAYS_NOTHING = frozenset({"the", "a", "an", "some", "to", "of", "in", "on", "at", "for", "with", "from", "by",
                            "into", "onto", "and", "or", "but", "that"})
@@ -269,7 +270,7 @@ class PostProcessor:
                 removed.append(Removal(raw.text[:MAX_TEXT], f"extraneous: {action.name} does nothing", action, at))
                 continue
             if kept and kept[-1] == action:
-                removed.append(Removal(raw.text[:MAX_TEXT], "duplicate of the previous action", action, at))
+                removed.append(Removal(raw.text[:MAX_TEXT], DUPLICATE, action, at))
                 continue
             kept.append(action)
         return kept, removed
@@ -306,7 +307,7 @@ def without_repeats(actions: Sequence[Action]) -> tuple[list[Action], list[Remov
     removed: list[Removal] = []
     for action in actions:
         if kept and kept[-1] == action:
-            removed.append(Removal(str(action), "duplicate of the previous action", action, len(kept)))
+            removed.append(Removal(str(action), DUPLICATE, action, len(kept)))
             continue
         kept.append(action)
     return kept, removed
