@@ -506,9 +506,9 @@ def test_on_a_place_says_where_the_things_before_it_are(tmp_path):
     """"Chop the onions and the carrots on the counter": both are chopped at the counter, so the way
     there comes before the first chop, not between; "put the pot on the stove" says where it goes, and
     no way is put in for it."""
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     assert arrive(chef, "Chop the onions and the carrots on the counter.", "chop(onions) chop(carrots)")[0] == \
         "go_to(counter) chop(onions) chop(carrots)"
     assert arrive(chef, "Put the pot on the stove.", "put(pot, stove)") == ("put(pot, stove)", [])
@@ -517,9 +517,9 @@ def test_on_a_place_says_where_the_things_before_it_are(tmp_path):
 def test_the_way_to_where_a_thing_is_brought_comes_before_giving_it_to_someone_there(tmp_path):
     """"Bring the salad to the table for the diner": the robot goes to the table, then serves the diner
     there; "take the pot to the sink" still goes after taking it."""
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     assert arrive(chef, "Bring the salad to the table for the diner.", "serve(salad, guest)")[0] == \
         "go_to(table) serve(salad, guest)"
     assert arrive(chef, "Take the pot to the sink.", "take(pot)")[0] == "take(pot) go_to(sink)"

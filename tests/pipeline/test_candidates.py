@@ -736,9 +736,9 @@ def test_a_verbless_clause_naming_a_thing_of_the_last_kind_and_where_it_is_does_
     (`put(bowl, sink)`); so is "grab the eggs and the bread from the pantry". A clause whose
     entities the last step takes all ("... and the blue block on the yellow block") is read as before."""
     from cas.domain.load import load_domain
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     assert keyword_candidate(chef, "Wash the knife and the bowl in the sink.").actions == acts("wash(knife)", "wash(bowl)")
     assert keyword_candidate(chef, "Grab the eggs and the bread from the pantry.").actions == acts("take(eggs)", "take(bread)")
     assert keyword_candidate(chef, "Put the pot on the stove and the plate on the table.").actions == \
@@ -767,9 +767,9 @@ def test_speech_of_names_alone_is_no_speech(tmp_path):
     a step it should not have taken; the speech verifier scores it as it scores speech said back."""
     from cas.domain.load import load_domain
     from cas.pipeline.verifiers import names_only, score_speech
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     assert names_only(chef, "the chef") and names_only(chef, "it") and names_only(chef, "the eggs and bread")
     assert not names_only(chef, "the eggs are ready") and not names_only(chef, "Dinner is served.")
     assert names_only(chef, "a utensil.") and names_only(load_domain("home"), "a story.")
@@ -782,9 +782,9 @@ def test_a_thing_the_verbs_action_cannot_take_is_taken_by_the_action_that_takes_
     """"Hand the spoon to the chef" where only food is served to a person: the spoon is taken (`take`
     takes food and utensils), not left out, and not said (`say("the chef")`)."""
     from cas.domain.load import load_domain
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     assert keyword_candidate(chef, "Hand the spoon to the chef.").actions == acts("take(spoon)")
     assert keyword_candidate(chef, "Hand the soup to the chef.").actions == acts("serve(soup, chef)")
 
@@ -793,8 +793,8 @@ def test_of_two_actions_that_use_as_many_entities_the_one_on_the_verbs_object_wi
     """"Bring a cart to the customer at the entrance" where "bring" guides a person or hands a thing:
     both take two of the three things named, and handing acts on the cart the verb brings."""
     from cas.domain.load import load_domain
-    from tests.store_domain import write_store
+    from tests.user_domains import STORE, write_domain
 
-    store = load_domain(write_store(tmp_path))
+    store = load_domain(write_domain(tmp_path, STORE))
     assert keyword_candidate(store, "Bring a cart to the customer at the entrance.").actions == acts("hand(cart, customer)")
     assert keyword_candidate(store, "Bring the customer to the checkout.").actions == acts("guide(customer, checkout)")

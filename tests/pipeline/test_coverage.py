@@ -469,9 +469,9 @@ def test_a_step_another_part_asks_for_does_not_do_this_one(tmp_path):
     but by the step the second part asks for, so the first is left out; a step of its own kin on the
     entity still does it."""
     from cas.domain.load import load_domain
-    from tests.store_domain import write_store
+    from tests.user_domains import STORE, write_domain
 
-    store = load_domain(write_store(tmp_path))
+    store = load_domain(write_domain(tmp_path, STORE))
     parts = command_parts(store, "Clean the entrance, then restock the bread.")
     assert left_out(store, parts, acts("go_to(entrance) pick(bread) restock(bread, entrance)")) == [0]
     assert left_out(store, parts, acts("clean(entrance) restock(bread, dairy)")) == []

@@ -129,9 +129,9 @@ def test_a_thing_taken_by_one_fetch_step_may_be_done_by_the_other(tmp_path):
     """A kitchen whose examples boil the pasta before serving it reads `cook` as the examples' fetch
     step, and its way to places reads `take`: "take the eggs out of the fridge and fry them" cooks what
     it took, so `cook(eggs)` after `take(eggs)` is no taking again; `take(eggs)` twice still is."""
-    from tests.chef_domain import write_chef
+    from tests.user_domains import CHEF, write_domain
 
-    chef = load_domain(write_chef(tmp_path))
+    chef = load_domain(write_domain(tmp_path, CHEF))
     fried = parse_sequence("go_to(fridge) take(eggs) cook(eggs)")
     assert taken_again(chef, fried) == (fried, [])
     assert taken_again(chef, parse_sequence("take(eggs) take(eggs)"))[1] == parse_sequence("take(eggs)")

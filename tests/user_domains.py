@@ -1,0 +1,195 @@
+"""Domains written from docs/domain-format.md alone, as a new user would (no PDDL, three or four worked
+examples each), for the tests that need a domain nobody tuned the pipeline for.
+
+- `CHEF`: a kitchen robot whose worked examples go to each station (so the way to places is read from
+  them) and cook a thing before serving it (so the examples' fetch step reads `cook` where the way to
+  places reads `take`).
+- `STORE`: a grocery store robot with a verb ("bring") that two actions share, one of which guides a
+  person and one hands a thing.
+"""
+
+from pathlib import Path
+
+CHEF = """\
+name: chef
+description: A kitchen robot that helps cook in a restaurant-style home kitchen with a pantry.
+types:
+  station: null
+  food: null
+  utensil: null
+  appliance: null
+  person: null
+entities:
+  station:
+    - {name: counter, aliases: [kitchen counter, countertop, worktop]}
+    - {name: stove, aliases: [stovetop, hob, cooker]}
+    - {name: sink, aliases: [kitchen sink]}
+    - {name: pantry, aliases: [larder, cupboard]}
+    - {name: table, aliases: [dining table]}
+    - {name: fridge, aliases: [refrigerator]}
+  food:
+    - {name: onions, aliases: [onion]}
+    - {name: carrots, aliases: [carrot]}
+    - {name: pasta, aliases: [spaghetti, noodles]}
+    - {name: eggs, aliases: [egg]}
+    - {name: soup}
+    - {name: bread, aliases: [loaf, toast]}
+    - {name: salad}
+  utensil:
+    - {name: knife, aliases: [chef's knife]}
+    - {name: pot, aliases: [saucepan, pan]}
+    - {name: plate, aliases: [plates, dish]}
+    - {name: bowl, aliases: [bowls]}
+    - {name: spoon, aliases: [ladle, wooden spoon]}
+  appliance:
+    - {name: oven}
+    - {name: kettle}
+    - {name: dishwasher}
+    - {name: toaster}
+  person:
+    - {name: chef, aliases: [cook]}
+    - {name: guest, aliases: [guests, diner]}
+    - {name: user, aliases: [me]}
+actions:
+  go_to:
+    description: go to a station of the kitchen
+    params: [{name: station, types: [station]}]
+    keywords: [go to, move to, head to]
+    role: navigation
+  take:
+    description: take a food or a utensil
+    params: [{name: item, types: [food, utensil]}]
+    keywords: [take, get, grab, fetch, pick up]
+  put:
+    description: put a food or a utensil at a station
+    params: [{name: item, types: [food, utensil]}, {name: station, types: [station]}]
+    keywords: [put, place, set, leave, put away]
+  chop:
+    description: chop a food
+    params: [{name: food, types: [food]}]
+    keywords: [chop, cut, slice, dice]
+  cook:
+    description: cook a food on the stove
+    params: [{name: food, types: [food]}]
+    keywords: [cook, boil, fry, heat, warm up]
+  stir:
+    description: stir a food
+    params: [{name: food, types: [food]}]
+    keywords: [stir, mix]
+  wash:
+    description: wash a utensil
+    params: [{name: utensil, types: [utensil]}]
+    keywords: [wash, rinse, clean]
+  turn_on:
+    description: switch an appliance on
+    params: [{name: appliance, types: [appliance]}]
+    keywords: [turn on, switch on, start, preheat]
+  turn_off:
+    description: switch an appliance off
+    params: [{name: appliance, types: [appliance]}]
+    keywords: [turn off, switch off, stop]
+  serve:
+    description: serve a food to a person
+    params: [{name: food, types: [food]}, {name: person, types: [person]}]
+    keywords: [serve, bring, give, hand]
+  say:
+    description: say something
+    params: [{name: text, types: [text]}]
+    keywords: [say, tell, let know, announce, ask]
+examples:
+  - command: Chop the onions on the counter.
+    actions: 'go_to(counter) chop(onions)'
+  - command: Boil the pasta and serve it to the guests.
+    actions: 'go_to(stove) cook(pasta) serve(pasta, guest)'
+  - command: Get the eggs from the fridge and tell the chef they are ready.
+    actions: 'go_to(fridge) take(eggs) say("the eggs are ready")'
+"""
+
+STORE = """\
+name: store
+description: A shop-floor robot in a small grocery store that restocks shelves, helps customers and reports to staff.
+types:
+  aisle: null
+  product: null
+  person: null
+  equipment: null
+entities:
+  aisle:
+    - {name: produce, aliases: [produce section, fruit and vegetables]}
+    - {name: dairy, aliases: [dairy aisle, dairy section]}
+    - {name: bakery}
+    - {name: checkout, aliases: [checkout counter, till, register]}
+    - {name: stockroom, aliases: [storeroom, back room, stock room]}
+    - {name: entrance, aliases: [front door, door]}
+  product:
+    - {name: milk}
+    - {name: bananas, aliases: [banana]}
+    - {name: bread, aliases: [loaf]}
+    - {name: eggs, aliases: [egg]}
+    - {name: cheese}
+    - {name: apples, aliases: [apple]}
+  equipment:
+    - {name: cart, aliases: [trolley, shopping cart]}
+    - {name: mop}
+    - {name: price_gun, aliases: [price gun, label gun]}
+    - {name: lights}
+  person:
+    - {name: customer, aliases: [shopper, client]}
+    - {name: manager, aliases: [store manager, boss]}
+    - {name: cashier}
+actions:
+  go_to:
+    description: go to a part of the store
+    params: [{name: aisle, types: [aisle]}]
+    keywords: [go to, head to, move to]
+    role: navigation
+  pick:
+    description: pick up a product or a piece of equipment
+    params: [{name: item, types: [product, equipment]}]
+    keywords: [pick up, take, get, grab, fetch]
+  restock:
+    description: put a product on the shelves of an aisle
+    params: [{name: product, types: [product]}, {name: aisle, types: [aisle]}]
+    keywords: [restock, stock, put, shelve, refill]
+  guide:
+    description: lead a person to a part of the store
+    params: [{name: person, types: [person]}, {name: aisle, types: [aisle]}]
+    keywords: [guide, show, lead, take, bring]
+  hand:
+    description: hand something to a person
+    params: [{name: item, types: [product, equipment]}, {name: person, types: [person]}]
+    keywords: [hand, give, bring]
+  clean:
+    description: clean an aisle
+    params: [{name: aisle, types: [aisle]}]
+    keywords: [clean, mop, wipe]
+  switch_on:
+    description: switch equipment on
+    params: [{name: equipment, types: [equipment]}]
+    keywords: [turn on, switch on]
+  switch_off:
+    description: switch equipment off
+    params: [{name: equipment, types: [equipment]}]
+    keywords: [turn off, switch off]
+  tell:
+    description: tell a person something
+    params: [{name: person, types: [person]}, {name: message, types: [text]}]
+    keywords: [tell, inform, let know, say, ask, remind]
+examples:
+  - command: Restock the milk in the dairy aisle.
+    actions: 'go_to(stockroom) pick(milk) go_to(dairy) restock(milk, dairy)'
+  - command: Show the customer where the bakery is.
+    actions: 'guide(customer, bakery)'
+  - command: Tell the manager that we are out of eggs.
+    actions: 'tell(manager, "we are out of eggs")'
+  - command: Clean the produce section.
+    actions: 'go_to(produce) clean(produce)'
+"""
+
+
+def write_domain(tmp_path: Path, text: str) -> Path:
+    """A domain file's `text` written to `tmp_path`, named after its domain; the YAML file's path."""
+    name = next(line.split(":", 1)[1].strip() for line in text.splitlines() if line.startswith("name:"))
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
