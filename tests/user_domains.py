@@ -6,6 +6,8 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
   places reads `take`).
 - `STORE`: a grocery store robot with a verb ("bring") that two actions share, one of which guides a
   person and one hands a thing.
+- `SCHOOL`: a school's helper robot whose devices are things like any other (the fetch step could take
+  the projector) and whose things have a home to be put back to ("take the books back to the library").
 """
 
 from pathlib import Path
@@ -184,6 +186,83 @@ examples:
     actions: 'tell(manager, "we are out of eggs")'
   - command: Clean the produce section.
     actions: 'go_to(produce) clean(produce)'
+"""
+
+SCHOOL = """\
+name: school
+description: A helper robot in a primary school that carries things between rooms and helps teachers.
+types:
+  place: null
+  room: place
+  thing: null
+  person: null
+entities:
+  room:
+    - {name: classroom, aliases: [class room, classroom 3, class]}
+    - {name: library, aliases: [school library]}
+    - {name: gym, aliases: [gymnasium, sports hall]}
+    - {name: cafeteria, aliases: [canteen, lunch room]}
+    - {name: office, aliases: [main office, school office]}
+  place:
+    - {name: whiteboard, aliases: [board]}
+    - {name: teacher_desk, aliases: [teacher's desk, desk]}
+    - {name: storage_closet, aliases: [closet, supply closet]}
+  thing:
+    - {name: books, aliases: [book, reading books], location: library}
+    - {name: balls, aliases: [ball, basketballs, footballs], location: gym}
+    - {name: lunch_trays, aliases: [lunch tray, trays, lunch], location: cafeteria}
+    - {name: markers, aliases: [marker, pens], location: storage_closet}
+    - {name: worksheets, aliases: [worksheet, handouts, copies], location: office}
+    - {name: projector}
+    - {name: lights, aliases: [light, classroom lights]}
+  person:
+    - {name: teacher, aliases: [ms smith, miss smith]}
+    - {name: principal, aliases: [headteacher, head teacher], location: office}
+    - {name: students, aliases: [student, kids, children, pupils]}
+    - {name: janitor, aliases: [caretaker]}
+actions:
+  go_to:
+    description: go to a room or a place in a room
+    params: [{name: place, types: [place]}]
+    keywords: [go, walk, head, return]
+    role: navigation
+  pick_up:
+    description: pick up a thing
+    params: [{name: thing, types: [thing]}]
+    keywords: [pick up, take, get, grab, fetch, collect]
+  hand_over:
+    description: give the thing the robot holds to a person
+    params: [{name: thing, types: [thing]}, {name: person, types: [person]}]
+    keywords: [give, hand, deliver, bring]
+  put_down:
+    description: put the thing the robot holds at a place
+    params: [{name: thing, types: [thing]}, {name: place, types: [place]}]
+    keywords: [put, place, leave, drop off, return]
+  switch_on:
+    description: turn a device on
+    params: [{name: device, types: [thing]}]
+    keywords: [turn on, switch on]
+  switch_off:
+    description: turn a device off
+    params: [{name: device, types: [thing]}]
+    keywords: [turn off, switch off]
+  wipe:
+    description: clean a surface
+    params: [{name: surface, types: [place]}]
+    keywords: [clean, wipe, erase]
+  speak:
+    description: say something out loud
+    params: [{name: words, types: [text]}]
+    keywords: [say, tell, announce, remind, let know, ask]
+examples:
+  - command: Bring the worksheets to the teacher.
+    actions: 'go_to(office) pick_up(worksheets) go_to(classroom) hand_over(worksheets, teacher)'
+  - command: Tell the students that lunch is ready.
+    actions: 'go_to(classroom) speak("Lunch is ready.")'
+  - command: Clean the whiteboard.
+    actions: 'go_to(whiteboard) wipe(whiteboard)'
+  - command: Put the balls back in the storage closet.
+    actions: 'go_to(gym) pick_up(balls) go_to(storage_closet) put_down(balls, storage_closet)'
 """
 
 

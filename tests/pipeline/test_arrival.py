@@ -530,3 +530,47 @@ def test_speech_that_names_no_one_belongs_to_the_clause_that_speaks(restaurant):
     entity and says no report: it is the second clause's step, so the way to the chef comes before it."""
     program, _ = arrive(restaurant, "Clear table 2, then tell the chef.", 'clear(table_2) say("I have cleared table 2")')
     assert program == 'go_to(table_2) clear(table_2) go_to(kitchen) say("I have cleared table 2")'
+
+
+def test_a_step_on_a_thing_alone_is_done_where_it_is_without_taking_it(tmp_path):
+    """"Turn on the projector in the classroom": the projector is a thing the fetch step could take,
+    but switching it on takes it nowhere, so the robot goes there and switches it on; a step that
+    takes a thing somewhere (to a person, to a place) still fetches it first."""
+    from tests.user_domains import SCHOOL, write_domain
+
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    assert arrive(school, "Turn on the projector in the classroom.", "switch_on(projector)")[0] == \
+        "go_to(classroom) switch_on(projector)"
+    assert arrive(school, "Give the markers to the teacher.", "hand_over(markers, teacher)")[0] == \
+        "go_to(storage_closet) pick_up(markers) hand_over(markers, teacher)"
+
+
+def test_a_thing_put_back_where_it_is_found_is_taken_where_the_robot_is(tmp_path):
+    """"Take the books back to the library": the books belong in the library, so they are not there now;
+    the model's way to the library before taking them goes, and the robot takes them, then goes. A thing
+    put somewhere else is still fetched from where it is found."""
+    from tests.user_domains import SCHOOL, write_domain
+
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    program, _ = arrive(school, "Take the books back to the library.",
+                        "go_to(library) pick_up(books) go_to(library) put_down(books, library)")
+    assert program == "pick_up(books) go_to(library) put_down(books, library)"
+    assert arrive(school, "Take the books to the office.", "pick_up(books) put_down(books, office)")[0] == \
+        "go_to(library) pick_up(books) go_to(office) put_down(books, office)"
+
+
+def test_a_move_of_a_later_clause_before_a_step_of_an_earlier_one_elsewhere_goes_after_it(tmp_path):
+    """"Take the footballs to the gym and then go back to the classroom" written with the way back
+    before the footballs are put down in the gym: the move is the second clause's, and it goes last."""
+    from tests.user_domains import SCHOOL, write_domain
+
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    program, _ = arrive(school, "Take the footballs to the gym and then go back to the classroom.",
+                        "pick_up(balls) go_to(gym) go_to(classroom) put_down(balls, gym)")
+    assert program == "pick_up(balls) go_to(gym) put_down(balls, gym) go_to(classroom)"
+    # a move on the way of a later step of the earlier clause, at no other place, stays
+    hotel = load_domain(DOMAINS / "hotel" / "hotel.yaml")
+    assert arrive(hotel, "Pick up the newspaper and take it to room 102.",
+                  "load(newspaper) navigate(room_102) unload(newspaper, guest)")[0] == \
+        "navigate(front_desk) load(newspaper) navigate(room_102) unload(newspaper, guest)"
+

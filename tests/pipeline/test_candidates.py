@@ -798,3 +798,41 @@ def test_of_two_actions_that_use_as_many_entities_the_one_on_the_verbs_object_wi
     store = load_domain(write_domain(tmp_path, STORE))
     assert keyword_candidate(store, "Bring a cart to the customer at the entrance.").actions == acts("hand(cart, customer)")
     assert keyword_candidate(store, "Bring the customer to the checkout.").actions == acts("guide(customer, checkout)")
+
+
+def test_of_equal_totals_the_one_that_follows_the_command_s_order_of_naming_wins(home_domain):
+    """"Vacuum the bedroom and the master bedroom": two candidates with the same steps in two orders score
+    the same on every verifier of the bag of steps; the one that does them in the order the command
+    names them wins, wherever it stands."""
+    ev = evidence(home_domain, "Vacuum the bedroom and the master bedroom.", ["bedroom", "master_bedroom"])
+    swapped = Candidate("model", acts("vacuum(master_bedroom)", "vacuum(bedroom)"))
+    kept = Candidate("model@2", acts("vacuum(bedroom)", "vacuum(master_bedroom)"))
+    for pair, want in (([swapped, kept], 1), ([kept, swapped], 0)):
+        best, scored = choose(home_domain, ev, pair, {"consensus": 1.0, "speech": 1.0})
+        assert scored[0].scores["total"] == scored[1].scores["total"] and best == want
+
+
+def test_speech_that_says_back_a_silent_command_without_its_names_is_an_echo(home_domain):
+    """"Get my roommate a glass of water" asks for no speech; `say("Get a glass of water.")` is the
+    command said back with whom it is for left out. Where the command asks for speech, the names stay
+    in the measure: "Tell the guests dinner is ready" may well be said as "Dinner is ready."."""
+    weights = {"speech": 1.0}
+    ev = command_evidence(home_domain, "Get my roommate a glass of water.", ["roommate", "water"])
+    assert ev.silent
+    assert score(home_domain, ev, Candidate("a", acts('say("Get a glass of water.")')), weights)["speech"] == 0.0
+    assert score(home_domain, ev, Candidate("b", acts('say("Here is your water.")')), weights)["speech"] == 1.0
+    told = command_evidence(home_domain, "Tell the guests the dinner is ready.", ["guest_1"])
+    assert score(home_domain, told, Candidate("c", acts('say("The dinner is ready.")')), weights)["speech"] == 1.0
+
+
+def test_what_a_say_clause_says_leaves_out_whom_it_is_said_to_at_its_end(home_domain):
+    """"Say good morning to my roommate" says "good morning"; whom it is said to may have where they are
+    after it ("to the guests in the living room"); what an infinitive reports keeps its own "to"."""
+    def said(command):
+        return [str(a) for a in keyword_candidate(home_domain, command).actions]
+
+    assert said("Say good morning to my roommate.") == ['say("good morning")']
+    assert said("Say hi to the guests in the living room.") == ["say(hi)"]
+    assert said("Say goodbye to everyone.") == ["say(goodbye)"]
+    assert said("Tell my roommate to go to the kitchen.") == ['say("go to the kitchen")']
+    assert said("Greet my friend and say welcome to the party.")[-1] == 'say("welcome to the party")'

@@ -396,10 +396,16 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     speaking = frozenset(speech_actions(domain))
     told = {**object_locations(domain, command, outside, where, actions), **command_locations(domain, command, outside, where)}
     out, strays = _without_strays(out, nav.name, _step_clauses(out, first_clause, said, talking, speaking),
-                                  clause_order(command, spans))
+                                  clause_order(command, spans), [first_place(domain, s, where) for s in out])
+
+    # a thing the program puts where the file says it is found is not there now: it is put back
+    # ("take the books back to the library"), so it is taken where the robot is
+    returned = {thing for step in out if step.name not in (nav.name, arrivals.fetch)
+                and (thing := thing_of(domain, step, where)) is not None
+                and first_place(domain, step, where) == _location(domain, thing, where)} - set(told)
 
     def found(name: str) -> str | None:
-        return told.get(name) or _location(domain, name, where)
+        return told.get(name) or (None if name in returned else _location(domain, name, where))
 
     # a place the command names and the program leaves out, or the location of what it names and leaves out
     used = {arg for step in out for arg in step.args}
@@ -437,7 +443,14 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
     moved = [s for s in strays if s not in added]  # put back where its clause's steps are, or gone
     if not arrivals.before_steps:
         return out, added, moved
-    dropped: list[Action] = []
+    # the program's own move to where a thing it puts back is found, right before it takes the thing
+    # there, goes: the thing is not there ("take the books back to the library" is not `go_to(library)
+    # pick_up(books) ...`)
+    back = [i for i, s in enumerate(out[:-1]) if s.name == nav.name and out[i + 1].name == arrivals.fetch
+            and (thing := thing_of(domain, out[i + 1], where)) in returned
+            and first_place(domain, s, where) == _location(domain, thing, where) and s not in added]
+    dropped: list[Action] = [out[i] for i in back]
+    out = [s for i, s in enumerate(out) if i not in back]
     steps: list[Action] = []
     ways_added: list[Action] = []
     here: str | None = None
@@ -468,7 +481,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
         ways: list[tuple[str, Action | None]] = []  # (where to go, the step to take there first)
         for k, thing in enumerate(dict.fromkeys(located)):  # the first is what the step acts on: it is fetched
             fetch = arrivals.fetch
-            taking = Action(fetch, (thing,)) if k == 0 and fetch and fetch != step.name \
+            taking = Action(fetch, (thing,)) if k == 0 and fetch and fetch != step.name and _moves(domain, arrivals, step) \
                 and domain.check(Action(fetch, (thing,))) is None else None
             ways.append((found(thing) or "", taking))
         if target is not None and step.name not in arrivals.without:
@@ -535,6 +548,14 @@ _WORDS = re.compile(r"[a-z']+")
 def _has_phrase(words: Sequence[str], phrase: tuple[str, ...]) -> bool:
     """Whether the words hold the phrase's words in a row."""
     return any(tuple(words[i:i + len(phrase)]) == phrase for i in range(len(words) - len(phrase) + 1))
+
+
+def _moves(domain: Domain, arrivals: Arrivals, step: Action) -> bool:
+    """Whether a step takes its thing somewhere, so the robot must take it first: it is carried (the
+    examples do it only after the fetch step) or names more than its thing (a place, a person). A step
+    on the thing alone is done where the thing is ("turn on the projector in the classroom" goes there
+    and switches it on; "scan the pallet")."""
+    return step.name in arrivals.carried or sum(1 for a in step.args if domain.entity(a) is not None) > 1
 
 
 def _takeable(domain: Domain, arrivals: Arrivals, name: str) -> bool:
@@ -638,18 +659,23 @@ def _location(domain: Domain, name: str, where: frozenset[str]) -> str | None:
     return found if found in where else None
 
 
-def _without_strays(steps: list[Action], nav: str, step_clauses: list[int], order: list[int]) -> tuple[list[Action], list[Action]]:
+def _without_strays(steps: list[Action], nav: str, step_clauses: list[int], order: list[int],
+                    at_places: Sequence[str | None]) -> tuple[list[Action], list[Action]]:
     """The program without its moves that come before every step of a clause that happens earlier (the
-    model's `navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"), and
-    those moves: the place is then read as any the program leaves out, and the way goes where its
-    clause's steps are. (A move after a clause's first step may be on the way of its later steps: "pick up
-    the newspaper and take it to room 102" gives it there.)"""
+    model's `navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"), or
+    before a step of such a clause at another place ("take the balls to the gym and then go back to the
+    classroom" as `... go_to(classroom) put_down(balls, gym)`), and those moves: the place is then read
+    as any the program leaves out, and the way goes where its clause's steps are. (A move after a
+    clause's first step may be on the way of its later steps, those at no other place: "pick up the
+    newspaper and take it to room 102" gives it there.) `at_places`: per step, the place it is at."""
     rank = {clause: at for at, clause in enumerate(order)}
+    ranked = lambda i: rank.get(step_clauses[i], step_clauses[i])  # noqa: E731
     first: dict[int, int] = {}
     for i, clause in enumerate(step_clauses):
         first.setdefault(clause, i)
-    late = lambda i: any(at > i and rank.get(c, c) < rank.get(step_clauses[i], step_clauses[i])  # noqa: E731
-                         for c, at in first.items())
+    late = lambda i: any(at > i and rank.get(c, c) < ranked(i) for c, at in first.items()) or any(  # noqa: E731
+        ranked(j) < ranked(i) and at_places[j] is not None and at_places[j] != at_places[i]
+        for j in range(i + 1, len(steps)) if steps[j].name != nav)
     strays = [i for i, step in enumerate(steps) if step.name == nav and late(i)]
     return [s for i, s in enumerate(steps) if i not in strays], [steps[i] for i in strays]
 

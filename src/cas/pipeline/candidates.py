@@ -228,7 +228,8 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             tail = " ".join(words[start + length:]) if forms else ""
             # what follows whom it is said to; where nothing does ("then tell the chef"), the clause's
             # words still make the step
-            spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):]) if forms else ""
+            spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):
+                                    _before_addressee(tokens, mentions) if said is None else None]) if forms else ""
             after_whom = _speech(spoken)
             speech = " ".join(report_words(said)).lower() if said is not None else after_whom or _speech(tail)
             content = after_whom.split()
@@ -563,6 +564,34 @@ def _after_addressee(tokens, mentions: list[Mention], at: int) -> int:
                                                and any(inside(j) for j in range(at + 1, min(at + 3, len(tokens)))))):
         at += 1
     return at
+
+
+def _before_addressee(tokens, mentions: list[Mention]) -> int | None:
+    """Where whom a clause speaks to begins when it ends the clause after "to" ("say good morning to
+    the students": "good morning"), else None: an entity the resolver found, with its determiners, or
+    an object pronoun, right at the clause's end."""
+    words = [t.group().lower() for t in tokens]
+    end = len(words)
+    for _ in range(2):  # whom, and where they are ("to the guests in the living room")
+        at = end
+        if at and words[at - 1] in _ADDRESSED:
+            at -= 1
+        else:
+            last = next((m for m in mentions if at and m.end >= tokens[at - 1].end() > m.start), None)
+            if last is None:
+                return None
+            at = next((i for i, t in enumerate(tokens) if t.end() > last.start), at)
+        while at > 0 and words[at - 1] in _LINKING - {"in", "at"}:
+            at -= 1
+        if at > 1 and words[at - 1] == "to":
+            return at - 1
+        if not (at > 1 and words[at - 1] in ("in", "at")):
+            return None
+        end = at - 1
+    return None
+
+
+_ADDRESSED = frozenset({"them", "him", "her", "me", "us", "everyone", "everybody"})
 
 
 def _speech(tail: str) -> str:

@@ -248,10 +248,12 @@ def spoken(domain: Domain, actions: Sequence[Action]) -> list[str]:
 REPEAT_SIMILARITY = 0.8  # the word Jaccard at which what is said repeats what was heard
 
 
-def says_back(said: str, heard: str) -> bool:
+def says_back(said: str, heard: str, droppable: frozenset[str] = frozenset()) -> bool:
     """Whether `said` has nearly the words of `heard` (word-set Jaccard at least `REPEAT_SIMILARITY`):
-    speech that repeats the command, or a part of it (cas.pipeline.echoes), instead of doing it."""
+    speech that repeats the command, or a part of it (cas.pipeline.echoes), instead of doing it. Words
+    of `heard` in `droppable` that `said` leaves out do not count."""
     a, b = set(_WORD.findall(said.lower())), set(_WORD.findall(heard.lower()))
+    b -= droppable - a
     return bool(a) and bool(b) and len(a & b) / len(a | b) >= REPEAT_SIMILARITY
 
 
@@ -271,8 +273,18 @@ def names_only(domain: Domain, said: str) -> bool:
 
 
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    return 0.0 if any(says_back(text, ev.command) or names_only(domain, text)
+    named = _named_words(domain, ev.command) if ev.silent else frozenset()
+    return 0.0 if any(says_back(text, ev.command, named) or names_only(domain, text)
                       for text in spoken(domain, cand.actions)) else 1.0
+
+
+def _named_words(domain: Domain, command: str) -> frozenset[str]:
+    """The words of the command's mentions of entities, and the possessives before them: what speech
+    that says back a command asking for no speech leaves out when it drops whom or what the command
+    names ("Get my roommate a glass of water" as `say("Get a glass of water.")`)."""
+    lowered = command.lower()
+    words = {w for m in resolver_for(domain).mentions(lowered) for w in _WORD.findall(lowered[m.start:m.end])}
+    return frozenset(words | (_EMPTY_SPEECH_WORDS & set(_WORD.findall(lowered)) - {"and", "or", "to"}))
 
 
 def score_asked(domain: Domain, ev: Evidence, cand: Candidate) -> float:
@@ -401,7 +413,10 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     way there is added, over `navigate(nurses_station)`), where `verbs` is weighted; then the keyword
     reading, made from the command's own words ("put the yellow block on the green block and the blue
     block on the yellow one" as two `stack`s, over a model's program that the verifiers score the same),
-    unless an earlier candidate is the same program; then the earliest."""
+    unless an earlier candidate is the same program; then the earliest. Before the keyword reading, the
+    one whose steps follow the command's clauses (the `order` verifier's measure, weighted or not), then
+    the one that first deals with the entities in the order the command names them ("vacuum the bedroom
+    and the master bedroom", where two candidates differ only in order)."""
     plain = {k: v for k, v in weights.items() if k not in _COLLECTIVE}
     scores = [score(domain, ev, c, plain) for c in candidates]
     for name, collective in _COLLECTIVE.items():
@@ -414,8 +429,20 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     def own_words(i: int) -> bool:  # the keyword reading, where no earlier candidate is the same program
         return scored[i].source == "keywords" and all(c.actions != scored[i].actions for c in scored[:i])
 
-    best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], scored[i].scores.get("verbs", 0.0), own_words(i), -i))
+    mentioned = list(dict.fromkeys(m.entity for m in resolver_for(domain).mentions(ev.command)))
+    in_order = [(score_order(domain, ev, c), _in_mention_order(domain, mentioned, c)) for c in candidates]
+    best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], scored[i].scores.get("verbs", 0.0),
+                                                  in_order[i], own_words(i), -i))
     return best, scored
+
+
+def _in_mention_order(domain: Domain, mentioned: Sequence[str], cand: Candidate) -> float:
+    """The share of the candidate's entities, taken in the order its steps first use them, that come in
+    the order the command names them (1.0 where fewer than two are named): a tie-break only."""
+    rank = {name: k for k, name in enumerate(mentioned)}
+    used = [rank[a] for a in dict.fromkeys(entity_args(domain, cand.actions)) if a in rank]
+    pairs = list(zip(used, used[1:]))
+    return sum(1 for a, b in pairs if a < b) / len(pairs) if pairs else 1.0
 
 
 def parse_weights(text: str) -> dict[str, float]:
