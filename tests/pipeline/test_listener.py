@@ -44,6 +44,9 @@ def home():
     ("clean his room", "tell my nephew to", False, "Clean your room."),
     ("come down", "ask him to", True, "Could you come down?"),
     ("come to reception", "ask the intern to", False, "Please come to reception."),
+    # "not to": what not to do
+    ("not to eat it all", "tell him", False, "Don't eat it all."),
+    ("not to forget his keys", "remind my roommate", False, "Don't forget your keys."),
 ])
 def test_a_report_is_said_to_the_listener(report, before, question, said):
     assert said_to_listener(report, before.split(), question) == said

@@ -120,6 +120,19 @@ def test_speech_loses_a_stutter_but_keeps_its_words_and_punctuation(home_domain)
     assert [str(a) for a in actions] == ["approach(friend)", 'say("it is")']
 
 
+def test_speech_loses_the_words_at_its_end_that_need_a_word_after_them(home_domain):
+    """What a grammar that lets the model say only some words leaves where the name after them was not
+    allowed ("goodnight to my nephew" said as "goodnight to!")."""
+    from cas.pipeline.postprocess import without_dangling
+
+    assert without_dangling("goodnight to!") == "goodnight!"
+    assert without_dangling("say hi to my") == "say hi"
+    assert without_dangling("Who is this for?") == "Who is this for?"  # a preposition may end a question
+    assert without_dangling("Dinner is ready.") == "Dinner is ready."
+    actions, _ = ground(home_domain, parse_output('approach(nephew)\nsay("goodnight to!")'))
+    assert [str(a) for a in actions] == ["approach(nephew)", 'say("goodnight!")']
+
+
 def test_speech_of_articles_and_prepositions_alone_says_nothing_and_goes(home_domain):
     actions, removed = ground(home_domain, parse_output('approach(friend)\nsay("the the the")\nsay("to the")\nsay("no thanks")'))
     assert [str(a) for a in actions] == ["approach(friend)", 'say("no thanks")']  # a short answer is speech

@@ -76,6 +76,9 @@ def home():
     ("Ask my roommate when the cake is ready.", []),
     # what stands for the step done is nothing to say ("report it")
     ("Vacuum the hallway and tell my roommate so.", []),
+    # "not to": what not to do
+    ("Give my nephew some candy and tell him not to eat it all.", ["not to eat it all"]),
+    ("Remind my roommate not to forget the keys.", ["not to forget the keys"]),
 ])
 def test_what_a_speech_verb_reports(home, command, reports):
     assert _reports(home, command) == reports

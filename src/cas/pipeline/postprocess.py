@@ -237,6 +237,7 @@ class PostProcessor:
                     return _Binding(None, f"{schema.name}: empty {param.name}")
                 if all(w.strip(".,!?;:'\"").lower() in _SAYS_NOTHING for w in text.split()):
                     return _Binding(None, f"{schema.name}: '{text}' says nothing")
+                text = without_dangling(text)
                 values.append(text)
                 specificity += 10_000
                 continue
@@ -331,6 +332,29 @@ def without_stutter(text: str, longest: int = 4) -> str:
                 else:
                     i += 1
     return " ".join(words)
+
+
+# words that cannot end what is said: what is left where a constrained model could not say the name after them
+_DANGLING = frozenset({"to", "the", "a", "an", "and", "or", "my", "your"})
+
+
+def without_dangling(text: str) -> str:
+    """`text` without the words at its end, before its closing mark, that need a word after them
+    ("goodnight to!" -> "goodnight!"): a grammar that lets the model say only some words (the words a
+    command reports, cas.pipeline.reported) leaves them where the name that followed them is not allowed."""
+    words = text.split()
+    mark = ""
+    if words and words[-1][-1:] in ".!?" and words[-1].rstrip(".!?"):
+        mark = words[-1][len(words[-1].rstrip(".!?")):]
+        words[-1] = words[-1].rstrip(".!?")
+    elif words and not words[-1].rstrip(".!?"):
+        mark = words.pop()
+    cut = len(words)
+    while cut > 1 and words[cut - 1].lower() in _DANGLING:
+        cut -= 1
+    if cut == len(words):
+        return text
+    return " ".join(words[:cut]).rstrip(",;:") + mark
 
 
 def postprocessor_for(domain: Domain) -> PostProcessor:

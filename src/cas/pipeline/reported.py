@@ -23,7 +23,7 @@ Where reported speech is, from the domain and English function words only:
   lunch is ready").
 - Then the **report** begins when the next word opens a clause: a complementizer or wh-word ("that",
   "where", "whether", "who's"), an infinitive `to` ("to get up", which says "get up"; not "to the
-  kitchen"), or a subject
+  kitchen"; "not to" says what not to do), or a subject
   ("they", "it's", "my", "there's"). After an addressee, a noun phrase opens one too when a finite
   verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
   "that": "tell the nurse the patient needs water", and so does a name or a count without a
@@ -218,6 +218,8 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
     opens_phrase = word in DETERMINERS or word in PRE_NOUN or any(m.start == tokens[j][1] for m in mentions)
     if addressed and opens_phrase and (_finite_verb_follows(tokens, j + 1) or _joined_subject(tokens, j + 1)):
         return j
+    if word == "not" and j + 1 < len(tokens) and tokens[j + 1][0] == "to" and _report_start(tokens, j + 1, mentions) == j + 2:
+        return j  # "tell him not to eat it all": what not to do
     if word == "to" and j + 1 < len(tokens):
         nxt = tokens[j + 1]
         if nxt[0] not in DETERMINERS and nxt[0] not in ADDRESSEES and nxt[0] not in PRE_NOUN \
