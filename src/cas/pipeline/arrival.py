@@ -32,7 +32,11 @@ command only:
   domain with PDDL, the one place an initial fact ties it to, `person_in professor office`): before
   the first step on it the robot goes there and takes it with the fetch step, the action the worked
   examples do first to a thing right where it is found (`go_to(kitchen) pick_up(soup)`), unless that
-  first step is the fetch itself. Things found in one place are taken on one visit ("the soup and the
+  first step is the fetch itself, or a step on the thing alone that takes it nowhere (not carried,
+  naming no place or person besides: "turn on the projector in the classroom" goes there and switches
+  it on). A thing the program puts where the file says it is found is not there now ("take the books
+  back to the library"): it is taken where the robot is, and the program's own move there right
+  before taking it goes. Things found in one place are taken on one visit ("the soup and the
   salad"), and a thing found elsewhere, for the same step just done at the same place, is fetched
   before the way there ("the pasta and a glass of wine to the window table": both fetched, then both
   served), and a thing for someone nobody places, given after the robot went somewhere, is fetched
@@ -58,8 +62,10 @@ A move of the program's own after which nothing is done there (the robot goes on
 or one to where the robot already is ("collect the tray from room 101": the way there put in before
 the pick-up, the model's own move there after it), is taken out, and reported with the steps added. So
 is a move of the program's own that comes before every step of a clause that happens earlier (the model's
-`navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"): first, so
-that its place is read as one the program leaves out, and the way there goes after its clause's steps.
+`navigate(laundry)` first for "bring breakfast to room 101 and then go to the laundry"), or before a
+step of such a clause at another place ("take the balls to the gym and then go back to the classroom"
+with the way back before the balls are put down): first, so that its place is read as one the
+program leaves out, and the way there goes after its clause's steps.
 
 Where the file has worked examples and none of them moves the robot, its people do not write the way,
 and nothing is put in.
