@@ -211,8 +211,10 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if first == "that":
         words = words[1:]
     if first == "not" and [w.lower() for w in words[1:2]] == ["to"]:  # "tell him not to eat it all": "don't eat it all"
-        words = ["don't", *_turned(words[2:], imperative=True, speaker=speaker)]
-        return _sentence(["could", "you", "please", "not", *words[1:]] if question else words, "?" if question else ".", style)
+        words = _turned(words[2:], imperative=True, speaker=speaker)
+        if question:
+            return _sentence(["could", "you", "please", "not", *words], "?", style)
+        return _sentence(["don't", *words], ".", style)
     if before[-1:] == ["to"] or first == "to":  # "remind them to take out the trash": what to do
         words = _turned(words[1:] if first == "to" else words, imperative=True, speaker=speaker)
         if question:

@@ -279,7 +279,7 @@ def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
 
 
 def _named_words(domain: Domain, command: str) -> frozenset[str]:
-    """The words of the command's mentions of entities, and the possessives before them: what speech
+    """The words of the command's mentions of entities, and its articles, possessives and pronouns: what speech
     that says back a command asking for no speech leaves out when it drops whom or what the command
     names ("Get my roommate a glass of water" as `say("Get a glass of water.")`)."""
     lowered = command.lower()
