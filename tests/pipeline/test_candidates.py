@@ -810,6 +810,12 @@ def test_of_equal_totals_the_one_that_follows_the_command_s_order_of_naming_wins
     for pair, want in (([swapped, kept], 1), ([kept, swapped], 0)):
         best, scored = choose(home_domain, ev, pair, {"consensus": 1.0, "speech": 1.0})
         assert scored[0].scores["total"] == scored[1].scores["total"] and best == want
+    # only the same steps are compared by order: one that leaves the roommate out is no better ordered
+    ev = evidence(home_domain, "My roommate has lost their keys; could you find them and return them?", ["roommate", "keys"])
+    pair = [Candidate("model", acts("grab(keys)", "deliver(keys, roommate)")),
+            Candidate("model@3", acts("grab(keys)", 'say("Here are the keys.")'))]
+    best, scored = choose(home_domain, ev, pair, {"speech": 1.0})
+    assert scored[0].scores["total"] == scored[1].scores["total"] and best == 0
 
 
 def test_speech_that_says_back_a_silent_command_without_its_names_is_an_echo(home_domain):

@@ -413,10 +413,11 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     way there is added, over `navigate(nurses_station)`), where `verbs` is weighted; then the keyword
     reading, made from the command's own words ("put the yellow block on the green block and the blue
     block on the yellow one" as two `stack`s, over a model's program that the verifiers score the same),
-    unless an earlier candidate is the same program; then the earliest. Before the keyword reading, the
-    one whose steps follow the command's clauses (the `order` verifier's measure, weighted or not), then
-    the one that first deals with the entities in the order the command names them ("vacuum the bedroom
-    and the master bedroom", where two candidates differ only in order)."""
+    unless an earlier candidate is the same program; then the earliest. Before the keyword reading, a
+    candidate loses to another with the same steps in a better order: one whose steps follow the
+    command's clauses (the `order` verifier's measure, weighted or not), then one that first deals with
+    the entities in the order the command names them ("vacuum the bedroom and the master bedroom"). Only
+    the same steps are compared so: a candidate that leaves an entity out is no better ordered for it."""
     plain = {k: v for k, v in weights.items() if k not in _COLLECTIVE}
     scores = [score(domain, ev, c, plain) for c in candidates]
     for name, collective in _COLLECTIVE.items():
@@ -431,8 +432,13 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
 
     mentioned = list(dict.fromkeys(m.entity for m in resolver_for(domain).mentions(ev.command)))
     in_order = [(score_order(domain, ev, c), _in_mention_order(domain, mentioned, c)) for c in candidates]
+    bags = [Counter(c.actions) for c in candidates]
+
+    def reordered_better(i: int) -> bool:  # another candidate has the same steps in a better order
+        return any(bags[j] == bags[i] and in_order[j] > in_order[i] for j in range(len(candidates)))
+
     best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], scored[i].scores.get("verbs", 0.0),
-                                                  in_order[i], own_words(i), -i))
+                                                  not reordered_better(i), own_words(i), -i))
     return best, scored
 
 
