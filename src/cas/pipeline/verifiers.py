@@ -434,8 +434,9 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     in_order = [(score_order(domain, ev, c), _in_mention_order(domain, mentioned, c)) for c in candidates]
     bags = [Counter(c.actions) for c in candidates]
 
-    def reordered_better(i: int) -> bool:  # another candidate has the same steps in a better order
-        return any(bags[j] == bags[i] and in_order[j] > in_order[i] for j in range(len(candidates)))
+    def reordered_better(i: int) -> bool:  # another candidate of the same total has the same steps in a better order
+        return any(bags[j] == bags[i] and in_order[j] > in_order[i]
+                   and scored[j].scores["total"] == scored[i].scores["total"] for j in range(len(candidates)))
 
     best = max(range(len(scored)), key=lambda i: (scored[i].scores["total"], scored[i].scores.get("verbs", 0.0),
                                                   not reordered_better(i), own_words(i), -i))
