@@ -14,7 +14,7 @@ from typing import Any
 
 from cas.errors import BadInputError
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")  # \Z, not $: "A\n" is no identifier
 
 
 @dataclass(frozen=True)

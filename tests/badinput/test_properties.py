@@ -53,6 +53,14 @@ def test_formatted_actions_read_back_unchanged(program, sep):
     assert parse_sequence(format_sequence(program, sep=sep)) == program
 
 
+def test_an_argument_that_ends_in_a_line_break_is_quoted():
+    """Found by the property above: a name-like argument with a trailing line break was written bare
+    (a regex `$` matches before a final newline) and read back without it."""
+    program = [Action("A", ("A\n",))]
+    assert format_sequence(program) == 'A("A\\n")'
+    assert parse_sequence(format_sequence(program)) == program
+
+
 @FAST
 @given(actions)
 def test_action_dicts_round_trip(program):
