@@ -25,7 +25,7 @@ from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.done import done_report
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import PLACEHOLDERS, TELLING, Report, report_words, reported_speech, speech_actions
+from cas.pipeline.reported import ADDRESSEES, PLACEHOLDERS, TELLING, Report, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import comes_from, only_after, preposition_before
 
@@ -591,7 +591,7 @@ def _before_addressee(tokens, mentions: list[Mention]) -> int | None:
     return None
 
 
-_ADDRESSED = frozenset({"them", "him", "her", "me", "us", "everyone", "everybody"})
+_ADDRESSED = ADDRESSEES - {"you"}  # the command's "you" is the robot, not whom it speaks to
 
 
 def _speech(tail: str) -> str:

@@ -342,13 +342,9 @@ def without_dangling(text: str) -> str:
     """`text` without the words at its end, before its closing mark, that need a word after them
     ("goodnight to!" -> "goodnight!"): a grammar that lets the model say only some words (the words a
     command reports, cas.pipeline.reported) leaves them where the name that followed them is not allowed."""
-    words = text.split()
-    mark = ""
-    if words and words[-1][-1:] in ".!?" and words[-1].rstrip(".!?"):
-        mark = words[-1][len(words[-1].rstrip(".!?")):]
-        words[-1] = words[-1].rstrip(".!?")
-    elif words and not words[-1].rstrip(".!?"):
-        mark = words.pop()
+    body = text.rstrip().rstrip(".!?")
+    mark = text.rstrip()[len(body):]
+    words = body.split()
     cut = len(words)
     while cut > 1 and words[cut - 1].lower() in _DANGLING:
         cut -= 1

@@ -103,6 +103,10 @@ class Evidence:
     clause_steps: tuple[tuple[frozenset[str], frozenset[str]], ...] = ()
     forbidden: frozenset[str] = frozenset()  # actions of keywords after a negation ("don't open the door")
     addressed: frozenset[str] = frozenset()  # whom the command's reports are said to (`entities`)
+    mentioned: tuple[str, ...] = ()  # the entities the command names, in the order it first names them (ties)
+    # where the command is silent, the words of its names, articles, possessives and pronouns, which
+    # speech that says it back may leave out (`speech`: `_named_words`)
+    named_words: frozenset[str] = frozenset()
 
 
 def command_evidence(domain: Domain, command: str, entities: list[str], implied: Sequence[str] = (),
@@ -153,9 +157,12 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
             if other.name not in hits and opposite(domain, name, other.name):
                 opposed.add(other.name)
     kept_reports = tuple(tuple(w.lower() for w in r) for r in reports if r)
+    silent = silent and bool(hits) and not kept_reports
     return Evidence(command, tuple(entities), frozenset(entities) | frozenset(implied), frozenset(hits), frozenset(opposed),
-                    tuple(tuple(v) for v in voters), kept_reports, silent and bool(hits) and not kept_reports,
-                    frozenset(sources), tuple(clause_steps), frozenset(forbidden), frozenset(addressed))
+                    tuple(tuple(v) for v in voters), kept_reports, silent,
+                    frozenset(sources), tuple(clause_steps), frozenset(forbidden), frozenset(addressed),
+                    tuple(dict.fromkeys(m.entity for m in resolver.mentions(command))),
+                    _named_words(domain, command) if silent else frozenset())
 
 
 def _opens_in_order(clause: str) -> int:
@@ -273,8 +280,7 @@ def names_only(domain: Domain, said: str) -> bool:
 
 
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    named = _named_words(domain, ev.command) if ev.silent else frozenset()
-    return 0.0 if any(says_back(text, ev.command, named) or names_only(domain, text)
+    return 0.0 if any(says_back(text, ev.command, ev.named_words) or names_only(domain, text)
                       for text in spoken(domain, cand.actions)) else 1.0
 
 
@@ -430,8 +436,7 @@ def choose(domain: Domain, ev: Evidence, candidates: list[Candidate], weights: d
     def own_words(i: int) -> bool:  # the keyword reading, where no earlier candidate is the same program
         return scored[i].source == "keywords" and all(c.actions != scored[i].actions for c in scored[:i])
 
-    mentioned = list(dict.fromkeys(m.entity for m in resolver_for(domain).mentions(ev.command)))
-    in_order = [(score_order(domain, ev, c), _in_mention_order(domain, mentioned, c)) for c in candidates]
+    in_order = [(score_order(domain, ev, c), _in_mention_order(domain, ev.mentioned, c)) for c in candidates]
     bags = [Counter(c.actions) for c in candidates]
 
     def reordered_better(i: int) -> bool:  # another candidate of the same total has the same steps in a better order
