@@ -411,6 +411,17 @@ def test_a_guess_at_a_place_the_command_only_sends_the_robot_to_becomes_the_way_
     take = "Take the toy elephant to the bedroom"
     parts = command_parts(home_domain, take, (), resolver_for(home_domain).mentions(take))
     assert asked_instead(home_domain, parts, acts("grab(toy_elephant) place(toy_elephant, bedroom)"))[1] == []
+    # a step on what two parts name, one of which only sends the robot to a place: with the thing
+    # grabbed by a step of its own, the step is the way there
+    head = "Head to the garage and grab the basketball."
+    parts = command_parts(home_domain, head, (), resolver_for(home_domain).mentions(head))
+    program, made = asked_instead(home_domain, parts, acts("grab(basketball) deliver(basketball, garage)"))
+    assert [str(a) for a in program] == ["move_to(garage)", "grab(basketball)"] and [str(a) for a in made] == ["move_to(garage)"]
+    # not where nothing else deals with the thing, nor where the part that names the place asks for more
+    assert asked_instead(home_domain, parts, acts("deliver(basketball, garage)"))[1] == []
+    bring = "Go to the garage and bring the basketball to the kitchen."
+    parts = command_parts(home_domain, bring, (), resolver_for(home_domain).mentions(bring))
+    assert asked_instead(home_domain, parts, acts("grab(basketball) deliver(basketball, kitchen)"))[1] == []
 
 
 def test_a_left_out_parts_steps_go_before_a_step_only_a_later_part_asks_for(home_domain):
@@ -484,3 +495,13 @@ def test_speech_that_says_the_left_out_part_back_is_not_put_in(home_domain):
     program, added, _ = cover_clauses(home_domain, parts, acts("activate(living_room_lamp)"), 8,
                                       lambda text: acts('approach(roommate) say("tell my roommate a story.")'))
     assert [str(a) for a in program] == ["activate(living_room_lamp)", "approach(roommate)"]
+
+
+def test_the_embedded_default_goes_to_the_place_a_part_sends_it_to(home_domain):
+    """Through the embedded model: "head to the garage and grab the basketball" was
+    `grab(basketball) deliver(basketball, garage)`, the basketball carried to where it was fetched."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Head to the garage and grab the basketball.").actions]
+    assert steps == ["move_to(garage)", "grab(basketball)"]

@@ -2,7 +2,7 @@
 
 from cas.actions import parse_sequence
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.echoes import said_back
+from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, config_from_options
 from cas.pipeline.reported import reported_speech
@@ -45,11 +45,14 @@ def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_
     alone = Pipeline(home_domain, ScriptedLLM(['say("Read a bedtime story to my nephew")'] * 3),
                      config_from_options({"clauses": "on"})).translate("Read a bedtime story to my nephew, maybe Paddington.")
     assert [str(a) for a in alone.actions] == ['say("Read a bedtime story to my nephew")']
-    # where the rest does the part said back, the speech stands for another part ("wake ... up" asks
-    # for speech in words the home's keywords lack): it stays
-    alarm = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm!")'] * 3),
+    # where the rest does the part said back, the speech may stand for another part ("wake ... up" asks
+    # for speech in words the home's keywords lack): it stays, unless it has no word of its own
+    alarm = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm, it is late!")'] * 3),
                      config_from_options({"clauses": "on"})).translate("Turn off the alarm and wake my roommate up.")
-    assert [str(a) for a in alarm.actions][-1] == 'say("Turn off the alarm!")'
+    assert [str(a) for a in alarm.actions][-1] == 'say("Turn off the alarm, it is late!")'
+    bare = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm!")'] * 3),
+                    config_from_options({"clauses": "on"})).translate("Turn off the alarm and wake my roommate up.")
+    assert [str(a) for a in bare.actions] == ["deactivate(clock)", "approach(roommate)"]
     # a part with the objects the clauses cut from it ("Fetch the keys | the phone"), said back where
     # the rest does every part and each asks for steps the keywords read: it stands for nothing, and goes
     command_keys = "Fetch the keys and the phone and give them to my friend."
@@ -83,12 +86,47 @@ def test_the_real_default_tells_the_story_instead_of_saying_the_first_part_back(
 
 
 def test_an_echo_goes_where_other_speech_is_left_for_the_part_that_asks_for_speech(home_domain):
-    """"Go to the entrance and greet the guest" as `approach(guest_1) say("Go!") say("Go to the
+    """"Go to the entrance and greet the guest" as `approach(guest_1) say("Hi!") say("Go to the
     entrance!")`: the greeting may be the first speech; the second says the way back and goes. With
-    no other speech, the echo may be the greeting and stays."""
+    no other speech, the echo may be the greeting and stays. Speech with no word of its own ("Go!")
+    is no greeting: the greeting part is translated on its own."""
     config = config_from_options({"clauses": "on"})
     command = "Go to the entrance and greet the guest."
-    two = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go!")\nsay("Go to the entrance!")']), config)
-    assert [str(a) for a in two.translate(command).actions] == ["approach(guest_1)", 'say("Go!")']
+    two = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Hi!")\nsay("Go to the entrance!")']), config)
+    assert [str(a) for a in two.translate(command).actions] == ["approach(guest_1)", 'say("Hi!")']
+    bare = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go!")\nsay("Go to the entrance!")',
+                                              'approach(guest_1)\nsay("Welcome!")']), config)
+    assert [str(a) for a in bare.translate(command).actions] == ["approach(guest_1)", 'say("Welcome!")']
     one = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go to the entrance!")']), config)
     assert 'say("Go to the entrance!")' in [str(a) for a in one.translate(command).actions]
+
+
+def test_speech_of_nothing_but_a_silent_parts_instruction_words_goes(home_domain):
+    """"Go!" for "go to the hallway", "roommate in bedroom." for "check on my roommate in the bedroom":
+    the part's keywords and names with articles and prepositions, too few words for the Jaccard
+    measure, and nothing of their own to say."""
+    for command, program, kept in (
+            ("Go to the hallway and wait for the guests.", 'approach(guest_1) say("Go!")', ["approach(guest_1)"]),
+            ("Check on my roommate in the bedroom.", 'move_to(bedroom) approach(roommate) say("roommate in bedroom.")',
+             ["move_to(bedroom)", "approach(roommate)"])):
+        steps = list(parse_sequence(program))
+        left, gone = fragments(home_domain, parts_of(home_domain, command), steps)
+        assert [str(a) for a in left] == kept and gone == steps[len(kept):], command
+    # a part's other words may be what to say; speech a part asks for or reports is its own; and where
+    # nothing else is left, the speech stays
+    for command, program in (("Smile and give a warm hello.", 'say("With a warm hello!")'),
+                             ("Greet the guest at the front door", 'approach(guest_1) say("Greet the guest!")'),
+                             ("Tell my roommate to go to the kitchen", 'approach(roommate) say("Go to the kitchen.")'),
+                             ("Go to the hallway.", 'say("Go!")')):
+        steps = list(parse_sequence(program))
+        assert fragments(home_domain, parts_of(home_domain, command), steps) == (steps, []), command
+
+
+def test_the_embedded_default_says_no_fragment_of_the_way(home_domain):
+    """Through the embedded model: "go to the hallway and wait for the guests" had the robot say "Go!"."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    result = pipeline.translate("Go to the hallway and wait for the guests.")
+    parts = parts_of(home_domain, result.command)
+    assert result.actions and fragments(home_domain, parts, result.actions)[1] == []

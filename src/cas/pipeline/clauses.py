@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import Domain
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
-from cas.pipeline.echoes import said_back
+from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention
@@ -58,7 +58,7 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
         return Mended(program, instead + bound, added, [], sent, echoed, doubled)
 
-    program = list(actions)
+    program, cut = fragments(domain, parts, actions)
     unechoed, echoed, said = said_back(domain, parts, program)
     # only where the rest leaves the parts said back undone, or where the speech can stand for no other
     # part (every part is done without it, and each asks for steps the keywords read that say nothing:
@@ -76,6 +76,8 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         else None
     if result is None or not result.actions:
         result = covered(program, [])
+    if cut:
+        result.echoed = cut + result.echoed
     result.actions, result.reordered = in_order(domain, parts, result.actions, by_words)
     return result
 

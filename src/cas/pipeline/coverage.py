@@ -319,6 +319,12 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
     return program, added, sent
 
 
+def _only_sends(domain: Domain, part: Part) -> bool:
+    """Whether a part asks for nothing but a way somewhere ("go to the kitchen")."""
+    asks = asked(domain, part)
+    return bool(asks) and all(_navigation(domain, a) for a in asks)
+
+
 def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program with each step that nothing asks for, on what one part alone names where that part
     only sends the robot there, as the way there (the one navigation action it asks for that takes
@@ -329,7 +335,10 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
     a step no part asks for (nor its kin), the program's last on its entities, where the program has
     no step of that action on them nor one on other entities (then it is what the program does, not a
     guess at a place); a step on something the command does not name (the fridge opened for the
-    soda) is never touched."""
+    soda) is never touched. A step on what two parts name is the way to the place one of them only
+    sends the robot to, where a step some part asks for deals with the rest ("Head to the garage and
+    grab the basketball" as `grab(basketball) deliver(basketball, garage)`: the basketball is grabbed,
+    the delivery is the way to the garage)."""
     wanted = kin(domain, asked_by_any(domain, parts))
     program, made = list(actions), []
     for step in actions:
@@ -342,14 +351,26 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
                for other in actions):
             continue
         naming = [i for i, p in enumerate(parts) if set(args) & set(p.evidence.entities)]
-        if len(naming) != 1 or not set(args) <= set(parts[naming[0]].evidence.entities):
+        way = tuple(args)
+        if len(naming) > 1:
+            # "head to the garage and grab the basketball" as `grab(basketball) deliver(basketball,
+            # garage)`: the step goes where one part only sends the robot, with what another part asks
+            # for done by a step of its own; what is left of it is the way there
+            sending = [i for i in naming if _only_sends(domain, parts[i])]
+            way = tuple(e for e in args if len(sending) == 1 and e in parts[sending[0]].evidence.entities)
+            rest = set(args) - set(way)
+            if len(way) != 1 or not all(any(other is not step and other.name in wanted and e in other.args
+                                            for other in actions) for e in rest):
+                continue
+            naming = sending
+        if len(naming) != 1 or not set(way) <= set(parts[naming[0]].evidence.entities):
             continue
         # a part that only sends the robot somewhere ("go to" reads `move_to` or `approach`): the way
         # that takes these arguments
         asks = asked(domain, parts[naming[0]])
-        if not asks or not all(_navigation(domain, a) for a in asks):
+        if not _only_sends(domain, parts[naming[0]]):
             continue
-        fits = [a for a in (Action(name, step.args) for name in sorted(asks)) if domain.check(a) is None]
+        fits = [a for a in (Action(name, way) for name in sorted(asks)) if domain.check(a) is None]
         instead = fits[0] if len(fits) == 1 else None
         at = program.index(step)
         if instead is None or instead in program \

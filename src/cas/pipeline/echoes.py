@@ -19,10 +19,18 @@ reports nothing. Where the rest does every part, and each part asks for steps th
 say("Fetch the keys and the phone.")`), the speech stands for no other part either, and goes. A part
 that asks for speech ("tell them dinner is ready", "greet the guest") may well be said in its own
 words.
+
+Speech made of nothing but a few of a silent part's instruction words, fewer than the Jaccard measure
+needs: the keywords it says its steps with, its names of entities, and articles and prepositions ("Go
+to the hallway and wait for the guests" as `approach(guest_1) say("Go!")`, "Check on my roommate in the
+bedroom" as `say("roommate in bedroom.")`), is a **fragment** of the part. A part's other words may
+well be what to say ("give a warm hello": `say("With a warm hello!")`). It stands for no other part, since it has no word of its own, so it goes
+wherever a step is left (`fragments`).
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from cas.actions import Action
@@ -30,7 +38,13 @@ from cas.domain.model import Domain
 from cas.domain.names import ARTICLES
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
+from cas.pipeline.resolve import resolver_for
 from cas.pipeline.verifiers import says_back
+
+_WORD = re.compile(r"[a-z']+")
+# words a fragment of a part may have beside the part's own: articles, prepositions and the like
+_FILLER = frozenset({"the", "a", "an", "to", "in", "into", "on", "at", "for", "of", "with", "from", "and", "my",
+                     "your", "now", "please", "up", "down", "out", "over", "back", "through", "there"})
 
 
 def _objects_only(part: Part) -> bool:
@@ -71,4 +85,35 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
     return kept, gone, said_parts
 
 
-__all__ = ["said_back"]
+def _instruction_words(domain: Domain, part: Part) -> set[str]:
+    """The words of a part that tell the robot what to do: its asked actions' keywords as it says them,
+    and its names of entities ("go to the hallway": go, hallway)."""
+    text = part.text.lower()
+    words = set(_WORD.findall(text))
+    told = {w for name in part.evidence.verb_actions for keyword in domain.actions[name].keywords
+            if set(kw := _WORD.findall(keyword.lower())) <= words for w in kw}
+    return told | {w for m in resolver_for(domain).mentions(text) for w in _WORD.findall(text[m.start:m.end])}
+
+
+def _fragment(said: str, told: set[str]) -> bool:
+    """Whether `said` has no word but a part's instruction words (`_instruction_words`) and filler,
+    and at least one of them (module docstring)."""
+    words = _WORD.findall(said.lower())
+    return any(w in told for w in words) and all(w in told or w in _FILLER for w in words)
+
+
+def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program without its speech steps that are fragments of a silent part (module docstring),
+    and those steps; the program unchanged where nothing else would be left."""
+    speaking = set(speech_actions(domain))
+    silent = [_instruction_words(domain, p) for p in parts
+              if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
+    kept, gone = [], []
+    for step in actions:
+        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
+            if step.name in speaking else []
+        (gone if texts and any(_fragment(t, part) for t in texts for part in silent) else kept).append(step)
+    return (kept, gone) if kept else (list(actions), [])
+
+
+__all__ = ["fragments", "said_back"]

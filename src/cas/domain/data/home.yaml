@@ -53,7 +53,7 @@ entities:
     - vanity
     - {name: clock, aliases: [alarm, alarm clock]}
   appliance:
-    - {name: refrigerator, aliases: [fridge, refridgerator]}
+    - {name: refrigerator, aliases: [fridge, refridgerator, fridge door, refrigerator door]}
     - {name: vacuum, aliases: [vacuum cleaner, hoover]}
   vehicle:
     - car
