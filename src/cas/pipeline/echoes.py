@@ -108,7 +108,8 @@ def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) 
     speaking = set(speech_actions(domain))
     silent = [_instruction_words(domain, p) for p in parts
               if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
-    kept, gone = [], []
+    kept: list[Action] = []
+    gone: list[Action] = []
     for step in actions:
         texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
             if step.name in speaking else []
