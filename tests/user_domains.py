@@ -8,6 +8,8 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
   person and one hands a thing.
 - `SCHOOL`: a school's helper robot whose devices are things like any other (the fetch step could take
   the projector) and whose things have a home to be put back to ("take the books back to the library").
+- `GARDEN`: a robot gardener whose tools are kept in the shed ("put the rake away" sends it there) and
+  whose switching actions also open and close the greenhouse vent.
 """
 
 from pathlib import Path
@@ -263,6 +265,118 @@ examples:
     actions: 'go_to(whiteboard) wipe(whiteboard)'
   - command: Put the balls back in the storage closet.
     actions: 'go_to(gym) pick_up(balls) go_to(storage_closet) put_down(balls, storage_closet)'
+"""
+
+GARDEN = """\
+name: garden
+description: A robot gardener that looks after a greenhouse, a vegetable patch and the tools in the shed.
+types:
+  place: null
+  bed: place
+  plant: null
+  tool: null
+  device: null
+  person: null
+entities:
+  place:
+    - {name: greenhouse, aliases: [glasshouse, hothouse]}
+    - {name: shed, aliases: [tool shed, garden shed]}
+    - {name: patio, aliases: [terrace, deck]}
+    - {name: compost_bin, aliases: [compost, compost heap, compost pile]}
+    - {name: house, aliases: [kitchen, back door, inside]}
+  bed:
+    - {name: vegetable_patch, aliases: [vegetable garden, veggie patch, vegetable bed]}
+    - {name: flower_bed, aliases: [flowerbed, flowers bed, borders]}
+    - {name: lawn, aliases: [grass, yard]}
+  plant:
+    - {name: tomatoes, aliases: [tomato, tomato plants], location: greenhouse}
+    - {name: roses, aliases: [rose, rose bush, rosebush], location: flower_bed}
+    - {name: lettuce, aliases: [salad, lettuces], location: vegetable_patch}
+    - {name: strawberries, aliases: [strawberry], location: vegetable_patch}
+    - {name: orchid, aliases: [orchids], location: greenhouse}
+  tool:
+    - {name: watering_can, aliases: [watering can, can], location: shed}
+    - {name: shears, aliases: [pruning shears, secateurs, clippers], location: shed}
+    - {name: basket, aliases: [harvest basket, trug], location: shed}
+    - {name: rake, location: shed}
+    - {name: hose, aliases: [garden hose], location: patio}
+    - {name: fertilizer, aliases: [plant food, feed], location: shed}
+  device:
+    - {name: sprinkler, aliases: [sprinklers, irrigation]}
+    - {name: mower, aliases: [lawnmower, lawn mower], location: shed}
+    - {name: grow_lights, aliases: [grow light, greenhouse lights, lamps], location: greenhouse}
+    - {name: vent, aliases: [window, greenhouse window, vents], location: greenhouse}
+  person:
+    - {name: owner, aliases: [me, homeowner, boss]}
+    - {name: neighbour, aliases: [neighbor, mrs jones]}
+    - {name: gardener, aliases: [tom, the gardener]}
+actions:
+  go_to:
+    description: move to a place in the garden
+    params: [{name: place, types: [place]}]
+    keywords: [go, walk, head, move, drive]
+    role: navigation
+  take:
+    description: pick up a tool and carry it
+    params: [{name: tool, types: [tool]}]
+    keywords: [take, get, fetch, grab, pick up, collect]
+  put:
+    description: put the tool the robot carries at a place
+    params: [{name: tool, types: [tool]}, {name: place, types: [place]}]
+    keywords: [put, put away, leave, put back, return, store]
+  give:
+    description: hand the tool or harvest the robot carries to a person
+    params: [{name: tool, types: [tool]}, {name: person, types: [person]}]
+    keywords: [give, hand, bring, pass]
+  water:
+    description: water a plant or a bed
+    params: [{name: plant, types: [plant, bed]}]
+    keywords: [water, sprinkle, irrigate]
+  prune:
+    description: cut back a plant with the shears
+    params: [{name: plant, types: [plant]}]
+    keywords: [prune, trim, cut back, deadhead]
+  harvest:
+    description: pick the ripe produce of a plant into the basket
+    params: [{name: plant, types: [plant]}]
+    keywords: [harvest, pick, gather]
+  feed:
+    description: give fertilizer to a plant or a bed
+    params: [{name: plant, types: [plant, bed]}]
+    keywords: [fertilize, fertilise, feed]
+  mow:
+    description: mow the lawn with the mower
+    params: [{name: lawn, types: [bed]}]
+    keywords: [mow, cut the grass]
+  rake_up:
+    description: rake leaves off a bed or the lawn
+    params: [{name: bed, types: [bed]}]
+    keywords: [rake, clear the leaves]
+  switch_on:
+    description: turn a device on or open it
+    params: [{name: device, types: [device]}]
+    keywords: [turn on, switch on, start, open]
+  switch_off:
+    description: turn a device off or close it
+    params: [{name: device, types: [device]}]
+    keywords: [turn off, switch off, stop, close, shut]
+  tell:
+    description: say something to a person
+    params: [{name: person, types: [person]}, {name: message, types: [text]}]
+    keywords: [tell, let know, remind, ask, warn]
+examples:
+  - command: Water the tomatoes.
+    actions: 'go_to(shed) take(watering_can) go_to(greenhouse) water(tomatoes)'
+  - command: Bring me the shears.
+    actions: 'go_to(shed) take(shears) go_to(house) give(shears, owner)'
+  - command: Tell the neighbour the hedge will be trimmed tomorrow.
+    actions: 'tell(neighbour, "the hedge will be trimmed tomorrow")'
+  - command: Mow the lawn.
+    actions: 'go_to(lawn) mow(lawn)'
+  - command: Open the greenhouse window.
+    actions: 'go_to(greenhouse) switch_on(vent)'
+  - command: Put the rake back in the shed.
+    actions: 'go_to(shed) put(rake, shed)'
 """
 
 

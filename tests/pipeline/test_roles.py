@@ -11,7 +11,7 @@ from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.resolve import resolver_for
-from cas.pipeline.roles import PREPOSITIONS, put_in_their_roles
+from cas.pipeline.roles import PREPOSITIONS, put_away, put_in_their_roles
 
 TABLETOP = Path(__file__).resolve().parents[2] / "examples" / "domains" / "tabletop" / "tabletop.yaml"
 
@@ -81,3 +81,41 @@ def test_through_the_embedded_model_the_blocks_of_a_command_s_on_are_exchanged_i
         assert all(str(s) == f"stack({a}, {b})" for s in result.swapped), command
         exchanged += len(result.swapped)
     assert exchanged  # the model writes some of them the other way round, which the setting puts right
+
+
+def away(domain, command: str, program: str) -> tuple[str, list[str]]:
+    actions, moved = put_away(domain, command, resolver_for(domain).mentions(command), parse_sequence(program))
+    return " ".join(map(str, actions)), [str(a) for a in moved]
+
+
+def test_a_thing_put_away_or_back_goes_where_the_domain_keeps_it(tmp_path):
+    """"Mow the grass and then put the rake away" as `put(rake, lawn)`: the rake is kept in the shed."""
+    from tests.user_domains import GARDEN, SCHOOL, write_domain
+
+    garden = load_domain(write_domain(tmp_path, GARDEN))
+    assert away(garden, "Mow the grass and then put the rake away.", "go_to(lawn) mow(lawn) take(rake) put(rake, lawn)") == (
+        "go_to(lawn) mow(lawn) take(rake) put(rake, shed)", ["put(rake, shed)"])
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    assert away(school, "Play catch in the classroom, then put back the balls.",
+                "go_to(classroom) pick_up(balls) put_down(balls, classroom)")[1] == ["put_down(balls, gym)"]
+    # a place the clause names, a thing put down with no "away" or "back", and a thing the domain
+    # keeps nowhere stay as they are
+    for command, program in (("Put the rake back on the patio.", "take(rake) put(rake, patio)"),
+                             ("Mow the lawn and leave the rake there.", "mow(lawn) take(rake) put(rake, lawn)"),
+                             ("Put the rake away and mow the lawn.", "take(rake) put(rake, shed) mow(lawn)")):
+        assert away(garden, command, program)[1] == [], command
+    home = load_domain("home")
+    assert away(home, "Put the keys away.", "grab(keys) place(keys, desk)")[1] == []
+
+
+def test_the_embedded_model_puts_the_rake_away_in_the_shed(tmp_path):
+    """Through the embedded model and a domain written as a new user would: the rake goes back to the shed,
+    from the lawn the robot has just mowed."""
+    from cas.datasets.pools import pipeline_from_spec
+    from tests.user_domains import GARDEN, write_domain
+
+    garden = load_domain(write_domain(tmp_path, GARDEN))
+    steps = [str(a) for a in pipeline_from_spec(garden, "default", use_cache=False)
+             .translate("Mow the grass and then put the rake away.").actions]
+    assert "put(rake, shed)" in steps and "put(rake, lawn)" not in steps
+    assert steps.index("mow(lawn)") < steps.index("put(rake, shed)")

@@ -12,6 +12,11 @@ already have that step.
 
 Only parameters named after a preposition are read (`PREPOSITIONS`), so a domain without them (home,
 VirtualHome: `object`, `destination`, `target`) is untouched.
+
+**Put away, put back** (`put_away`): "put the rake away", "put back the atlas" with no place after
+them send the thing where the domain file says it is kept (its `location`). A step that leaves that
+thing at a place the command does not name ("Mow the grass and then put the rake away" as
+`put(rake, lawn)`) leaves it there instead. A domain whose things have no location is untouched.
 """
 
 from __future__ import annotations
@@ -78,4 +83,52 @@ def put_in_their_roles(domain: Domain, command: str, mentions: Sequence[Mention]
     return program, swapped
 
 
-__all__ = ["PREPOSITIONS", "put_in_their_roles"]
+_AWAY = frozenset({"away", "back"})
+_AWAY_GAP = 4  # words between the verb's particle and the thing ("put the big red rake away")
+
+
+def _put_away(command: str, mentions: Sequence[Mention]) -> dict[str, set[str]]:
+    """The entities the command puts away or back with no other mention after them in their clause
+    ("put the rake away", "put back the atlas"; not "put the atlas back on the history shelf"), each
+    with the entities its clause names."""
+    from cas.pipeline.candidates import clause_spans
+
+    lowered = command.lower()
+    out: dict[str, set[str]] = {}
+    for start, end in clause_spans(lowered):
+        inside = sorted((m for m in mentions if start <= m.start and m.end <= end), key=lambda m: m.start)
+        if not inside:
+            continue
+        last = inside[-1]
+        before = _WORD.findall(lowered[start:last.start])[-_AWAY_GAP:]
+        after = _WORD.findall(lowered[last.end:end])[:_AWAY_GAP]
+        if _AWAY & set(after) or _AWAY & set(before[-2:]):
+            out[last.entity] = {m.entity for m in inside}
+    return out
+
+
+def put_away(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action]
+             ) -> tuple[list[Action], list[Action]]:
+    """The program with each step that leaves a thing the command puts away or back at a place its
+    clause does not name leaving it where the domain keeps it (module docstring), and the new steps."""
+    from cas.pipeline.arrival import locations, places
+
+    kept = locations(domain)
+    away = {e: named for e, named in _put_away(command, mentions).items() if e in kept}
+    if not away:
+        return list(actions), []
+    where = places(domain)
+    program, moved = list(actions), []
+    for i, step in enumerate(actions):
+        if len(step.args) < 2 or step.args[0] not in away:
+            continue
+        home, k = kept[step.args[0]], len(step.args) - 1
+        if step.args[k] in where and step.args[k] not in away[step.args[0]] and step.args[k] != home:
+            turned = Action(step.name, step.args[:k] + (home,))
+            if turned not in program and not domain.check(turned):
+                program[i] = turned
+                moved.append(turned)
+    return program, moved
+
+
+__all__ = ["PREPOSITIONS", "put_away", "put_in_their_roles"]
