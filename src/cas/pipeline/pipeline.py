@@ -123,7 +123,8 @@ class PipelineConfig:
     runnable: str = "auto"
     # Two entities the command puts the other way round ("the green block on the white block" for
     # `stack(white_block, green_block)`) exchanged, where the domain names the parameter after its
-    # preposition (`onto`; cas.pipeline.roles), and a thing put away or back left where the domain keeps it. Changes nothing in a domain without such names or locations.
+    # preposition (`onto`; cas.pipeline.roles), and a thing put away or back left where the domain keeps
+    # it. Changes nothing in a domain without such names or locations.
     roles: bool = True
     # The step that gives a fetched thing to whom the command fetches it for ("fetch the notebook for
     # the student": `hand_over(notebook, student)`; cas.pipeline.recipients; measured:
@@ -301,7 +302,8 @@ class PipelineResult:
     # action a part asks for where the program guessed another, or bound to what that part names
     # (cas.pipeline.coverage: asked_instead, rebound)
     turned: list[Action] = field(default_factory=list)
-    swapped: list[Action] = field(default_factory=list)  # steps with two entities exchanged into their roles, or a thing put away where it is kept (cas.pipeline.roles)
+    # steps with two entities exchanged into their roles, or a thing put away where it is kept (cas.pipeline.roles)
+    swapped: list[Action] = field(default_factory=list)
     runnable: list[dict] = field(default_factory=list)  # steps replaced to run where they stand (cas.sim.repair)
     given: list[Action] = field(default_factory=list)  # steps giving a thing to whom it is for (cas.pipeline.recipients)
     arrived: list[Action] = field(default_factory=list)  # the way to a place, put in (cas.pipeline.arrival)
