@@ -10,6 +10,8 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
   the projector) and whose things have a home to be put back to ("take the books back to the library").
 - `GARDEN`: a robot gardener whose tools are kept in the shed ("put the rake away" sends it there) and
   whose switching actions also open and close the greenhouse vent.
+- `BAR`: a robot arm behind a cocktail bar, with no way to places at all, whose fetch step (`pick`)
+  comes before each pour, and whose speech action greets and thanks with no worked example of either.
 """
 
 from pathlib import Path
@@ -377,6 +379,87 @@ examples:
     actions: 'go_to(greenhouse) switch_on(vent)'
   - command: Put the rake back in the shed.
     actions: 'go_to(shed) put(rake, shed)'
+"""
+
+BAR = """\
+name: bar
+description: A robot arm behind a cocktail bar that mixes drinks and serves them to customers at the counter.
+types:
+  spot: null
+  container: spot
+  bottle: null
+  ingredient: null
+  glass: null
+  person: null
+entities:
+  spot:
+    - {name: counter, aliases: [bar counter, bar]}
+    - {name: sink, aliases: [washing up]}
+    - {name: shelf, aliases: [back shelf]}
+  container:
+    - {name: shaker, aliases: [cocktail shaker]}
+    - {name: ice_bucket, aliases: [ice bucket]}
+  bottle:
+    - {name: gin, aliases: [gin bottle]}
+    - {name: rum, aliases: [rum bottle]}
+    - {name: tonic, aliases: [tonic water]}
+    - {name: cola, aliases: [coke]}
+    - {name: orange_juice, aliases: [orange juice, oj]}
+  ingredient:
+    - {name: ice, aliases: [ice cubes]}
+    - {name: lime, aliases: [lime wedge, limes]}
+    - {name: mint, aliases: [mint leaves]}
+  glass:
+    - {name: highball_glass, aliases: [highball, tall glass, glass]}
+    - {name: martini_glass, aliases: [martini glass, cocktail glass]}
+    - {name: pint_glass, aliases: [pint glass, pint]}
+  person:
+    - {name: customer, aliases: [guest, client, gentleman, lady]}
+    - {name: bartender, aliases: [barman, barmaid, sam]}
+actions:
+  pick:
+    description: pick up a bottle, a glass or an ingredient
+    params: [{name: thing, types: [bottle, glass, ingredient]}]
+    keywords: [pick up, take, grab, get]
+  place:
+    description: set the held thing down at a spot
+    params: [{name: thing, types: [bottle, glass, ingredient]}, {name: spot, types: [spot]}]
+    keywords: [put, place, set down, put back, return]
+  pour:
+    description: pour from the held bottle into a glass or the shaker
+    params: [{name: bottle, types: [bottle]}, {name: into, types: [glass, container]}]
+    keywords: [pour, fill, top up]
+  add:
+    description: drop an ingredient into a glass or the shaker
+    params: [{name: ingredient, types: [ingredient]}, {name: into, types: [glass, container]}]
+    keywords: [add, drop in, garnish]
+  shake:
+    description: shake the shaker
+    params: []
+    keywords: [shake, mix]
+  serve:
+    description: slide a glass across the counter to a person
+    params: [{name: glass, types: [glass]}, {name: person, types: [person]}]
+    keywords: [serve, give, hand, bring]
+  wash:
+    description: wash a glass or the shaker in the sink
+    params: [{name: thing, types: [glass, container]}]
+    keywords: [wash, rinse, clean]
+  say:
+    description: say something to the customer
+    params: [{name: text, types: [text]}]
+    keywords: [say, tell, ask, greet, thank]
+examples:
+  - command: Make a gin and tonic for the customer.
+    actions: >-
+      pick(highball_glass) add(ice, highball_glass) pick(gin) pour(gin, highball_glass) pick(tonic)
+      pour(tonic, highball_glass) serve(highball_glass, customer)
+  - command: Wash the martini glass.
+    actions: 'wash(martini_glass)'
+  - command: Ask the guest what they would like to drink.
+    actions: 'say("What would you like to drink?")'
+  - command: Put the rum back on the shelf.
+    actions: 'place(rum, shelf)'
 """
 
 

@@ -88,8 +88,8 @@ def test_the_real_default_tells_the_story_instead_of_saying_the_first_part_back(
 def test_an_echo_goes_where_other_speech_is_left_for_the_part_that_asks_for_speech(home_domain):
     """"Go to the entrance and greet the guest" as `approach(guest_1) say("Hi!") say("Go to the
     entrance!")`: the greeting may be the first speech; the second says the way back and goes. With
-    no other speech, the echo may be the greeting and stays. Speech with no word of its own ("Go!")
-    is no greeting: the greeting part is translated on its own."""
+    no other speech, the echo may be the greeting and stays. Speech with no word of its own ("Go!",
+    "Go to the entrance!") is no greeting: the greeting part is translated on its own."""
     config = config_from_options({"clauses": "on"})
     command = "Go to the entrance and greet the guest."
     two = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Hi!")\nsay("Go to the entrance!")']), config)
@@ -97,8 +97,8 @@ def test_an_echo_goes_where_other_speech_is_left_for_the_part_that_asks_for_spee
     bare = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go!")\nsay("Go to the entrance!")',
                                               'approach(guest_1)\nsay("Welcome!")']), config)
     assert [str(a) for a in bare.translate(command).actions] == ["approach(guest_1)", 'say("Welcome!")']
-    one = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go to the entrance!")']), config)
-    assert 'say("Go to the entrance!")' in [str(a) for a in one.translate(command).actions]
+    one = Pipeline(home_domain, ScriptedLLM(['approach(guest_1)\nsay("Go to the entrance, welcome!")']), config)
+    assert 'say("Go to the entrance, welcome!")' in [str(a) for a in one.translate(command).actions]
 
 
 def test_speech_of_nothing_but_a_silent_parts_instruction_words_goes(home_domain):

@@ -139,6 +139,33 @@ def test_speech_that_names_only_the_kind_of_speech_says_what_the_examples_say_fo
     assert phrased(home, "Shout for my roommate", [Action("say", ("shout!",))], [], examples) == [Action("say", ("shout!",))]
 
 
+def test_a_greeting_no_example_shows_says_hello(tmp_path):
+    """"Greet the customer" as `say(customer)` in a domain none of whose examples greets: the step
+    names no kind of speech, so it takes the command's keyword, and a greeting says "Hello!"."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.phrases import STOCK_PHRASES, phrased
+    from tests.user_domains import BAR, write_domain
+
+    bar = load_domain(write_domain(tmp_path, BAR))
+    for command, text, said in (("Greet the customer.", "customer", STOCK_PHRASES["greet"]),
+                                ("Thank the gentleman.", "the gentleman!", STOCK_PHRASES["thank"]),
+                                ("Greet the customer.", "Good evening, what can I get you?", "Good evening, what can I get you?"),
+                                ("Serve the customer.", "customer", "customer")):
+        mentions = resolver_for(bar).mentions(command)
+        assert phrased(bar, command, [Action("say", (text,))], mentions, bar.examples) == [Action("say", (said,))], command
+
+
+def test_the_embedded_model_greets_with_a_greeting(tmp_path):
+    """Through the embedded model: "greet the customer" said the customer's name."""
+    from cas.datasets.pools import pipeline_from_spec
+    from cas.domain.load import load_domain
+    from tests.user_domains import BAR, write_domain
+
+    bar = load_domain(write_domain(tmp_path, BAR))
+    steps = pipeline_from_spec(bar, "default", use_cache=False).translate("Greet the customer.").actions
+    assert [a.name for a in steps] == ["say"] and steps[0].args[0] not in {"customer", "Customer."}
+
+
 def test_the_real_default_greets_in_the_examples_words(home):
     """Through the real embedded model and the home's default: a greeting, not the verb said."""
     from cas.datasets.pools import pipeline_from_spec

@@ -128,3 +128,29 @@ def test_a_step_is_turned_where_its_opposite_is_only_on_other_arguments(home_dom
                            "deactivate(bedroom_lamp) activate(living_room_lamp)")
     assert program == ["deactivate(bedroom_lamp)", "deactivate(living_room_lamp)"]
     assert turned == ["deactivate(living_room_lamp)"]
+
+
+def test_the_fetch_of_a_thing_only_a_forbidden_step_is_for_goes_too(tmp_path):
+    """"Don't pour any more gin for the gentleman" as `pick(gin)`: the gin is picked up only to pour it."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.opposites import forbidden_steps
+    from cas.pipeline.parts import command_parts
+    from tests.user_domains import BAR, write_domain
+
+    bar = load_domain(write_domain(tmp_path, BAR))
+    parts = command_parts(bar, "Don't pour any more gin for the gentleman.")
+    kept, out = forbidden_steps(bar, parts, list(parse_sequence("pick(gin)")))
+    assert kept == [] and [str(a) for a in out] == ["pick(gin)"]
+    # a thing another part asks to do something with is still fetched for it
+    both = command_parts(bar, "Put the gin back on the shelf, but don't pour any.")
+    assert forbidden_steps(bar, both, list(parse_sequence("pick(gin) place(gin, shelf)")))[1] == []
+
+
+def test_the_fetch_for_a_forbidden_step_goes_with_it(home_domain):
+    """"Vacuum the hallway, but don't give the cake to my friend" as `vacuum(hallway) grab(cake)
+    deliver(cake, friend)`: the giving is forbidden, and the cake was grabbed only to give it."""
+    from cas.pipeline.opposites import forbidden_steps
+
+    parts = command_parts(home_domain, "Vacuum the hallway, but don't give the cake to my friend.")
+    kept, out = forbidden_steps(home_domain, parts, list(parse_sequence("vacuum(hallway) grab(cake) deliver(cake, friend)")))
+    assert [str(a) for a in kept] == ["vacuum(hallway)"] and [str(a) for a in out] == ["deliver(cake, friend)", "grab(cake)"]

@@ -159,8 +159,11 @@ def test_a_block_of_steps_written_again_right_after_itself_is_said_once(home_dom
     on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({})).translate("Bring me a soda.")
     assert [str(a) for a in on.actions] == ["grab(soda)", "deliver(soda, user)"]
     assert any(r.reason == "repeats the steps right before it" for r in on.removed)
-    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"loops": "off"})).translate("Bring me a soda.")
+    # with the setting off, the chosen program still starts over (`+restarts`), unless that is off too
+    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"loops": "off", "restarts": "off"})).translate("Bring me a soda.")
     assert [str(a) for a in off.actions] == ["grab(soda)", "deliver(soda, user)", "grab(soda)", "deliver(soda, user)"]
+    restart = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"loops": "off"})).translate("Bring me a soda.")
+    assert [str(a) for a in restart.actions] == ["grab(soda)", "deliver(soda, user)"]
 
 
 def test_a_step_that_names_one_entity_twice_goes(home_domain):
@@ -193,3 +196,47 @@ def test_a_step_the_repairs_bring_next_to_its_copy_goes(home_domain):
 
     steps = pipeline_from_spec(home_domain, "default", use_cache=False).translate("Put the apple in the bowl.").actions
     assert all(a != b for a, b in zip(steps, steps[1:])), steps
+
+
+def test_a_program_that_starts_over_is_cut_where_it_starts_again(home_domain):
+    """A small model that has done the command writes it again from the start until it runs out of
+    tokens: the copy of the first steps goes (`+restarts`)."""
+    from cas.actions import parse_sequence
+    from cas.llm.scripted import ScriptedLLM
+    from cas.pipeline.pipeline import Pipeline, config_from_options
+    from cas.pipeline.postprocess import STARTED_OVER, started_over
+
+    program = parse_sequence("grab(soda) deliver(soda, user) wipe(table) grab(soda) deliver(soda, user)")
+    kept, removed = started_over("Bring me a soda and wipe the table.", program)
+    assert [str(a) for a in kept] == ["grab(soda)", "deliver(soda, user)", "wipe(table)"]
+    assert [r.text for r in removed] == ["grab(soda)", "deliver(soda, user)"] and {r.reason for r in removed} == {STARTED_OVER}
+    assert {r.at for r in removed} == {3}
+    # a tail of the first steps with some left out starts over too
+    assert started_over("Bring me a soda and wipe the table.", parse_sequence(
+        "grab(soda) deliver(soda, user) wipe(table) grab(soda) wipe(table)"))[0] == list(program[:3])
+    # a command that asks for it again, one step again, a copy of a run that is not the start, and a
+    # tail with a step of its own stay
+    for command, text in (("Bring me a soda, wipe the table, then bring me a soda again.", " ".join(map(str, program))),
+                          ("Wipe the table.", "wipe(table) vacuum(kitchen) wipe(table)"),
+                          ("Wipe the table.", "vacuum(kitchen) grab(soda) deliver(soda, user) grab(soda) deliver(soda, user)"),
+                          ("Wipe the table.", "grab(rag) wipe(table) grab(rag) wipe(countertop)")):
+        steps = parse_sequence(text)
+        assert started_over(command, steps) == (list(steps), []), text
+    answer = ["grab(soda)\ndeliver(soda, user)\nwipe(table)\ngrab(soda)\ndeliver(soda, user)"]
+    on = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({})).translate("Bring me a soda and wipe the table.")
+    assert [str(a) for a in on.actions] == ["grab(soda)", "deliver(soda, user)", "wipe(table)"]
+    off = Pipeline(home_domain, ScriptedLLM(answer), config_from_options({"restarts": "off"})).translate("Bring me a soda and wipe the table.")
+    assert len(off.actions) == 5
+
+
+def test_the_embedded_model_does_not_start_the_cocktail_over(tmp_path):
+    """Through the embedded model, in a domain written as a new user would: the model mixed the drink,
+    shook it, and began again (`pick(ice) pick(gin)` after `shake()`)."""
+    from cas.datasets.pools import pipeline_from_spec
+    from cas.domain.load import load_domain
+    from tests.user_domains import BAR, write_domain
+
+    bar = load_domain(write_domain(tmp_path, BAR))
+    steps = [str(a) for a in pipeline_from_spec(bar, "default", use_cache=False)
+             .translate("Put some ice in the shaker, add the gin and shake it.").actions]
+    assert steps[-1] == "shake()" and steps[0] == "pick(ice)"

@@ -52,7 +52,8 @@ DEFAULT_MODEL = settings.DEFAULT_MODEL
 # `adapter` and `constraint` are the backend's; the others are pipeline settings (cas.pipeline.pipeline.config_from_options)
 # and the example pool (`examples=DATASET@SPLIT`), read by whoever builds the pipeline.
 SPEC_OPTIONS = ("adapter", "mode", "shots", "steps", "similarity", "generators", "candidates", "retrieved", "entities", "implied",
-                "references", "coordination", "loops", "reported", "verifiers", "examples", "grammar", "statics", "settle", "voters", "complete", "clauses",
+                "references", "coordination", "loops", "restarts", "reported", "verifiers", "examples", "grammar", "statics", "settle",
+                "voters", "complete", "clauses",
                 "opposites", "runnable", "roles", "recipients", "arrive", "fetch", "order", "via", "constraint")
 
 

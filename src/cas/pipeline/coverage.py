@@ -359,7 +359,7 @@ def asked_instead(domain: Domain, parts: Sequence[Part], actions: Sequence[Actio
             sending = [i for i in naming if _only_sends(domain, parts[i])]
             way = tuple(e for e in args if len(sending) == 1 and e in parts[sending[0]].evidence.entities)
             rest = set(args) - set(way)
-            if len(way) != 1 or not all(any(other is not step and other.name in wanted and e in other.args
+            if len(way) != 1 or not rest or not all(any(other is not step and other.name in wanted and e in other.args
                                             for other in actions) for e in rest):
                 continue
             naming = sending

@@ -20,7 +20,8 @@ wants, so where it is plain the step is turned round:
   close(front_door)`, "open the front door for the guest" as the same two), is taken out.
 - A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
   negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
-  names, where no part asks for that action. The pipeline reports it among the removals, with why.
+  names, where no part asks for that action, and with it the domain's fetch of a thing only that
+  step used. The pipeline reports them among the removals, with why.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
+from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked_by_any
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
@@ -68,6 +70,21 @@ def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
             out.append(step)
         else:
             program.append(step)
+    # the fetch of a thing only for a forbidden step goes too ("don't pour any more gin" as `pick(gin)`,
+    # with or without `pour(gin, glass)`), where nothing asks for the fetch: a thing a forbidden step
+    # took, or that only a part which forbids and asks for nothing names
+    fetch, _ = fetch_reading(domain)
+    gone = {e for step in out for e in entity_args(domain, [step])} | {
+        e for p in parts if p.evidence.forbidden and not asked_by_any(domain, [p]) for e in p.evidence.entities}
+    gone -= {e for p in parts if asked_by_any(domain, [p]) for e in p.evidence.entities}
+    if gone and fetch is not None and fetch not in wanted:
+
+        def unused(step: Action) -> bool:
+            args = set(entity_args(domain, [step]))
+            return step.name == fetch and bool(args) and args <= gone and not any(
+                other is not step and args & set(entity_args(domain, [other])) for other in program)
+        out += [step for step in program if unused(step)]
+        program = [step for step in program if not unused(step)]
     return program, out
 
 

@@ -9,8 +9,10 @@ guests at the entrance!") says what the pipeline's examples say for the keyword:
 same speech action's first step in the example whose command has that keyword and shares the most
 words with this command (the earlier example of equals), of the texts written as the domain's
 examples write speech (`speech_style`: a home program mapped from VirtualHome's `greet(child)` says
-`say(child)`, which is no greeting). Where no example has the keyword, or the keyword is not in the
-command, the step stays as it is.
+`say(child)`, which is no greeting). A step that names no kind of speech (`say(customer)` for "greet
+the customer") takes the command's keyword of its action. Where no example has the keyword, a
+greeting, a welcome or thanks says what anyone says (`STOCK_PHRASES`: "Hello!"); any other keyword,
+or one not in the command, leaves the step as it is.
 """
 
 from __future__ import annotations
@@ -26,6 +28,9 @@ from cas.pipeline.reported import DETERMINERS, speech_actions
 from cas.pipeline.resolve import Mention
 
 _WORD = re.compile(r"[a-z']+")
+# what a kind of speech says where no worked example shows it: a greeting says hello
+STOCK_PHRASES = {"greet": "Hello!", "welcome": "Welcome!", "thank": "Thank you!", "congratulate": "Congratulations!",
+                 "apologize": "I am sorry.", "apologise": "I am sorry."}
 LINKING = frozenset({"at", "in", "on", "to", "for", "with", "and", "of", "by", "from", "please"})  # "greet the guests at the entrance"
 
 
@@ -83,10 +88,14 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
             if step.name in speaking else None
         words = _words(step.args[at]) if at is not None and at < len(step.args) else []
-        said = [w for w in words if w in keywords and w in asked]
-        text = _said_for(domain, step.name, said[0], asked, examples) if words and said and set(words) <= empty else None
+        own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
+        # the kind of speech the step names, else the one the command asks of this action ("greet the
+        # customer" as `say(customer)`)
+        said = [w for w in words if w in keywords and w in asked] or [w for w in _words(command) if w in keywords & own]
+        text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
+            if words and said and set(words) <= empty else None
         out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
     return out
 
 
-__all__ = ["phrased", "speech_keywords"]
+__all__ = ["STOCK_PHRASES", "phrased", "speech_keywords"]

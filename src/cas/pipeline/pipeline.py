@@ -32,7 +32,7 @@ from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
 from cas.pipeline.phrases import phrased
-from cas.pipeline.postprocess import ground, without_loops, without_repeats
+from cas.pipeline.postprocess import ground, started_over, without_loops, without_repeats
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
 from cas.pipeline.reported import report_words, speech_words
@@ -91,6 +91,9 @@ class PipelineConfig:
     # A run of steps that comes again right after itself said once (a small model in a loop; people
     # almost never write one: cas.pipeline.postprocess.without_loops; measured: docs/pipeline-settings.md).
     loops: bool = True
+    # A chosen program's tail that starts it over, cut (a small model that has done the command begins
+    # again: cas.pipeline.postprocess.started_over; measured: docs/pipeline-settings.md).
+    restarts: bool = True
     coordination: bool = True  # "the lamp and the desk": what the program does to one it does to the other too (cas.pipeline.coordination)
     reported: bool = True  # "tell them they have a phone call": no entity of what is to be said, which makes the speech (cas.pipeline.reported)
     # Candidates and their choice (cas.pipeline.candidates, cas.pipeline.verifiers). With one generator
@@ -212,6 +215,8 @@ def config_from_options(options: dict[str, str], base: PipelineConfig | None = N
             changes["coordination"] = _switch(options["coordination"], "coordination")
         if "loops" in options:
             changes["loops"] = _switch(options["loops"], "loops")
+        if "restarts" in options:
+            changes["restarts"] = _switch(options["restarts"], "restarts")
         if "reported" in options:
             changes["reported"] = _switch(options["reported"], "reported")
         if "grammar" in options:
@@ -434,6 +439,7 @@ class Pipeline:
             chosen, scored = choose(self.domain, evidence, candidates, dict(cfg.verifier_weights))
         best = scored[chosen] if scored else Candidate("none", ())
         actions, again = taken_again(self.domain, best.actions)
+        actions, restart = started_over(command, actions) if cfg.restarts else (actions, [])
         limit = cfg.max_steps or self.domain.max_steps
         # the command's parts, read once for both repairs (what each asks for and names)
         parts = command_parts(self.domain, command, [(r.start, r.end) for r in inference.reports], inference.mentions) \
@@ -512,7 +518,7 @@ class Pipeline:
             model=self.llm.model_id,
             entities=available,
             actions=actions,
-            removed=list(best.removed) + forbidden + by_parts.removals() + handed + idle +
+            removed=list(best.removed) + restart + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again]
             + brought_together,

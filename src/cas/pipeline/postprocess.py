@@ -314,6 +314,32 @@ def without_repeats(actions: Sequence[Action]) -> tuple[list[Action], list[Remov
     return kept, removed
 
 
+STARTED_OVER = "the program starts over here: a copy of its first steps"
+# words by which a command asks for steps again ("shake it twice", "do it again")
+_AGAIN = frozenset({"again", "twice", "thrice", "times", "repeat", "repeatedly", "more"})
+
+
+def _in_order_within(steps: Sequence[Action], earlier: Sequence[Action]) -> bool:
+    """Whether every step of `steps` comes in `earlier`, in the same order (a subsequence)."""
+    it = iter(earlier)
+    return all(any(step == other for other in it) for step in steps)
+
+
+def started_over(command: str, actions: Sequence[Action]) -> tuple[list[Action], list[Removal]]:
+    """`actions` without a tail of two steps or more that starts the program over, and those steps: a
+    small model that has done the command starts it again until it runs out of tokens ("put some ice
+    in the shaker, add the gin and shake it" as `pick(ice) add(ice, shaker) pick(gin) pour(gin, shaker)
+    shake() pick(ice) pick(gin)`). A tail starts over when it opens with the program's first step and
+    has no step that the steps before it do not have, in the same order. The earliest such tail is
+    cut; not where the command asks for something again ("twice", "again")."""
+    if _AGAIN & set(re.findall(r"[a-z]+", command.lower())):
+        return list(actions), []
+    for start in range(2, len(actions) - 1):
+        if actions[start] == actions[0] and _in_order_within(actions[start:], actions[:start]):
+            return list(actions[:start]), [Removal(str(a), STARTED_OVER, a, start) for a in actions[start:]]
+    return list(actions), []
+
+
 def without_stutter(text: str, longest: int = 4) -> str:
     """`text` with every run of a repeated word or phrase (up to `longest` words, case and end punctuation
     ignored) said once: "it is is is" -> "it is", "the time the time" -> "the time". No one writes a
@@ -363,4 +389,4 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
 
 
 __all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms",
-           "without_loops", "without_repeats"]
+           "started_over", "without_loops", "without_repeats"]
