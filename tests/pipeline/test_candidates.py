@@ -776,6 +776,17 @@ def test_speech_of_names_alone_is_no_speech(tmp_path):
     evidence = command_evidence(chef, "Hand the spoon to the chef.", ["spoon", "chef"])
     assert score_speech(chef, evidence, Candidate("model", acts('say("the chef")'))) == 0.0
     assert score_speech(chef, evidence, Candidate("model", acts('say("here is the spoon")'))) == 1.0
+    # a piece of what the command reports is no speech for nothing: the reported speech makes it whole
+    home = load_domain("home")
+    from cas.pipeline.reported import report_words, reported_speech
+    from cas.pipeline.resolve import resolver_for
+
+    command = "Tell my roommate to go to the kitchen."
+    reports = [report_words(r) for r in reported_speech(home, command, resolver_for(home).mentions(command))]
+    told = command_evidence(home, command, ["roommate", "kitchen"], reports=reports)
+    assert score_speech(home, told, Candidate("model", acts('approach(roommate) say("to the kitchen.")'))) == 1.0
+    assert score_speech(home, command_evidence(home, "Go to the kitchen.", ["kitchen"]),
+                        Candidate("model", acts('say("to the kitchen.")'))) == 0.0
 
 
 def test_a_thing_the_verbs_action_cannot_take_is_taken_by_the_action_that_takes_more(tmp_path):
@@ -842,3 +853,11 @@ def test_what_a_say_clause_says_leaves_out_whom_it_is_said_to_at_its_end(home_do
     assert said("Say goodbye to everyone.") == ["say(goodbye)"]
     assert said("Tell my roommate to go to the kitchen.") == ['say("go to the kitchen")']
     assert said("Greet my friend and say welcome to the party.")[-1] == 'say("welcome to the party")'
+
+
+def test_but_cuts_a_command_into_clauses():
+    """"Give the candy to my nephew but don't tell my roommate": what is forbidden is a clause of its own."""
+    from cas.pipeline.candidates import clause_spans
+
+    command = "Give the candy to my nephew but don't tell my roommate."
+    assert [command[a:b] for a, b in clause_spans(command)] == ["Give the candy to my nephew", "don't tell my roommate"]

@@ -130,3 +130,14 @@ def test_the_embedded_default_says_no_fragment_of_the_way(home_domain):
     result = pipeline.translate("Go to the hallway and wait for the guests.")
     parts = parts_of(home_domain, result.command)
     assert result.actions and fragments(home_domain, parts, result.actions)[1] == []
+
+
+def test_speech_that_says_a_condition_back_goes(home_domain):
+    """"When my friend arrives, let them in" as `approach(friend) say("When my friend arrives.")`: a
+    condition tells when to act, not what to say."""
+    command = "When my friend arrives, let them in through the back door."
+    steps = list(parse_sequence('approach(friend) say("When my friend arrives.")'))
+    assert fragments(home_domain, parts_of(home_domain, command), steps) == (steps[:1], steps[1:])
+    # speech with words of its own stays
+    kept = list(parse_sequence('approach(friend) say("Welcome, come in!")'))
+    assert fragments(home_domain, parts_of(home_domain, command), kept) == (kept, [])

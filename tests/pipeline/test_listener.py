@@ -166,6 +166,36 @@ def test_the_embedded_model_greets_with_a_greeting(tmp_path):
     assert [a.name for a in steps] == ["say"] and steps[0].args[0] not in {"customer", "Customer."}
 
 
+def test_speech_leaves_out_whom_the_command_says_it_to(home):
+    """"Say good morning to everyone" as `say("good morning to everyone!")`: the robot says it to them."""
+    from cas.pipeline.phrases import without_addressee
+
+    for command, text, said in (("Say good morning to everyone.", "good morning to everyone!", "good morning!"),
+                                ("Say goodnight to the kids.", "goodnight to the kids.", "goodnight."),
+                                ("Say goodnight to my nephew.", "Goodnight to my nephew", "Goodnight"),
+                                ("Say welcome to the guests in the living room.", "welcome to the guests in the living room!", "welcome!"),
+                                # speech with no such end, and an end the command does not say it to, stay
+                                ("Say good morning to everyone.", "Good morning, everyone!", "Good morning, everyone!"),
+                                ("Say hello to my friend.", "Welcome to the party!", "Welcome to the party!")):
+        mentions = resolver_for(home).mentions(command)
+        assert without_addressee(home, command, [Action("say", (text,))], mentions) == [Action("say", (said,))], command
+    # what the command reports is said as it is: "to the kitchen" is where to go
+    command = "Tell my roommate to go to the kitchen."
+    mentions = resolver_for(home).mentions(command)
+    reports = reported_speech(home, command, mentions)
+    steps = [Action("say", ("Go to the kitchen.",))]
+    assert without_addressee(home, command, steps, mentions, reports) == steps
+
+
+def test_the_embedded_default_says_good_morning_to_everyone(home):
+    """Through the embedded model and the home's default."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = pipeline_from_spec(home, "default", use_cache=False).translate("Say good morning to everyone.").actions
+    said = [a.args[0].lower() for a in steps if a.name == "say"]
+    assert said and all("morning" in s and "everyone" not in s for s in said)
+
+
 def test_the_real_default_greets_in_the_examples_words(home):
     """Through the real embedded model and the home's default: a greeting, not the verb said."""
     from cas.datasets.pools import pipeline_from_spec

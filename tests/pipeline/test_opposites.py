@@ -154,3 +154,13 @@ def test_the_fetch_for_a_forbidden_step_goes_with_it(home_domain):
     parts = command_parts(home_domain, "Vacuum the hallway, but don't give the cake to my friend.")
     kept, out = forbidden_steps(home_domain, parts, list(parse_sequence("vacuum(hallway) grab(cake) deliver(cake, friend)")))
     assert [str(a) for a in kept] == ["vacuum(hallway)"] and [str(a) for a in out] == ["deliver(cake, friend)", "grab(cake)"]
+
+
+def test_what_only_a_forbidding_part_names_is_dealt_with_by_no_step(home_domain):
+    """"Give the candy to my nephew but don't tell my roommate" as `grab(candy) deliver(candy, roommate)
+    deliver(candy, nephew)`: the roommate is only whom not to tell."""
+    from cas.pipeline.opposites import forbidden_steps
+
+    parts = command_parts(home_domain, "Give the candy to my nephew but don't tell my roommate.")
+    kept, out = forbidden_steps(home_domain, parts, list(parse_sequence("grab(candy) deliver(candy, roommate) deliver(candy, nephew)")))
+    assert [str(a) for a in kept] == ["grab(candy)", "deliver(candy, nephew)"] and [str(a) for a in out] == ["deliver(candy, roommate)"]

@@ -85,7 +85,7 @@ def retrieval_candidates(domain: Domain, examples: list[Example], command_entiti
 # ("return to the dock after putting the buffer away"; not "put the cup down before the plate"): the
 # cut is before the word, which stays with its clause, so its order can be read (`clause_order`)
 _SUBORDINATE = r"(?=\b(?:before|after)\s+(?:you|we|i|they|he|she|it|[a-z]+ing)\b)"
-_CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|then|after that|afterwards|next|finally|also)\b|"
+_CLAUSE_BREAK = re.compile(r"[,;.!?]|\b(?:and then|and|but|then|after that|afterwards|next|finally|also)\b|"
                            + _SUBORDINATE, re.I)
 _SENTENCE_END = re.compile(r"[.!?;]")
 PRONOUNS = frozenset({"it", "them", "him", "her", "that", "this", "those", "these", "one"})  # words that stand for what an earlier part named

@@ -25,7 +25,8 @@ needs: the keywords it says its steps with, its names of entities, and articles 
 to the hallway and wait for the guests" as `approach(guest_1) say("Go!")`, "Check on my roommate in the
 bedroom" as `say("roommate in bedroom.")`), is a **fragment** of the part. A part's other words may
 well be what to say ("give a warm hello": `say("With a warm hello!")`). It stands for no other part, since it has no word of its own, so it goes
-wherever a step is left (`fragments`).
+wherever a step is left (`fragments`). So does speech that says back a condition, the part that tells
+when to act ("When my friend arrives, let them in" as `say("When my friend arrives.")`).
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ from cas.pipeline.resolve import resolver_for
 from cas.pipeline.verifiers import says_back
 
 _WORD = re.compile(r"[a-z']+")
+_CONDITIONS = (["if"], ["when"], ["once"], ["whenever"], ["unless"])  # words that open a condition
 # words a fragment of a part may have beside the part's own: articles, prepositions and the like
 _FILLER = frozenset({"the", "a", "an", "to", "in", "into", "on", "at", "for", "of", "with", "from", "and", "my",
                      "your", "now", "please", "up", "down", "out", "over", "back", "through", "there"})
@@ -108,12 +110,16 @@ def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) 
     speaking = set(speech_actions(domain))
     silent = [_instruction_words(domain, p) for p in parts
               if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
+    # a condition ("when my friend arrives, ...") is when to act, never what to say
+    conditions = [p.text for p in parts if not p.says and _WORD.findall(p.text.lower())[:1] in _CONDITIONS]
     kept: list[Action] = []
     gone: list[Action] = []
     for step in actions:
         texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
             if step.name in speaking else []
-        (gone if texts and any(_fragment(t, part) for t in texts for part in silent) else kept).append(step)
+        echo = any(_fragment(t, part) for t in texts for part in silent) or any(
+            says_back(t, part) or _fragment(t, set(_WORD.findall(part.lower()))) for t in texts for part in conditions)
+        (gone if echo else kept).append(step)
     return (kept, gone) if kept else (list(actions), [])
 
 

@@ -21,7 +21,8 @@ wants, so where it is plain the step is turned round:
 - A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
   negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
   names, where no part asks for that action, and with it the domain's fetch of a thing only that
-  step used. The pipeline reports them among the removals, with why.
+  step used; so is a step on what only such a part names ("... but don't tell my roommate"). The
+  pipeline reports them among the removals, with why.
 """
 
 from __future__ import annotations
@@ -70,21 +71,21 @@ def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
             out.append(step)
         else:
             program.append(step)
-    # the fetch of a thing only for a forbidden step goes too ("don't pour any more gin" as `pick(gin)`,
-    # with or without `pour(gin, glass)`), where nothing asks for the fetch: a thing a forbidden step
-    # took, or that only a part which forbids and asks for nothing names
+    # what only a part that forbids and asks for nothing names is dealt with by no step ("give the candy
+    # to my nephew but don't tell my roommate" as `deliver(candy, roommate)`; "don't pour any more gin"
+    # as `pick(gin)`), and the fetch of a thing a forbidden step took goes with it where nothing else
+    # uses the thing and nothing asks for the fetch
+    spared = {e for p in parts if p.evidence.forbidden and not asked_by_any(domain, [p]) for e in p.evidence.entities} \
+        - {e for p in parts if asked_by_any(domain, [p]) for e in p.evidence.entities}
     fetch, _ = fetch_reading(domain)
-    gone = {e for step in out for e in entity_args(domain, [step])} | {
-        e for p in parts if p.evidence.forbidden and not asked_by_any(domain, [p]) for e in p.evidence.entities}
-    gone -= {e for p in parts if asked_by_any(domain, [p]) for e in p.evidence.entities}
-    if gone and fetch is not None and fetch not in wanted:
+    taken = {e for step in out for e in entity_args(domain, [step])} if fetch is not None and fetch not in wanted else set()
 
-        def unused(step: Action) -> bool:
-            args = set(entity_args(domain, [step]))
-            return step.name == fetch and bool(args) and args <= gone and not any(
-                other is not step and args & set(entity_args(domain, [other])) for other in program)
-        out += [step for step in program if unused(step)]
-        program = [step for step in program if not unused(step)]
+    def unwanted(step: Action) -> bool:
+        args = set(entity_args(domain, [step]))
+        return bool(args & spared) or (step.name == fetch and bool(args) and args <= taken and not any(
+            other is not step and args & set(entity_args(domain, [other])) for other in program))
+    out += [step for step in program if unwanted(step)]
+    program = [step for step in program if not unwanted(step)]
     return program, out
 
 

@@ -24,13 +24,14 @@ from cas.actions import Action
 from cas.domain.model import Domain, Example
 from cas.pipeline.candidates import PRONOUNS
 from cas.pipeline.listener import speech_style
-from cas.pipeline.reported import DETERMINERS, speech_actions
-from cas.pipeline.resolve import Mention
+from cas.pipeline.reported import ADDRESSEES, DETERMINERS, Report, speech_actions
+from cas.pipeline.resolve import Mention, blanked
 
 _WORD = re.compile(r"[a-z']+")
 # what a kind of speech says where no worked example shows it: a greeting says hello
 STOCK_PHRASES = {"greet": "Hello!", "welcome": "Welcome!", "thank": "Thank you!", "congratulate": "Congratulations!",
                  "apologize": "I am sorry.", "apologise": "I am sorry."}
+_MAX_WHOM = 8  # words of whom speech is said to, and where they are ("to the guests in the living room")
 LINKING = frozenset({"at", "in", "on", "to", "for", "with", "and", "of", "by", "from", "please"})  # "greet the guests at the entrance"
 
 
@@ -82,7 +83,8 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     speaking = set(speech_actions(domain))
     keywords = speech_keywords(domain)
     asked = set(_words(command))
-    empty = _no_words_of_its_own(domain) | {w for m in mentions for w in _words(m.text)}
+    names = {w for m in mentions for w in _words(m.text)} | DETERMINERS | PRONOUNS | LINKING  # names, and no verb
+    empty = _no_words_of_its_own(domain) | names
     out = []
     for step in actions:
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
@@ -91,11 +93,59 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
         # the kind of speech the step names, else the one the command asks of this action ("greet the
         # customer" as `say(customer)`)
-        said = [w for w in words if w in keywords and w in asked] or [w for w in _words(command) if w in keywords & own]
+        said = [w for w in words if w in keywords and w in asked] or (
+            [w for w in _words(command) if w in keywords & own] if set(words) <= names else [])
         text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
             if words and said and set(words) <= empty else None
         out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
     return out
 
 
-__all__ = ["STOCK_PHRASES", "phrased", "speech_keywords"]
+def _addressee_tail(domain: Domain, words: list[str], command: list[str], named: set[str]) -> int | None:
+    """Where speech's closing "to <whom>" begins, where the command says it to the same words after a
+    speech keyword, perhaps with where they are ("to the guests in the living room"): an object pronoun
+    or "everyone", a mention of an entity (`named`), or a noun phrase after a determiner ("to the
+    kids"), as the keyword reading reads whom a clause speaks to; else None."""
+    spoken = speech_keywords(domain)
+    for at in (i for i in range(len(words) - 2, 0, -1) if words[i] == "to"):
+        whom = words[at + 1:]
+        if len(whom) > _MAX_WHOM:
+            return None
+        # whom, before where they are
+        person = whom[:next((i for i, w in enumerate(whom) if i and w in ("in", "at")), len(whom))]
+        head = [w for w in person if w not in DETERMINERS]
+        if not head or not ((len(head) == 1 and head[0] in ADDRESSEES - {"you"}) or " ".join(head) in named
+                            or person[0] in DETERMINERS):
+            continue
+        for k in range(len(command) - len(whom)):
+            if command[k] == "to" and command[k + 1:k + 1 + len(whom)] == whom and any(w in spoken for w in command[:k]):
+                return at
+    return None
+
+
+def without_addressee(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention],
+                      reports: Sequence[Report] = ()) -> list[Action]:
+    """`actions` with each speech step that ends with whom the command says it to ("Say good morning to
+    everyone" as `say("good morning to everyone!")`) saying it without them: the robot says it to them.
+    Its closing mark stays. Not words of what the command reports ("tell my roommate to go to the
+    kitchen": where to go)."""
+    speaking = set(speech_actions(domain))
+    words = _words(blanked(command, [(r.start, r.end) for r in reports]))
+    named = {" ".join(w for w in _words(m.text) if w not in DETERMINERS) for m in mentions}
+    out = []
+    for step in actions:
+        at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
+            if step.name in speaking else None
+        text = step.args[at] if at is not None and at < len(step.args) else ""
+        cut = _addressee_tail(domain, _words(text), words, named) if text else None
+        if cut is None or at is None:
+            out.append(step)
+            continue
+        # the text up to its `cut`-th word, with the closing mark it had
+        last = list(_WORD.finditer(text.lower()))[cut - 1]
+        mark = text.rstrip()[-1:] if text.rstrip()[-1:] in (".", "!", "?") else ""
+        out.append(Action(step.name, (*step.args[:at], text[:last.end()].rstrip(" ,") + mark, *step.args[at + 1:])))
+    return out
+
+
+__all__ = ["STOCK_PHRASES", "phrased", "speech_keywords", "without_addressee"]

@@ -279,8 +279,16 @@ def names_only(domain: Domain, said: str) -> bool:
     return bool(_WORD.findall(said)) and all(w in _EMPTY_SPEECH_WORDS or w.rstrip("s") in domain.types for w in words)
 
 
+def _of_a_report(ev: Evidence, said: str) -> bool:
+    """Whether every word of `said` is a word of one thing the command reports: a piece of it ("tell my
+    roommate to go to the kitchen" as `say("to the kitchen.")`), which the reported speech makes whole
+    (cas.pipeline.reported), not names said for nothing."""
+    words = set(_WORD.findall(said.lower()))
+    return bool(words) and any(words <= set(report) for report in ev.reports)
+
+
 def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
-    return 0.0 if any(says_back(text, ev.command, ev.named_words) or names_only(domain, text)
+    return 0.0 if any(says_back(text, ev.command, ev.named_words) or (names_only(domain, text) and not _of_a_report(ev, text))
                       for text in spoken(domain, cand.actions)) else 1.0
 
 
