@@ -28,6 +28,9 @@ def unknown(domain, command: str) -> list[str]:
     ("Tell my roommate that the plants need water.", []),  # only what is to be said
     ("Turn on the lamp in a minute.", []),  # a word of time
     ("Put the apple on the other one.", []),  # a vague word
+    ("asdkjh qwe zzz", ["asdkjh", "qwe", "zzz"]),  # no word the domain knows: every word
+    ("Refuel the spaceship.", ["spaceship"]),
+    ("Vacuum", []),
 ])
 def test_the_heads_no_entity_names_are_found(home_domain, command, expected):
     assert unknown(home_domain, command) == expected

@@ -13,6 +13,9 @@ entity ("a phone call" names the phone).
 What is only to be said (reported speech) is not looked at, and neither are words of time and measure
 ("in a minute", "the rest") or vague ones ("the thing", "the other one").
 
+A command with no word the domain knows at all, nor any mention ("asdkjh qwe zzz", a command for
+another robot), has each of its words unknown.
+
 It reads the command only; what the program does is unchanged.
 """
 
@@ -95,6 +98,12 @@ def unknown_words(domain: Domain, command: str, mentions: Sequence[Mention],
         if head in _NOT_THINGS or head in known or singular_word(head) in known or head in out:
             continue
         out.append(head)
+    if not out and not mentions:
+        # a command with no word the domain knows at all ("asdkjh qwe"): every word of it is unknown
+        words = [w for w, _ in tokens if re.fullmatch(r"[a-z']+", w) and w not in _CLOSED and w not in _DETERMINERS
+                 and w not in _NOT_THINGS]
+        if words and not any(w in known or singular_word(w) in known for w in words):
+            out = list(dict.fromkeys(words))
     return out
 
 
