@@ -155,6 +155,24 @@ def test_a_greeting_no_example_shows_says_hello(tmp_path):
         assert phrased(bar, command, [Action("say", (text,))], mentions, bar.examples) == [Action("say", (said,))], command
 
 
+def test_speech_of_names_alone_goes_where_the_command_asks_for_no_speech(tmp_path):
+    """"Don't disturb the principal" as `speak("the principal")`: it says nothing, and nothing asks for
+    speech; "greet the principal", where the school's speech keywords have no "greet", says hello."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.phrases import STOCK_PHRASES, phrased, said_nothing
+    from tests.user_domains import SCHOOL, write_domain
+
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    steps = [Action("go_to", ("office",)), Action("speak", ("the principal",))]
+    assert said_nothing(school, "Don't disturb the principal.", steps) == (steps[:1], steps[1:])
+    # a command that asks for speech, or reports something, keeps it (for the phrases to mend)
+    for command in ("Tell the principal.", "Greet the principal."):
+        assert said_nothing(school, command, steps) == (steps, []), command
+    greet = "Greet the principal."
+    assert phrased(school, greet, steps, resolver_for(school).mentions(greet), school.examples)[1] == \
+        Action("speak", (STOCK_PHRASES["greet"],))
+
+
 def test_the_embedded_model_greets_with_a_greeting(tmp_path):
     """Through the embedded model: "greet the customer" said the customer's name."""
     from cas.datasets.pools import pipeline_from_spec

@@ -10,9 +10,14 @@ same speech action's first step in the example whose command has that keyword an
 words with this command (the earlier example of equals), of the texts written as the domain's
 examples write speech (`speech_style`: a home program mapped from VirtualHome's `greet(child)` says
 `say(child)`, which is no greeting). A step that names no kind of speech (`say(customer)` for "greet
-the customer") takes the command's keyword of its action. Where no example has the keyword, a
-greeting, a welcome or thanks says what anyone says (`STOCK_PHRASES`: "Hello!"); any other keyword,
-or one not in the command, leaves the step as it is.
+the customer") takes the command's keyword of its action, or its word for a greeting, a welcome or
+thanks where the domain has no such keyword ("greet the principal" where only "say" and "tell"
+speak). Where no example has the keyword, a greeting, a welcome or thanks says what anyone says
+(`STOCK_PHRASES`: "Hello!"); any other keyword, or one not in the command, leaves the step as it is.
+
+Speech of names alone that is still left (`say("the principal")`) says nothing, and where the command
+asks for no speech at all, neither a speech keyword nor anything to report ("don't disturb the
+principal"), it goes (`said_nothing`).
 """
 
 from __future__ import annotations
@@ -94,7 +99,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         # the kind of speech the step names, else the one the command asks of this action ("greet the
         # customer" as `say(customer)`)
         said = [w for w in words if w in keywords and w in asked] or (
-            [w for w in _words(command) if w in keywords & own] if set(words) <= names else [])
+            [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES] if set(words) <= names else [])
         text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
             if words and said and set(words) <= empty else None
         out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
@@ -148,4 +153,22 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
     return out
 
 
-__all__ = ["STOCK_PHRASES", "phrased", "speech_keywords", "without_addressee"]
+def said_nothing(domain: Domain, command: str, actions: Sequence[Action], reports: Sequence[Report] = ()
+                 ) -> tuple[list[Action], list[Action]]:
+    """`actions` without their speech of names alone (`verifiers.names_only`) where the command asks
+    for no speech (module docstring), and those steps."""
+    from cas.pipeline.verifiers import names_only
+
+    if reports or set(_words(command)) & (speech_keywords(domain) | set(STOCK_PHRASES)):
+        return list(actions), []
+    speaking = set(speech_actions(domain))
+    kept: list[Action] = []
+    gone: list[Action] = []
+    for step in actions:
+        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
+            if step.name in speaking else []
+        (gone if texts and all(names_only(domain, t) for t in texts) else kept).append(step)
+    return kept, gone
+
+
+__all__ = ["STOCK_PHRASES", "phrased", "said_nothing", "speech_keywords", "without_addressee"]
