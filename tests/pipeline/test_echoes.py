@@ -52,7 +52,7 @@ def test_the_pipeline_does_the_part_instead_of_saying_it_and_keeps_speech_where_
     assert [str(a) for a in alarm.actions][-1] == 'say("Turn off the alarm, it is late!")'
     bare = Pipeline(home_domain, ScriptedLLM(['deactivate(clock)\napproach(roommate)\nsay("Turn off the alarm!")'] * 3),
                     config_from_options({"clauses": "on"})).translate("Turn off the alarm and wake my roommate up.")
-    assert [str(a) for a in bare.actions] == ["deactivate(clock)", "approach(roommate)"]
+    assert [str(a) for a in bare.actions][-1] == 'say("Turn off the alarm!")'
     # a part with the objects the clauses cut from it ("Fetch the keys | the phone"), said back where
     # the rest does every part and each asks for steps the keywords read: it stands for nothing, and goes
     command_keys = "Fetch the keys and the phone and give them to my friend."
@@ -112,9 +112,10 @@ def test_speech_of_nothing_but_a_silent_parts_instruction_words_goes(home_domain
         steps = list(parse_sequence(program))
         left, gone = fragments(home_domain, parts_of(home_domain, command), steps)
         assert [str(a) for a in left] == kept and gone == steps[len(kept):], command
-    # a part's other words may be what to say; speech a part asks for or reports is its own; and where
-    # nothing else is left, the speech stays
+    # a part's other words may be what to say; speech a part asks for or reports is its own; speech may
+    # stand for a part the keywords cannot read; and where nothing else is left, the speech stays
     for command, program in (("Smile and give a warm hello.", 'say("With a warm hello!")'),
+                             ("Open the door and welcome our guests.", 'open(front_door) say("Open the door!")'),
                              ("Greet the guest at the front door", 'approach(guest_1) say("Greet the guest!")'),
                              ("Tell my roommate to go to the kitchen", 'approach(roommate) say("Go to the kitchen.")'),
                              ("Go to the hallway.", 'say("Go!")')):

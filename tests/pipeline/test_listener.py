@@ -194,7 +194,10 @@ def test_speech_leaves_out_whom_the_command_says_it_to(home):
                                 ("Say welcome to the guests in the living room.", "welcome to the guests in the living room!", "welcome!"),
                                 # speech with no such end, and an end the command does not say it to, stay
                                 ("Say good morning to everyone.", "Good morning, everyone!", "Good morning, everyone!"),
-                                ("Say hello to my friend.", "Welcome to the party!", "Welcome to the party!")):
+                                ("Say hello to my friend.", "Welcome to the party!", "Welcome to the party!"),
+                                # a place the command calls them to is no one to say it to
+                                ("Call everyone to the kitchen for dinner.", "Come to the kitchen for dinner!",
+                                 "Come to the kitchen for dinner!")):
         mentions = resolver_for(home).mentions(command)
         assert without_addressee(home, command, [Action("say", (text,))], mentions) == [Action("say", (said,))], command
     # what the command reports is said as it is: "to the kitchen" is where to go

@@ -284,9 +284,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
         # speech that says the part back is no doing of it ("tell my roommate a story" as
-        # `say("tell my roommate a story.")`)
+        # `say("tell my roommate a story.")`), unless the part reports it ("say my roommate is out")
         translated = [step for step in translate(text)
-                      if not any(says_back(said, parts[i].text) for said in spoken(domain, [step]))]
+                      if parts[i].says or not any(says_back(said, parts[i].text) for said in spoken(domain, [step]))]
         # the part's words no mention took
         unread = {w.lower() for w in _WORD.findall(blanked(parts[i].text, [
             (m.start - parts[i].start, m.end - parts[i].start) for m in mentions

@@ -24,7 +24,9 @@ Speech made of nothing but a few of a silent part's instruction words, fewer tha
 needs: the keywords it says its steps with, its names of entities, and articles and prepositions ("Go
 to the hallway and wait for the guests" as `approach(guest_1) say("Go!")`, "Check on my roommate in the
 bedroom" as `say("roommate in bedroom.")`), is a **fragment** of the part. A part's other words may
-well be what to say ("give a warm hello": `say("With a warm hello!")`). It stands for no other part, since it has no word of its own, so it goes
+well be what to say ("give a warm hello": `say("With a warm hello!")`), and where another part asks
+for something in words the keywords lack, the speech may stand for it ("Turn off the alarm and wake my
+roommate up" as `... say("Turn off the alarm!")`): then it stays. It stands for no other part, since it has no word of its own, so it goes
 wherever a step is left (`fragments`). So does speech that says back a condition, the part that tells
 when to act ("When my friend arrives, let them in" as `say("When my friend arrives.")`).
 """
@@ -108,10 +110,14 @@ def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) 
     """The program without its speech steps that are fragments of a silent part (module docstring),
     and those steps; the program unchanged where nothing else would be left."""
     speaking = set(speech_actions(domain))
-    silent = [_instruction_words(domain, p) for p in parts
-              if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
     # a condition ("when my friend arrives, ...") is when to act, never what to say
     conditions = [p.text for p in parts if not p.says and _WORD.findall(p.text.lower())[:1] in _CONDITIONS]
+    # a part that asks for something in words the keywords lack ("wake my roommate up", "welcome our
+    # guests") may be what the speech stands for, however it is worded: then only conditions go
+    wordless = any(not p.says and not p.evidence.verb_actions and not _objects_only(p) and p.text not in conditions
+                   for p in parts)
+    silent = [] if wordless else [_instruction_words(domain, p) for p in parts
+                                  if not p.says and p.evidence.verb_actions and not p.evidence.verb_actions & speaking]
     kept: list[Action] = []
     gone: list[Action] = []
     for step in actions:

@@ -106,12 +106,31 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     return out
 
 
+def addressable(domain: Domain) -> frozenset[str]:
+    """The types of entities one speaks to, as the file says it: those a speech action's other
+    parameters take (`inform(person, message)`), and the type of whom "me" names (the home's `user`,
+    the person giving the command); read once per domain."""
+    def build() -> frozenset[str]:
+        from cas.pipeline.resolve import resolver_for
+
+        kinds = {t for name in speech_actions(domain) for p in domain.actions[name].params if not p.is_text for t in p.types}
+        me = resolver_for(domain).resolve("me", fuzzy=False)
+        if me is not None and me in domain.entities:
+            kinds.add(domain.entities[me].type)
+        return frozenset(kinds)
+
+    return domain.derived("addressable-types", build)
+
+
 def _addressee_tail(domain: Domain, words: list[str], command: list[str], named: set[str]) -> int | None:
     """Where speech's closing "to <whom>" begins, where the command says it to the same words after a
     speech keyword, perhaps with where they are ("to the guests in the living room"): an object pronoun
-    or "everyone", a mention of an entity (`named`), or a noun phrase after a determiner ("to the
-    kids"), as the keyword reading reads whom a clause speaks to; else None."""
-    spoken = speech_keywords(domain)
+    or "everyone", an entity one speaks to (`named`: the command's reported speech is said to it, or it is
+    of a type one speaks to, `addressable`), or a determiner and one word the domain does not know ("to
+    the kids"); else None. Not any entity: "call everyone to the kitchen" says where to come."""
+    from cas.pipeline.unknown import known_words
+
+    spoken, known = speech_keywords(domain), known_words(domain)
     for at in (i for i in range(len(words) - 2, 0, -1) if words[i] == "to"):
         whom = words[at + 1:]
         if len(whom) > _MAX_WHOM:
@@ -120,7 +139,7 @@ def _addressee_tail(domain: Domain, words: list[str], command: list[str], named:
         person = whom[:next((i for i, w in enumerate(whom) if i and w in ("in", "at")), len(whom))]
         head = [w for w in person if w not in DETERMINERS]
         if not head or not ((len(head) == 1 and head[0] in ADDRESSEES - {"you"}) or " ".join(head) in named
-                            or person[0] in DETERMINERS):
+                            or (person[0] in DETERMINERS and len(head) == 1 and head[0] not in known)):
             continue
         for k in range(len(command) - len(whom)):
             if command[k] == "to" and command[k + 1:k + 1 + len(whom)] == whom and any(w in spoken for w in command[:k]):
@@ -136,7 +155,10 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
     kitchen": where to go)."""
     speaking = set(speech_actions(domain))
     words = _words(blanked(command, [(r.start, r.end) for r in reports]))
-    named = {" ".join(w for w in _words(m.text) if w not in DETERMINERS) for m in mentions}
+    addressed = {e for r in reports for e in r.addressed}
+    people = addressable(domain)
+    named = {" ".join(w for w in _words(m.text) if w not in DETERMINERS) for m in mentions
+             if m.entity in addressed or (m.entity in domain.entities and domain.entities[m.entity].type in people)}
     out = []
     for step in actions:
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
