@@ -505,3 +505,15 @@ def test_the_embedded_default_goes_to_the_place_a_part_sends_it_to(home_domain):
     pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
     steps = [str(a) for a in pipeline.translate("Head to the garage and grab the basketball.").actions]
     assert steps == ["move_to(garage)", "grab(basketball)"]
+
+
+def test_a_left_out_part_that_reports_something_keeps_the_speech_that_says_it(home_domain):
+    """"Pick up the phone, say my roommate is out, and leave it on the table": the part's own speech has
+    nearly the part's words, which is what the part asks to be said, not the part said back."""
+    command = "Pick up the phone, say my roommate is out, and leave it on the table."
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    parts = command_parts(home_domain, command, said, mentions)
+    program, added, sent = cover_clauses(home_domain, parts, acts("grab(phone) place(phone, table)"), 12,
+                                         lambda text: acts('say("My roommate is out.")'), mentions)
+    assert sent == ["say my roommate is out"] and [str(a) for a in added] == ['say("My roommate is out.")']

@@ -258,3 +258,17 @@ def test_the_plain_verbs_of_speech_are_heard_in_a_domain_whose_speech_action_lac
     command = "Ask the professor whether she needs the notebook"
     reports = reported_speech(lab, command, resolver_for(lab).mentions(command))
     assert [r.text for r in reports] == ["whether she needs the notebook"] and reports[0].addressed == ("professor",)
+
+
+def test_after_say_comes_what_is_said_not_whom(home_domain):
+    """"Say my roommate is out": the roommate is what is said about, not whom it is said to, as after
+    "tell"."""
+    from cas.pipeline.reported import reported_speech as reports_of
+    from cas.pipeline.resolve import resolver_for as resolver
+
+    def read(command):
+        return [(r.text, r.addressed) for r in reports_of(home_domain, command, resolver(home_domain).mentions(command))]
+
+    assert read("Pick up the phone, say my roommate is out, and leave it on the table.") == [("my roommate is out", ())]
+    assert read("Tell my roommate the car is in the garage.") == [("the car is in the garage", ("roommate",))]
+    assert read("Say hello to my friend.") == []
