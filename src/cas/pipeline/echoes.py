@@ -23,12 +23,13 @@ words.
 Speech made of nothing but a few of a silent part's instruction words, fewer than the Jaccard measure
 needs: the keywords it says its steps with, its names of entities, and articles and prepositions ("Go
 to the hallway and wait for the guests" as `approach(guest_1) say("Go!")`, "Check on my roommate in the
-bedroom" as `say("roommate in bedroom.")`), is a **fragment** of the part. A part's other words may
-well be what to say ("give a warm hello": `say("With a warm hello!")`), and where another part asks
-for something in words the keywords lack, the speech may stand for it ("Turn off the alarm and wake my
-roommate up" as `... say("Turn off the alarm!")`): then it stays. It stands for no other part, since it has no word of its own, so it goes
-wherever a step is left (`fragments`). So does speech that says back a condition, the part that tells
-when to act ("When my friend arrives, let them in" as `say("When my friend arrives.")`).
+bedroom" as `say("roommate in bedroom.")`), is a **fragment** of the part: it has no word of its own,
+so it goes wherever a step is left (`fragments`). A part's other words may well be what to say ("give
+a warm hello": `say("With a warm hello!")` stays), and where another part asks for something in
+words the keywords lack, the speech may stand for that part however it is worded ("Turn off the alarm
+and wake my roommate up" as `... say("Turn off the alarm!")`): then it stays too. Speech that says
+back a condition, the part that tells when to act, goes in any case ("When my friend arrives, let them
+in" as `say("When my friend arrives.")`).
 """
 
 from __future__ import annotations

@@ -158,7 +158,7 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
     addressed = {e for r in reports for e in r.addressed}
     people = addressable(domain)
     named = {" ".join(w for w in _words(m.text) if w not in DETERMINERS) for m in mentions
-             if m.entity in addressed or (m.entity in domain.entities and domain.entities[m.entity].type in people)}
+             if m.entity in addressed or any(domain.is_a(m.entity, kind) for kind in people)}
     out = []
     for step in actions:
         at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \

@@ -15,7 +15,7 @@ VirtualHome: `object`, `destination`, `target`) is untouched.
 
 **Put away, put back** (`put_away`): "put the rake away", "put back the atlas" with no place after
 them send the thing where the domain file says it is kept (its `location`). A step that leaves that
-thing at a place the command does not name ("Mow the grass and then put the rake away" as
+thing at a place its clause does not name ("Mow the grass and then put the rake away" as
 `put(rake, lawn)`) leaves it there instead. A domain whose things have no location is untouched.
 """
 
@@ -84,7 +84,7 @@ def put_in_their_roles(domain: Domain, command: str, mentions: Sequence[Mention]
 
 
 _AWAY = frozenset({"away", "back"})
-_AWAY_GAP = 4  # words between the verb's particle and the thing ("put the big red rake away")
+_AWAY_GAP = 4  # words between the thing and the particle after it ("put the rake right back away")
 
 
 def _put_away(command: str, mentions: Sequence[Mention]) -> dict[str, set[str]]:
@@ -100,9 +100,9 @@ def _put_away(command: str, mentions: Sequence[Mention]) -> dict[str, set[str]]:
         if not inside:
             continue
         last = inside[-1]
-        before = _WORD.findall(lowered[start:last.start])[-_AWAY_GAP:]
+        before = _WORD.findall(lowered[start:last.start])[-2:]  # "put back the atlas", "put away my rake"
         after = _WORD.findall(lowered[last.end:end])[:_AWAY_GAP]
-        if _AWAY & set(after) or _AWAY & set(before[-2:]):
+        if _AWAY & set(after) or _AWAY & set(before):
             out[last.entity] = {m.entity for m in inside}
     return out
 
