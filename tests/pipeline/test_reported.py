@@ -272,3 +272,4 @@ def test_after_say_comes_what_is_said_not_whom(home_domain):
     assert read("Pick up the phone, say my roommate is out, and leave it on the table.") == [("my roommate is out", ())]
     assert read("Tell my roommate the car is in the garage.") == [("the car is in the garage", ("roommate",))]
     assert read("Say hello to my friend.") == []
+    assert read("Say to my roommate that dinner is ready.") == [("dinner is ready", ("roommate",))]  # whom, after "to"

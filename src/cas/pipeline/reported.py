@@ -61,7 +61,8 @@ ADDRESSEES = frozenset({"them", "him", "her", "me", "us", "you", "everyone", "ev
 # words that say where an addressee is ("the patient in room 101"), read past to what is said
 WHEREABOUTS = frozenset({"in", "at"})
 PLAIN_SPEECH = ("say", "tell", "ask")  # verbs that report speech in any domain that speaks
-# verbs whose object is what is said, not whom it is said to ("say my roommate is out"; "tell my roommate ...")
+# verbs whose object is what is said, not whom it is said to ("say my roommate is out"; "tell my roommate
+# ..."); whom comes after "to" ("announce to everyone that ...")
 _SAID_TO_NO_ONE = frozenset({("say",), ("announce",), ("shout",), ("mention",), ("whisper",), ("explain",)})
 DETERMINERS = frozenset({"the", "a", "an", "my", "our", "your", "his", "her", "their", "this", "that", "these",
                          "those", "some"})
@@ -282,8 +283,10 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
             begin = _report_start(tokens, know + 1, mentions, addressed=True)
         elif verb is not None:
             length = len(verb)
-            # "say my roommate is out": after "say" comes what is said, never whom it is said to
-            j = i + length if verb in _SAID_TO_NO_ONE else _after_addressee(tokens, i + length, mentions)
+            # "say my roommate is out": after "say" comes what is said, or "to" whom it is said ("announce
+            # to everyone that ..."), never whom it is said to alone
+            j = i + length if verb in _SAID_TO_NO_ONE and tokens[i + length:i + length + 1] and \
+                tokens[i + length][0] != "to" else _after_addressee(tokens, i + length, mentions)
             begin = _report_start(tokens, j, mentions, addressed=j > i + length)
         else:
             i += 1
