@@ -517,3 +517,28 @@ def test_a_left_out_part_that_reports_something_keeps_the_speech_that_says_it(ho
     program, added, sent = cover_clauses(home_domain, parts, acts("grab(phone) place(phone, table)"), 12,
                                          lambda text: acts('say("My roommate is out.")'), mentions)
     assert sent == ["say my roommate is out"] and [str(a) for a in added] == ['say("My roommate is out.")']
+
+
+def test_a_command_of_one_part_is_left_out_where_the_program_does_none_of_what_it_asks(home_domain):
+    """"Sweep the entrance with the broom" as `grab(broom)`: the one part asks to vacuum and nothing
+    vacuums; the way alone ("walk through the hallway"), speech, and a program that does the asked
+    step stay as they are."""
+    def out(command, program):
+        return left_out(home_domain, clauses_of(home_domain, command), acts(program))
+
+    assert out("Sweep the entrance with the broom.", "grab(broom)") == [0]
+    assert out("Sweep the entrance with the broom.", "grab(broom) vacuum(entrance)") == []
+    assert out("Walk through the hallway.", "open(front_door)") == []
+    command = "Tell my roommate that dinner is ready."
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    assert left_out(home_domain, command_parts(home_domain, command, said, mentions), acts("approach(roommate)")) == []
+
+
+def test_the_embedded_default_sweeps_the_entrance(home_domain):
+    """Through the embedded model: the broom was grabbed and nothing swept."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False)
+             .translate("Sweep the entrance with the broom.").actions]
+    assert "vacuum(entrance)" in steps

@@ -126,9 +126,13 @@ def ways_written(domain: Domain) -> bool:
 
 
 def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> list[int]:
-    """The indexes of the parts (of two or more) the program leaves out (module docstring)."""
-    if len(parts) < 2:
-        return []
+    """The indexes of the parts (of two or more) the program leaves out (module docstring); of a
+    command of one part, that part where it asks for steps besides the way somewhere and the program
+    has none of them nor their kin ("sweep the entrance with the broom" as `grab(broom)`; not "walk
+    through the hallway", whose way people who write key steps leave out)."""
+    if len(parts) == 1:
+        wanted = {a for a in asked(domain, parts[0]) if not _navigation(domain, a)}
+        return [0] if wanted and not parts[0].says and not kin(domain, wanted) & {a.name for a in actions} else []
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
     # going to someone is not doing what a part asks with them: "take the mail to my roommate and ask
