@@ -51,8 +51,10 @@ def test_clauses_that_ask_for_nothing_or_are_not_steps_are_never_left_out(home_d
         assert left_out(home_domain, clauses, acts("close(front_door) find(phone) say(\"hello\")")) == [], command
     clauses = clauses_of(home_domain, "Turn on the bedroom lamp and vacuum the hallway")
     assert left_out(home_domain, clauses, acts("activate(bedroom_lamp)")) == [1]  # "vacuum" stands where a verb does
+    # one clause is left out only where the program does none of what it asks (and it asks for more
+    # than the way)
     clauses = clauses_of(home_domain, "Vacuum the kitchen")
-    assert left_out(home_domain, clauses, []) == []  # one clause: the model's own job
+    assert left_out(home_domain, clauses, []) == [0] and left_out(home_domain, clauses, acts("vacuum(kitchen)")) == []
     command = "Tell my roommate that dinner is ready and to come down"
     clauses = clauses_of(home_domain, command)
     assert [c.text for c in clauses][-1] == "to come down"

@@ -17,7 +17,9 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   is not done by the way to what it names: "take the mail to my roommate" is not done by
   `approach(roommate)`). A part that asks to speak and reports something is done
   by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
-  the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean.
+  the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean. A command of
+  one part is left out only where it asks for more than the way and the program has none of what it
+  asks nor its kin ("sweep the entrance with the broom" as `grab(broom)`).
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
   for the way there, where the program never goes to that place; that step is made from the domain's
   navigation action, with no model call. A part that asks only for navigation before a part that asks
