@@ -43,7 +43,7 @@ from cas.domain.names import ARTICLES
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import resolver_for
-from cas.pipeline.verifiers import says_back
+from cas.pipeline.verifiers import says_back, spoken
 
 _WORD = re.compile(r"[a-z']+")
 _CONDITIONS = (["if"], ["when"], ["once"], ["whenever"], ["unless"])  # words that open a condition
@@ -77,8 +77,7 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
         spans[k] = (set(range(k, upto + 1)), " and ".join(part.text for part in parts[k:upto + 1]))
     kept, gone, said_parts = [], [], set()
     for step in actions:
-        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
-            if step.name in speaking else []
+        texts = spoken(domain, [step])
         echoed = {k for said in texts for k, part in silent.items() if says_back(said, part)}
         echoed |= {j for said in texts for k, (covered, text) in spans.items() if len(covered) > 1
                    and says_back(said, text) for j in covered}
@@ -122,8 +121,7 @@ def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) 
     kept: list[Action] = []
     gone: list[Action] = []
     for step in actions:
-        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
-            if step.name in speaking else []
+        texts = spoken(domain, [step])
         echo = any(_fragment(t, part) for t in texts for part in silent) or any(
             says_back(t, part) or _fragment(t, set(_WORD.findall(part.lower()))) for t in texts for part in conditions)
         (gone if echo else kept).append(step)

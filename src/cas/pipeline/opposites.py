@@ -75,8 +75,9 @@ def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
     # to my nephew but don't tell my roommate" as `deliver(candy, roommate)`; "don't pour any more gin"
     # as `pick(gin)`), and the fetch of a thing a forbidden step took goes with it where nothing else
     # uses the thing and nothing asks for the fetch
-    spared = {e for p in parts if p.evidence.forbidden and not asked_by_any(domain, [p]) for e in p.evidence.entities} \
-        - {e for p in parts if asked_by_any(domain, [p]) for e in p.evidence.entities}
+    asks = [bool(asked_by_any(domain, [p])) for p in parts]
+    spared = {e for p, a in zip(parts, asks) if p.evidence.forbidden and not a for e in p.evidence.entities} \
+        - {e for p, a in zip(parts, asks) if a for e in p.evidence.entities}
     fetch, _ = fetch_reading(domain)
     taken = {e for step in out for e in entity_args(domain, [step])} if fetch is not None and fetch not in wanted else set()
 

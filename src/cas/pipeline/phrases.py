@@ -30,7 +30,9 @@ from cas.domain.model import Domain, Example
 from cas.pipeline.candidates import PRONOUNS
 from cas.pipeline.listener import speech_style
 from cas.pipeline.reported import ADDRESSEES, DETERMINERS, Report, speech_actions
-from cas.pipeline.resolve import Mention, blanked
+from cas.pipeline.resolve import Mention, blanked, resolver_for
+from cas.pipeline.unknown import known_words
+from cas.pipeline.verifiers import names_only, spoken
 
 _WORD = re.compile(r"[a-z']+")
 # what a kind of speech says where no worked example shows it: a greeting says hello
@@ -81,19 +83,22 @@ def _said_for(domain: Domain, action: str, keyword: str, command: set[str], exam
     return best[1] if best else None
 
 
+def _text_at(domain: Domain, step: Action) -> int | None:
+    """Where a step's free text is among its arguments: a speech step's words (None for any other step)."""
+    return next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None)
+
+
 def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention],
             examples: Sequence[Example]) -> list[Action]:
     """`actions` with each speech step that says only the kind of speech saying what the examples say
     for it (module docstring)."""
-    speaking = set(speech_actions(domain))
     keywords = speech_keywords(domain)
     asked = set(_words(command))
     names = {w for m in mentions for w in _words(m.text)} | DETERMINERS | PRONOUNS | LINKING  # names, and no verb
     empty = _no_words_of_its_own(domain) | names
     out = []
     for step in actions:
-        at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
-            if step.name in speaking else None
+        at = _text_at(domain, step)
         words = _words(step.args[at]) if at is not None and at < len(step.args) else []
         own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
         # the kind of speech the step names, else the one the command asks of this action ("greet the
@@ -111,8 +116,6 @@ def addressable(domain: Domain) -> frozenset[str]:
     parameters take (`inform(person, message)`), and the type of whom "me" names (the home's `user`,
     the person giving the command); read once per domain."""
     def build() -> frozenset[str]:
-        from cas.pipeline.resolve import resolver_for
-
         kinds = {t for name in speech_actions(domain) for p in domain.actions[name].params if not p.is_text for t in p.types}
         me = resolver_for(domain).resolve("me", fuzzy=False)
         if me is not None and me in domain.entities:
@@ -128,8 +131,6 @@ def _addressee_tail(domain: Domain, words: list[str], command: list[str], named:
     or "everyone", an entity one speaks to (`named`: the command's reported speech is said to it, or it is
     of a type one speaks to, `addressable`), or a determiner and one word the domain does not know ("to
     the kids"); else None. Not any entity: "call everyone to the kitchen" says where to come."""
-    from cas.pipeline.unknown import known_words
-
     spoken, known = speech_keywords(domain), known_words(domain)
     for at in (i for i in range(len(words) - 2, 0, -1) if words[i] == "to"):
         whom = words[at + 1:]
@@ -153,7 +154,6 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
     everyone" as `say("good morning to everyone!")`) saying it without them: the robot says it to them.
     Its closing mark stays. Not words of what the command reports ("tell my roommate to go to the
     kitchen": where to go)."""
-    speaking = set(speech_actions(domain))
     words = _words(blanked(command, [(r.start, r.end) for r in reports]))
     addressed = {e for r in reports for e in r.addressed}
     people = addressable(domain)
@@ -161,8 +161,7 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
              if m.entity in addressed or any(domain.is_a(m.entity, kind) for kind in people)}
     out = []
     for step in actions:
-        at = next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None) \
-            if step.name in speaking else None
+        at = _text_at(domain, step)
         text = step.args[at] if at is not None and at < len(step.args) else ""
         cut = _addressee_tail(domain, _words(text), words, named) if text else None
         if cut is None or at is None:
@@ -179,16 +178,12 @@ def said_nothing(domain: Domain, command: str, actions: Sequence[Action], report
                  ) -> tuple[list[Action], list[Action]]:
     """`actions` without their speech of names alone (`verifiers.names_only`) where the command asks
     for no speech (module docstring), and those steps."""
-    from cas.pipeline.verifiers import names_only
-
     if reports or set(_words(command)) & (speech_keywords(domain) | set(STOCK_PHRASES)):
         return list(actions), []
-    speaking = set(speech_actions(domain))
     kept: list[Action] = []
     gone: list[Action] = []
     for step in actions:
-        texts = [arg for param, arg in zip(domain.actions[step.name].params, step.args) if param.is_text] \
-            if step.name in speaking else []
+        texts = spoken(domain, [step])
         (gone if texts and all(names_only(domain, t) for t in texts) else kept).append(step)
     return kept, gone
 

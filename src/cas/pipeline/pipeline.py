@@ -505,14 +505,13 @@ class Pipeline:
             told = command_locations(self.domain, command, inference.mentions, places(self.domain))
             repaired = made_runnable(self.domain, actions, detours=cfg.runnable == "fill", moved=told)
             actions, runnable = repaired.actions, repaired.changes
+        silent: list[Action] = []
         if cfg.reported and actions:
             actions = spoken(self.domain, command, actions, inference.reports, inference.mentions)
             actions = phrased(self.domain, command, actions, inference.mentions,
                               self.domain.examples if self.examples is None else self.examples)
             actions = without_addressee(self.domain, command, actions, inference.mentions, inference.reports)
             actions, silent = said_nothing(self.domain, command, actions, inference.reports)
-            idle += [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a)
-                     for a in silent]
         actions, brought_together = without_repeats(actions)
         t3 = time.perf_counter()
         completions = raw_texts
@@ -523,6 +522,7 @@ class Pipeline:
             entities=available,
             actions=actions,
             removed=list(best.removed) + restart + forbidden + by_parts.removals() + handed + idle +
+            [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again]
             + brought_together,

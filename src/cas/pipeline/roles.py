@@ -26,6 +26,8 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
+from cas.pipeline.arrival import locations, places
+from cas.pipeline.candidates import clause_spans
 from cas.pipeline.resolve import Mention
 
 # A parameter's name -> the words of the command that put an entity in it.
@@ -91,8 +93,6 @@ def _put_away(command: str, mentions: Sequence[Mention]) -> dict[str, set[str]]:
     """The entities the command puts away or back with no other mention after them in their clause
     ("put the rake away", "put back the atlas"; not "put the atlas back on the history shelf"), each
     with the entities its clause names."""
-    from cas.pipeline.candidates import clause_spans
-
     lowered = command.lower()
     out: dict[str, set[str]] = {}
     for start, end in clause_spans(lowered):
@@ -111,8 +111,6 @@ def put_away(domain: Domain, command: str, mentions: Sequence[Mention], actions:
              ) -> tuple[list[Action], list[Action]]:
     """The program with each step that leaves a thing the command puts away or back at a place its
     clause does not name leaving it where the domain keeps it (module docstring), and the new steps."""
-    from cas.pipeline.arrival import locations, places
-
     kept = locations(domain)
     away = {e: named for e, named in _put_away(command, mentions).items() if e in kept}
     if not away:
