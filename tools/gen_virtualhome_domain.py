@@ -129,7 +129,11 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
 # Editors with a YAML language server complete and check the file against the format's JSON Schema.
 SCHEMA_LINE = "# yaml-language-server: $schema=domain.schema.json"
 DEFAULT_MODEL = ("smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words"
-                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off")
+                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off+opposites=on")
+# Words people use in their descriptions for an action whose VirtualHome verb they seldom write ("turn
+# on the dishwasher" for SwitchOn), so the command's parts ask for it (+clauses) and its opposite is
+# ruled out (+opposites). Only words that mean that action alone: "put" and "take" mean several.
+PEOPLES_WORDS = {"SwitchOn": ["turn on"], "SwitchOff": ["turn off"]}
 
 
 def render() -> str:
@@ -146,7 +150,8 @@ def render() -> str:
     w("# `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on\n")
     w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;\n")
     w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are\n")
-    w("# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split).\n")
+    w("# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split);\n")
+    w("# a step the command's words rule out goes (+opposites=on: \"turn the dishwasher on\" not switched off).\n")
     w(f"default_model: {DEFAULT_MODEL}\n")
     w("plan_style: key_steps   # people write the key steps and leave the obvious ones out\n\n")
     w("types:\n  object: null\n  room: object\n\n")
@@ -179,7 +184,7 @@ def render() -> str:
             for i in range(most):
                 opt = ", optional: true" if i >= least else ""
                 w(f"      - {{name: {names[i]}, types: [object]{opt}}}\n")
-        keywords = [camel] + ([spaced(camel)] if spaced(camel) != camel.lower() else [])
+        keywords = [camel] + ([spaced(camel)] if spaced(camel) != camel.lower() else []) + PEOPLES_WORDS.get(camel, [])
         w(f"    keywords: [{', '.join(keywords)}]\n")
         if camel in NAVIGATION:
             w("    role: navigation\n")

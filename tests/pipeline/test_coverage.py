@@ -544,3 +544,39 @@ def test_the_embedded_default_sweeps_the_entrance(home_domain):
     steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False)
              .translate("Sweep the entrance with the broom.").actions]
     assert "vacuum(entrance)" in steps
+
+
+DISHWASHER = ("Go to the kitchen.  Find the dishwasher.  Open the dishwasher.  Find the plates.  Load the plates "
+              "into the dishwasher.  Find the soap.  Load the soap into the dishwasher.  Close the dishwasher.  "
+              "Turn on the dishwasher.")
+
+
+def test_another_parts_own_step_on_the_entity_does_not_do_this_part():
+    """"... Open the dishwasher. ... Close the dishwasher. Turn on the dishwasher." as steps that open,
+    load and close it: each of those is another part's own step (what it asks, or a step on what it
+    alone names: "load the plates into the dishwasher" in words the keywords lack), so the last part is
+    left out. A part that names the entity only by its pronoun claims no step: "unstack the red block
+    and put it on the table" is done by `put_down(red_block)` for both parts, as before."""
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    parts = command_parts(vh, DISHWASHER)
+    assert parts[-1].text == "Turn on the dishwasher" and left_out(vh, parts, acts(
+        "open(dishwasher) grab(plate) put_back(plate, dishwasher) close(dishwasher)")) == [len(parts) - 1]
+    assert left_out(vh, parts, acts("open(dishwasher) grab(plate) put_back(plate, dishwasher) close(dishwasher) "
+                                    "switch_on(dishwasher)")) == []
+    tabletop = load_domain("examples/domains/tabletop/tabletop.yaml")
+    blocks = command_parts(tabletop, "Unstack the red block and put it on the table.")
+    assert left_out(tabletop, blocks, acts("put_down(red_block)")) == []
+
+
+def test_the_embedded_virtualhome_default_turns_on_the_dishwasher_it_loaded():
+    """Through the embedded model, editing the training programs the development split is kept apart
+    from: the edit opened, loaded and closed the dishwasher and never turned it on."""
+    from cas.datasets.pools import pipeline_from_spec
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    pipeline = pipeline_from_spec(vh, "default+examples=virtualhome-eup@train-fit", use_cache=False)
+    steps = [str(a) for a in pipeline.translate(DISHWASHER).actions]
+    assert steps[-1] == "switch_on(dishwasher)" and "close(dishwasher)" in steps

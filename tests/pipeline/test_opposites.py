@@ -164,3 +164,21 @@ def test_what_only_a_forbidding_part_names_is_dealt_with_by_no_step(home_domain)
     parts = command_parts(home_domain, "Give the candy to my nephew but don't tell my roommate.")
     kept, out = forbidden_steps(home_domain, parts, list(parse_sequence("grab(candy) deliver(candy, roommate) deliver(candy, nephew)")))
     assert [str(a) for a in kept] == ["grab(candy)", "deliver(candy, nephew)"] and [str(a) for a in out] == ["deliver(candy, roommate)"]
+
+
+
+def test_virtualhomes_default_keeps_a_device_on_that_the_command_turns_on():
+    """"I turn the dishwasher on and wait" was edited as `switch_on(dishwasher) switch_off(dishwasher)`:
+    with people's "turn on" among VirtualHome's keywords and `+opposites` in its default, the switching
+    off goes; without the setting it stays."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.pipeline import resolve_default
+
+    vh = load_domain("virtualhome")
+    assert "+opposites=on" in resolve_default("default", vh)
+    answer = ["open(dishwasher)\nswitch_on(dishwasher)\nswitch_off(dishwasher)"]
+    command = "I open the dishwasher. I turn the dishwasher on and wait."
+    for switch, expected in (("on", ["open(dishwasher)", "switch_on(dishwasher)"]),
+                             ("off", ["open(dishwasher)", "switch_on(dishwasher)", "switch_off(dishwasher)"])):
+        result = Pipeline(vh, ScriptedLLM(answer), config_from_options({"opposites": switch})).translate(command)
+        assert [str(a) for a in result.actions] == expected

@@ -15,7 +15,10 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   but where the part names something of its own, that is what must be used: "bring them to me" after
   "find my keys" is not done by `grab(keys)`; and a part that asks for more than the way somewhere
   is not done by the way to what it names: "take the mail to my roommate" is not done by
-  `approach(roommate)`). A part that asks to speak and reports something is done
+  `approach(roommate)`; nor does another part's own step on the entity count: what that part
+  asks, on what it names itself, or a step on two entities it alone names: "open the dishwasher ...
+  load the plates into the dishwasher ... turn on the dishwasher" is not turned on by the opening
+  and the loading). A part that asks to speak and reports something is done
   by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
   the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean. A command of
   one part is left out only where it asks for more than the way and the program has none of what it
@@ -175,8 +178,9 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         # `restock(bread, entrance)` (but "unstack the red block and put it on the table" acts on the
         # red block in `put_down(red_block)`)
         theirs = set().union(*(kin(domain, w) for j, w in enumerate(wants) if j != i)) - kin(domain, wants[i])
-        if theirs and doing is not used:
+        if doing is not used:
             doing = doing & {stem(e) for a in actions if not _navigation(domain, a.name)
+                             and not _owned_elsewhere(domain, a, parts, wants, i, theirs)
                              for e in entity_args(domain, [a])[:None if a.name not in theirs else 1]}
         if not says and (own or {stem(e) for e in part.antecedents}) & doing:
             continue
@@ -184,6 +188,26 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
             continue  # "walk to the kitchen, open the fridge": the way to what is done there
         out.append(i)
     return out
+
+
+def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants: Sequence[set[str]], i: int,
+                     theirs: set[str]) -> bool:
+    """Whether `step` is another part's than `i`'s own: what that part asks, on what it names ("open
+    the dishwasher. ... turn on the dishwasher" is not turned on by `open(dishwasher)`; `theirs`: the
+    actions other parts ask for, less part `i`'s own and their kin; "put it on the table" names the
+    red block only by its pronoun, so `put_down(red_block)` is no more its step than the unstacking's),
+    or a step on two or more entities that part names itself and part `i` does not ("load the plates
+    into the dishwasher", in words the keywords lack, as `put_back(plate, dishwasher)`)."""
+    args = {stem(e) for e in entity_args(domain, [step])}
+
+    def own(j: int) -> set[str]:
+        return {stem(e) for e in parts[j].evidence.entities if e not in parts[j].antecedents}
+
+    if len(args) >= 2 and not args <= own(i) and any(args <= own(j) for j in range(len(parts)) if j != i):
+        return True
+    if step.name not in theirs:
+        return False
+    return any(step.name in kin(domain, wants[j]) and args & own(j) for j in range(len(parts)) if j != i)
 
 
 def doing(domain: Domain, steps: Sequence[Action], wanted: set[str], entities: Sequence[str],

@@ -7,8 +7,9 @@ description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 201
 # `--model default` here: the SmolLM2 LoRA fine-tuned to edit the nearest training program (chosen on
 # the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;
 # a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are
-# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split).
-default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off
+# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split);
+# a step the command's words rule out goes (+opposites=on: "turn the dishwasher on" not switched off).
+default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off+opposites=on
 plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
 types:
@@ -876,14 +877,14 @@ actions:
     description: "switch off (VirtualHome SwitchOff)"
     params:
       - {name: object, types: [object]}
-    keywords: [SwitchOff, switch off]
+    keywords: [SwitchOff, switch off, turn off]
     kind: devices
     # uses: 963; objects per step: {1: 963}
   switch_on:
     description: "switch on (VirtualHome SwitchOn)"
     params:
       - {name: object, types: [object]}
-    keywords: [SwitchOn, switch on]
+    keywords: [SwitchOn, switch on, turn on]
     kind: devices
     # uses: 2679; objects per step: {1: 2679}
   talk:
