@@ -580,3 +580,33 @@ def test_the_embedded_virtualhome_default_turns_on_the_dishwasher_it_loaded():
     pipeline = pipeline_from_spec(vh, "default+examples=virtualhome-eup@train-fit", use_cache=False)
     steps = [str(a) for a in pipeline.translate(DISHWASHER).actions]
     assert steps[-1] == "switch_on(dishwasher)" and "close(dishwasher)" in steps
+
+
+def test_a_part_that_reports_in_words_no_keyword_reads_asks_for_speech(home_domain):
+    """"Thank the janitor for cleaning the kitchen": the home's speech actions list no "thank", yet the
+    part asks to say something; a program that only wipes is left without it, and the part's keyword
+    reading says what it reports. A program that speaks does the part."""
+    command = "Thank the janitor for cleaning the kitchen."
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    parts = command_parts(home_domain, command, said, mentions)
+    wiped = acts("wipe(countertop) wipe(table)")
+    assert left_out(home_domain, parts, wiped) == [0]
+    assert left_out(home_domain, parts, acts('say("Thank you!")')) == []
+    program, added, sent = cover_clauses(home_domain, parts, wiped, 8, lambda text: wiped, mentions)
+    assert sent == ["Thank the janitor for cleaning the kitchen"] and [a.name for a in added] == ["say"]
+    two = "Open the front door and thank the janitor for cleaning the kitchen."
+    mentions = resolver_for(home_domain).mentions(two)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, two, mentions)]
+    assert left_out(home_domain, command_parts(home_domain, two, said, mentions), acts("open(front_door)")) == [1]
+
+
+def test_the_embedded_default_says_the_thanks_and_the_congratulations(home_domain):
+    """Through the embedded model: the thanks were the command said back, or wiping the kitchen."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    thanks = [str(a) for a in pipeline.translate("Thank the janitor for cleaning the kitchen.").actions]
+    assert 'say("Thank you for cleaning the kitchen!")' in thanks
+    nephew = [str(a) for a in pipeline.translate("Congratulate my nephew on his new job.").actions]
+    assert nephew == ["approach(nephew)", 'say("Congratulations on your new job!")']

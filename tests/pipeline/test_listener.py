@@ -250,3 +250,20 @@ def test_a_report_to_the_speaker_names_its_pronoun_subject(home):
 def test_the_commands_you_is_the_robot_saying_it_of_itself(report, said):
     """"Tell the gardener when you are done": the robot says "I am done.", not "You are done."."""
     assert said_to_listener(report, ["tell"], False) == said
+
+
+@pytest.mark.parametrize("command, model_said, said", [
+    ("Thank my roommate for cooking dinner.", "Thank my roommate for cooking dinner.", "Thank you for cooking dinner!"),
+    ("Congratulate my nephew on his new job.", "new job", "Congratulations on your new job!"),
+    ("Apologize to my roommate for the noise.", "noise.", "I am sorry for the noise."),
+    ("Welcome the guests to our home.", "Welcome!", "Welcome to our home!"),
+    # the speech names only the thanked: it says the thanks all the same
+    ("Thank my friend for the flowers.", "Thank my friend!", "Thank you for the flowers!"),
+])
+def test_courtesy_is_said_in_its_own_words_to_the_listener(home, command, model_said, said):
+    """A small model says thanks back as the command ("Thank my roommate for ..."), or a piece of what
+    they are for ("noise."); a person writes what is said to the thanked."""
+    mentions = resolver_for(home).mentions(command)
+    reports = reported_speech(home, command, mentions)
+    steps = spoken(home, command, [Action("approach", ("roommate",)), Action("say", (model_said,))], reports, mentions)
+    assert [str(a) for a in steps] == ["approach(roommate)", f'say("{said}")']

@@ -273,3 +273,41 @@ def test_after_say_comes_what_is_said_not_whom(home_domain):
     assert read("Tell my roommate the car is in the garage.") == [("the car is in the garage", ("roommate",))]
     assert read("Say hello to my friend.") == []
     assert read("Say to my roommate that dinner is ready.") == [("dinner is ready", ("roommate",))]  # whom, after "to"
+
+
+@pytest.mark.parametrize("command, reports, courtesy", [
+    ("Thank my roommate for cooking dinner.", ["cooking dinner"], ["thank"]),
+    # whom it is said to may be someone the domain has no entity for
+    ("Thank the janitor for cleaning the kitchen.", ["cleaning the kitchen"], ["thank"]),
+    ("Congratulate my nephew on his new job.", ["his new job"], ["congratulate"]),
+    ("Apologize to my roommate for the noise and close the door.", ["the noise"], ["apologize"]),
+    ("Welcome the guests to our home.", ["our home"], ["welcome"]),
+    # without its own word there is nothing it is for: the stock phrase (cas.pipeline.phrases) says it
+    ("Thank my friend and put the flowers in the vase.", [], []),
+    ("Say thank you to the guest.", [], []),
+])
+def test_a_verb_of_courtesy_reports_what_it_is_for(home, command, reports, courtesy):
+    """"Thank the janitor for cleaning the kitchen" asks for thanks, not for the kitchen to be cleaned:
+    what the courtesy is for is reported, with the verb it is said with."""
+    found = reported_speech(home, command, resolver_for(home).mentions(command))
+    assert [r.text for r in found] == reports and [r.courtesy for r in found] == courtesy
+    if courtesy == ["thank"]:  # what is said is the report's words and the thanks' own
+        assert {"thank", "you", "for"} <= set(speech_words(found))
+
+
+def test_what_thanks_are_for_is_no_entity_of_the_command(home):
+    janitor = infer_entities(home, "Thank the janitor for cleaning the kitchen.", None, source="command")
+    assert janitor.entities == [] and janitor.reported_only == ["kitchen"]
+
+
+def test_courtesy_is_reported_only_in_a_domain_that_speaks(tmp_path):
+    from tests.user_domains import write_domain
+
+    silent = load_domain(write_domain(tmp_path, """\
+name: mute
+types: {place: null, person: null}
+entities: {place: [kitchen], person: [janitor]}
+actions:
+  go_to: {params: [{name: place, types: [place]}], keywords: [go]}
+"""))
+    assert reported_speech(silent, "Thank the janitor for cleaning the kitchen.", []) == []

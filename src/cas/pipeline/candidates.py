@@ -25,7 +25,7 @@ from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.done import done_report
 from cas.pipeline.postprocess import negation_at, postprocessor_for
-from cas.pipeline.reported import ADDRESSEES, PLACEHOLDERS, TELLING, Report, report_words, reported_speech, speech_actions
+from cas.pipeline.reported import ADDRESSEES, PLACEHOLDERS, TELLING, Report, courtesy_words, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
 from cas.pipeline.wording import comes_from, only_after, preposition_before
 
@@ -231,7 +231,9 @@ def keyword_candidate(domain: Domain, command: str) -> Candidate:
             spoken = " ".join(words[_after_addressee(tokens, mentions, start + length):
                                     _before_addressee(tokens, mentions) if said is None else None]) if forms else ""
             after_whom = _speech(spoken)
-            speech = " ".join(report_words(said)).lower() if said is not None else after_whom or _speech(tail)
+            # a courtesy says its own words before what it is for ("thank you for cleaning the kitchen")
+            speech = " ".join([*courtesy_words(said), *report_words(said)]).lower() if said is not None \
+                else after_whom or _speech(tail)
             content = after_whom.split()
             if said is None and forms and ((not content and forms[0].split()[0] in TELLING)
                                            or (content and set(content) <= PLACEHOLDERS)):

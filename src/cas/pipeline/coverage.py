@@ -66,7 +66,7 @@ from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
-from cas.pipeline.reported import speech_actions
+from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import opposite, says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
@@ -135,8 +135,11 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     command of one part, that part where it asks for steps besides the way somewhere and the program
     has none of them nor their kin ("sweep the entrance with the broom" as `grab(broom)`; not "walk
     through the hallway", whose way people who write key steps leave out)."""
+    speaking = set(speech_actions(domain))
     if len(parts) == 1:
         wanted = {a for a in asked(domain, parts[0]) if not _navigation(domain, a)}
+        if parts[0].says and not asked(domain, parts[0]):  # "thank the janitor for ...": speech, by no keyword
+            return [0] if speaking and not speaking & {a.name for a in actions} else []
         return [0] if wanted and not parts[0].says and not kin(domain, wanted) & {a.name for a in actions} else []
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
@@ -148,8 +151,7 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     done_on = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)])}
     beyond_fetch = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)
                                                           and a.name != fetch])}
-    wants = [asked(domain, p) for p in parts]
-    speaking = set(speech_actions(domain))
+    wants = [_asks(domain, p, speaking) for p in parts]
     out = []
     for i, part in enumerate(parts):
         words = _WORD.findall(part.text.lower())
@@ -188,6 +190,12 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
             continue  # "walk to the kitchen, open the fridge": the way to what is done there
         out.append(i)
     return out
+
+
+def _asks(domain: Domain, part: Part, speaking: set[str]) -> set[str]:
+    """What a part asks for (`asked`), and speech where it reports something in words no keyword of the
+    domain's reads ("thank the janitor for cleaning the kitchen" where no speech action lists "thank")."""
+    return asked(domain, part) or (set(speaking) if part.says else set())
 
 
 def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants: Sequence[set[str]], i: int,
@@ -299,8 +307,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
     the steps added, and the parts as they were sent. `parts`: the command's (`command_parts`, with
     reported speech and the pipeline's `mentions`, whose entities the parts are sent as)."""
     program, added, sent = list(actions), [], []
+    speaking = set(speech_actions(domain))
     for i in left_out(domain, parts, actions):
-        if not asked(domain, parts[i]):  # "then wait for me in the hallway": the way there, no model call
+        if not _asks(domain, parts[i], speaking):  # "then wait for me in the hallway": the way there, no model call
             steps = [w for w in _ways(domain, parts[i]) if w not in program][:1][:max(0, limit - len(program))]
             at = insert_at(domain, program, parts, i)
             program[at:at] = steps
@@ -308,8 +317,11 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             continue
         text = standalone(parts[i], mentions, carried_things(domain, program))
         sent.append(text)
-        own = command_parts(domain, text)
-        wanted = asked_by_any(domain, own)
+        # what a part that reports something names inside the report is said, not acted on
+        said = [(r.start, r.end) for r in reported_speech(domain, text, resolver_for(domain).mentions(text))] \
+            if parts[i].says else []
+        own = command_parts(domain, text, said)
+        wanted = asked_by_any(domain, own) or (speaking if parts[i].says else set())
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
@@ -336,7 +348,7 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             # tells nothing else ("go to the bathroom and ...": `move_to(bathroom)`)
             going = all(_navigation(domain, w) for w in wanted) and ways_written(domain)
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
-                    and ((going and _navigation(domain, a.name)) or (
+                    and ((going and _navigation(domain, a.name)) or (parts[i].says and a.name in speaking and a.name in wanted) or (
                         not _navigation(domain, a.name)
                         and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)

@@ -40,7 +40,7 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.reported import Report, speech_actions
+from cas.pipeline.reported import COURTESY, Report, speech_actions
 from cas.pipeline.resolve import Mention
 
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[^\sA-Za-z0-9']")
@@ -255,9 +255,12 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
             out.append(step)
             continue
         at = texts[0]
-        best = max(reports, key=lambda r: _overlap(step.args[at], r.text))
-        if _overlap(step.args[at], best.text) == 0:
+        best = max(reports, key=lambda r: _overlap(step.args[at], _said_with(r)))
+        if _overlap(step.args[at], _said_with(best)) == 0:
             out.append(step)
+            continue
+        if best.courtesy:
+            out.append(Action(step.name, (*step.args[:at], courteous(best, style), *step.args[at + 1:])))
             continue
         clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
         speaker = _to_the_speaker(best, mentions)
@@ -267,6 +270,27 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
                                 speaker or _someone_else(domain, best, mentions), speaker)
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
+
+
+_SMALL = frozenset({"you", "for", "on", "to", "i", "am"})
+
+
+def _said_with(report: Report) -> str:
+    """A report's words, and for one of courtesy its verb and the words it is said with ("thank", not
+    "for"): speech that says `Thank my friend!` says the thanks for the flowers."""
+    if not report.courtesy:
+        return report.text
+    return " ".join([report.text, report.courtesy, *(w for w in COURTESY[report.courtesy][1].split() if w.lower() not in _SMALL)])
+
+
+def courteous(report: Report, style: tuple[bool, bool] = (True, True)) -> str:
+    """What the robot says for a report of courtesy, to whom it is said, in the domain's `style`:
+    "Thank you for cooking dinner!", "Congratulations on your new job!" ("his" is the listener's)."""
+    _, opening, mark = COURTESY[report.courtesy]
+    words = _TOKEN.findall(report.text)
+    while words and not words[-1][0].isalnum():
+        words.pop()
+    return _sentence([*opening.split(), *_turned(words, imperative=True)], mark, style)
 
 
 def _to_the_speaker(report: Report, mentions: Sequence[Mention]) -> bool:

@@ -34,6 +34,10 @@ Where reported speech is, from the domain and English function words only:
   may be the next step: "ask them to hold and hand the phone to my friend"), except an "and" that
   comes before the report's first finite verb and after which one comes: "tell her that Ben and Anna
   are waiting" reports "Ben and Anna are waiting".
+- A **verb of courtesy** (`COURTESY`: thank, congratulate, apologize, welcome) reports what it is
+  for, after whom it is said to and its own word: "thank the janitor for | cleaning the kitchen",
+  "congratulate my nephew on | his new job". The robot says it with the courtesy's own words ("Thank
+  you for cleaning the kitchen!", cas.pipeline.listener), and the kitchen is not to be cleaned.
 
 The words of the reports also make what the robot may say (with "you" and "your", since a report
 about "them" is said to them), instead of every word of the command. `PipelineConfig.reported`
@@ -87,8 +91,15 @@ REPORT_VERBS = FINITE_VERBS | {"don't", *(verb[:-1] for verb in _PRESENT)}
 TELLING = frozenset({"tell", "inform", "notify", "remind", "update", "alert", "warn", "let"})
 # what stands for the step done, not for what to say ("report it", "tell him so")
 PLACEHOLDERS = frozenset({"it", "this", "that", "so"})
+# verbs of courtesy, the word after whom they are said to that opens what they are for, and how the
+# robot says it (and the mark it ends with): "thank my roommate for cooking dinner" says "Thank you for
+# cooking dinner!"
+COURTESY = {"thank": ("for", "thank you for", "!"), "congratulate": ("on", "congratulations on", "!"),
+            "apologize": ("for", "I am sorry for", "."), "apologise": ("for", "I am sorry for", "."),
+            "welcome": ("to", "welcome to", "!")}
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
 UNKNOWN_ADDRESSEE = 2  # words of an addressee the domain has no entity for ("my husband", "the new intern")
+COURTESY_GAP = 3  # words of whom a courtesy is said to that the domain has no entity for ("the new intern")
 LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[.;!?,]")
@@ -104,6 +115,7 @@ class Report:
     # whom it is said to: the entities named between the speech verb and the report ("tell Anna and Ben
     # that ..."), not where they are ("the patient in room 101")
     addressed: tuple[str, ...] = ()
+    courtesy: str = ""  # the verb of courtesy it is said with ("thank": what the thanks are for), if any
 
 
 def speech_actions(domain: Domain) -> list[str]:
@@ -276,6 +288,13 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
     reports: list[Report] = []
     i = 0
     while i < len(tokens):
+        thanked = _courtesy(tokens, i, mentions)
+        if thanked is not None:  # "thank my roommate for cooking dinner": what the thanks are for
+            begin, end = thanked
+            reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]],
+                                  _addressed(tokens, i + 1, begin, mentions), courtesy=words[i]))
+            i = end
+            continue
         know = _let_know(tokens, i)
         verb = next((v for v in verbs if tuple(words[i:i + len(v)]) == v), None)
         if know is not None:  # "let <addressee> know": the report begins after "know"
@@ -313,6 +332,22 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
     return reports
 
 
+def _courtesy(tokens: list[tuple[str, int, int]], i: int, mentions: Sequence[Mention]) -> tuple[int, int] | None:
+    """The token span of what a verb of courtesy at token `i` is for (`COURTESY`: "thank my roommate |
+    for | cooking dinner", "apologize to the guest for | the noise", "welcome everyone to | our home"),
+    to the clause's end; None where no such verb is there or nothing follows its word."""
+    if tokens[i][0] not in COURTESY:
+        return None
+    word = COURTESY[tokens[i][0]][0]
+    # past whom it is said to, a person the domain may have no entity for ("thank the janitor for ...")
+    j = _after_addressee(tokens, i + 1, mentions)
+    j = next((k for k in range(j, min(_clause_end(tokens, j), j + COURTESY_GAP + 1)) if tokens[k][0] == word), j)
+    if j + 1 >= len(tokens) or tokens[j][0] != word:
+        return None
+    end = _clause_end(tokens, j + 1)
+    return (j + 1, end) if end > j + 1 else None
+
+
 def _addressed(tokens: list[tuple[str, int, int]], start: int, end: int, mentions: Sequence[Mention]) -> tuple[str, ...]:
     """The entities whose mentions begin at tokens `start` to `end` (the addressee, between the speech
     verb and the report), but for one after "in" or "at" past its determiners: where they are."""
@@ -346,9 +381,14 @@ def speech_words(reports: Sequence[Report]) -> list[str] | None:
     """The words the robot may say: the reports' own and `LISTENER_WORDS`; None when nothing is reported."""
     if not reports:
         return None
-    words = [w for r in reports for w in report_words(r)]
+    words = [w for r in reports for w in [*courtesy_words(r), *report_words(r)]]
     return list(dict.fromkeys(words + [w for w in LISTENER_WORDS if w not in words]))
 
 
-__all__ = ["Report", "outside_reports", "report_words", "reported_speech", "speech_actions", "speech_verbs",
+def courtesy_words(report: Report) -> list[str]:
+    """The words a report of courtesy is said with ("thank you for"), none for another report."""
+    return COURTESY[report.courtesy][1].split() if report.courtesy else []
+
+
+__all__ = ["COURTESY", "Report", "courtesy_words", "outside_reports", "report_words", "reported_speech", "speech_actions", "speech_verbs",
            "speech_words"]
