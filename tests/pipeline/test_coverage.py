@@ -610,3 +610,37 @@ def test_the_embedded_default_says_the_thanks_and_the_congratulations(home_domai
     assert 'say("Thank you for cleaning the kitchen!")' in thanks
     nephew = [str(a) for a in pipeline.translate("Congratulate my nephew on his new job.").actions]
     assert nephew == ["approach(nephew)", 'say("Congratulations on your new job!")']
+
+
+def test_a_reporting_part_is_told_only_by_speech_with_its_words_where_speech_is_short(home_domain):
+    """"Thank my roommate for doing the dishes and ask them to take out the trash" as the thanks alone:
+    with fewer speech steps than parts that report, the request is left out; said, it is done."""
+    command = "Thank my roommate for doing the dishes and ask them to take out the trash."
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    parts = command_parts(home_domain, command, said, mentions)
+    assert left_out(home_domain, parts, acts('approach(roommate) say("Thank you for doing the dishes!")')) == [1]
+    assert left_out(home_domain, parts, acts('approach(roommate) say("Thank you for doing the dishes!") '
+                                             'ask("Could you take out the trash?")')) == []
+
+
+def test_a_part_that_opens_with_a_kind_of_speech_asks_for_it(home_domain):
+    """"... open the front door and welcome them": no keyword of the home's reads "welcome", yet the part
+    asks to say something; where neither the translation nor the keywords say it, what anyone says."""
+    parts = command_parts(home_domain, "Open the front door and welcome them.")
+    program = acts("open(front_door) approach(guest_1)")
+    assert left_out(home_domain, parts, program) == [1]
+    _, added, _ = cover_clauses(home_domain, parts, program, 8, lambda text: acts("approach(guest_1)"))
+    assert [str(a) for a in added] == ['say("Welcome!")']
+
+
+def test_the_embedded_default_welcomes_the_guests_and_asks_for_the_trash(home_domain):
+    """Through the embedded model: the welcome was never said, and the request was the thanks' place."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    welcome = pipeline.translate("When the guests arrive, open the front door and welcome them.").actions
+    assert [a.name for a in welcome][-1] == "say" and "front_door" in welcome[0].args
+    trash = [str(a) for a in pipeline.translate(
+        "Thank my roommate for doing the dishes and ask them to take out the trash.").actions]
+    assert trash == ["approach(roommate)", 'say("Thank you for doing the dishes!")', 'ask("Could you take out the trash?")']

@@ -267,3 +267,33 @@ def test_courtesy_is_said_in_its_own_words_to_the_listener(home, command, model_
     reports = reported_speech(home, command, mentions)
     steps = spoken(home, command, [Action("approach", ("roommate",)), Action("say", (model_said,))], reports, mentions)
     assert [str(a) for a in steps] == ["approach(roommate)", f'say("{said}")']
+
+
+def test_as_many_speech_steps_as_reports_say_one_each(home):
+    """"Tell my roommate I will be home late and ask if they need anything": a small model's question
+    said the first report again (`ask("will I be home late")`); with one speech step per report each
+    says its own, in the command's order where the words do not tell."""
+    command = "Tell my roommate I will be home late and ask if they need anything."
+    mentions = resolver_for(home).mentions(command)
+    reports = reported_speech(home, command, mentions)
+    steps = spoken(home, command, parse('approach(roommate) say("I will be home late.") ask("will I be home late")'),
+                   reports, mentions)
+    assert [str(a) for a in steps] == ["approach(roommate)", 'say("I will be home late.")', 'ask("Do you need anything?")']
+    # the other way round in the program, each still says the report its words share
+    swapped = spoken(home, command, parse('ask("need anything") say("I will be home late")'), reports, mentions)
+    assert [str(a) for a in swapped] == ['ask("Do you need anything?")', 'say("I will be home late.")']
+
+
+def test_thanks_said_back_in_a_domain_without_the_verb_say_thanks(tmp_path):
+    """"Thank the principal" as `speak("Thank the principal!")` where the school's speech keywords have
+    no "thank": the words are the kind of speech and names, so the step says what anyone says."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.phrases import STOCK_PHRASES, phrased
+    from tests.user_domains import SCHOOL, write_domain
+
+    school = load_domain(write_domain(tmp_path, SCHOOL))
+    assert "thank" not in {k for a in school.actions.values() for k in a.keywords}
+    command = "Thank the principal."
+    steps = [Action("speak", ("Thank the principal!",))]
+    assert phrased(school, command, steps, resolver_for(school).mentions(command), school.examples) == \
+        [Action("speak", (STOCK_PHRASES["thank"],))]

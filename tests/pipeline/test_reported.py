@@ -311,3 +311,10 @@ actions:
   go_to: {params: [{name: place, types: [place]}], keywords: [go]}
 """))
     assert reported_speech(silent, "Thank the janitor for cleaning the kitchen.", []) == []
+
+
+def test_a_bare_noun_before_its_verb_opens_a_report_after_an_addressee(home):
+    """"Tell everyone dessert is ready": no determiner, no name, but the noun's finite verb follows."""
+    assert _reports(home, "Bring the cake to the table and tell everyone dessert is ready.") == ["dessert is ready"]
+    assert _reports(home, "Tell my roommate mom called.") == ["mom called"]
+    assert _reports(home, "Tell my nephew stories.") == []

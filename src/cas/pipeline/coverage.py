@@ -20,7 +20,13 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   load the plates into the dishwasher ... turn on the dishwasher" is not turned on by the opening
   and the loading). A part that asks to speak and reports something is done
   by speech alone: "... and tell them the car is in the garage" is not done by the step that gave them
-  the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean. A command of
+  the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean. A part that
+  reports something, or opens with a kind of speech (`STOCK_PHRASES`: "welcome them", "thank my
+  friend"), asks for speech even where no keyword of the domain's reads its verb; where the program
+  has fewer speech steps than parts that report, a reporting part is done only by speech that has a
+  word of its own ("thank my roommate for doing the dishes and ask them to take out the trash" is not
+  asked by the thanks). Where neither the part's translation nor its keyword reading says a kind of
+  speech, it says what anyone says ("Welcome!"). A command of
   one part is left out only where it asks for more than the way and the program has none of what it
   asks nor its kin ("sweep the entrance with the broom" as `grab(broom)`).
   A part that asks only for an extraneous action at a place ("then wait for me in the hallway") asks
@@ -66,12 +72,17 @@ from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
+from cas.pipeline.phrases import STOCK_PHRASES
 from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import opposite, says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
+# words too common to tell which part a speech step says: articles, pronouns, prepositions, auxiliaries
+_OPENERS = frozenset({"please", "and", "then", "also", "now"})  # words before a part's verb
+_LITTLE = frozenset({"the", "and", "for", "you", "your", "them", "they", "him", "her", "his", "their", "our", "with",
+                     "that", "this", "are", "was", "were", "has", "have", "will", "can", "not", "from", "into"})
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
 PERSONAL_PRONOUNS = frozenset({"him", "her"})  # a person, not a thing carried
 
@@ -152,6 +163,9 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     beyond_fetch = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)
                                                           and a.name != fetch])}
     wants = [_asks(domain, p, speaking) for p in parts]
+    # fewer speech steps than parts that report something: a part is told only by speech with its words
+    # ("thank my roommate for doing the dishes and ask them to take out the trash" as one thanks)
+    short_of_speech = sum(1 for a in actions if a.name in speaking) < sum(1 for p in parts if p.says)
     out = []
     for i, part in enumerate(parts):
         words = _WORD.findall(part.text.lower())
@@ -171,7 +185,8 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         # them the car is in the garage" is not told by the giving, nor "tell my nephew it's time for
         # bed" by the story its "tell" may also mean
         says = part.says and bool(wants[i] & speaking)
-        if kin(domain, wants[i] & speaking if says else wants[i]) & names:
+        if kin(domain, wants[i] & speaking if says else wants[i]) & names and not (says and short_of_speech
+                                                                               and not _said_in(domain, part, actions)):
             continue
         doing = used if all(_navigation(domain, a) for a in wants[i]) else \
             done_on if fetch is None or fetch in kin(domain, wants[i]) else beyond_fetch
@@ -192,10 +207,23 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     return out
 
 
+def _said_in(domain: Domain, part: Part, actions: Sequence[Action]) -> bool:
+    """Whether a speech step of the program has a word of the part's own, past the little words."""
+    own = {w for w in _WORD.findall(part.text.lower()) if len(w) > 2} - _LITTLE
+    return any(own & {w.lower() for w in _WORD.findall(text)} for text in spoken(domain, list(actions)))
+
+
 def _asks(domain: Domain, part: Part, speaking: set[str]) -> set[str]:
-    """What a part asks for (`asked`), and speech where it reports something in words no keyword of the
-    domain's reads ("thank the janitor for cleaning the kitchen" where no speech action lists "thank")."""
-    return asked(domain, part) or (set(speaking) if part.says else set())
+    """What a part asks for (`asked`), and speech where it reports something or opens with a kind of
+    speech (`STOCK_PHRASES`) in words no keyword of the domain's reads ("thank the janitor for cleaning
+    the kitchen", "welcome them" where no speech action lists "thank" or "welcome")."""
+    return asked(domain, part) or (set(speaking) if part.says or _kind_of_speech(part) else set())
+
+
+def _kind_of_speech(part: Part) -> str | None:
+    """The kind of speech a part opens with ("welcome them", "and thank my friend"), or None."""
+    words = [w for w in _WORD.findall(part.text.lower()) if w not in _OPENERS][:1]
+    return words[0] if words and words[0] in STOCK_PHRASES else None
 
 
 def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants: Sequence[set[str]], i: int,
@@ -321,7 +349,8 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
         said = [(r.start, r.end) for r in reported_speech(domain, text, resolver_for(domain).mentions(text))] \
             if parts[i].says else []
         own = command_parts(domain, text, said)
-        wanted = asked_by_any(domain, own) or (speaking if parts[i].says else set())
+        kind = _kind_of_speech(parts[i])
+        wanted = asked_by_any(domain, own) or (speaking if parts[i].says or kind else set())
         named = [e for p in own for e in p.evidence.entities if e not in p.antecedents]
         acted_on = set(entity_args(domain, program))
         referred = [e for e in parts[i].antecedents if e in acted_on]  # what the program acted on already
@@ -352,6 +381,9 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
                         not _navigation(domain, a.name)
                         and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
+        if kind and not asked(domain, parts[i]) and not any(step.name in speaking for step in done):
+            # "welcome them" that neither the translation nor the keywords say: what anyone says
+            done.extend(_stock_speech(domain, kind))
         steps = [s for s in dict.fromkeys(done) if s not in program]  # each once
         steps = steps[:max(0, limit - len(program))]
         if steps:
@@ -359,6 +391,13 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             program[at:at] = steps
             added.extend(steps)
     return program, added, sent
+
+
+def _stock_speech(domain: Domain, kind: str) -> list[Action]:
+    """A step of the domain's first speech action that takes nothing but its text, saying what anyone
+    says for a kind of speech ("Welcome!"); none where no speech action takes only text."""
+    plain = next((name for name in speech_actions(domain) if len(domain.actions[name].params) == 1), None)
+    return [Action(plain, (STOCK_PHRASES[kind],))] if plain else []
 
 
 def _only_sends(domain: Domain, part: Part) -> bool:

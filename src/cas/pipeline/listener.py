@@ -27,6 +27,11 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
   answers; the step's own words stay.
 
+Where the program has as many speech steps as the command has reports (two or more), each says one:
+the pairing whose steps share most words with their reports, of equal ones in the command's order (a
+small model's question often says the first report again). A courtesy ("thank my roommate for
+cooking dinner") is said in its own words: "Thank you for cooking dinner!" (`courteous`).
+
 A question action is a speech action named "ask..." or whose text parameter is a `question` (the
 home's `ask`); a domain whose one speech action also reads "ask" (`tell`, `announce`) says statements
 with it, and asks only what "whether" or "if" reports. What is said is English; a domain's own
@@ -37,6 +42,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from itertools import permutations
 
 from cas.actions import Action
 from cas.domain.model import Domain
@@ -240,23 +246,26 @@ def _overlap(text: str, report: str) -> int:
 def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Sequence[Report],
            mentions: Sequence[Mention] = ()) -> list[Action]:
     """`actions` with each speech step that says a report (the one its words share most words with,
-    at least one) saying it to the listener (`said_to_listener`); the rest as they are. `mentions`:
+    at least one) saying it to the listener (`said_to_listener`); the rest as they are. Where there are
+    as many speech steps as reports (two to `_MOST_PAIRED`), each says one (`_paired`). `mentions`:
     the command's, which tell whether someone else of the listener's kind is named before the report."""
     if not reports:
         return list(actions)
     speaking = set(speech_actions(domain))
     asking = question_actions(domain)
     style = speech_style(domain)
+    at_of = {k: next(i for i, p in enumerate(domain.actions[a.name].params) if p.is_text)
+             for k, a in enumerate(actions) if a.name in speaking}
+    at_of = {k: at for k, at in at_of.items() if at < len(actions[k].args)}
+    paired = _paired(actions, at_of, reports)
     out = []
-    for step in actions:
-        texts = [k for k, p in enumerate(domain.actions[step.name].params) if p.is_text] \
-            if step.name in speaking else []
-        if not texts or texts[0] >= len(step.args):
+    for k, step in enumerate(actions):
+        if k not in at_of:
             out.append(step)
             continue
-        at = texts[0]
-        best = max(reports, key=lambda r: _overlap(step.args[at], _said_with(r)))
-        if _overlap(step.args[at], _said_with(best)) == 0:
+        at = at_of[k]
+        best = paired[k] if paired else max(reports, key=lambda r: _overlap(step.args[at], _said_with(r)))
+        if not paired and _overlap(step.args[at], _said_with(best)) == 0:
             out.append(step)
             continue
         if best.courtesy:
@@ -270,6 +279,26 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
                                 speaker or _someone_else(domain, best, mentions), speaker)
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
+
+
+_MOST_PAIRED = 4  # reports whose pairings with speech steps are all tried
+
+
+def _paired(actions: Sequence[Action], at_of: dict[int, int], reports: Sequence[Report]) -> dict[int, Report]:
+    """Each speech step's report where there are as many of the one as of the other, two or more: the
+    pairing whose steps share most words with their reports, of equal ones the command's order. "Tell my
+    roommate I will be home late and ask if they need anything" as `say("I will be home late.") ask("will
+    I be home late")`: the question asks the second report, not the first again. Else none."""
+    steps = sorted(at_of)
+    if not 2 <= len(steps) == len(reports) <= _MOST_PAIRED:
+        return {}
+    ordered = sorted(reports, key=lambda r: r.start)
+    best, most = ordered, -1
+    for order in permutations(ordered):
+        total = sum(_overlap(actions[k].args[at_of[k]], _said_with(r)) for k, r in zip(steps, order))
+        if total > most:
+            best, most = list(order), total
+    return dict(zip(steps, best))
 
 
 _SMALL = frozenset({"you", "for", "on", "to", "i", "am"})

@@ -14,6 +14,8 @@ the customer") takes the command's keyword of its action, or its word for a gree
 thanks where the domain has no such keyword ("greet the principal" where only "say" and "tell"
 speak). Where no example has the keyword, a greeting, a welcome or thanks says what anyone says
 (`STOCK_PHRASES`: "Hello!"); any other keyword, or one not in the command, leaves the step as it is.
+Those kinds of speech count as no words of the step's own even where the domain lists none of them
+("Thank the principal!" in a school whose speech keywords lack "thank" says "Thank you!").
 
 Speech of names alone that is still left (`say("the principal")`) says nothing, and where the command
 asks for no speech at all, neither a speech keyword nor anything to report ("don't disturb the
@@ -95,7 +97,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     keywords = speech_keywords(domain)
     asked = set(_words(command))
     names = {w for m in mentions for w in _words(m.text)} | DETERMINERS | PRONOUNS | LINKING  # names, and no verb
-    empty = _no_words_of_its_own(domain) | names
+    empty = _no_words_of_its_own(domain) | names | set(STOCK_PHRASES)  # "Thank my friend!" says only thanks
     out = []
     for step in actions:
         at = _text_at(domain, step)
@@ -103,7 +105,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
         # the kind of speech the step names, else the one the command asks of this action ("greet the
         # customer" as `say(customer)`)
-        said = [w for w in words if w in keywords and w in asked] or (
+        said = [w for w in words if (w in keywords or w in STOCK_PHRASES) and w in asked] or (
             [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES] if set(words) <= names else [])
         text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
             if words and said and set(words) <= empty else None

@@ -28,8 +28,9 @@ Where reported speech is, from the domain and English function words only:
   verb of a closed list ("is", "needs", "will") follows it in the clause, the report without its
   "that": "tell the nurse the patient needs water", and so does a name or a count without a
   determiner ("tell the chef table one is waiting", "let the housekeeper know room 101 needs
-  towels"). Without one nothing is reported: "tell my nephew the story", "answer the door", "say
-  goodbye to the guests" keep their entities.
+  towels"), and so does a bare noun right before a finite verb ("tell everyone dessert is ready").
+  Without one nothing is reported: "tell my nephew the story", "answer the door", "say goodbye to the
+  guests" keep their entities.
 - The report ends at the clause's end: a sentence mark, a comma, or "and", "then", "but" (what follows
   may be the next step: "ask them to hold and hand the phone to my friend"), except an "and" that
   comes before the report's first finite verb and after which one comes: "tell her that Ben and Anna
@@ -232,6 +233,9 @@ def _report_start(tokens: list[tuple[str, int, int]], j: int, mentions: Sequence
     # determiner, a name or a count ("table one is waiting", "room 101 needs towels", "two guests are here")
     opens_phrase = word in DETERMINERS or word in PRE_NOUN or any(m.start == tokens[j][1] for m in mentions)
     if addressed and opens_phrase and (_finite_verb_follows(tokens, j + 1) or _joined_subject(tokens, j + 1)):
+        return j
+    # and a bare noun right before its finite verb: "tell everyone dessert is ready", "mom called"
+    if addressed and word.isalpha() and j + 1 < len(tokens) and tokens[j + 1][0] in FINITE_VERBS:
         return j
     if word == "not" and j + 1 < len(tokens) and tokens[j + 1][0] == "to" and _report_start(tokens, j + 1, mentions) == j + 2:
         return j  # "tell him not to eat it all": what not to do
