@@ -294,10 +294,10 @@ def reported_speech(domain: Domain, command: str, mentions: Sequence[Mention]) -
     while i < len(tokens):
         thanked = _courtesy(tokens, i, mentions)
         if thanked is not None:  # "thank my roommate for cooking dinner": what the thanks are for
-            begin, end = thanked
-            reports.append(Report(tokens[begin][1], tokens[end - 1][2], command[tokens[begin][1]:tokens[end - 1][2]],
-                                  _addressed(tokens, i + 1, begin, mentions), courtesy=words[i]))
-            i = end
+            first, last = thanked
+            reports.append(Report(tokens[first][1], tokens[last - 1][2], command[tokens[first][1]:tokens[last - 1][2]],
+                                  _addressed(tokens, i + 1, first, mentions), courtesy=words[i]))
+            i = last
             continue
         know = _let_know(tokens, i)
         verb = next((v for v in verbs if tuple(words[i:i + len(v)]) == v), None)
