@@ -202,3 +202,15 @@ def test_things_past_where_one_comes_from_are_coordinated_and_play_one_part(home
                       config_from_options({})).translate("Bring me a water from the fridge and some crackers.")
     assert [str(a) for a in result.actions] == ["grab(water)", "grab(crackers)", "deliver(water, user)", "deliver(crackers, user)"]
     assert any(r.text == "deliver(water, crackers)" and "together" in r.reason for r in result.removed)
+
+
+def test_a_member_whose_steps_come_after_the_one_before_stays_with_its_own_fetch(home_domain):
+    """"Give each guest a slice of pie" as a slice fetched for each guest in turn: the deliveries were
+    moved up together, which left the later fetches at the end, taking slices to no one."""
+    from cas.pipeline.coordination import one_at_a_time
+
+    command = "Give each guest a slice of pie."
+    program = list(parse_sequence("grab(pie) deliver(pie, guest_1) open(refrigerator) grab(pie) deliver(pie, guest_2)"))
+    mentions = infer_entities(home_domain, command, None, source="command").mentions
+    assert coordinated_groups(home_domain, command, mentions)  # every guest, in turn
+    assert one_at_a_time(home_domain, command, mentions, program) == program

@@ -140,3 +140,28 @@ def test_a_thing_taken_by_one_fetch_step_may_be_done_by_the_other(tmp_path):
     pipeline = pipeline_from_spec(chef, "default", use_cache=False)
     steps = [str(a) for a in pipeline.translate("Take the eggs out of the fridge and fry them.").actions]
     assert "take(eggs)" in steps and "cook(eggs)" in steps, steps
+
+
+def test_a_thing_left_where_the_command_does_not_say_and_taken_on_is_not_left_there(home_domain):
+    """"Carry the toy elephant upstairs to the bedroom" as the elephant put in the living room's
+    cabinets and then delivered to the bedroom: the cabinets (and their opening) go. A place the
+    command names stays, and so does a step with the thing taken again between."""
+    from cas.pipeline.fetching import left_on_the_way
+
+    program = parse_sequence("grab(toy_elephant) open(living_room_cabinets) place(toy_elephant, living_room_cabinets) "
+                             "deliver(toy_elephant, bedroom)")
+    kept, gone = left_on_the_way(home_domain, program, ["toy_elephant", "bedroom"])
+    assert [str(a) for a in kept] == ["grab(toy_elephant)", "deliver(toy_elephant, bedroom)"]
+    assert [str(a) for a in gone] == ["open(living_room_cabinets)", "place(toy_elephant, living_room_cabinets)"]
+    assert left_on_the_way(home_domain, program, ["toy_elephant", "bedroom", "living_room_cabinets"])[1] == []
+    again = parse_sequence("grab(toy_elephant) place(toy_elephant, table) grab(toy_elephant) deliver(toy_elephant, bedroom)")
+    assert left_on_the_way(home_domain, again, ["toy_elephant", "bedroom"])[1] == []
+
+
+def test_the_embedded_default_carries_the_elephant_to_the_bedroom(home_domain):
+    """Through the embedded model: the elephant was left in a cabinet on the way."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False)
+             .translate("Carry the toy elephant upstairs to the bedroom.").actions]
+    assert steps == ["grab(toy_elephant)", "deliver(toy_elephant, bedroom)"]

@@ -283,7 +283,10 @@ def one_at_a_time(domain: Domain, command: str, mentions: Sequence[Mention], act
     before it in its group: "get the gloves and the pipette tips and give them to the student" as
     `pick(gloves) hand_over(gloves, student) pick(pipette_tips) hand_over(pipette_tips, student)`, for a
     robot that holds one thing at a time (the pipeline keeps it only where the domain's PDDL runs it with
-    fewer faults). A step on two members of a group leaves the program as it is."""
+    fewer faults). A step on two members of a group leaves the program as it is, and so does a member
+    whose steps all come after the one before's already: "give each guest a slice of pie" as
+    `grab(pie) deliver(pie, guest_1) open(refrigerator) grab(pie) deliver(pie, guest_2)` fetches the
+    second slice between, which moving the second delivery up would leave at the end."""
     program = list(actions)
     for group in coordinated_groups(domain, command, mentions):
         if any(len(set(group) & set(a.args)) > 1 for a in program):
@@ -294,5 +297,7 @@ def one_at_a_time(domain: Domain, command: str, mentions: Sequence[Mention], act
             last = max((i for i, a in enumerate(rest) if before in a.args), default=None)
             if not own or last is None:
                 continue
+            if program.index(own[0]) > max(i for i, a in enumerate(program) if before in a.args and member not in a.args):
+                continue  # already after the one before: what comes between is this one's (its own fetch)
             program = rest[:last + 1] + own + rest[last + 1:]
     return program

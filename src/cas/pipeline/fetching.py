@@ -125,4 +125,36 @@ def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action]
     return kept, again
 
 
-__all__ = ["FETCH", "as_fetch", "fetch_reading", "fetch_steps", "taken_again", "with_fetches"]
+def _of_other_kinds(domain: Domain, thing: str, place: str) -> bool:
+    """Whether two entities of the domain are of different types (a thing and where it is left)."""
+    return thing in domain.entities and place in domain.entities and \
+        domain.entities[thing].type != domain.entities[place].type
+
+
+def left_on_the_way(domain: Domain, actions: Sequence[Action], named: Sequence[str]
+                    ) -> tuple[list[Action], list[Action]]:
+    """`actions` without a step that leaves a thing at a place the command does not name where a later
+    step takes the same thing on elsewhere with nothing on it between (`grab(toy_elephant)
+    open(living_room_cabinets) place(toy_elephant, living_room_cabinets) deliver(toy_elephant, bedroom)`
+    for "carry the toy elephant upstairs to the bedroom": it cannot be delivered from the cabinet
+    unheld), with the opening and closing of that place that only it needed; and the steps taken out.
+    Only in a domain whose worked examples show their fetch step, as `taken_again`."""
+    if fetch_reading(domain)[0] is None:
+        return list(actions), []
+    dropped: set[int] = set()
+    for at, step in enumerate(actions):
+        if len(step.args) != 2 or step.args[1] in named or not _of_other_kinds(domain, *step.args):
+            continue
+        thing, place = step.args
+        later = next((k for k in range(at + 1, len(actions)) if thing in actions[k].args), None)
+        if later is None or len(actions[later].args) != 2 or actions[later].args[0] != thing \
+                or actions[later].args[1] == place:
+            continue
+        # the place opened right before it and closed right after, where no other step names it
+        others = {k for k, a in enumerate(actions) if place in a.args and k != at}
+        served = {k for k in others if actions[k].args == (place,) and k in (at - 1, at + 1)}
+        dropped |= {at} | (served if served == others else set())
+    return [a for k, a in enumerate(actions) if k not in dropped], [a for k, a in enumerate(actions) if k in dropped]
+
+
+__all__ = ["FETCH", "as_fetch", "fetch_reading", "fetch_steps", "left_on_the_way", "taken_again", "with_fetches"]

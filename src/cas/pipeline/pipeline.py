@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, taken_again, with_fetches
+from cas.pipeline.fetching import as_fetch, left_on_the_way, taken_again, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -459,6 +459,8 @@ class Pipeline:
         by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
                           by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
+        # (after the left-out parts, whose steps may take the thing on: "carry it ... to the bedroom")
+        actions, on_the_way = left_on_the_way(self.domain, actions, inference.entities)
         turned += by_parts.turned
         clause_raw = {f"clause@{i}": text for i, text in enumerate(by_parts.sent, 1)}
         coordinated: list[Action] = []
@@ -525,6 +527,8 @@ class Pipeline:
             [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again]
+            + [Removal(format_sequence([a]), "it leaves the thing where the command does not say, and the next step on it takes "
+                       "it elsewhere (or opens or closes what only that step used)", a) for a in on_the_way]
             + brought_together,
             raw={"entities": inference.completion.text if inference.completion else "",
                  "translation": completions[0].text if completions else "",
