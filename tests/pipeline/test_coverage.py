@@ -644,3 +644,14 @@ def test_the_embedded_default_welcomes_the_guests_and_asks_for_the_trash(home_do
     trash = [str(a) for a in pipeline.translate(
         "Thank my roommate for doing the dishes and ask them to take out the trash.").actions]
     assert trash == ["approach(roommate)", 'say("Thank you for doing the dishes!")', 'ask("Could you take out the trash?")']
+
+
+def test_a_kind_of_speech_after_a_report_is_not_said_by_the_report(home_domain):
+    """"Tell my roommate dinner is ready and thank them": one speech step says the report, and the
+    thanks, which no keyword of the home's reads, are left out until said."""
+    command = "Tell my roommate dinner is ready and thank them."
+    mentions = resolver_for(home_domain).mentions(command)
+    said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
+    parts = command_parts(home_domain, command, said, mentions)
+    assert left_out(home_domain, parts, acts('approach(roommate) say("Dinner is ready.")')) == [1]
+    assert left_out(home_domain, parts, acts('approach(roommate) say("Dinner is ready.") say("Thank you!")')) == []

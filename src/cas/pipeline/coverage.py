@@ -163,9 +163,10 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     beyond_fetch = {stem(e) for e in entity_args(domain, [a for a in actions if not _navigation(domain, a.name)
                                                           and a.name != fetch])}
     wants = [_asks(domain, p, speaking) for p in parts]
-    # fewer speech steps than parts that report something: a part is told only by speech with its words
-    # ("thank my roommate for doing the dishes and ask them to take out the trash" as one thanks)
-    short_of_speech = sum(1 for a in actions if a.name in speaking) < sum(1 for p in parts if p.says)
+    # fewer speech steps than parts that report something or open with a kind of speech: such a part is
+    # told only by speech with its words ("thank my roommate for doing the dishes and ask them to take out
+    # the trash" as one thanks; "tell the housekeeper room 101 needs sheets and thank her")
+    short_of_speech = sum(1 for a in actions if a.name in speaking) < sum(1 for p in parts if _speaks(p))
     out = []
     for i, part in enumerate(parts):
         words = _WORD.findall(part.text.lower())
@@ -185,8 +186,8 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
         # them the car is in the garage" is not told by the giving, nor "tell my nephew it's time for
         # bed" by the story its "tell" may also mean
         says = part.says and bool(wants[i] & speaking)
-        if kin(domain, wants[i] & speaking if says else wants[i]) & names and not (says and short_of_speech
-                                                                               and not _said_in(domain, part, actions)):
+        if kin(domain, wants[i] & speaking if says else wants[i]) & names and not (
+                _speaks(part) and wants[i] & speaking and short_of_speech and not _said_in(domain, part, actions)):
             continue
         doing = used if all(_navigation(domain, a) for a in wants[i]) else \
             done_on if fetch is None or fetch in kin(domain, wants[i]) else beyond_fetch
@@ -218,6 +219,11 @@ def _asks(domain: Domain, part: Part, speaking: set[str]) -> set[str]:
     speech (`STOCK_PHRASES`) in words no keyword of the domain's reads ("thank the janitor for cleaning
     the kitchen", "welcome them" where no speech action lists "thank" or "welcome")."""
     return asked(domain, part) or (set(speaking) if part.says or _kind_of_speech(part) else set())
+
+
+def _speaks(part: Part) -> bool:
+    """Whether a part reports something or opens with a kind of speech ("and thank her")."""
+    return part.says or _kind_of_speech(part) is not None
 
 
 def _kind_of_speech(part: Part) -> str | None:
