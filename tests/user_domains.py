@@ -12,6 +12,8 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
   whose switching actions also open and close the greenhouse vent.
 - `BAR`: a robot arm behind a cocktail bar, with no way to places at all, whose fetch step (`pick`)
   comes before each pour, and whose speech action greets and thanks with no worked example of either.
+- `MUSEUM`: a guide robot in an art museum that leads visitors to exhibits, explains them, runs the
+  displays and hands out maps; its speech action thanks and welcomes, with no worked example of either.
 """
 
 from pathlib import Path
@@ -460,6 +462,122 @@ examples:
     actions: 'say("What would you like to drink?")'
   - command: Put the rum back on the shelf.
     actions: 'place(rum, shelf)'
+"""
+
+
+MUSEUM = """\
+name: museum
+description: A guide robot in a small art museum that leads visitors, hands out things, tidies up and runs the displays.
+types:
+  place: null
+  room: place
+  exhibit: null
+  device: null
+  item: null
+  person: null
+entities:
+  room:
+    - {name: lobby, aliases: [entrance hall, front hall, entrance]}
+    - {name: gallery_1, aliases: [gallery one, first gallery, modern art room]}
+    - {name: gallery_2, aliases: [gallery two, second gallery, sculpture room]}
+    - {name: cafe, aliases: [coffee shop, museum cafe]}
+    - {name: gift_shop, aliases: [gift shop, shop, store]}
+    - {name: storage_room, aliases: [storage room, storeroom, back room]}
+  place:
+    - {name: front_desk, aliases: [front desk, reception, ticket desk, info desk]}
+    - {name: restroom, aliases: [restrooms, toilets, bathroom]}
+  exhibit:
+    - {name: mona_lisa_copy, aliases: [mona lisa, the painting, mona lisa copy]}
+    - {name: dinosaur_skeleton, aliases: [dinosaur, skeleton, t rex]}
+    - {name: bronze_statue, aliases: [statue, bronze statue, sculpture]}
+  device:
+    - {name: projector, aliases: [video projector]}
+    - {name: gallery_lights, aliases: [lights, gallery lights, lamps]}
+    - {name: audio_player, aliases: [audio player, speaker system, music]}
+  item:
+    - {name: brochure, aliases: [brochures, leaflet, map, museum map], location: front_desk}
+    - {name: audio_guide, aliases: [audio guide, headphones, headset], location: front_desk}
+    - {name: umbrella, aliases: [umbrellas]}
+    - {name: lost_wallet, aliases: [wallet, lost wallet]}
+    - {name: wheelchair, aliases: [wheel chair]}
+  person:
+    - {name: visitor, aliases: [guest, tourist, lady, gentleman, kid, child, family]}
+    - {name: guard, aliases: [security guard, security]}
+    - {name: curator, aliases: [director, manager, dr smith]}
+actions:
+  go_to:
+    description: move to a place or a room
+    params: [{name: destination, types: [place]}]
+    keywords: [go, walk, move, head, drive, return]
+    role: navigation
+    kind: moving
+  guide:
+    description: lead a person to a place
+    params: [{name: person, types: [person]}, {name: destination, types: [place, exhibit]}]
+    keywords: [guide, lead, show the way, take, escort, accompany]
+    kind: moving
+  find:
+    description: look for a person
+    params: [{name: person, types: [person]}]
+    keywords: [find, look for, locate, search for]
+    role: search
+    kind: moving
+  pick_up:
+    description: pick up an item
+    params: [{name: item, types: [item]}]
+    keywords: [pick up, grab, take, get, fetch, collect]
+    kind: handling
+  give:
+    description: hand the held item to a person
+    params: [{name: item, types: [item]}, {name: person, types: [person]}]
+    keywords: [give, hand, bring, offer, deliver]
+    kind: handling
+  leave:
+    description: put the held item down at a place
+    params: [{name: item, types: [item]}, {name: place, types: [place]}]
+    keywords: [put, leave, drop off, store, place, put away]
+    kind: handling
+  clean:
+    description: clean a room or a place
+    params: [{name: place, types: [place]}]
+    keywords: [clean, mop, sweep, tidy, vacuum]
+    kind: tidying
+  switch_on:
+    description: turn a device on
+    params: [{name: device, types: [device]}]
+    keywords: [turn on, switch on, start, play]
+    kind: devices
+  switch_off:
+    description: turn a device off
+    params: [{name: device, types: [device]}]
+    keywords: [turn off, switch off, stop, shut off]
+    kind: devices
+  explain:
+    description: tell about an exhibit
+    params: [{name: exhibit, types: [exhibit]}]
+    keywords: [explain, describe, present, talk about]
+    kind: talking
+  say:
+    description: say something
+    params: [{name: text, types: [text]}]
+    keywords: [say, tell, announce, greet, welcome, thank, remind, warn]
+    kind: talking
+  ask:
+    description: ask something
+    params: [{name: text, types: [text]}]
+    keywords: [ask]
+    kind: talking
+examples:
+  - command: Take the visitor to the statue and tell them about it.
+    actions: 'guide(visitor, bronze_statue) explain(bronze_statue)'
+  - command: Bring a map to the guest in the lobby.
+    actions: 'pick_up(brochure) go_to(lobby) give(brochure, visitor)'
+  - command: Turn off the projector in the first gallery.
+    actions: 'go_to(gallery_1) switch_off(projector)'
+  - command: Tell the guard that the cafe is closing.
+    actions: 'find(guard) say("The cafe is closing.")'
+  - command: Clean the restrooms.
+    actions: 'clean(restroom)'
 """
 
 

@@ -297,3 +297,16 @@ def test_thanks_said_back_in_a_domain_without_the_verb_say_thanks(tmp_path):
     steps = [Action("speak", ("Thank the principal!",))]
     assert phrased(school, command, steps, resolver_for(school).mentions(command), school.examples) == \
         [Action("speak", (STOCK_PHRASES["thank"],))]
+
+
+def test_the_embedded_default_thanks_the_visitors_in_a_domain_of_ones_own(tmp_path):
+    """Through the embedded model, in a museum written from the docs alone: "thank the visitors for
+    coming" said "for coming", a piece of what the thanks were for."""
+    from cas.datasets.pools import pipeline_from_spec
+    from cas.domain.load import load_domain
+    from tests.user_domains import MUSEUM, write_domain
+
+    museum = load_domain(write_domain(tmp_path, MUSEUM))
+    pipeline = pipeline_from_spec(museum, "default", use_cache=False)
+    said = [a.args[0] for a in pipeline.translate("Thank the visitors for coming and say goodbye.").actions if a.name == "say"]
+    assert said[0] == "Thank you for coming!"

@@ -285,6 +285,9 @@ def test_after_say_comes_what_is_said_not_whom(home_domain):
     # without its own word there is nothing it is for: the stock phrase (cas.pipeline.phrases) says it
     ("Thank my friend and put the flowers in the vase.", [], []),
     ("Say thank you to the guest.", [], []),
+    # with no one welcomed before it, "to" says whom: "say welcome to each of the two guests"
+    ("Say welcome to each of the two guests.", [], []),
+    ("Welcome everyone to the party.", ["the party"], ["welcome"]),
 ])
 def test_a_verb_of_courtesy_reports_what_it_is_for(home, command, reports, courtesy):
     """"Thank the janitor for cleaning the kitchen" asks for thanks, not for the kitchen to be cleaned:

@@ -100,6 +100,8 @@ COURTESY = {"thank": ("for", "thank you for", "!"), "congratulate": ("on", "cong
             "welcome": ("to", "welcome to", "!")}
 LISTENER_WORDS = ("you", "your")  # a report about "them" is said to them
 UNKNOWN_ADDRESSEE = 2  # words of an addressee the domain has no entity for ("my husband", "the new intern")
+# courtesies whose word, right after the verb, says whom it is said to ("say welcome to the guests")
+_WHOM_AFTER = frozenset({"welcome"})
 COURTESY_GAP = 3  # words of whom a courtesy is said to that the domain has no entity for ("the new intern")
 LET_KNOW_GAP = 6  # words an addressee may take between "let" and "know" ("let both of my roommates know")
 PLACE_LOOKAHEAD = 6  # words searched past an addressee for the `that` of "everyone in the living room that"
@@ -345,6 +347,8 @@ def _courtesy(tokens: list[tuple[str, int, int]], i: int, mentions: Sequence[Men
     word = COURTESY[tokens[i][0]][0]
     # past whom it is said to, a person the domain may have no entity for ("thank the janitor for ...")
     j = _after_addressee(tokens, i + 1, mentions)
+    if j == i + 1 and tokens[i][0] in _WHOM_AFTER:  # "say welcome to the two guests": whom, not where
+        return None
     j = next((k for k in range(j, min(_clause_end(tokens, j), j + COURTESY_GAP + 1)) if tokens[k][0] == word), j)
     if j + 1 >= len(tokens) or tokens[j][0] != word:
         return None
