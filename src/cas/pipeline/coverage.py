@@ -23,8 +23,8 @@ it (`cas.pipeline.parts`; the editor would say "nothing does 'open the door'"):
   the mail, nor "tell my nephew it's time for bed" by the story its "tell" may also mean. A part that
   reports something, or opens with a kind of speech (`STOCK_PHRASES`: "welcome them", "thank my
   friend"), asks for speech even where no keyword of the domain's reads its verb; where the program
-  has fewer speech steps than parts that report, a reporting part is done only by speech that has a
-  word of its own ("thank my roommate for doing the dishes and ask them to take out the trash" is not
+  has fewer speech steps than such parts, one of them is done only by speech that has a word of its
+  own ("thank my roommate for doing the dishes and ask them to take out the trash" is not
   asked by the thanks). Where neither the part's translation nor its keyword reading says a kind of
   speech, it says what anyone says ("Welcome!"). A command of
   one part is left out only where it asks for more than the way and the program has none of what it
@@ -79,8 +79,8 @@ from cas.pipeline.verifiers import opposite, says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")
-# words too common to tell which part a speech step says: articles, pronouns, prepositions, auxiliaries
 _OPENERS = frozenset({"please", "and", "then", "also", "now"})  # words before a part's verb
+# words too common to tell which part a speech step says: articles, pronouns, prepositions, auxiliaries
 _LITTLE = frozenset({"the", "and", "for", "you", "your", "them", "they", "him", "her", "his", "their", "our", "with",
                      "that", "this", "are", "was", "were", "has", "have", "will", "can", "not", "from", "into"})
 OBJECT_PRONOUNS = frozenset({"it", "them", "him", "her"})  # what stands for an entity named before
@@ -383,9 +383,10 @@ def cover_clauses(domain: Domain, parts: Sequence[Part], actions: list[Action], 
             # tells nothing else ("go to the bathroom and ...": `move_to(bathroom)`)
             going = all(_navigation(domain, w) for w in wanted) and ways_written(domain)
             read = [a for a in keyword_candidate(domain, text).actions if a not in translated
-                    and ((going and _navigation(domain, a.name)) or (parts[i].says and a.name in speaking and a.name in wanted) or (
-                        not _navigation(domain, a.name)
-                        and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
+                    and ((going and _navigation(domain, a.name))
+                         or (parts[i].says and a.name in speaking and a.name in wanted)
+                         or (not _navigation(domain, a.name)
+                             and (args := entity_args(domain, [a])) and not set(args) <= places(domain)))]
             done = doing(domain, translated + read, wanted, named, referred, kinds, meant)
         if kind and not asked(domain, parts[i]) and not any(step.name in speaking for step in done):
             # "welcome them" that neither the translation nor the keywords say: what anyone says

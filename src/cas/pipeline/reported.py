@@ -398,5 +398,5 @@ def courtesy_words(report: Report) -> list[str]:
     return COURTESY[report.courtesy][1].split() if report.courtesy else []
 
 
-__all__ = ["COURTESY", "Report", "courtesy_words", "outside_reports", "report_words", "reported_speech", "speech_actions", "speech_verbs",
-           "speech_words"]
+__all__ = ["COURTESY", "Report", "courtesy_words", "outside_reports", "report_words", "reported_speech",
+           "speech_actions", "speech_verbs", "speech_words"]
