@@ -46,7 +46,7 @@ from itertools import permutations
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.reported import COURTESY, Report, speech_actions
+from cas.pipeline.reported import COURTESY, Report, speech_actions, text_at
 from cas.pipeline.resolve import Mention
 
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[^\sA-Za-z0-9']")
@@ -251,12 +251,9 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
     the command's, which tell whether someone else of the listener's kind is named before the report."""
     if not reports:
         return list(actions)
-    speaking = set(speech_actions(domain))
     asking = question_actions(domain)
     style = speech_style(domain)
-    at_of = {k: next(i for i, p in enumerate(domain.actions[a.name].params) if p.is_text)
-             for k, a in enumerate(actions) if a.name in speaking}
-    at_of = {k: at for k, at in at_of.items() if at < len(actions[k].args)}
+    at_of = {k: at for k, a in enumerate(actions) if (at := text_at(domain, a)) is not None and at < len(a.args)}
     paired = _paired(actions, at_of, reports)
     out = []
     for k, step in enumerate(actions):

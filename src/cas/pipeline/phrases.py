@@ -31,7 +31,7 @@ from cas.actions import Action
 from cas.domain.model import Domain, Example
 from cas.pipeline.candidates import PRONOUNS
 from cas.pipeline.listener import speech_style
-from cas.pipeline.reported import ADDRESSEES, DETERMINERS, Report, speech_actions
+from cas.pipeline.reported import ADDRESSEES, DETERMINERS, Report, speech_actions, text_at
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.unknown import known_words
 from cas.pipeline.verifiers import names_only, spoken
@@ -85,11 +85,6 @@ def _said_for(domain: Domain, action: str, keyword: str, command: set[str], exam
     return best[1] if best else None
 
 
-def _text_at(domain: Domain, step: Action) -> int | None:
-    """Where a step's free text is among its arguments: a speech step's words (None for any other step)."""
-    return next((k for k, p in enumerate(domain.actions[step.name].params) if p.is_text), None)
-
-
 def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention],
             examples: Sequence[Example]) -> list[Action]:
     """`actions` with each speech step that says only the kind of speech saying what the examples say
@@ -100,7 +95,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     empty = _no_words_of_its_own(domain) | names | set(STOCK_PHRASES)  # "Thank my friend!" says only thanks
     out = []
     for step in actions:
-        at = _text_at(domain, step)
+        at = text_at(domain, step)
         words = _words(step.args[at]) if at is not None and at < len(step.args) else []
         own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
         # the kind of speech the step names, else the one the command asks of this action ("greet the
@@ -163,7 +158,7 @@ def without_addressee(domain: Domain, command: str, actions: Sequence[Action], m
              if m.entity in addressed or any(domain.is_a(m.entity, kind) for kind in people)}
     out = []
     for step in actions:
-        at = _text_at(domain, step)
+        at = text_at(domain, step)
         text = step.args[at] if at is not None and at < len(step.args) else ""
         cut = _addressee_tail(domain, _words(text), words, named) if text else None
         if cut is None or at is None:

@@ -51,6 +51,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from cas.actions import Action
 from cas.domain.grammar import command_words
 from cas.domain.model import Domain
 from cas.pipeline.references import COUNTS, EVERY, ORDINALS, OTHER
@@ -125,6 +126,13 @@ def speech_actions(domain: Domain) -> list[str]:
     """The domain's speech actions, in its order: those that take free text, alone (`say(text)`,
     `ask(question)`) or with whom it is said to (`notify(person, message)`)."""
     return [name for name, schema in domain.actions.items() if any(p.is_text for p in schema.params)]
+
+
+def text_at(domain: Domain, step: Action) -> int | None:
+    """Where a step's free text is among its arguments: a speech step's words (None for any other step,
+    and for one of an action the domain lacks)."""
+    schema = domain.actions.get(step.name)
+    return None if schema is None else next((k for k, p in enumerate(schema.params) if p.is_text), None)
 
 
 def speech_verbs(domain: Domain) -> list[tuple[str, ...]]:
@@ -399,4 +407,4 @@ def courtesy_words(report: Report) -> list[str]:
 
 
 __all__ = ["COURTESY", "Report", "courtesy_words", "outside_reports", "report_words", "reported_speech",
-           "speech_actions", "speech_verbs", "speech_words"]
+           "speech_actions", "speech_verbs", "speech_words", "text_at"]
