@@ -14,6 +14,9 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
   comes before each pour, and whose speech action greets and thanks with no worked example of either.
 - `MUSEUM`: a guide robot in an art museum that leads visitors to exhibits, explains them, runs the
   displays and hands out maps; its speech action thanks and welcomes, with no worked example of either.
+- `VET`: an assistant robot in a veterinary clinic whose worked examples never go anywhere, but look for
+  a person before handing them a thing or speaking to them (`find(owner) say(...)`), and take a thing
+  with another step between the taking and the handing.
 """
 
 from pathlib import Path
@@ -578,6 +581,127 @@ examples:
     actions: 'find(guard) say("The cafe is closing.")'
   - command: Clean the restrooms.
     actions: 'clean(restroom)'
+"""
+
+
+VET = """\
+name: vet_clinic
+description: An assistant robot in a small veterinary clinic that fetches supplies, moves animals' carriers, talks with owners and keeps rooms clean.
+types:
+  place: null
+  room: place
+  container: place
+  supply: null
+  animal: null
+  person: null
+entities:
+  room:
+    - {name: waiting_room, aliases: [waiting room, waiting area, lobby]}
+    - {name: exam_room, aliases: [exam room, examination room, consultation room]}
+    - {name: surgery, aliases: [operating room, surgery room]}
+    - {name: kennels, aliases: [kennel, kennel room, boarding room]}
+    - {name: pharmacy, aliases: [dispensary, medicine room]}
+  container:
+    - {name: supply_cabinet, aliases: [supply cabinet, cupboard, cabinet]}
+    - {name: fridge, aliases: [refrigerator, vaccine fridge]}
+  place:
+    - {name: reception_desk, aliases: [reception, front desk, counter]}
+    - {name: exam_table, aliases: [exam table, table]}
+  supply:
+    - {name: bandage, aliases: [bandages, gauze], location: supply_cabinet}
+    - {name: syringe, aliases: [syringes, needle], location: supply_cabinet}
+    - {name: vaccine, aliases: [vaccines, shot, rabies vaccine], location: fridge}
+    - {name: treats, aliases: [treat, dog treats, snacks], location: reception_desk}
+    - {name: leash, aliases: [lead, dog leash], location: reception_desk}
+    - {name: carrier, aliases: [cat carrier, pet carrier, crate]}
+    - {name: chart, aliases: [file, medical record, patient file], location: reception_desk}
+    - {name: towel, aliases: [towels], location: supply_cabinet}
+  animal:
+    - {name: dog, aliases: [puppy, labrador, rex]}
+    - {name: cat, aliases: [kitten, whiskers]}
+  person:
+    - {name: owner, aliases: [client, pet owner, customer, mrs jones]}
+    - {name: vet, aliases: [doctor, veterinarian, dr lee]}
+    - {name: nurse, aliases: [vet nurse, technician, assistant]}
+actions:
+  go_to:
+    description: move to a place or a room
+    params: [{name: destination, types: [place]}]
+    keywords: [go, walk, move, head, return, come]
+    role: navigation
+    kind: moving
+  find:
+    description: look for a person or an animal
+    params: [{name: who, types: [person, animal]}]
+    keywords: [find, look for, locate, search for]
+    role: search
+    kind: moving
+  open:
+    description: open a container
+    params: [{name: container, types: [container]}]
+    keywords: [open, unlock]
+    kind: handling
+  close:
+    description: close a container
+    params: [{name: container, types: [container]}]
+    keywords: [close, shut, lock]
+    kind: handling
+  take:
+    description: take a supply
+    params: [{name: supply, types: [supply]}]
+    keywords: [take, get, grab, fetch, pick up, collect]
+    kind: handling
+  put:
+    description: put the held supply at a place
+    params: [{name: supply, types: [supply]}, {name: place, types: [place]}]
+    keywords: [put, place, leave, store, put away, drop off]
+    kind: handling
+  hand:
+    description: hand the held supply to a person
+    params: [{name: supply, types: [supply]}, {name: person, types: [person]}]
+    keywords: [give, hand, bring, pass, deliver]
+    kind: handling
+  lead:
+    description: lead a person or an animal to a room
+    params: [{name: who, types: [person, animal]}, {name: room, types: [room]}]
+    keywords: [lead, walk, take, escort, show, bring]
+    kind: moving
+  feed:
+    description: give an animal treats
+    params: [{name: animal, types: [animal]}]
+    keywords: [feed, treat]
+    kind: caring
+  weigh:
+    description: weigh an animal
+    params: [{name: animal, types: [animal]}]
+    keywords: [weigh]
+    kind: caring
+  clean:
+    description: clean a room or a place
+    params: [{name: place, types: [place]}]
+    keywords: [clean, disinfect, wipe, mop, tidy]
+    kind: caring
+  say:
+    description: say something to the people here
+    params: [{name: text, types: [text]}]
+    keywords: [say, tell, announce, greet, welcome, thank, remind, let know]
+    kind: talking
+  ask:
+    description: ask something
+    params: [{name: text, types: [text]}]
+    keywords: [ask]
+    kind: talking
+examples:
+  - command: Bring a bandage to the vet.
+    actions: 'take(bandage) find(vet) hand(bandage, vet)'
+  - command: Take the dog to the exam room and weigh him.
+    actions: 'lead(dog, exam_room) weigh(dog)'
+  - command: Tell the owner the doctor will see them soon.
+    actions: 'find(owner) say("The doctor will see you soon.")'
+  - command: Get a vaccine from the fridge.
+    actions: 'open(fridge) take(vaccine) close(fridge)'
+  - command: Disinfect the exam table.
+    actions: 'clean(exam_table)'
 """
 
 

@@ -523,8 +523,9 @@ def test_a_left_out_part_that_reports_something_keeps_the_speech_that_says_it(ho
 
 def test_a_command_of_one_part_is_left_out_where_the_program_does_none_of_what_it_asks(home_domain):
     """"Sweep the entrance with the broom" as `grab(broom)`: the one part asks to vacuum and nothing
-    vacuums; the way alone ("walk through the hallway"), speech, and a program that does the asked
-    step stay as they are."""
+    vacuums; the way alone ("walk through the hallway") and a program that does the asked step stay as
+    they are. A part that reports something is left out by a program that says nothing ("tell my
+    friend the pie is in the fridge" as a delivery) and done by one that speaks."""
     def out(command, program):
         return left_out(home_domain, clauses_of(home_domain, command), acts(program))
 
@@ -534,7 +535,57 @@ def test_a_command_of_one_part_is_left_out_where_the_program_does_none_of_what_i
     command = "Tell my roommate that dinner is ready."
     mentions = resolver_for(home_domain).mentions(command)
     said = [(r.start, r.end) for r in reported_speech(home_domain, command, mentions)]
-    assert left_out(home_domain, command_parts(home_domain, command, said, mentions), acts("approach(roommate)")) == []
+    parts = command_parts(home_domain, command, said, mentions)
+    assert left_out(home_domain, parts, acts("approach(roommate)")) == [0]
+    assert left_out(home_domain, parts, acts('approach(roommate) say("Dinner is ready.")')) == []
+
+
+def test_a_command_that_only_speaks_keeps_no_step_on_what_it_never_names(home_domain):
+    """"Tell my friend the pie is in the fridge" as a delivery of the groceries: the one part reports
+    something and nothing says it, so it is translated on its own; the steps on the groceries, which
+    the command never names, go (with their reason), and the step on the friend it names stays."""
+    command = "Tell my friend the pie is in the fridge."
+    llm = ScriptedLLM(["grab(groceries)\ndeliver(groceries, friend)", 'approach(friend)\nsay("The pie is in the fridge.")'])
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(command)
+    assert [str(a) for a in result.actions] == ["approach(friend)", 'say("The pie is in the fridge.")']
+    assert sorted(r.text for r in result.removed if "does not name" in r.reason) == \
+        ["deliver(groceries, friend)", "grab(groceries)"]
+    # where the clause says it without going to the friend, the delivery to them becomes the way there
+    bare = Pipeline(home_domain, ScriptedLLM(["grab(groceries)\ndeliver(groceries, friend)", 'say("The pie is in the fridge.")']),
+                    config_from_options({"clauses": "on"})).translate(command)
+    assert [str(a) for a in bare.actions] == ["approach(friend)", 'say("The pie is in the fridge.")']
+    kept = Pipeline(home_domain, ScriptedLLM(["approach(friend)", 'say("The pie is in the fridge.")']),
+                    config_from_options({"clauses": "on"})).translate(command)
+    assert [str(a) for a in kept.actions] == ["approach(friend)", 'say("The pie is in the fridge.")']
+
+
+def test_waking_someone_is_speech_said_as_waking_and_in_its_parts_order(home_domain):
+    """"Go to the bedroom and wake my roommate up" as `approach(roommate) say("Go!") move_to(bedroom)`:
+    the speech has no word of its own and the command names a kind of speech (waking), so it says
+    that; and the waking part owns the speech, so the parts' steps go in the parts' order."""
+    command = "Go to the bedroom and wake my roommate up."
+    llm = ScriptedLLM(['approach(roommate)\nsay("Go!")\nmove_to(bedroom)'] * 3)
+    steps = [str(a) for a in Pipeline(home_domain, llm, config_from_options({"clauses": "on", "order": "on"}))
+             .translate(command).actions]
+    assert steps[:2] == ["move_to(bedroom)", "approach(roommate)"] and steps[2].startswith('say("Wake up')
+    # speech of another keyword in a command of no kind of speech stays as it is
+    plain = Pipeline(home_domain, ScriptedLLM(['grab(candy)\nsay("Give the candy!")\ndeliver(candy, nephew)'] * 3),
+                     config_from_options({"clauses": "on"})).translate("Give the candy to my nephew but don't tell my roommate.")
+    assert not any(str(a).startswith('say("Wake') or "o'clock" in str(a) for a in plain.actions)
+
+
+def test_the_embedded_default_says_what_a_one_part_command_reports(home_domain):
+    """Through the embedded model: the pie is said to be in the fridge, nothing is delivered; and the
+    roommate is woken in the bedroom after going there."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    pie = [str(a) for a in pipeline.translate("Tell my friend the pie is in the fridge.").actions]
+    assert pie[0] == "approach(friend)" and pie[1].startswith('say(') and "fridge" in pie[1].lower()
+    assert not any(s.startswith(("grab(", "deliver(")) for s in pie)
+    woken = [str(a) for a in pipeline.translate("Go to the bedroom and wake my roommate up.").actions]
+    assert woken.index("move_to(bedroom)") < woken.index("approach(roommate)")
+    assert any(s.startswith('say("Wake up') for s in woken)
 
 
 def test_the_embedded_default_sweeps_the_entrance(home_domain):

@@ -27,8 +27,9 @@ def fetched(domain, program: str, limit: int = 8) -> str:
 
 def test_the_fetch_step_and_the_carried_actions_are_read_from_the_worked_examples(warehouse, tmp_path):
     assert fetch_reading(warehouse) == ("pick", frozenset({"place", "hand"}))
-    # the office's examples go somewhere between the taking and the giving: the way to places fetches there
-    assert fetch_reading(load_domain(DOMAINS / "office" / "office.yaml")) == (None, frozenset())
+    # the office's examples go somewhere between the taking and the giving: still the taking (the way to
+    # places puts it in there, so the fetch option is off: `test_the_pipeline_option_and_what_it_reports`)
+    assert fetch_reading(load_domain(DOMAINS / "office" / "office.yaml")) == ("pick_up", frozenset({"give", "drop_off"}))
     path = tmp_path / "shelf.yaml"
     path.write_text("""name: shelf
 types: {item: null, person: null}
@@ -40,6 +41,21 @@ examples:
   - {command: Give the box to the clerk., actions: 'hand(box, clerk)'}
 """)
     assert fetch_reading(load_domain(path)) == (None, frozenset())  # no example takes a thing first
+
+
+def test_the_fetch_step_is_read_past_steps_on_other_things(tmp_path):
+    """A vet clinic's "Bring a bandage to the vet" is `take(bandage) find(vet) hand(bandage, vet)`: the
+    search between is on someone else, so the taking is still what comes before the handing; and its
+    examples never go anywhere, so the way to places fetches nothing and the fetch option is on."""
+    from tests.user_domains import VET, write_domain
+
+    vet = load_domain(write_domain(tmp_path, VET))
+    assert fetch_reading(vet) == ("take", frozenset({"hand"}))
+    llm = ScriptedLLM(["hand(leash, owner)"])
+    pipeline = Pipeline(vet, llm, PipelineConfig())
+    assert pipeline.arrives() and pipeline.fetches()
+    assert [str(a) for a in pipeline.translate("Bring the leash to the owner in the waiting room.").actions] == \
+        ["take(leash)", "hand(leash, owner)"]
 
 
 def test_a_carried_step_on_a_thing_nothing_took_gets_the_fetch_first(warehouse):

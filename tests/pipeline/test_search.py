@@ -89,3 +89,19 @@ examples:
         'find(team) tell(team, "lunch is served")'
     for command in ("Let everyone know that lunch is served.", "Tell everybody that lunch is served."):
         assert look(floor, command, 'tell(team, "lunch is served")') == 'tell(team, "lunch is served")', command
+
+
+def test_where_the_examples_only_look_for_people_they_are_looked_for_before_they_are_dealt_with(tmp_path):
+    """A vet clinic whose worked examples never go anywhere but look for the owner before speaking to
+    them (`find(owner) say(...)`): a person is looked for before the first step that deals with them,
+    the welcome before the leading; the dog, which the examples lead without looking, is not."""
+    from tests.user_domains import VET, write_domain
+
+    vet = load_domain(write_domain(tmp_path, VET))
+    assert look(vet, "Ask the owner whether the dog has eaten today.", 'ask("Has the dog eaten today?")') == \
+        'find(owner) ask("Has the dog eaten today?")'
+    assert look(vet, "Welcome Mrs Jones and take her to the exam room.", 'say("Welcome!") lead(owner, exam_room)') == \
+        'find(owner) say("Welcome!") lead(owner, exam_room)'
+    assert look(vet, "Weigh the puppy.", "weigh(dog)") == "weigh(dog)"
+    assert look(vet, "Bring the leash to the owner in the waiting room.", "take(leash) hand(leash, owner)") == \
+        "take(leash) hand(leash, owner)"  # the command says where they are

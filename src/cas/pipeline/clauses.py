@@ -18,7 +18,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from cas.actions import Action, Removal, format_sequence
-from cas.domain.model import Domain
+from cas.domain.model import ANY, Domain
+from cas.pipeline.arrival import going_actions
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
 from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
@@ -37,13 +38,16 @@ class Mended:
     sent: list[str] = field(default_factory=list)  # the left-out parts as they were translated
     echoed: list[Action] = field(default_factory=list)  # speech that said a part back
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
+    unasked: list[Action] = field(default_factory=list)  # steps on what a command that only speaks never names
 
     def removals(self) -> list[Removal]:
         """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
         return ([Removal(format_sequence([a]), "it says a part of the command back instead of doing it", a)
                  for a in self.echoed]
                 + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what "
-                           "the command asks", a) for a in self.doubled])
+                           "the command asks", a) for a in self.doubled]
+                + [Removal(format_sequence([a]), "it acts on what the command does not name, and the command asks "
+                           "only for speech", a) for a in self.unasked])
 
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
@@ -56,7 +60,8 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         program, instead = asked_instead(domain, parts, program)
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
-        return Mended(program, instead + bound, added, [], sent, echoed, doubled)
+        program, unasked = _beside_the_speech(domain, parts, program, added)
+        return Mended(program, instead + bound, added, [], sent, echoed, doubled, unasked)
 
     program, cut = fragments(domain, parts, actions)
     unechoed, echoed, said = said_back(domain, parts, program)
@@ -80,6 +85,43 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         result.echoed = cut + result.echoed
     result.actions, result.reordered = in_order(domain, parts, result.actions, by_words)
     return result
+
+
+def _beside_the_speech(domain: Domain, parts: Sequence[Part], program: list[Action], added: Sequence[Action]
+                       ) -> tuple[list[Action], list[Action]]:
+    """A command of one part that asks only for speech, which the program left out and the part's own
+    translation said: the program's other steps on an entity the command never names go ("tell my
+    friend the pie is in the fridge" as `grab(groceries) deliver(groceries, friend)`, then
+    `approach(friend) say(...)`: the groceries are nobody's). Steps on what it names stay, and where a
+    step that goes named someone the command names and no other step does, the way to them takes its
+    place (`deliver(groceries, friend)` as `approach(friend)`)."""
+    speaking = set(speech_actions(domain))
+    if len(parts) != 1 or not parts[0].says or not any(a.name in speaking for a in added):
+        return program, []
+    named = set(parts[0].evidence.entities)
+    kept, gone = [], []
+    for step in program:
+        things = [arg for arg in step.args if arg in domain.entities]
+        if step in added or step.name in speaking or all(t in named for t in things):
+            kept.append(step)
+            continue
+        gone.append(step)
+        kept.extend(way for e in things if e in named and not any(e in other.args for other in program if other not in gone)
+                    and (way := _way_to(domain, e)) is not None and way not in kept)
+    return kept, gone
+
+
+def _way_to(domain: Domain, entity: str) -> Action | None:
+    """The step that goes to `entity`: of the actions that take the robot somewhere (or look for
+    someone) and take it, the one whose parameter is of the fewest types other than "any"
+    (`approach(friend)` before `move_to(friend)`); None where none does."""
+    ways = [Action(name, (entity,)) for name in sorted(going_actions(domain, ("navigation", "search")))
+            if len([p for p in domain.actions[name].params if not p.is_text]) == 1]
+    def types(way: Action) -> tuple[str, ...]:
+        return next(p for p in domain.actions[way.name].params if not p.is_text).types
+
+    fits = [way for way in ways if domain.check(way) is None]
+    return min(fits, key=lambda way: (ANY in types(way), len(types(way))), default=None)
 
 
 __all__ = ["Mended", "mended"]

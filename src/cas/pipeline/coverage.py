@@ -149,9 +149,9 @@ def left_out(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -
     speaking = set(speech_actions(domain))
     if len(parts) == 1:
         wanted = {a for a in asked(domain, parts[0]) if not _navigation(domain, a)}
-        if parts[0].says and not asked(domain, parts[0]):  # "thank the janitor for ...": speech, by no keyword
+        if parts[0].says:  # "thank the janitor for ...", "tell my friend the pie is in the fridge": speech
             return [0] if speaking and not speaking & {a.name for a in actions} else []
-        return [0] if wanted and not parts[0].says and not kin(domain, wanted) & {a.name for a in actions} else []
+        return [0] if wanted and not kin(domain, wanted) & {a.name for a in actions} else []
     names = {a.name for a in actions}
     used = {stem(e) for e in entity_args(domain, actions)}
     # going to someone is not doing what a part asks with them: "take the mail to my roommate and ask
@@ -524,7 +524,8 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     """The program with its parts' steps in the order the parts happen (`Part.rank`: "before you vacuum
     the hallway, close the front door" closes first; "put the cake on the table and call everyone to
     dinner" says it last), and the steps moved. A step belongs to the first part that asks for its
-    action (or its kin) and names all its entities; a step that belongs to none goes with the step
+    action (or its kin; speech, where the part reports or opens with a kind of speech, `_asks`) and
+    names all its entities; a step that belongs to none goes with the step
     after it where it is the way somewhere (the way to a place or a person goes with what is done
     there, speech too), and otherwise with the next step that names an entity, past speech
     (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping).
@@ -533,10 +534,12 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     descriptions which part a step is of is a guess)."""
     if not by_words and all(p.rank == k for k, p in enumerate(parts)):
         return list(actions), []
+    speaking = set(speech_actions(domain))
+    wants = [_asks(domain, p, speaking) for p in parts]  # "and wake my roommate up" asks for speech
     owner: list[int | None] = []
     for step in actions:
         args = {stem(e) for e in entity_args(domain, [step])}
-        owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, asked(domain, p))
+        owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, wants[k])
                            and args <= {stem(e) for e in p.evidence.entities}), None))
     following: int | None = None  # the owner of the next step that names an entity
     after: int | None = None  # the owner of the step right after

@@ -34,6 +34,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.arrival import arrivals_of, carried_actions, first_place, navigation_action, places, thing_of
+from cas.pipeline.search import search_action
 
 FETCH = ("auto", "on", "off")
 
@@ -52,16 +53,26 @@ def fetch_reading(domain: Domain) -> tuple[str | None, frozenset[str]]:
         nav = navigation_action(domain)
         where = places(domain)
         votes: dict[str, int] = {}
+        searching = search_action(domain)
+        search = searching.name if searching else None
         for example in domain.examples:
-            for before, step in zip(example.actions, example.actions[1:]):
+            for at, step in enumerate(example.actions):
                 thing = thing_of(domain, step, where, instances=False)
-                if thing is not None and len(step.args) > 1 and before.args == (thing,) \
-                        and (nav is None or before.name != nav.name) and before.name != step.name:
+                before = _last_on(example.actions[:at], thing)
+                if thing is not None and len(step.args) > 1 and before is not None and before.args == (thing,) \
+                        and before.name not in (nav.name if nav else None, search, step.name):
                     votes[before.name] = votes.get(before.name, 0) + 1
         fetch = max(votes, key=lambda name: votes[name]) if votes else None
         return fetch, carried_actions(domain, fetch, nav.name if nav else "", where)
 
     return domain.derived("fetch-reading", build)
+
+
+def _last_on(steps: Sequence[Action], thing: str | None) -> Action | None:
+    """The last of `steps` that names `thing` (None where none does, or `thing` is None): what the
+    worked example last did to it before the step at hand, with other things' steps between skipped
+    (`take(bandage) find(vet) hand(bandage, vet)`: `take`)."""
+    return next((step for step in reversed(steps) if thing is not None and thing in step.args), None)
 
 
 def with_fetches(domain: Domain, actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:

@@ -39,7 +39,7 @@ from cas.pipeline.verifiers import names_only, spoken
 _WORD = re.compile(r"[a-z']+")
 # what a kind of speech says where no worked example shows it: a greeting says hello
 STOCK_PHRASES = {"greet": "Hello!", "welcome": "Welcome!", "thank": "Thank you!", "congratulate": "Congratulations!",
-                 "apologize": "I am sorry.", "apologise": "I am sorry."}
+                 "apologize": "I am sorry.", "apologise": "I am sorry.", "wake": "Wake up!"}
 _MAX_WHOM = 8  # words of whom speech is said to, and where they are ("to the guests in the living room")
 LINKING = frozenset({"at", "in", "on", "to", "for", "with", "and", "of", "by", "from", "please"})  # "greet the guests at the entrance"
 
@@ -99,9 +99,11 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         words = _words(step.args[at]) if at is not None and at < len(step.args) else []
         own = {k.lower() for k in domain.actions[step.name].keywords} if at is not None else set()
         # the kind of speech the step names, else the one the command asks of this action ("greet the
-        # customer" as `say(customer)`)
+        # customer" as `say(customer)`); of speech of other keywords, a kind that says what anyone says
+        # ("go to the bedroom and wake my roommate up" as `say("Go!")`)
         said = [w for w in words if (w in keywords or w in STOCK_PHRASES) and w in asked] or (
-            [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES] if set(words) <= names else [])
+            [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES] if set(words) <= names
+            else [w for w in _words(command) if w in STOCK_PHRASES] if set(words) <= empty else [])
         text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
             if words and said and set(words) <= empty else None
         out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))

@@ -17,7 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError, checked_option
 from cas.llm.base import LLM, load_seconds
-from cas.pipeline.arrival import arrived, arrives_by_default, as_arrive, command_locations, places
+from cas.pipeline.arrival import arrivals_of, arrived, arrives_by_default, as_arrive, command_locations, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.clauses import Mended, mended
 from cas.pipeline.completion import completed
@@ -585,11 +585,14 @@ class Pipeline:
 
     def _clause_steps(self, clause: str) -> list[Action]:
         """The steps of one left-out clause: the clause translated by this pipeline with `clauses` off
-        (so a clause is never split again). A clause the pipeline refuses gives no steps."""
+        (so a clause is never split again), without the way to places, and with the fetch step only
+        where this pipeline puts it in itself. A clause the pipeline refuses gives no steps."""
         from dataclasses import replace
 
         if self._clause is None:
-            self._clause = Pipeline(self.domain, self.llm, replace(self.config, clauses=False, runnable="off", arrive="off", recipients=False),
+            alone = replace(self.config, clauses=False, runnable="off", arrive="off", recipients=False,
+                            fetch="on" if self.fetches() else "off")
+            self._clause = Pipeline(self.domain, self.llm, alone,
                                     entity_llm=self.entity_llm, examples=self.examples)
         try:
             return self._clause.translate(clause).actions
@@ -628,10 +631,11 @@ class Pipeline:
 
     def fetches(self) -> bool:
         """Whether the fetch step is put before a carried step on a thing nothing took (`fetch`; auto:
-        where the way to places, which fetches things where they are found, is off)."""
+        where the way to places, which fetches things where they are found, is off, or reads no fetch
+        step: a domain whose worked examples never go anywhere)."""
         if self.config.fetch != "auto":
             return self.config.fetch == "on"
-        return not self.arrives()
+        return not self.arrives() or arrivals_of(self.domain).fetch is None
 
     def excluded_entities(self, inference: EntityInference) -> list[str]:
         """The entities no edit's grammar offers, even where a neighbour's program uses them: those the

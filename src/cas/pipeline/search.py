@@ -11,14 +11,17 @@ domain's search action right before the first step that deals with them:
   types; the people it looks for are the entities that parameter takes.
 - **Dealing with a person** is a step that names them (`hand_over(chart, doctor)`); or, for the first
   person the command names outside what is to be said, its first speech step ("let the nurse know
-  that room 102 needs a blanket").
+  that room 102 needs a blanket"); whichever comes first ("welcome Mrs Jones and take her to the exam
+  room" looks for her before the welcome).
 - **Nobody says where** means the person has no location in the file (or the PDDL's initial state), the
   command names no place right after them ("the patient in room 102", "the nurse at the front desk"),
   and the program has no search for them already. A person named as "me" or "you" is the one the robot
   talks to, and is not looked for; nor is one named as "everyone" (or "anybody"): whoever is around
   hears an announcement.
 
-Like the rest of `+arrive`, this acts only where the worked examples write the way to places.
+Like the rest of `+arrive`, this acts only where the worked examples write the way to places, or
+where they look for a person before dealing with them (`searches_written`: a vet clinic's examples
+that never go anywhere but write `find(owner) say(...)`).
 """
 
 from __future__ import annotations
@@ -47,18 +50,47 @@ def search_action(domain: Domain) -> ActionSchema | None:
     return domain.derived("search_action", lambda: action_for(domain, SEARCH_ROLE, (["find"], ["look", "for"]), one_entity))
 
 
+def searches_written(domain: Domain) -> bool:
+    """Whether a worked example looks for a person before a later step deals with them (names them, or
+    speaks): "Tell the owner the doctor will see them soon" as `find(owner) say(...)`, in a domain
+    whose examples never write the way to a place. Read once."""
+    def build() -> bool:
+        search = search_action(domain)
+        speaking = set(speech_actions(domain))
+        return search is not None and any(
+            step.name == search.name and any(step.args[0] in later.args or later.name in speaking
+                                            for later in example.actions[at + 1:])
+            for example in domain.examples for at, step in enumerate(example.actions) if step.args)
+
+    return domain.derived("searches_written", build)
+
+
+def searched_types(domain: Domain) -> frozenset[str]:
+    """The types of the entities the worked examples look for (`owner`'s `person`, not the `animal` they
+    lead without looking): read once."""
+    def build() -> frozenset[str]:
+        search = search_action(domain)
+        return frozenset(domain.entities[step.args[0]].type for example in domain.examples for step in example.actions
+                         if search is not None and step.name == search.name and step.args and step.args[0] in domain.entities)
+
+    return domain.derived("searched_types", build)
+
+
 def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report],
                actions: Sequence[Action], limit: int) -> tuple[list[Action], list[Action]]:
     """`actions` with a search for each person the program deals with and nobody says where to find, at
     most `limit` steps; and the steps added."""
     search = search_action(domain)
     out = list(actions)
-    if search is None or not out or not arrivals_of(domain).writes_way:
+    if search is None or not out or not (arrivals_of(domain).writes_way or searches_written(domain)):
         return out, []
     wanted = search.params[0]
     where, found = places(domain), locations(domain)
     outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
-    people = [m for m in outside if domain.fits(m.entity, wanted) and m.entity not in where]
+    # where only the examples' searches say to look (`searches_written`), for the kinds they look for
+    sought = None if arrivals_of(domain).writes_way else searched_types(domain)
+    people = [m for m in outside if domain.fits(m.entity, wanted) and m.entity not in where
+              and (sought is None or (m.entity in domain.entities and domain.entities[m.entity].type in sought))]
     speaking = set(speech_actions(domain))
     added: list[Action] = []
     for k, person in enumerate(dict.fromkeys(m.entity for m in people)):
@@ -67,11 +99,11 @@ def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], report
                 or any(command[m.start:m.end].lower() in _ADDRESSED | _EVERYONE for m in said) \
                 or Action(search.name, (person,)) in out:
             continue
-        at = next((i for i, step in enumerate(out) if person in step.args), None)
-        if at is None and k == 0:
-            at = next((i for i, step in enumerate(out) if step.name in speaking), None)
-        if at is None:
+        # the first step that deals with them: names them, or (the first person) speaks
+        dealt = [i for i, step in enumerate(out) if person in step.args or (k == 0 and step.name in speaking)]
+        if not dealt:
             continue
+        at = dealt[0]
         step = Action(search.name, (person,))
         out.insert(at, step)
         added.append(step)
