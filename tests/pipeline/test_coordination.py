@@ -7,7 +7,7 @@ import pytest
 
 from cas.actions import parse_sequence
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coordination import coordinated_groups, expand_coordination
+from cas.pipeline.coordination import coordinated_groups, expand_coordination, uncrossed
 from cas.pipeline.entities import infer_entities
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.resolve import resolver_for
@@ -214,3 +214,23 @@ def test_a_member_whose_steps_come_after_the_one_before_stays_with_its_own_fetch
     mentions = infer_entities(home_domain, command, None, source="command").mentions
     assert coordinated_groups(home_domain, command, mentions)  # every guest, in turn
     assert one_at_a_time(home_domain, command, mentions, program) == program
+
+
+def test_a_step_that_crosses_two_pairs_is_done_on_the_pair_of_its_first_entity(home_domain):
+    """"Give the apple to my nephew and the banana to my friend" as `grab(apple) deliver(apple,
+    friend)`: the delivery is the apple's, to the nephew; then the pair is repeated for the banana and
+    the friend. Where the first pair is done, a step on the second alone (`grab(banana)`) goes."""
+    command = "Give the apple to my nephew and the banana to my friend."
+    mentions = infer_entities(home_domain, command, None, source="command").mentions
+
+    def fixed(program):
+        actions, crossed = uncrossed(home_domain, command, mentions, parse_sequence(program))
+        return " ".join(map(str, actions)), " ".join(map(str, crossed))
+
+    assert fixed("grab(apple) deliver(apple, friend)") == ("grab(apple) deliver(apple, nephew)", "deliver(apple, friend)")
+    assert fixed("grab(apple) deliver(apple, nephew) grab(banana)") == ("grab(apple) deliver(apple, nephew)", "grab(banana)")
+    done = "grab(apple) deliver(apple, nephew) grab(banana) deliver(banana, friend)"
+    assert fixed(done) == (done, "")
+    result = Pipeline(home_domain, ScriptedLLM(["grab(apple)\ndeliver(apple, friend)"]), PipelineConfig()).translate(command)
+    assert [str(a) for a in result.actions] == ["grab(apple)", "deliver(apple, nephew)", "grab(banana)", "deliver(banana, friend)"]
+    assert any("mixes two pairs" in r.reason and r.text == "deliver(apple, friend)" for r in result.removed)

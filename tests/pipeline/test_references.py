@@ -33,6 +33,10 @@ def named(domain, command, references=True):
     ("Take two staplers to visitor.", ["stapler", "visitor_1"]),
     ("Give both staplers the visitor.", ["stapler", "visitor_1"]),
     ("Bring the stapler to both visitors.", ["stapler", "visitor_1", "visitor_2"]),
+    # an ordinal whose noun is left out: of what the nearest numbered mention before it names
+    ("Give the stapler to the first visitor and the blue folder to the second.", ["stapler", "visitor_1", "blue_folder", "visitor_2"]),
+    ("Greet the first visitor, then the third one.", ["visitor_1", "visitor_3"]),
+    ("The second time, greet the visitor.", ["visitor_1"]),  # an ordinal with its own noun is no visitor
 ])
 def test_numbered_instances_follow_ordinals_and_counts(office, command, expected):
     assert named(office, command) == expected

@@ -21,6 +21,10 @@ the steps that act on the first are repeated for the other, right after them:
   When a step acts on the second pair together and none on the first ("serve wine to table one and
   coffee to table two" as `pick_up(wine) serve(coffee, table_2)`), the second's steps are repeated
   with the first, before them.
+- A step that crosses two pairs, naming one entity of each, is first done on the pair of its first
+  entity (`uncrossed`: "give the apple to my nephew and the banana to my friend" as `deliver(apple,
+  friend)` is `deliver(apple, nephew)`), and a step on the second pair alone goes where the program
+  joins the first and not the second, so the first pair's steps are then repeated with the second.
 - A step that takes two coordinated entities in two of its parameters of different types goes first
   (`across_parts`): they play one part ("bring me a water from the fridge and some crackers" is no `deliver(water,
   crackers)`).
@@ -271,6 +275,38 @@ def across_parts(domain: Domain, command: str, mentions: Sequence[Mention],
     for step in actions:
         (taken if across(step) else kept).append(step)
     return kept, taken
+
+
+def uncrossed(domain: Domain, command: str, mentions: Sequence[Mention],
+              actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """The program with each step that crosses two pairs put right, and the steps as they were. A step
+    that names one entity of each pair ("give the apple to my nephew and the banana to my friend" as
+    `deliver(apple, friend)`) is done on the pair of its first entity (`deliver(apple, nephew)`); where
+    the program joins the first pair and not the second, a step on the second's entities alone
+    (`grab(banana)`) goes. `expand_coordination`, run next, then does the other pair as this one."""
+    program = list(actions)
+    crossed: list[Action] = []
+    for keys in coordinated_pairs(domain, command, mentions):
+        back = {second: first for first, second in keys.items()}
+        second = set(back)
+        mended: list[Action] = []
+        for step in program:
+            named = [a for a in step.args if domain.entity(a) is not None]
+            if named and set(named) & set(keys) and set(named) & second:
+                to = keys if named[0] in back else back  # the pair of its first entity
+                fixed = Action(step.name, tuple(to.get(a, a) for a in step.args))
+                crossed.append(step)
+                if fixed not in mended and domain.check(fixed) is None:
+                    mended.append(fixed)
+                continue
+            mended.append(step)
+        if _joined(mended, keys) and not _joined(mended, second):
+            alone = [step for step in mended if (named := {a for a in step.args if domain.entity(a) is not None})
+                     and named <= second]
+            crossed += alone
+            mended = [step for step in mended if step not in alone]
+        program = mended
+    return program, crossed
 
 
 def _joined(program: Sequence[Action], pair) -> bool:

@@ -21,7 +21,7 @@ from cas.pipeline.arrival import arrivals_of, arrived, arrives_by_default, as_ar
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.clauses import Mended, mended
 from cas.pipeline.completion import completed
-from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time
+from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
 from cas.pipeline.fetching import as_fetch, left_on_the_way, taken_again, with_fetches
@@ -465,8 +465,10 @@ class Pipeline:
         clause_raw = {f"clause@{i}": text for i, text in enumerate(by_parts.sent, 1)}
         coordinated: list[Action] = []
         across: list[Action] = []
+        crossed: list[Action] = []
         if cfg.coordination:
             actions, across = across_parts(self.domain, command, inference.mentions, actions)
+            actions, crossed = uncrossed(self.domain, command, inference.mentions, actions)
             actions, coordinated = expand_coordination(self.domain, command, inference.mentions, actions,
                                                        limit, cfg.constrained and cfg.statics)
         swapped: list[Action] = []
@@ -526,6 +528,8 @@ class Pipeline:
             removed=list(best.removed) + restart + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
+            [Removal(format_sequence([a]), "it mixes two pairs the command names (done instead on the pair of its first "
+                     "entity), or does the second pair's alone where the program does the first together", a) for a in crossed] +
             [Removal(format_sequence([a]), "the thing is in hand already (taken before, and no step since let it go)", a) for a in again]
             + [Removal(format_sequence([a]), "it leaves the thing where the command does not say, and the next step on it takes "
                        "it elsewhere (or opens or closes what only that step used)", a) for a in on_the_way]

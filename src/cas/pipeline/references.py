@@ -11,6 +11,8 @@ are derived from the domain's names and initial facts; none is written for a par
   one after the first that the command does not already name. A count or quantifier picks several
   ("both", "two": the first n; "each", "every", "all": every one). It counts only the mention it comes
   before: not one past a preposition or another mention ("bring two pillows to room 205" is one room).
+  An ordinal whose noun is left out ("... to the first guest and the banana to the second", "the
+  second one") picks from what the nearest numbered mention before it names.
 - **Siblings** (entities whose names end in the same head noun: `bedroom_lamp`, `living_room_lamp`;
   `table`, `coffee_table`). Take a mention that does not spell out its entity's own name, in a command
   that also names an entity *related* to some siblings and not to the resolved one. An alias of several
@@ -216,6 +218,7 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
     index = reference_index(domain)
     words = _Words.of(command, mentions)
     out = _numbered(index, words, mentions) + _head_mentions(index, command, mentions)
+    out += _elliptical_ordinals(index, command, out)
     out.sort(key=lambda m: m.start)
     out, typed = _quantified_groups(index, command, words, out)
 
@@ -257,6 +260,25 @@ def _numbered(index: ReferenceIndex, words: _Words, mentions: list[Mention]) -> 
             continue
         out.extend(Mention(m, mention.start, mention.end, mention.text) for m in picked)
         named.update(picked)
+    return out
+
+
+_ELLIPTICAL = re.compile(r"\bthe (" + "|".join(ORDINALS) + r")(?: one)?\b(?! *[a-z])|\bthe (" + "|".join(ORDINALS)
+                         + r") one\b")
+
+
+def _elliptical_ordinals(index: ReferenceIndex, command: str, mentions: list[Mention]) -> list[Mention]:
+    """An ordinal with its noun left out ("the apple to the first guest and the banana to the second"):
+    the nth instance of what the nearest numbered mention before it names, where no mention covers it."""
+    out: list[Mention] = []
+    for match in _ELLIPTICAL.finditer(command.lower()):
+        n = ORDINALS[match.group(1) or match.group(2)]
+        if any(m.start <= match.start() < m.end or match.start() <= m.start < match.end() for m in mentions):
+            continue
+        before = [m for m in mentions if m.end <= match.start() and _stem(m.entity) in index.numbered]
+        members = index.numbered[_stem(before[-1].entity)] if before else []
+        if n <= len(members):
+            out.append(Mention(members[n - 1], match.start(), match.end(), command[match.start():match.end()]))
     return out
 
 
