@@ -301,8 +301,8 @@ def uncrossed(domain: Domain, command: str, mentions: Sequence[Mention],
                 continue
             mended.append(step)
         if _joined(mended, keys) and not _joined(mended, second):
-            alone = [step for step in mended if (named := {a for a in step.args if domain.entity(a) is not None})
-                     and named <= second]
+            alone = [step for step in mended if (things := {a for a in step.args if domain.entity(a) is not None})
+                     and things <= second]
             crossed += alone
             mended = [step for step in mended if step not in alone]
         program = mended
