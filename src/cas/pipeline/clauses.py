@@ -7,7 +7,10 @@
    (`asked_instead`), and a one-entity step is bound to the object of the verb that asks for it
    (`rebound`; a wrong twin of a step on the object goes).
 3. The parts the program leaves out are translated on their own and their steps put in
-   (`cover_clauses`); then the parts' steps are put in the order the parts happen (`in_order`):
+   (`cover_clauses`); in a command of one part that asks only for speech, steps on what it never
+   names go; a step of the kind only another part asks for, on what a part whose own step deals with
+   it names, goes (`of_another_kind`: no `activate(phone)` for "put the phone on the bedside table and
+   turn off the lamp"); then the parts' steps are put in the order the parts happen (`in_order`):
    where the command tells another order than its words, and with `+order` on also where it is
    their order ("put the cake on the table and call everyone to dinner" says it last).
 """
@@ -20,7 +23,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import ANY, Domain
 from cas.pipeline.arrival import going_actions
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, rebound
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, rebound
 from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
@@ -39,6 +42,7 @@ class Mended:
     echoed: list[Action] = field(default_factory=list)  # speech that said a part back
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
     unasked: list[Action] = field(default_factory=list)  # steps on what a command that only speaks never names
+    misplaced: list[Action] = field(default_factory=list)  # another part's kind of step, on this part's entity
 
     def removals(self) -> list[Removal]:
         """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
@@ -47,7 +51,9 @@ class Mended:
                 + [Removal(format_sequence([a]), "it does the asked step on another entity, beside the step on what "
                            "the command asks", a) for a in self.doubled]
                 + [Removal(format_sequence([a]), "it acts on what the command does not name, and the command asks "
-                           "only for speech", a) for a in self.unasked])
+                           "only for speech", a) for a in self.unasked]
+                + [Removal(format_sequence([a]), "it is the kind of step another part asks for, on what this part names, "
+                           "which this part's own step deals with", a) for a in self.misplaced])
 
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
@@ -61,7 +67,8 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
         program, unasked = _beside_the_speech(domain, parts, program, added)
-        return Mended(program, instead + bound, added, [], sent, echoed, doubled, unasked)
+        program, misplaced = of_another_kind(domain, parts, program)
+        return Mended(program, instead + bound, added, [], sent, echoed, doubled, unasked, misplaced)
 
     program, cut = fragments(domain, parts, actions)
     unechoed, echoed, said = said_back(domain, parts, program)

@@ -11,8 +11,9 @@ wants, so where it is plain the step is turned round:
   open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
   program has no step of that opposite on the same arguments (so "turn off every lamp" as
-  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command
-  names the step's entity, and (3) it is the program's last step on that entity. So
+  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) a part of the
+  command that asks for the opposite names the step's entities ("put the phone on the bedside table
+  and turn off the lamp" turns no phone off), and (3) it is the program's last step on that entity. So
   `open(refrigerator)` before `place(groceries, refrigerator)` for "put the groceries in the fridge
   and close it" stays: it is the way in, not the end.
 - A step the step right next to it undoes or is undone by (`undone_at_once`), where the command asks
@@ -33,7 +34,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.fetching import fetch_reading
-from cas.pipeline.parts import Part, asked_by_any
+from cas.pipeline.parts import Part, asked, asked_by_any
 from cas.pipeline.resolve import Mention
 from cas.pipeline.verifiers import opposite
 
@@ -48,9 +49,11 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
     for i, step in enumerate(actions):
         if step.name in wanted:
             continue
-        # (1): no step of the opposite on the same arguments
-        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name)]
         args = entity_args(domain, [step])
+        # (1): no step of the opposite on the same arguments, and a part that asks for it names them ("put
+        # the phone on the bedside table and turn off the lamp" does not turn the phone off)
+        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name)
+                and any(a in asked(domain, p) and set(args) <= set(p.evidence.entities) | set(p.antecedents) for p in parts)]
         if len(turn) != 1 or not args or not set(args) <= named:
             continue
         if any(set(entity_args(domain, [later])) & set(args) for later in actions[i + 1:]):
