@@ -239,7 +239,9 @@ def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants:
     actions other parts ask for, less part `i`'s own and their kin; "put it on the table" names the
     red block only by its pronoun, so `put_down(red_block)` is no more its step than the unstacking's),
     or a step on two or more entities that part names itself and part `i` does not ("load the plates
-    into the dishwasher", in words the keywords lack, as `put_back(plate, dishwasher)`)."""
+    into the dishwasher", in words the keywords lack, as `put_back(plate, dishwasher)`), or, for a part
+    that asks for no speech, a step of an action no part asks for, of a kind only another part asks for
+    (`_of_another_kind`)."""
     args = {stem(e) for e in entity_args(domain, [step])}
 
     def own(j: int) -> set[str]:
@@ -247,8 +249,9 @@ def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants:
 
     if len(args) >= 2 and not args <= own(i) and any(args <= own(j) for j in range(len(parts)) if j != i):
         return True
-    if _of_another_kind(domain, step.name, wants, i):
-        return True
+    if step.name not in set().union(*(kin(domain, w) for w in wants)) and not wants[i] & set(speech_actions(domain)) \
+            and _of_another_kind(domain, step.name, wants, i):
+        return True  # a guess of another part's kind, which no part asks for ("activate(phone)")
     if step.name not in theirs:
         return False
     return any(step.name in kin(domain, wants[j]) and args & own(j) for j in range(len(parts)) if j != i)
@@ -520,8 +523,9 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
     nor the way to a place ("fetch towels for the guest in room 101 and then return to the lobby"
     goes to room 101 though only "return" asks to go anywhere). Where the program has the step on
     the object already, the wrong one goes ("grab the broom from the garage and sweep the hallway" as
-    `vacuum(garage) vacuum(hallway)`; "clean the end table" as `wipe(table) wipe(end_table)`). With
-    the new steps and the steps taken out."""
+    `vacuum(garage) vacuum(hallway)`; "clean the end table" as `wipe(table) wipe(end_table)`; "clean
+    the kitchen countertop", where the room before the countertop is a modifier). With the new steps
+    and the steps taken out."""
     program, made, doubled = list(actions), [], []
     nav = navigation_action(domain)
     named = {m.entity for m in mentions} - set(sources)
@@ -532,8 +536,13 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
                 or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):
             continue
         part, keywords = asking[0], domain.actions[step.name].keywords
+        def after_keyword(m: Mention) -> bool:
+            return any(ends_with(_without_particles(words_before(command, m)), k.lower()) for k in keywords)
+
+        # right after a keyword, or after a mention that is (a modifier: "clean the kitchen countertop")
         objects = [m.entity for m in mentions if part.start <= m.start and m.end <= part.end
-                   and any(ends_with(_without_particles(words_before(command, m)), k.lower()) for k in keywords)
+                   and (after_keyword(m) or any(p.end <= m.start and not command[p.end:m.start].strip() and after_keyword(p)
+                                                for p in mentions))
                    and domain.check(Action(step.name, (m.entity,))) is None]
         objects = list(dict.fromkeys(objects))
         if len(objects) == 1 and Action(step.name, (objects[0],)) not in program:
@@ -560,7 +569,7 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     the hallway, close the front door" closes first; "put the cake on the table and call everyone to
     dinner" says it last), and the steps moved. A step belongs to the first part that asks for its
     action (or its kin; speech, where the part reports or opens with a kind of speech, `_asks`) and
-    names all its entities; a step that belongs to none goes with the step
+    names all its entities, or to the one part that asks for it where no part names them; a step that belongs to none goes with the step
     after it where it is the way somewhere (the way to a place or a person goes with what is done
     there, speech too), and otherwise with the next step that names an entity, past speech
     (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping).
@@ -574,8 +583,12 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     owner: list[int | None] = []
     for step in actions:
         args = {stem(e) for e in entity_args(domain, [step])}
-        owner.append(next((k for k, p in enumerate(parts) if step.name in kin(domain, wants[k])
-                           and args <= {stem(e) for e in p.evidence.entities}), None))
+        askers = [k for k in range(len(parts)) if step.name in kin(domain, wants[k])]
+        # of the parts that ask for it, the first that names its entities; else, for a step on what no
+        # part names, the one part that asks for it ("read him a story" as `tell(snow_white)`)
+        unnamed = not any(args & {stem(e) for e in p.evidence.entities} for p in parts)
+        owner.append(next((k for k in askers if args <= {stem(e) for e in parts[k].evidence.entities}),
+                          askers[0] if len(askers) == 1 and args and unnamed else None))
     following: int | None = None  # the owner of the next step that names an entity
     after: int | None = None  # the owner of the step right after
     for at in reversed(range(len(owner))):

@@ -43,7 +43,7 @@ from cas.domain.names import ARTICLES
 from cas.pipeline.parts import Part
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import resolver_for
-from cas.pipeline.verifiers import says_back, spoken
+from cas.pipeline.verifiers import named_words, says_back, spoken
 
 _WORD = re.compile(r"[a-z']+")
 _CONDITIONS = (["if"], ["when"], ["once"], ["whenever"], ["unless"])  # words that open a condition
@@ -75,12 +75,15 @@ def said_back(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]
         while upto + 1 < len(parts) and _objects_only(parts[upto + 1]):
             upto += 1
         spans[k] = (set(range(k, upto + 1)), " and ".join(part.text for part in parts[k:upto + 1]))
+    dropped = {k: named_words(domain, text) for k, text in silent.items()}
     kept, gone, said_parts = [], [], set()
     for step in actions:
         texts = spoken(domain, [step])
-        echoed = {k for said in texts for k, part in silent.items() if says_back(said, part)}
+        # the part's names and articles may be left out of what says it back ("bring my roommate a glass
+        # of water and some crackers" as `say("Bring my water and some crackers.")`)
+        echoed = {k for said in texts for k, part in silent.items() if says_back(said, part, dropped[k])}
         echoed |= {j for said in texts for k, (covered, text) in spans.items() if len(covered) > 1
-                   and says_back(said, text) for j in covered}
+                   and says_back(said, text, named_words(domain, text)) for j in covered}
         if echoed:
             gone.append(step)
             said_parts |= echoed

@@ -11,9 +11,9 @@ wants, so where it is plain the step is turned round:
   open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
   program has no step of that opposite on the same arguments (so "turn off every lamp" as
-  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) a part of the
-  command that asks for the opposite names the step's entities ("put the phone on the bedside table
-  and turn off the lamp" turns no phone off), and (3) it is the program's last step on that entity. So
+  `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command
+  names the step's entity, and not only in parts that ask for other things ("put the phone on the
+  bedside table and turn off the lamp" turns no phone off), and (3) it is the program's last step on that entity. So
   `open(refrigerator)` before `place(groceries, refrigerator)` for "put the groceries in the fridge
   and close it" stays: it is the way in, not the end.
 - A step the step right next to it undoes or is undone by (`undone_at_once`), where the command asks
@@ -50,10 +50,14 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
         if step.name in wanted:
             continue
         args = entity_args(domain, [step])
-        # (1): no step of the opposite on the same arguments, and a part that asks for it names them ("put
-        # the phone on the bedside table and turn off the lamp" does not turn the phone off)
-        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name)
-                and any(a in asked(domain, p) and set(args) <= set(p.evidence.entities) | set(p.antecedents) for p in parts)]
+        # (1): no step of the opposite on the same arguments, nor are they named only by parts that ask for
+        # other things ("put the phone on the bedside table and turn off the lamp" turns no phone off;
+        # "... turn off the living room lamp and the bedroom lamp" names the second in a part of no verb)
+        def named_for(a: str) -> bool:
+            naming = [p for p in parts if set(args) <= set(p.evidence.entities) | set(p.antecedents)]
+            return not naming or any(a in asked(domain, p) or not asked(domain, p) for p in naming)
+
+        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name) and named_for(a)]
         if len(turn) != 1 or not args or not set(args) <= named:
             continue
         if any(set(entity_args(domain, [later])) & set(args) for later in actions[i + 1:]):

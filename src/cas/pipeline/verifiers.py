@@ -105,7 +105,7 @@ class Evidence:
     addressed: frozenset[str] = frozenset()  # whom the command's reports are said to (`entities`)
     mentioned: tuple[str, ...] = ()  # the entities the command names, in the order it first names them (ties)
     # where the command is silent, the words of its names, articles, possessives and pronouns, which
-    # speech that says it back may leave out (`speech`: `_named_words`)
+    # speech that says it back may leave out (`speech`: `named_words`)
     named_words: frozenset[str] = frozenset()
 
 
@@ -162,7 +162,7 @@ def command_evidence(domain: Domain, command: str, entities: list[str], implied:
                     tuple(tuple(v) for v in voters), kept_reports, silent,
                     frozenset(sources), tuple(clause_steps), frozenset(forbidden), frozenset(addressed),
                     tuple(dict.fromkeys(m.entity for m in resolver.mentions(command))),
-                    _named_words(domain, command) if silent else frozenset())
+                    named_words(domain, command) if silent else frozenset())
 
 
 def _opens_in_order(clause: str) -> int:
@@ -292,7 +292,7 @@ def score_speech(domain: Domain, ev: Evidence, cand: Candidate) -> float:
                       for text in spoken(domain, cand.actions)) else 1.0
 
 
-def _named_words(domain: Domain, command: str) -> frozenset[str]:
+def named_words(domain: Domain, command: str) -> frozenset[str]:
     """The words of the command's mentions of entities, and its articles, possessives and pronouns: what speech
     that says back a command asking for no speech leaves out when it drops whom or what the command
     names ("Get my roommate a glass of water" as `say("Get a glass of water.")`)."""
