@@ -536,13 +536,11 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
                 or _navigation(domain, step.name) or (nav is not None and step.name == nav.name):
             continue
         part, keywords = asking[0], domain.actions[step.name].keywords
-        def after_keyword(m: Mention) -> bool:
-            return any(ends_with(_without_particles(words_before(command, m)), k.lower()) for k in keywords)
-
         # right after a keyword, or after a mention that is (a modifier: "clean the kitchen countertop")
         objects = [m.entity for m in mentions if part.start <= m.start and m.end <= part.end
-                   and (after_keyword(m) or any(p.end <= m.start and not command[p.end:m.start].strip() and after_keyword(p)
-                                                for p in mentions))
+                   and (_after_keyword(command, m, keywords)
+                        or any(p.end <= m.start and not command[p.end:m.start].strip() and _after_keyword(command, p, keywords)
+                               for p in mentions))
                    and domain.check(Action(step.name, (m.entity,))) is None]
         objects = list(dict.fromkeys(objects))
         if len(objects) == 1 and Action(step.name, (objects[0],)) not in program:
@@ -551,6 +549,11 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
         elif len(objects) == 1:
             doubled.append(at)  # `vacuum(garage) vacuum(hallway)`: the step on where the broom comes from goes
     return [s for at, s in enumerate(program) if at not in doubled], made, [actions[at] for at in doubled]
+
+
+def _after_keyword(command: str, mention: Mention, keywords: Sequence[str]) -> bool:
+    """Whether a mention comes right after one of `keywords` (determiners and particles skipped)."""
+    return any(ends_with(_without_particles(words_before(command, mention)), k.lower()) for k in keywords)
 
 
 _PARTICLES = frozenset({"down", "up", "off", "out", "away"})  # "wipe down the counter": the verb is "wipe"

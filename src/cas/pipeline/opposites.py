@@ -53,11 +53,8 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
         # (1): no step of the opposite on the same arguments, nor are they named only by parts that ask for
         # other things ("put the phone on the bedside table and turn off the lamp" turns no phone off;
         # "... turn off the living room lamp and the bedroom lamp" names the second in a part of no verb)
-        def named_for(a: str) -> bool:
-            naming = [p for p in parts if set(args) <= set(p.evidence.entities) | set(p.antecedents)]
-            return not naming or any(a in asked(domain, p) or not asked(domain, p) for p in naming)
-
-        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name) and named_for(a)]
+        turn = [a for a in wanted if Action(a, step.args) not in actions and opposite(domain, a, step.name)
+                and _named_for(domain, parts, args, a)]
         if len(turn) != 1 or not args or not set(args) <= named:
             continue
         if any(set(entity_args(domain, [later])) & set(args) for later in actions[i + 1:]):
@@ -65,6 +62,13 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
         program[i] = Action(turn[0], step.args)
         turned.append(program[i])
     return program, turned
+
+
+def _named_for(domain: Domain, parts: Sequence[Part], args: Sequence[str], action: str) -> bool:
+    """Whether the parts that name all of `args` are not all parts that ask for other things than
+    `action` (a part of no verb asks for nothing: "... and the bedroom lamp")."""
+    naming = [p for p in parts if set(args) <= set(p.evidence.entities) | set(p.antecedents)]
+    return not naming or any(action in asked(domain, p) or not asked(domain, p) for p in naming)
 
 
 def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
