@@ -6,7 +6,7 @@ import pytest
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
-from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, doing, insert_at, left_out, rebound, standalone
+from cas.pipeline.coverage import asked_instead, carried_things, cover_clauses, doing, in_order, insert_at, left_out, rebound, standalone
 from cas.pipeline.parts import command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.reported import reported_speech
@@ -586,6 +586,45 @@ def test_the_embedded_default_says_what_a_one_part_command_reports(home_domain):
     woken = [str(a) for a in pipeline.translate("Go to the bedroom and wake my roommate up.").actions]
     assert woken.index("move_to(bedroom)") < woken.index("approach(roommate)")
     assert any(s.startswith('say("Wake up') for s in woken)
+
+
+def test_a_step_of_a_kind_only_another_part_asks_for_does_not_do_this_part(home_domain):
+    """"Put the phone on the bedside table and turn off the bedroom lamp" as `activate(phone)
+    deactivate(bedroom_lamp)`: a switching nobody asks for, put on the phone, is the other part's kind
+    of step; the putting is left out, and once its own steps are in, the switching goes (with its
+    reason). A part that asks for speech ("greet them") is done by a step on whom it names, as before."""
+    command = "Put the phone on the bedside table and turn off the bedroom lamp."
+    assert left_out(home_domain, clauses_of(home_domain, command), acts("activate(phone) deactivate(bedroom_lamp)")) == [0]
+    assert left_out(home_domain, clauses_of(home_domain, command),
+                    acts("grab(phone) place(phone, bedside_table) deactivate(bedroom_lamp)")) == []
+    greet = clauses_of(home_domain, "Give the mail to my roommate and greet them")
+    assert left_out(home_domain, greet, acts("grab(mail) deliver(mail, roommate)")) == []
+    llm = ScriptedLLM(["activate(phone)\ndeactivate(bedroom_lamp)", "grab(phone)\nplace(phone, bedside_table)"])
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(command)
+    assert [str(a) for a in result.actions] == ["grab(phone)", "place(phone, bedside_table)", "deactivate(bedroom_lamp)"]
+    assert any(r.text == "activate(phone)" and "kind of step another part asks for" in r.reason for r in result.removed)
+
+
+def test_a_step_on_what_no_part_names_goes_with_the_one_part_that_asks_for_it(home_domain):
+    """"Give my nephew the toy elephant and read him a story" as the story first: `tell(snow_white)` is
+    the reading's (a story named by its kind), so the giving goes first, in the order of the words."""
+    command = "Give my nephew the toy elephant and read him a story."
+    mentions = resolver_for(home_domain).mentions(command)
+    parts = command_parts(home_domain, command, [], mentions)
+    program, moved = in_order(home_domain, parts, acts("approach(nephew) tell(snow_white) grab(toy_elephant) "
+                                                        "deliver(toy_elephant, nephew)"), by_words=True)
+    assert [str(a) for a in program] == ["grab(toy_elephant)", "deliver(toy_elephant, nephew)", "approach(nephew)",
+                                         "tell(snow_white)"] and moved
+
+
+def test_the_object_after_a_room_that_modifies_it_is_what_the_verb_asks(home_domain):
+    """"Clean the kitchen countertop with the rag" as `wipe(countertop) wipe(table)`: the countertop is
+    the object of "clean" though "kitchen" comes between, so the table's wiping is a wrong twin."""
+    command = "Clean the kitchen countertop with the rag."
+    mentions = resolver_for(home_domain).mentions(command)
+    parts = command_parts(home_domain, command, [], mentions)
+    program, made, doubled = rebound(home_domain, command, parts, acts("wipe(countertop) wipe(table)"), mentions)
+    assert [str(a) for a in program] == ["wipe(countertop)"] and [str(a) for a in doubled] == ["wipe(table)"]
 
 
 def test_the_embedded_default_sweeps_the_entrance(home_domain):

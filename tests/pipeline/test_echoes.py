@@ -142,3 +142,12 @@ def test_speech_that_says_a_condition_back_goes(home_domain):
     # speech with words of its own stays
     kept = list(parse_sequence('approach(friend) say("Welcome, come in!")'))
     assert fragments(home_domain, parts_of(home_domain, command), kept) == (kept, [])
+
+
+def test_speech_that_says_a_silent_part_back_without_its_names_goes(home_domain):
+    """"Bring my roommate a glass of water and some crackers" with `say("Bring my water and some
+    crackers.")`: the names and articles it leaves out are no words of its own."""
+    command = "Bring my roommate a glass of water and some crackers."
+    program = list(parse_sequence('grab(water) deliver(water, roommate) say("Bring my water and some crackers.")'))
+    kept, gone, said = said_back(home_domain, parts_of(home_domain, command), program)
+    assert [str(a) for a in gone] == ['say("Bring my water and some crackers.")'] and said == {0, 1}  # with its objects

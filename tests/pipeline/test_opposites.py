@@ -33,8 +33,10 @@ def test_nothing_is_turned_where_the_command_is_not_plain(home_domain):
     # the way in, not the end: open before putting something inside
     assert turn(home_domain, "Put the groceries in the refrigerator and close it",
                 "grab(groceries) open(refrigerator) place(groceries, refrigerator)")[1] == []
-    # an entity the command does not name
+    # an entity the command does not name, or names only in a part that asks for something else
     assert turn(home_domain, "Turn off the bedroom lamp", "activate(living_room_lamp)")[1] == []
+    assert turn(home_domain, "Put the phone on the bedside table and turn off the bedroom lamp",
+                "activate(phone) deactivate(bedroom_lamp)")[1] == []
     # "light" inside the entity's name is no verb; what is to be said asks for nothing
     command = "Tell my roommate to turn off the bedroom lamp"
     report = (command.index("to turn"), len(command))
