@@ -63,8 +63,24 @@ def test_what_is_said_is_written_as_the_domains_examples_write_it():
 
 
 def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
-    assert said_to_listener("where the bathroom is", ["tell", "the", "guest"], False) is None
+    """A statement points the answer out, in the third person as it was ("how much he weighs" is the
+    puppy's, not the nurse's) and the speaker's first turned; a question keeps the step's own words."""
+    assert said_to_listener("where the bathroom is", ["tell", "the", "guest"], False) == "Here is where the bathroom is."
+    assert said_to_listener("how much he weighs", ["tell", "the", "nurse"], False) == "Here is how much he weighs."
+    assert said_to_listener("where my keys were", ["let", "me", "know"], False, speaker=True) == "Here is where your keys were."
+    assert said_to_listener("where the bathroom is", ["ask", "the", "guest"], True) is None
     assert said_to_listener("", [], False) is None
+
+
+def test_the_embedded_default_says_where_the_phone_was_in_words_of_its_own():
+    """Through the embedded model: "let me know where it was" names the phone and points it out, where
+    the small model wrote `say("phone was phone.")`."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    home = load_domain("home")
+    steps = [str(a) for a in pipeline_from_spec(home, "default", use_cache=False)
+             .translate("Look for my phone and let me know where it was.").actions]
+    assert 'say("Here is where your phone was.")' in steps
 
 
 def test_the_question_action_is_read_from_the_domain(home):

@@ -25,7 +25,9 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
   ("Could you come down?"), and another says what "ask ... to" asks with "please" ("Please come to
   reception.").
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
-  answers; the step's own words stay.
+  answers, which no program knows when it is written: a statement points the answer out, turned the
+  same way ("let me know where it was": "Here is where your phone was."); a question action's own
+  words stay.
 
 Where the program has as many speech steps as the command has reports (two or more), each says one:
 the pairing whose steps share most words with their reports, of equal ones in the command's order (a
@@ -126,13 +128,14 @@ def _base(verb: str) -> str:
     return verb[:-1]
 
 
-def _turned(words: list[str], imperative: bool = False, speaker: bool = False) -> list[str]:
+def _turned(words: list[str], imperative: bool = False, speaker: bool = False, third: bool = True) -> list[str]:
     """The words with the third person turned to the listener's second, and the command's second (the
     robot) to the robot's first ("you are done" -> "I am done"; module docstring). Where the
     subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays; a
     singular one is still the listener ("the patient is asking for her"). `imperative`: the words say
     what to do, so every one is the listener's ("clean their room"). `speaker`: the listener is the
-    one who gave the command, whose first person is the listener's second ("my keys" -> "your keys")."""
+    one who gave the command, whose first person is the listener's second ("my keys" -> "your keys").
+    `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight)."""
     first = words[0].lower() if words else ""
     theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're", "you"}
     out: list[str] = []
@@ -148,7 +151,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False) -
             out.append(SPEAKER[low])
         elif speaker and before in {"i", "i'm"} and low in SPEAKER_AGREEMENT:
             out.append(SPEAKER_AGREEMENT[low])
-        elif theirs and low in PLURAL:
+        elif (theirs and low in PLURAL) or not third:
             out.append(word)
         elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
@@ -212,8 +215,9 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if not words:
         return None
     first = words[0].lower()
-    if first in WH:
-        return None
+    if first in WH:  # what the robot answers: it says it points the answer out ("Here is where your phone was.")
+        return None if question else _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)],
+                                               ".", style)
     if first == "that":
         words = words[1:]
     if first == "not" and [w.lower() for w in words[1:2]] == ["to"]:  # "tell him not to eat it all": "don't eat it all"
@@ -325,7 +329,8 @@ def _to_the_speaker(report: Report, mentions: Sequence[Mention]) -> bool:
                                               for m in mentions) for e in report.addressed)
 
 
-_LEADING_PRONOUN = re.compile(r"^(it|they)\b", re.IGNORECASE)
+# the report's subject pronoun: first, or right after a wh- word ("where it was")
+_LEADING_PRONOUN = re.compile(r"^((?:where|what|when|how|why|which) )?(it|they)\b", re.IGNORECASE)
 _THE = frozenset({"the", "my", "your", "our"})
 
 
@@ -342,7 +347,7 @@ def _named_for_the_speaker(command: str, report: Report, mentions: Sequence[Ment
     last = before[-1]
     det = re.findall(r"[a-z']+", command[:last.start].lower())[-1:]  # "the hallway", "my keys"
     named = det if det and det[0] in _THE else []
-    return _LEADING_PRONOUN.sub(" ".join([*named, last.text]), report.text, count=1)
+    return _LEADING_PRONOUN.sub(lambda m: (m.group(1) or "") + " ".join([*named, last.text]), report.text, count=1)
 
 
 def _someone_else(domain: Domain, report: Report, mentions: Sequence[Mention]) -> bool:
