@@ -33,6 +33,7 @@ from collections.abc import Sequence
 from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.candidates import entity_args
+from cas.pipeline.arrival import going_actions
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any
 from cas.pipeline.resolve import Mention
@@ -66,9 +67,11 @@ def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Menti
 
 def _named_for(domain: Domain, parts: Sequence[Part], args: Sequence[str], action: str) -> bool:
     """Whether the parts that name all of `args` are not all parts that ask for other things than
-    `action` (a part of no verb asks for nothing: "... and the bedroom lamp")."""
+    `action` (a part of no verb asks for nothing: "... and the bedroom lamp"; nor does one that only
+    goes to it: "walk to the lamp. ... click the switch off")."""
+    going = going_actions(domain, ("navigation", "search"))
     naming = [p for p in parts if set(args) <= set(p.evidence.entities) | set(p.antecedents)]
-    return not naming or any(action in asked(domain, p) or not asked(domain, p) for p in naming)
+    return not naming or any(action in asked(domain, p) or not asked(domain, p) - going for p in naming)
 
 
 def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
