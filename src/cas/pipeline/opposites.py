@@ -32,8 +32,8 @@ from collections.abc import Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.candidates import entity_args
 from cas.pipeline.arrival import going_actions
+from cas.pipeline.candidates import entity_args
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any
 from cas.pipeline.resolve import Mention
