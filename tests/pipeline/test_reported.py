@@ -301,6 +301,19 @@ def test_a_verb_of_courtesy_reports_what_it_is_for(home, command, reports, court
 def test_what_thanks_are_for_is_no_entity_of_the_command(home):
     janitor = infer_entities(home, "Thank the janitor for cleaning the kitchen.", None, source="command")
     assert janitor.entities == [] and janitor.reported_only == ["kitchen"]
+    # unless a pronoun after the thanks may stand for it: the groceries are put away
+    groceries = infer_entities(home, "Thank my roommate for the groceries and put them in the fridge.", None, source="command")
+    assert groceries.entities == ["roommate", "groceries", "refrigerator"] and groceries.reported_only == []
+
+
+def test_the_embedded_default_puts_away_what_it_thanks_for(home):
+    """Through the embedded model: the thanks are said and the groceries, referred to as "them", put in
+    the fridge (the grammar offered no groceries while they were only what the thanks are for)."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(home, "default", use_cache=False)
+             .translate("Thank my roommate for the groceries and put them in the fridge.").actions]
+    assert 'say("Thank you for the groceries!")' in steps and "place(groceries, refrigerator)" in steps
 
 
 def test_courtesy_is_reported_only_in_a_domain_that_speaks(tmp_path):

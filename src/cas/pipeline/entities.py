@@ -20,7 +20,9 @@ from cas.llm.base import LLM, Completion, GenerationParams
 from cas.pipeline.prompts import render
 from cas.pipeline.references import refine_mentions
 from cas.pipeline.reported import Report, outside_reports, reported_speech
-from cas.pipeline.resolve import Mention, resolver_for
+from cas.pipeline.resolve import Mention, blanked, resolver_for
+
+_PRONOUN = re.compile(r"\b(?:it|them|they)\b", re.IGNORECASE)  # a thing referred to again
 
 
 @dataclass
@@ -70,7 +72,9 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
     the embedded models, which list unrelated entities; docs/pipeline-settings.md). `references`: read
     counted, ordinal and generic mentions as the entities they mean ("both guests", "the lamp" of the
     room named; `cas.pipeline.references`). `reported`: a mention only inside reported speech ("tell them
-    they have a phone call") is not an entity of the command (`cas.pipeline.reported`)."""
+    they have a phone call") is not an entity of the command (`cas.pipeline.reported`), but for what a
+    courtesy is for where a pronoun after it may stand for it ("thank my roommate for the groceries and
+    put them in the fridge")."""
     resolver = resolver_for(domain)
     prompt = entity_prompt(domain, command)
     completion = None
@@ -82,7 +86,12 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
         said = [(r.start, r.end) for r in reported_speech(domain, command, mentions)] if reported else []
         mentions = refine_mentions(domain, command, mentions, said)
     reports = reported_speech(domain, command, mentions) if reported else []
-    kept = outside_reports(mentions, reports)
+    outside = outside_reports(mentions, reports)
+    # what a courtesy is for, where a pronoun after it may stand for it ("thank my roommate for the
+    # groceries and put them in the fridge"), stays a thing of the command
+    kept = [m for m in mentions if m in outside or any(
+        r.courtesy and r.start <= m.start < r.end and _PRONOUN.search(blanked(command, [(x.start, x.end) for x in reports])[r.end:])
+        for r in reports)]
     reported_only = list(dict.fromkeys(m.entity for m in mentions if m not in kept))
     mentions = kept
     ask_model = source in ("model", "both") or (source == "auto" and not mentions)
