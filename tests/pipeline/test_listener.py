@@ -69,6 +69,7 @@ def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
     assert said_to_listener("how much he weighs", ["tell", "the", "nurse"], False) == "Here is how much he weighs."
     assert said_to_listener("where my keys were", ["let", "me", "know"], False, speaker=True) == "Here is where your keys were."
     assert said_to_listener("where the bathroom is", ["ask", "the", "guest"], True) is None
+    assert said_to_listener("what they would like to drink", ["ask"], False) is None  # asked, by a statement action
     assert said_to_listener("", [], False) is None
 
 

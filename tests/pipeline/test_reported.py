@@ -304,6 +304,10 @@ def test_what_thanks_are_for_is_no_entity_of_the_command(home):
     # unless a pronoun after the thanks may stand for it: the groceries are put away
     groceries = infer_entities(home, "Thank my roommate for the groceries and put them in the fridge.", None, source="command")
     assert groceries.entities == ["roommate", "groceries", "refrigerator"] and groceries.reported_only == []
+    # a doing thanked for is no thing the pronoun stands for: "them" is the roommate
+    dishes = infer_entities(home, "Thank my roommate for doing the dishes and ask them to take out the trash.", None,
+                            source="command")
+    assert "clean_dishes" not in dishes.entities
 
 
 def test_the_embedded_default_puts_away_what_it_thanks_for(home):

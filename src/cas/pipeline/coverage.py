@@ -588,8 +588,9 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
         args = {stem(e) for e in entity_args(domain, [step])}
         askers = [k for k in range(len(parts)) if step.name in kin(domain, wants[k])]
         # of the parts that ask for it, the first that names its entities; else, for a step on what no
-        # part names, the one part that asks for it ("read him a story" as `tell(snow_white)`)
-        unnamed = not any(args & {stem(e) for e in p.evidence.entities} for p in parts)
+        # part names (not the way there), the one part that asks for it ("read him a story" as
+        # `tell(snow_white)`)
+        unnamed = not any(args & {stem(e) for e in p.evidence.entities} for p in parts) and not _navigation(domain, step.name)
         owner.append(next((k for k in askers if args <= {stem(e) for e in parts[k].evidence.entities}),
                           askers[0] if len(askers) == 1 and args and unnamed else None))
     following: int | None = None  # the owner of the next step that names an entity

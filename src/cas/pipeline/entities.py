@@ -23,6 +23,7 @@ from cas.pipeline.reported import Report, outside_reports, reported_speech
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 
 _PRONOUN = re.compile(r"\b(?:it|them|they)\b", re.IGNORECASE)  # a thing referred to again
+_DOING = re.compile(r"[a-z]+ing\b", re.IGNORECASE)  # what is thanked for is a doing ("for doing the dishes")
 
 
 @dataclass
@@ -87,11 +88,12 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
         mentions = refine_mentions(domain, command, mentions, said)
     reports = reported_speech(domain, command, mentions) if reported else []
     outside = outside_reports(mentions, reports)
-    # what a courtesy is for, where a pronoun after it may stand for it ("thank my roommate for the
-    # groceries and put them in the fridge"), stays a thing of the command
+    # what a courtesy is for, a thing (not a doing: "for doing the dishes"), where a pronoun after it may
+    # stand for it ("thank my roommate for the groceries and put them in the fridge"), stays a thing of
+    # the command
     kept = [m for m in mentions if m in outside or any(
-        r.courtesy and r.start <= m.start < r.end and _PRONOUN.search(blanked(command, [(x.start, x.end) for x in reports])[r.end:])
-        for r in reports)]
+        r.courtesy and r.start <= m.start < r.end and not _DOING.match(r.text)
+        and _PRONOUN.search(blanked(command, [(x.start, x.end) for x in reports])[r.end:]) for r in reports)]
     reported_only = list(dict.fromkeys(m.entity for m in mentions if m not in kept))
     mentions = kept
     ask_model = source in ("model", "both") or (source == "auto" and not mentions)

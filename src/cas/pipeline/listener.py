@@ -26,8 +26,8 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
   reception.").
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
   answers, which no program knows when it is written: a statement points the answer out, turned the
-  same way ("let me know where it was": "Here is where your phone was."); a question action's own
-  words stay.
+  same way ("let me know where it was": "Here is where your phone was."); a question ("ask what they
+  would like to drink"), by a question action or not, keeps the step's own words.
 
 Where the program has as many speech steps as the command has reports (two or more), each says one:
 the pairing whose steps share most words with their reports, of equal ones in the command's order (a
@@ -216,7 +216,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         return None
     first = words[0].lower()
     if first in WH:  # what the robot answers: it says it points the answer out ("Here is where your phone was.")
-        return None if question else _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)],
+        return None if question or QUESTION_WORDS[0] in before else _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)],
                                                ".", style)
     if first == "that":
         words = words[1:]
