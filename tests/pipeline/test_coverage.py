@@ -139,6 +139,9 @@ def test_a_reporting_parts_pronoun_is_whom_it_is_said_to_not_what_was_carried(ho
     # ... but "him" or "her" is a person, not the thing carried
     story = clauses_of(home_domain, "Give the toy elephant to my nephew and tell him a story")
     assert standalone(story[1], carried=["toy_elephant"]) == "tell nephew a story"
+    # and "it" beside them is the thing carried: "bring it to her" brings the apple to the friend
+    apple = clauses_of(home_domain, "Pick up the apple from the kitchen and bring it to her")
+    assert standalone(apple[1], carried=["apple"]).startswith("bring apple to ")
 
 
 def test_a_parts_asked_step_may_be_on_an_entity_of_a_type_it_names_by_its_word(home_domain):

@@ -325,7 +325,8 @@ def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[s
     object pronoun by the names of what it stands for. In a part that reports something, the pronoun
     is whom it is said to, not a thing the program carries (`carried`): "give the rubber duck to my
     nephew and tell him it's bath time" sends "tell nephew it's bath time"; so is "him" or "her" in
-    any part ("give the toy elephant to my nephew and tell him a story")."""
+    any part ("give the toy elephant to my nephew and tell him a story"), and "it" beside them is the
+    thing carried ("pick up Anna's laptop ... and bring it to her": "bring laptop to anna")."""
     text = part.text
     for m in sorted((m for m in mentions if part.start <= m.start and m.end <= part.end), key=lambda m: -m.start):
         text = text[:m.start - part.start] + m.entity.replace("_", " ") + text[m.end - part.start:]
@@ -333,8 +334,19 @@ def standalone(part: Part, mentions: Sequence[Mention] = (), carried: Sequence[s
         return text
     personal = bool({w.lower() for w in _WORD.findall(part.text)} & PERSONAL_PRONOUNS)
     meant = [e for e in part.antecedents if e not in carried] if part.says or personal else []
-    words = " and ".join(e.replace("_", " ") for e in meant or part.antecedents)
-    return _WORD.sub(lambda w: words if w.group().lower() in OBJECT_PRONOUNS else w.group(), text)
+    # beside a personal pronoun, "it" is the thing carried ("bring it to her": the laptop, to Anna)
+    things = [e for e in part.antecedents if e in carried] if personal and not part.says else []
+
+    def names(entities: Sequence[str]) -> str:
+        return " and ".join(e.replace("_", " ") for e in entities)
+
+    def meaning(word: re.Match) -> str:
+        low = word.group().lower()
+        if low not in OBJECT_PRONOUNS:
+            return word.group()
+        return names(things) if low == "it" and things else names(meant or part.antecedents)
+
+    return _WORD.sub(meaning, text)
 
 
 def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
