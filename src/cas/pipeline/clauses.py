@@ -124,6 +124,7 @@ def _way_to(domain: Domain, entity: str) -> Action | None:
     (`approach(friend)` before `move_to(friend)`); None where none does."""
     ways = [Action(name, (entity,)) for name in sorted(going_actions(domain, ("navigation", "search")))
             if len([p for p in domain.actions[name].params if not p.is_text]) == 1]
+
     def types(way: Action) -> tuple[str, ...]:
         return next(p for p in domain.actions[way.name].params if not p.is_text).types
 

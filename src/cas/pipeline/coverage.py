@@ -584,9 +584,10 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     the hallway, close the front door" closes first; "put the cake on the table and call everyone to
     dinner" says it last), and the steps moved. A step belongs to the first part that asks for its
     action (or its kin; speech, where the part reports or opens with a kind of speech, `_asks`) and
-    names all its entities, or to the one part that asks for it where no part names them; a step that belongs to none goes with the step
-    after it where it is the way somewhere (the way to a place or a person goes with what is done
-    there, speech too), and otherwise with the next step that names an entity, past speech
+    names all its entities, or to the one part that asks for it where no part names them; a step
+    that belongs to none goes with the step after it where it is the way somewhere (the way to a place
+    or a person goes with what is done there, speech too), and otherwise with the next step that names
+    an entity, past speech
     (`grab(cake)` before `say(...)` goes with `place(cake, table)`; `grab(rag)` with the wiping).
     Where fewer than two parts have steps, the program is as it was; and so where no part's order
     differs from its words' and `by_words` is off (`PipelineConfig.order`: on VirtualHome's long
@@ -622,5 +623,5 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
     return program, [actions[at] for k, at in enumerate(order) if at != k]
 
 
-__all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out", "of_another_kind", "rebound",
-           "standalone"]
+__all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out",
+           "of_another_kind", "rebound", "standalone"]

@@ -215,9 +215,10 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if not words:
         return None
     first = words[0].lower()
-    if first in WH:  # what the robot answers: it says it points the answer out ("Here is where your phone was.")
-        return None if question or QUESTION_WORDS[0] in before else _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)],
-                                               ".", style)
+    if first in WH:  # what the robot answers: it points the answer out ("Here is where your phone was.")
+        if question or QUESTION_WORDS[0] in before:
+            return None
+        return _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)], ".", style)
     if first == "that":
         words = words[1:]
     if first == "not" and [w.lower() for w in words[1:2]] == ["to"]:  # "tell him not to eat it all": "don't eat it all"

@@ -13,7 +13,8 @@ wants, so where it is plain the step is turned round:
   program has no step of that opposite on the same arguments (so "turn off every lamp" as
   `deactivate(bedroom_lamp) activate(living_room_lamp)` turns the second round), (2) the command
   names the step's entity, and not only in parts that ask for other things ("put the phone on the
-  bedside table and turn off the lamp" turns no phone off), and (3) it is the program's last step on that entity. So
+  bedside table and turn off the lamp" turns no phone off), and (3) it is the program's last step on
+  that entity. So
   `open(refrigerator)` before `place(groceries, refrigerator)` for "put the groceries in the fridge
   and close it" stays: it is the way in, not the end.
 - A step the step right next to it undoes or is undone by (`undone_at_once`), where the command asks

@@ -101,10 +101,11 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
         # the kind of speech the step names, else the one the command asks of this action ("greet the
         # customer" as `say(customer)`); of speech of other keywords and no kind of its own, the kind the
         # command names ("go to the bedroom and wake my roommate up" as `say("Go!")`)
-        said = [w for w in words if (w in keywords or w in STOCK_PHRASES) and w in asked] or (
-            [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES] if set(words) <= names
-            else [w for w in _words(command) if w in STOCK_PHRASES] if set(words) <= empty and not set(words) & set(STOCK_PHRASES)
-            else [])
+        said = [w for w in words if (w in keywords or w in STOCK_PHRASES) and w in asked]
+        if not said and set(words) <= names:
+            said = [w for w in _words(command) if w in keywords & own or w in STOCK_PHRASES]
+        elif not said and set(words) <= empty and not set(words) & set(STOCK_PHRASES):
+            said = [w for w in _words(command) if w in STOCK_PHRASES]
         text = (_said_for(domain, step.name, said[0], asked, examples) or STOCK_PHRASES.get(said[0])) \
             if words and said and set(words) <= empty else None
         out.append(step if at is None or text is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
