@@ -283,6 +283,34 @@ def test_a_place_the_speaker_says_the_thing_is_at_is_no_place_to_bring_it(home_d
     assert [str(a) for a in result.actions][-1] == "deliver(keys, user)"
 
 
+def test_a_thing_brought_to_no_one_and_nowhere_goes_to_the_speaker(home_domain):
+    """"Bring the cake" as `deliver(cake, living_room)` (a place the command never names) and "go to the
+    kitchen and bring the cake" as `deliver(cake, kitchen)` (where it only sends the robot): brought to
+    the speaker. A place it is brought to, someone it is brought for, or a verb that brings nothing
+    back leaves the step as it is."""
+    def give(command, program):
+        mentions = resolver_for(home_domain).mentions(command)
+        return [str(a) for a in given(home_domain, command, mentions, parse_sequence(program), 8)[0]]
+
+    assert give("Bring the cake.", "grab(cake) deliver(cake, living_room)") == ["grab(cake)", "deliver(cake, user)"]
+    assert give("Go to the kitchen and bring back the cake.", "grab(cake) deliver(cake, kitchen)") == \
+        ["grab(cake)", "deliver(cake, user)"]
+    assert give("Bring the cake to the living room.", "grab(cake) deliver(cake, living_room)")[-1] == "deliver(cake, living_room)"
+    assert give("Go to the kitchen and bring my roommate the cake.", "grab(cake) deliver(cake, kitchen)")[-1] != \
+        "deliver(cake, user)"
+    assert give("Go to the kitchen and put down the cake.", "grab(cake) deliver(cake, kitchen)")[-1] == "deliver(cake, kitchen)"
+
+
+def test_the_embedded_default_brings_the_cake_to_the_speaker(home_domain):
+    """Through the embedded model: "go to the kitchen and bring back the cake" gives it to the speaker,
+    not to the kitchen."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False)
+             .translate("Go to the kitchen and bring back the cake.").actions]
+    assert "deliver(cake, user)" in steps and "deliver(cake, kitchen)" not in steps
+
+
 def test_the_way_to_where_a_thing_comes_from_goes_before_taking_it(home_domain, lab):
     """"Grab the broom from the garage" as `grab(broom) move_to(garage)`: the broom is taken in the
     garage, so the way there goes first; not where the way is to somewhere else, where the program went

@@ -37,7 +37,10 @@ takes.
 Four slips of a small editor that copies its neighbour's program are put right last. A step that
 leaves a thing where the command says it comes from, and only there ("fetch my keys from the bedside
 table" as `deliver(keys, bedside_table)`), goes, and after "fetch", "get" or "bring" the thing is
-given to the speaker instead (whom "me" names, where the domain names one). And a thing given to
+given to the speaker instead (whom "me" names, where the domain names one); so is a thing brought
+(after those verbs, sent to no one and nowhere) and left where the command names no place, or only
+where it sends the robot ("bring the cake" as `deliver(cake, living_room)`, "go to the kitchen and
+bring the cake" as `deliver(cake, kitchen)`: `deliver(cake, user)`). And a thing given to
 someone the command never names goes where the command sends it ("take the apple and the banana to
 the kitchen" as `deliver(apple, roommate)`: `deliver(apple, kitchen)`), or, where the program also
 gives it to one the command names, that step alone stays. And the way to where the command says a
@@ -324,9 +327,26 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
     speaker = domain.derived("speaker", lambda: next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None))
     giving = {s.name for s in _giving_actions(domain)}
     nav = navigation_action(domain)
+    gone_to = _only_gone_to(domain, command, mentions)
     for j, step in reversed(list(enumerate(out))):
         if step.name not in giving or (nav is not None and step.name == nav.name) or len(step.args) != 2 \
-                or step.args[1] not in sources or step.args[0] in sources:
+                or step.args[0] in sources:
+            continue
+        if step.args[1] not in sources:
+            # "bring the cake" as `deliver(cake, living_room)`, "go to the kitchen and bring the cake" as
+            # `deliver(cake, kitchen)`: left where the command names no place for it, or only where it
+            # sends the robot, after a verb that brings it back: to the speaker
+            thing = next((m for m in mentions if m.entity == step.args[0]), None)
+            back = Action(step.name, (step.args[0], speaker)) if speaker is not None else None
+            if thing is not None and back is not None and back not in out and domain.check(back) is None \
+                    and set(words_before(command, thing)[-2:]) & BRINGS_BACK and _sent_to(command, mentions, thing.entity) is None \
+                    and (step.args[1] in gone_to or not any(m.entity == step.args[1] for m in mentions)) \
+                    and not any(m.entity in domain.entities and m.entity not in gone_to and m.entity != thing.entity
+                                and Action(step.name, (thing.entity, m.entity)) != step and domain.check(Action(step.name, (thing.entity, m.entity))) is None
+                                for m in mentions):
+                taken.append(out.pop(j))
+                out.insert(j, back)
+                added.append(back)
             continue
         onward = any(later.name in giving and len(later.args) == 2 and later.args[0] == step.args[0]
                      and later.args[1] not in sources for later in out[j + 1:])
@@ -340,6 +360,18 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
             out.insert(j, back)
             added.append(back)
     return out, added, taken
+
+
+def _only_gone_to(domain: Domain, command: str, mentions: Sequence[Mention]) -> set[str]:
+    """The entities the command names only as where it sends the robot ("go to the kitchen and ..."):
+    every mention of them right after "to" after a one-word keyword of an action that goes somewhere."""
+    verbs = {k.lower() for name in going_actions(domain) for k in domain.actions[name].keywords if " " not in k}
+    by_entity: dict[str, list[Mention]] = {}
+    for m in mentions:
+        by_entity.setdefault(m.entity, []).append(m)
+    return {e for e, ms in by_entity.items()
+            if all((before := words_before(command, m)[-2:]) and before[-1] == TO and len(before) == 2 and before[0] in verbs
+                   for m in ms)}
 
 
 def _left_before_given(domain: Domain, out: list[Action], thing: str, whom: str, where: frozenset[str],
