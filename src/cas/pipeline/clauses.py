@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import ANY, Domain
 from cas.pipeline.arrival import going_actions
+from cas.pipeline.candidates import entity_args
 from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, rebound
 from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
@@ -108,7 +109,7 @@ def _beside_the_speech(domain: Domain, parts: Sequence[Part], program: list[Acti
     named = set(parts[0].evidence.entities)
     kept, gone = [], []
     for step in program:
-        things = [arg for arg in step.args if arg in domain.entities]
+        things = entity_args(domain, [step])
         if step in added or step.name in speaking or all(t in named for t in things):
             kept.append(step)
             continue

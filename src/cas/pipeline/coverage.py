@@ -249,8 +249,7 @@ def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants:
 
     if len(args) >= 2 and not args <= own(i) and any(args <= own(j) for j in range(len(parts)) if j != i):
         return True
-    if step.name not in set().union(*(kin(domain, w) for w in wants)) and not wants[i] & set(speech_actions(domain)) \
-            and _of_another_kind(domain, step.name, wants, i):
+    if not wants[i] & set(speech_actions(domain)) and _of_another_kind(domain, step.name, wants, i):
         return True  # a guess of another part's kind, which no part asks for ("activate(phone)")
     if step.name not in theirs:
         return False
@@ -258,30 +257,30 @@ def _owned_elsewhere(domain: Domain, step: Action, parts: Sequence[Part], wants:
 
 
 def _of_another_kind(domain: Domain, name: str, wants: Sequence[set[str]], i: int) -> bool:
-    """Whether an action is of a kind (the domain file's `kind`: `devices`, `handling`) that another part
-    asks for and part `i` does not: "put the phone on the bedside table and turn off the lamp" is not
-    done by `activate(phone)`, a switching the other part asks for put on the phone."""
+    """Whether an action no part asks for (nor its kin) is of a kind (the domain file's `kind`:
+    `devices`, `handling`) that another part asks for and part `i` does not: "put the phone on the
+    bedside table and turn off the lamp" is not done by `activate(phone)`, a switching the other part
+    asks for put on the phone."""
     def kinds(names: set[str]) -> set[str]:
         return {k for a in kin(domain, names) if (k := domain.actions[a].kind)}
 
     kind = domain.actions[name].kind
-    return bool(kind) and bool(wants[i]) and kind not in kinds(wants[i]) \
-        and any(kind in kinds(wants[j]) for j in range(len(wants)) if j != i)
+    return bool(kind) and bool(wants[i]) and not any(name in kin(domain, w) for w in wants) \
+        and kind not in kinds(wants[i]) and any(kind in kinds(wants[j]) for j in range(len(wants)) if j != i)
 
 
 def of_another_kind(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without each step of a kind only another part asks for (`_of_another_kind`), on what
     one part alone names, where a step that part asks for is on it too (`activate(phone)` beside
     `place(phone, bedside_table)` for "put the phone on the bedside table and turn off the lamp"); and
-    those steps. No part asks for the step's action or its kin."""
+    those steps."""
     speaking = set(speech_actions(domain))
     wants = [_asks(domain, p, speaking) for p in parts]
-    wanted = set().union(*(kin(domain, w) for w in wants)) if wants else set()
     kept, gone = [], []
     for step in actions:
         args = {stem(e) for e in entity_args(domain, [step])}
         naming = [i for i, p in enumerate(parts) if args & {stem(e) for e in p.evidence.entities}]
-        if step.name not in wanted and args and len(naming) == 1 and _of_another_kind(domain, step.name, wants, naming[0]) \
+        if args and len(naming) == 1 and _of_another_kind(domain, step.name, wants, naming[0]) \
                 and any(other.name in kin(domain, wants[naming[0]]) and args & {stem(e) for e in entity_args(domain, [other])}
                         for other in actions):
             gone.append(step)

@@ -91,9 +91,9 @@ def infer_entities(domain: Domain, command: str, llm: LLM | None, constrained: b
     # what a courtesy is for, a thing (not a doing: "for doing the dishes"), where a pronoun after it may
     # stand for it ("thank my roommate for the groceries and put them in the fridge"), stays a thing of
     # the command
-    kept = [m for m in mentions if m in outside or any(
-        r.courtesy and r.start <= m.start < r.end and not _DOING.match(r.text)
-        and _PRONOUN.search(blanked(command, [(x.start, x.end) for x in reports])[r.end:]) for r in reports)]
+    unsaid = blanked(command, [(r.start, r.end) for r in reports])
+    referred = [r for r in reports if r.courtesy and not _DOING.match(r.text) and _PRONOUN.search(unsaid[r.end:])]
+    kept = [m for m in mentions if m in outside or any(r.start <= m.start < r.end for r in referred)]
     reported_only = list(dict.fromkeys(m.entity for m in mentions if m not in kept))
     mentions = kept
     ask_model = source in ("model", "both") or (source == "auto" and not mentions)

@@ -321,8 +321,10 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
     the speaker (whom "me" names, where the domain names one and the step's action takes them);
     otherwise the step goes. A step whose thing the program uses again is left alone, unless a later
     step leaves or gives it elsewhere ("move the chips from the countertop to the coffee table" as
-    `place(chips, countertop) place(chips, coffee_table)`): then it goes. With the steps put in and
-    those taken out."""
+    `place(chips, countertop) place(chips, coffee_table)`): then it goes. After such a verb, a thing
+    left where the command names no place, or only where it sends the robot, and sent to no one and
+    nowhere (`_brought_to_no_one`: "bring the cake" as `deliver(cake, living_room)`), is given to the
+    speaker too. With the steps put in and those taken out."""
     out, added, taken = list(actions), [], []
     speaker = domain.derived("speaker", lambda: next((m.entity for m in resolver_for(domain).mentions(SPEAKER)), None))
     giving = {s.name for s in _giving_actions(domain)}
@@ -332,18 +334,15 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
         if step.name not in giving or (nav is not None and step.name == nav.name) or len(step.args) != 2 \
                 or step.args[0] in sources:
             continue
+        thing = next((m for m in mentions if m.entity == step.args[0]), None)
+        # given back to the speaker, after a verb that brings the thing back ("fetch", "get", "bring")
+        back = Action(step.name, (step.args[0], speaker)) if speaker is not None and thing is not None \
+            and set(words_before(command, thing)[-2:]) & BRINGS_BACK else None
         if step.args[1] not in sources:
             # "bring the cake" as `deliver(cake, living_room)`, "go to the kitchen and bring the cake" as
-            # `deliver(cake, kitchen)`: left where the command names no place for it, or only where it
-            # sends the robot, after a verb that brings it back: to the speaker
-            thing = next((m for m in mentions if m.entity == step.args[0]), None)
-            back = Action(step.name, (step.args[0], speaker)) if speaker is not None else None
-            if thing is not None and back is not None and back not in out and domain.check(back) is None \
-                    and set(words_before(command, thing)[-2:]) & BRINGS_BACK and _sent_to(command, mentions, thing.entity) is None \
-                    and (step.args[1] in gone_to or not any(m.entity == step.args[1] for m in mentions)) \
-                    and not any(m.entity in domain.entities and m.entity not in gone_to and m.entity != thing.entity
-                                and Action(step.name, (thing.entity, m.entity)) != step and domain.check(Action(step.name, (thing.entity, m.entity))) is None
-                                for m in mentions):
+            # `deliver(cake, kitchen)`: to the speaker
+            if back is not None and back not in out and domain.check(back) is None \
+                    and _brought_to_no_one(domain, command, mentions, step, gone_to):
                 taken.append(out.pop(j))
                 out.insert(j, back)
                 added.append(back)
@@ -352,14 +351,26 @@ def _not_back_where_it_came_from(domain: Domain, command: str, mentions: Sequenc
                      and later.args[1] not in sources for later in out[j + 1:])
         if not onward and any(step.args[0] in later.args for later in out[j + 1:]):
             continue
-        thing = next((m for m in mentions if m.entity == step.args[0]), None)
-        back = Action(step.name, (step.args[0], speaker)) if speaker is not None else None
         taken.append(out.pop(j))
-        if not onward and thing is not None and back is not None and back not in out and domain.check(back) is None \
-                and set(words_before(command, thing)[-2:]) & BRINGS_BACK:
+        if not onward and back is not None and back not in out and domain.check(back) is None:
             out.insert(j, back)
             added.append(back)
     return out, added, taken
+
+
+def _brought_to_no_one(domain: Domain, command: str, mentions: Sequence[Mention], step: Action,
+                       gone_to: set[str]) -> bool:
+    """Whether a step that leaves a thing at a place leaves it where the command names no place, or
+    only where it sends the robot (`gone_to`), and the command sends the thing to no one and nowhere:
+    nothing after "to" past it, and no other entity it names that the step's action could take instead
+    ("bring my roommate the cake")."""
+    thing, place = step.args
+    if _sent_to(command, mentions, thing) is not None \
+            or not (place in gone_to or not any(m.entity == place for m in mentions)):
+        return False
+    return not any(m.entity in domain.entities and m.entity not in gone_to and m.entity != thing
+                   and Action(step.name, (thing, m.entity)) != step and domain.check(Action(step.name, (thing, m.entity))) is None
+                   for m in mentions)
 
 
 def _only_gone_to(domain: Domain, command: str, mentions: Sequence[Mention]) -> set[str]:

@@ -82,13 +82,14 @@ def looked_for(domain: Domain, command: str, mentions: Sequence[Mention], report
     most `limit` steps; and the steps added."""
     search = search_action(domain)
     out = list(actions)
-    if search is None or not out or not (arrivals_of(domain).writes_way or searches_written(domain)):
+    writes_way = arrivals_of(domain).writes_way
+    if search is None or not out or not (writes_way or searches_written(domain)):
         return out, []
     wanted = search.params[0]
     where, found = places(domain), locations(domain)
     outside = [m for m in mentions if not any(r.start <= m.start < r.end for r in reports)]
     # where only the examples' searches say to look (`searches_written`), for the kinds they look for
-    sought = None if arrivals_of(domain).writes_way else searched_types(domain)
+    sought = None if writes_way else searched_types(domain)
     people = [m for m in outside if domain.fits(m.entity, wanted) and m.entity not in where
               and (sought is None or (m.entity in domain.entities and domain.entities[m.entity].type in sought))]
     speaking = set(speech_actions(domain))
