@@ -17,6 +17,9 @@ examples each), for the tests that need a domain nobody tuned the pipeline for.
 - `VET`: an assistant robot in a veterinary clinic whose worked examples never go anywhere, but look for
   a person before handing them a thing or speaking to them (`find(owner) say(...)`), and take a thing
   with another step between the taking and the handing.
+- `FARM`: a farm robot whose speech action takes whom it is said to (`tell(person, message)`), whose
+  feeding takes the food ("feed the sheep some hay") and whose chicken feed is named `feed`, the
+  feeding's own verb.
 """
 
 from pathlib import Path
@@ -702,6 +705,131 @@ examples:
     actions: 'open(fridge) take(vaccine) close(fridge)'
   - command: Disinfect the exam table.
     actions: 'clean(exam_table)'
+"""
+
+
+FARM = """\
+name: farm
+description: A farm robot that tends animals and crops, carries produce and tools, minds the gates and passes messages between the people who work there.
+types:
+  place: null
+  building: place
+  field: place
+  gate: null
+  animal: null
+  produce: null
+  tool: null
+  person: null
+entities:
+  building:
+    - {name: barn, aliases: [the barn, cow shed]}
+    - {name: coop, aliases: [chicken coop, hen house]}
+    - {name: farmhouse, aliases: [house, kitchen, home]}
+    - {name: shed, aliases: [tool shed, workshop]}
+    - {name: greenhouse, aliases: [glasshouse, hothouse]}
+  field:
+    - {name: pasture, aliases: [meadow, paddock]}
+    - {name: orchard, aliases: [apple trees]}
+    - {name: vegetable_patch, aliases: [vegetable garden, veggie patch, garden]}
+  gate:
+    - {name: pasture_gate, aliases: [pasture gate, field gate, gate]}
+    - {name: coop_door, aliases: [coop door, hen house door]}
+    - {name: barn_door, aliases: [barn door, barn doors]}
+  animal:
+    - {name: chickens, aliases: [hens, chicken, the chickens]}
+    - {name: cows, aliases: [cow, cattle, the herd, daisy]}
+    - {name: sheep, aliases: [lambs, flock]}
+    - {name: dog, aliases: [sheepdog, rover]}
+  produce:
+    - {name: eggs, aliases: [egg, the eggs]}
+    - {name: milk, aliases: [milk churn]}
+    - {name: apples, aliases: [apple]}
+    - {name: tomatoes, aliases: [tomato]}
+    - {name: hay, aliases: [hay bale, bale of hay, straw]}
+    - {name: feed, aliases: [chicken feed, grain, corn]}
+  tool:
+    - {name: bucket, aliases: [pail, water bucket]}
+    - {name: basket, aliases: [egg basket]}
+    - {name: shovel, aliases: [spade]}
+    - {name: hose, aliases: [garden hose]}
+    - {name: wheelbarrow, aliases: [barrow, cart]}
+  person:
+    - {name: farmer, aliases: [boss, tom, the farmer]}
+    - {name: helper, aliases: [farmhand, anna, apprentice]}
+    - {name: visitor, aliases: [visitors, neighbour, neighbor, customer]}
+actions:
+  go:
+    description: go to a building or a field
+    params: [{name: place, types: [place]}]
+    keywords: [go, walk, drive, head, return, come back]
+    role: navigation
+    kind: moving
+  open_gate:
+    description: open a gate or a door
+    params: [{name: gate, types: [gate]}]
+    keywords: [open, let out, unlatch]
+    kind: handling
+  close_gate:
+    description: close a gate or a door
+    params: [{name: gate, types: [gate]}]
+    keywords: [close, shut, latch, lock up]
+    kind: handling
+  pick_up:
+    description: pick up a tool or some produce
+    params: [{name: thing, types: [produce, tool]}]
+    keywords: [pick up, take, get, grab, fetch, collect, gather, harvest, pick]
+    kind: handling
+  drop:
+    description: put down what the robot carries at a place
+    params: [{name: thing, types: [produce, tool]}, {name: place, types: [place]}]
+    keywords: [put, drop, leave, store, unload, stack]
+    kind: handling
+  give:
+    description: give what the robot carries to a person
+    params: [{name: thing, types: [produce, tool]}, {name: person, types: [person]}]
+    keywords: [give, hand, bring, deliver, pass]
+    kind: handling
+  feed:
+    description: feed an animal with some produce
+    params: [{name: animal, types: [animal]}, {name: food, types: [produce]}]
+    keywords: [feed]
+    kind: tending
+  water:
+    description: water a field or give an animal water
+    params: [{name: what, types: [field, animal]}]
+    keywords: [water, give water]
+    kind: tending
+  herd:
+    description: drive animals into a place
+    params: [{name: animal, types: [animal]}, {name: place, types: [place]}]
+    keywords: [herd, round up, move, bring in, drive, put]
+    kind: moving
+  milk:
+    description: milk the cows
+    params: [{name: animal, types: [animal]}]
+    keywords: [milk]
+    kind: tending
+  check:
+    description: check on an animal or a field
+    params: [{name: what, types: [animal, field]}]
+    keywords: [check, check on, look at, inspect, count]
+    kind: tending
+  tell:
+    description: tell a person something
+    params: [{name: person, types: [person]}, {name: message, types: [text]}]
+    keywords: [tell, say, let know, remind, warn, ask, thank, greet]
+    kind: talking
+examples:
+  - command: Collect the eggs from the coop.
+    actions: 'go(coop) pick_up(basket) pick_up(eggs)'
+  - command: Tell the farmer the cows are in the barn.
+    actions: 'tell(farmer, "The cows are in the barn.")'
+  - command: Let the sheep out into the pasture.
+    actions: 'open_gate(pasture_gate) herd(sheep, pasture)'
+  - command: Feed the chickens.
+    actions: 'pick_up(feed) go(coop) feed(chickens, feed)'
+  - command: Bring the milk to the farmhouse.
+    actions: 'pick_up(milk) go(farmhouse) drop(milk, farmhouse)'
 """
 
 

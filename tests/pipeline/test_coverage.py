@@ -748,3 +748,83 @@ def test_a_kind_of_speech_after_a_report_is_not_said_by_the_report(home_domain):
     parts = command_parts(home_domain, command, said, mentions)
     assert left_out(home_domain, parts, acts('approach(roommate) say("Dinner is ready.")')) == [1]
     assert left_out(home_domain, parts, acts('approach(roommate) say("Dinner is ready.") say("Thank you!")')) == []
+
+
+def test_a_command_that_only_speaks_and_speaks_keeps_no_step_on_what_it_never_names(home_domain):
+    """The program speaks itself and the one part asks for nothing but speech: its steps on what the
+    command never names go ("tell my roommate her keys are on the end table" as `approach(roommate)
+    receive(groceries) say(...)`), but the way to a place ("tell everyone dinner is ready" in the
+    living room); an unnamed person is no one to go to ("say that dinner is ready" as
+    `approach(friend) say(...)`), and where nothing goes to whom the command names, the way to them
+    comes before the speech ("remind my roommate ..." as `grab(phone) say(...)`)."""
+    def steps(command, program):
+        pipeline = Pipeline(home_domain, ScriptedLLM([program] * 4), config_from_options({"clauses": "on"}))
+        result = pipeline.translate(command)
+        return [str(a) for a in result.actions], [r.text for r in result.removed if "only for speech" in r.reason]
+
+    assert steps("Tell my roommate that her keys are on the end table.",
+                 'approach(roommate)\nreceive(groceries)\nsay("your keys are on the end table.")') == \
+        (["approach(roommate)", 'say("Your keys are on the end table.")'], ["receive(groceries)"])
+    assert steps("Remind my roommate to take out the trash.", 'grab(phone)\nsay("take out the trash.")') == \
+        (["approach(roommate)", 'say("Take out the trash.")'], ["grab(phone)"])
+    assert steps("Say that dinner is ready.", 'approach(friend)\nsay("dinner is ready!")') == \
+        (['say("Dinner is ready.")'], ["approach(friend)"])
+    assert steps("Tell everyone dinner is ready.", 'move_to(living_room)\nsay("dinner is ready!")') == \
+        (["move_to(living_room)", 'say("Dinner is ready.")'], [])
+    # a part that asks for more than speech keeps its steps
+    assert steps("Tell my roommate dinner is ready and bring her the groceries.",
+                 'approach(roommate)\nsay("dinner is ready!")\ngrab(groceries)\ndeliver(groceries, roommate)')[1] == []
+
+
+def test_an_entity_named_only_by_the_verb_is_the_other_entity_the_command_names(tmp_path):
+    """A farm's "Feed the sheep some hay" names its chicken feed (`feed`) with the verb alone: the
+    editor's `pick_up(feed) feed(sheep, feed)` feeds them the hay the command names. Where the feed
+    is named as a thing too, or nothing else named fits, the steps stay."""
+    from cas.domain.load import load_domain
+    from cas.pipeline.coverage import unverbed
+    from tests.user_domains import FARM, write_domain
+
+    farm = load_domain(write_domain(tmp_path, FARM))
+
+    def rebound_verb(command, program):
+        mentions = resolver_for(farm).mentions(command)
+        actions, turned = unverbed(farm, command, acts(program), mentions)
+        return " ".join(map(str, actions)), [str(a) for a in turned]
+
+    assert rebound_verb("Feed the sheep some hay.", "pick_up(feed) feed(sheep, feed)") == \
+        ("pick_up(hay) feed(sheep, hay)", ["pick_up(hay)", "feed(sheep, hay)"])
+    assert rebound_verb("Feed the hens the feed.", "pick_up(feed) feed(chickens, feed)")[1] == []
+    assert rebound_verb("Feed the chickens.", "pick_up(feed) feed(chickens, feed)")[1] == []
+    assert rebound_verb("Please water the orchard.", "go(orchard) water(orchard)")[1] == []
+    llm = ScriptedLLM(["pick_up(feed)\nfeed(sheep, feed)"] * 4)
+    result = Pipeline(farm, llm, config_from_options({"clauses": "on"})).translate("Feed the sheep some hay.")
+    assert "feed(sheep, hay)" in [str(a) for a in result.actions]
+
+
+def test_a_left_out_part_goes_before_a_step_only_later_parts_ask_for(tmp_path):
+    """A farm's "Greet the customer and give her a dozen eggs" as `give(eggs, visitor)`: the greeting
+    is left out, and its step goes before the giving, which only the later part asks for, though the
+    customer it is given to is named first."""
+    from cas.domain.load import load_domain
+    from tests.user_domains import FARM, write_domain
+
+    farm = load_domain(write_domain(tmp_path, FARM))
+    command = "Greet the customer and give her a dozen eggs."
+    parts = clauses_of(farm, command)
+    assert insert_at(farm, acts("give(eggs, visitor)"), parts, 0) == 0
+    llm = ScriptedLLM(["give(eggs, visitor)", 'tell(visitor, "Hello!")'])
+    result = Pipeline(farm, llm, config_from_options({"clauses": "on"})).translate(command)
+    assert [str(a) for a in result.actions][-2:] == ['tell(visitor, "Hello!")', "give(eggs, visitor)"]
+
+
+def test_the_embedded_default_goes_to_whom_it_tells_and_takes_the_keys_to_the_car(home_domain):
+    """Through the embedded model: a command that only speaks acts on nothing it never names, and keys
+    taken to the car are placed in it."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
+    told = pipeline.translate("Tell my roommate that her keys are on the end table.")
+    assert all(set(a.args) <= {"roommate"} for a in told.actions if a.name != "say")
+    assert any(a.name == "say" for a in told.actions)
+    keys = [str(a) for a in pipeline.translate("Take my keys to the car.").actions]
+    assert "place(keys, car)" in keys

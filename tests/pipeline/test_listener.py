@@ -64,12 +64,20 @@ def test_what_is_said_is_written_as_the_domains_examples_write_it():
 
 def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
     """A statement points the answer out, in the third person as it was ("how much he weighs" is the
-    puppy's, not the nurse's) and the speaker's first turned; a question keeps the step's own words."""
+    puppy's, not the nurse's) and the speaker's first turned; a question asks it directly, its clause
+    turned and asked, and keeps the step's own words where that does not read."""
     assert said_to_listener("where the bathroom is", ["tell", "the", "guest"], False) == "Here is where the bathroom is."
     assert said_to_listener("how much he weighs", ["tell", "the", "nurse"], False) == "Here is how much he weighs."
     assert said_to_listener("where my keys were", ["let", "me", "know"], False, speaker=True) == "Here is where your keys were."
-    assert said_to_listener("where the bathroom is", ["ask", "the", "guest"], True) is None
-    assert said_to_listener("what they would like to drink", ["ask"], False) is None  # asked, by a statement action
+    assert said_to_listener("where the bathroom is", ["ask", "the", "guest"], True) == "Where is the bathroom?"
+    # asked, by a statement action
+    assert said_to_listener("what they would like to drink", ["ask"], False) == "What would you like to drink?"
+    assert said_to_listener("which story he wants to hear", ["ask", "my", "nephew"], True) == \
+        "Which story do you want to hear?"
+    assert said_to_listener("where he wants the hay", ["ask", "the", "farmer"], False, (False, False)) == \
+        "where do you want the hay?"
+    assert said_to_listener("what time it is", ["ask", "my", "friend"], True) == "What time is it?"
+    assert said_to_listener("who is at the door", ["ask", "my", "roommate"], True) is None  # the wh- word is the subject
     assert said_to_listener("", [], False) is None
 
 
@@ -327,3 +335,26 @@ def test_the_embedded_default_thanks_the_visitors_in_a_domain_of_ones_own(tmp_pa
     pipeline = pipeline_from_spec(museum, "default", use_cache=False)
     said = [a.args[0] for a in pipeline.translate("Thank the visitors for coming and say goodbye.").actions if a.name == "say"]
     assert said[0] == "Thank you for coming!"
+
+
+def test_a_command_that_gives_the_words_to_say_has_them_said(home_domain):
+    """"Go say hi to my friend in the living room" as `say("Go say hi!")`: the command gives the very
+    words, so the robot says "Hi!"; "say goodnight to the kids" says "Goodnight!". Words that are no
+    words to say ("say something nice"), that name something, or that open a report stay as they were."""
+    from cas.pipeline.phrases import interjected, words_to_say
+
+    def said(command, text):
+        mentions = resolver_for(home_domain).mentions(command)
+        reports = reported_speech(home_domain, command, mentions)
+        return [a.args[0] for a in interjected(home_domain, command, [Action("say", (text,))], mentions, reports)]
+
+    assert said("Go say hi to my friend in the living room.", "Go say hi!") == ["Hi!"]
+    assert said("Say goodnight to the kids.", "goodnight to the kids.") == ["Goodnight!"]
+    assert said("Say good morning to everyone.", "good morning to everyone!") == ["Good morning!"]
+    assert said("Say something nice to my friend.", "Say something nice!") == ["Say something nice!"]
+    assert said("Say that dinner is ready.", "Dinner is ready.") == ["Dinner is ready."]
+    assert said("Say hi to my friend.", "Welcome home!") == ["Welcome home!"]  # speech without the words stays
+    assert words_to_say(home_domain, "Say Hamlet to my nephew.", resolver_for(home_domain).mentions("Say Hamlet to my nephew."), []) is None
+    pipeline = Pipeline(home_domain, ScriptedLLM(['approach(friend)\nsay("Go say hi to my friend!")'] * 4),
+                        config_from_options({"clauses": "on"}))
+    assert [str(a) for a in pipeline.translate("Go say hi to my friend in the living room.").actions][-1] == 'say("Hi!")'

@@ -95,6 +95,15 @@ def test_a_thing_goes_where_the_command_sends_it_not_to_someone_it_never_names(h
         "grab(apple) place(apple, kitchen_cabinets)"
 
 
+def test_of_two_actions_that_take_both_the_one_the_examples_use_with_such_a_place(home_domain):
+    """"Take my keys to the car" as `grab(keys)`: `place` and `deliver` both take the keys and the car;
+    the home's examples place things at three locations and deliver one to a room and one to a
+    person, so a vehicle (a location) gets `place`. A person still gets `deliver`."""
+    assert give(home_domain, "Take my keys to the car.", "grab(keys)") == ("grab(keys) place(keys, car)", ["place(keys, car)"])
+    assert give(home_domain, "Take my keys to my roommate.", "grab(keys)") == \
+        ("grab(keys) deliver(keys, roommate)", ["deliver(keys, roommate)"])
+
+
 def test_an_object_pronoun_before_the_thing_is_whom_it_stands_for(lab):
     """"Find the student and fetch her the notebook": the pronoun is the latest one named before it
     whom the thing can be given to; no place ("go to the office and fetch it the notebook" gives

@@ -167,3 +167,20 @@ def test_what_is_to_be_said_relates_no_mention():
     # an alias of several words is a name, whatever else the command names
     assert named(lab, "Go to the main lab and stop the freezer.") == ["bench_room", "freezer"]
     assert named(lab, "Go to the bench and stop the freezer.") == ["cold_room", "freezer"]
+
+
+def test_a_name_that_is_the_verb_of_its_clause_is_read_as_the_verb():
+    """"Vacuum the hallway": the home's vacuum is named where the verb is; "switch on the vacuum" and
+    "bring the vacuum" name it."""
+    from cas.pipeline.references import verb_mentions
+    from cas.pipeline.resolve import resolver_for
+
+    home = load_domain("home")
+
+    def verbs(command):
+        return [m.entity for m in verb_mentions(home, command, resolver_for(home).mentions(command))]
+
+    assert verbs("Vacuum the hallway.") == ["vacuum"]
+    assert verbs("Please vacuum the hallway and then vacuum my bedroom.") == ["vacuum", "vacuum"]
+    assert verbs("Switch on the vacuum and clean the bedroom.") == []
+    assert verbs("Bring the vacuum to the hallway.") == []

@@ -24,9 +24,10 @@ from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import ANY, Domain
 from cas.pipeline.arrival import going_actions
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, rebound
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, rebound, unverbed
 from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
+from cas.pipeline.phrases import addressable
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import Mention
 
@@ -66,10 +67,11 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
     def covered(program: list[Action], echoed: list[Action]) -> Mended:
         program, instead = asked_instead(domain, parts, program)
         program, bound, doubled = rebound(domain, command, parts, program, mentions, sources)
+        program, unbound = unverbed(domain, command, program, mentions)
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
         program, unasked = _beside_the_speech(domain, parts, program, added)
         program, misplaced = of_another_kind(domain, parts, program)
-        return Mended(program, instead + bound, added, [], sent, echoed, doubled, unasked, misplaced)
+        return Mended(program, instead + bound + unbound, added, [], sent, echoed, doubled, unasked, misplaced)
 
     program, cut = fragments(domain, parts, actions)
     unechoed, echoed, said = said_back(domain, parts, program)
@@ -97,26 +99,62 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
 
 def _beside_the_speech(domain: Domain, parts: Sequence[Part], program: list[Action], added: Sequence[Action]
                        ) -> tuple[list[Action], list[Action]]:
-    """A command of one part that asks only for speech, which the program left out and the part's own
-    translation said: the program's other steps on an entity the command never names go ("tell my
-    friend the pie is in the fridge" as `grab(groceries) deliver(groceries, friend)`, then
+    """A command of one part that asks only for speech. Where the program left the speech out and the
+    part's own translation said it, the program's other steps on an entity the command never names go
+    ("tell my friend the pie is in the fridge" as `grab(groceries) deliver(groceries, friend)`, then
     `approach(friend) say(...)`: the groceries are nobody's). Steps on what it names stay, and where a
     step that goes named someone the command names and no other step does, the way to them takes its
-    place (`deliver(groceries, friend)` as `approach(friend)`)."""
+    place (`deliver(groceries, friend)` as `approach(friend)`).
+
+    Where the program speaks itself and the part asks for no action but speech, its steps on what the
+    command never names go ("tell my roommate her keys are on
+    the end table" as `approach(roommate) receive(groceries) say(...)`; "remind my roommate to take out
+    the trash" as `grab(phone) say(...)`; "say that dinner is ready" as `approach(friend) say(...)`) but
+    those that take the robot to what is not one of the types spoken to (`addressable`: "tell everyone
+    dinner is ready" as `move_to(living_room) say(...)`), and where no step is left on whom the command names, one of
+    those types, the way to them comes before the speech: `approach(roommate)`."""
     speaking = set(speech_actions(domain))
-    if len(parts) != 1 or not parts[0].says or not any(a.name in speaking for a in added):
+    if len(parts) != 1 or not parts[0].says:
         return program, []
     named = set(parts[0].evidence.entities)
-    kept, gone = [], []
-    for step in program:
-        things = entity_args(domain, [step])
-        if step in added or step.name in speaking or all(t in named for t in things):
-            kept.append(step)
-            continue
-        gone.append(step)
-        kept.extend(way for e in things if e in named and not any(e in other.args for other in program if other not in gone)
-                    and (way := _way_to(domain, e)) is not None and way not in kept)
-    return kept, gone
+    if any(a.name in speaking for a in added):
+        kept, gone = [], []
+        for step in program:
+            things = entity_args(domain, [step])
+            if step in added or step.name in speaking or all(t in named for t in things):
+                kept.append(step)
+                continue
+            gone.append(step)
+            kept.extend(way for e in things if e in named and not any(e in other.args for other in program if other not in gone)
+                        and (way := _way_to(domain, e)) is not None and way not in kept)
+        return kept, gone
+    if not _only_speech(domain, parts[0]) or not any(a.name in speaking for a in program):
+        return program, []
+    going, spoken_to = going_actions(domain, ("navigation", "search")), addressable(domain)
+
+    def listener(entity: str) -> bool:
+        return any(domain.is_a(entity, kind) for kind in spoken_to)
+
+    kept = [step for step in program if step.name in speaking
+            or all(t in named or (step.name in going and not listener(t)) for t in entity_args(domain, [step]))]
+    gone = [step for step in program if step not in kept]
+    if not gone:
+        return program, []
+    first = next(i for i, step in enumerate(kept) if step.name in speaking)
+    ways = [way for e in parts[0].evidence.entities
+            if listener(e) and not any(e in step.args for step in kept)
+            and (way := _way_to(domain, e)) is not None]
+    return kept[:first] + ways[:1] + kept[first:], gone
+
+
+def _only_speech(domain: Domain, part: Part) -> bool:
+    """Whether `part` asks for speech and nothing else: each action its verbs ask for speaks, or shares
+    the verb with one that does (the home's `tell(story)` is asked by "tell" too)."""
+    speaking = set(speech_actions(domain))
+    said = {k.lower() for name in speaking for k in domain.actions[name].keywords}
+    asked = part.evidence.verb_actions
+    return bool(asked & speaking) and all(name in speaking or said & {k.lower() for k in domain.actions[name].keywords}
+                                          for name in asked)
 
 
 def _way_to(domain: Domain, entity: str) -> Action | None:

@@ -58,7 +58,9 @@ right (both reported under `PipelineResult.turned`): a step nothing asks for, on
 sends the robot somewhere names, is the way there (`asked_instead`: "go to the kitchen, get some
 chips..." with `vacuum(kitchen)`), and a one-entity step on what the command does not name is bound
 to the object of the verb that asks for its action (`rebound`: "grab the broom from the garage and
-sweep the kitchen" with `vacuum(garage)`).
+sweep the kitchen" with `vacuum(garage)`). And an entity the command names only with the verb of a
+step's own action is the one other entity it names that fits and no step uses (`unverbed`: "feed the
+sheep some hay" with `feed(sheep, feed)`, in a farm whose chicken feed is `feed`).
 """
 
 from __future__ import annotations
@@ -73,6 +75,7 @@ from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.phrases import STOCK_PHRASES
+from cas.pipeline.references import verb_mentions
 from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.verifiers import opposite, says_back, spoken
@@ -359,8 +362,9 @@ def carried_things(domain: Domain, actions: Sequence[Action]) -> list[str]:
 def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], i: int) -> int:
     """Where part `i`'s steps go: before the first step whose entities are all first named in a part
     whose steps come later (`Part.rank`: the steps of a later part of the command, or of the part an
-    "after ..." part follows), or, for a step on no entity, whose action only later parts ask for
-    ("give my friend the leftovers and say goodbye": before the `say`), or, for the way somewhere, a
+    "after ..." part follows), or whose action only later parts ask for ("give my friend the
+    leftovers and say goodbye": before the `say`; "greet the customer and give her the eggs": before
+    `give(eggs, customer)`, though the customer is named first), or, for the way somewhere, a
     step on what no part names that no part up to it asks for; else at the end."""
     first: dict[str, int] = {}
     for part in sorted(parts, key=lambda p: p.rank):
@@ -378,7 +382,7 @@ def insert_at(domain: Domain, actions: Sequence[Action], parts: Sequence[Part], 
                 and not any(action.name in asked(domain, p) for p in parts if p.rank <= rank):
             return at
         askers = [p.rank for p in parts if action.name in asked(domain, p)]
-        if not args and askers and min(askers) > rank:
+        if askers and min(askers) > rank:
             return at
     return len(actions)
 
@@ -560,6 +564,38 @@ def rebound(domain: Domain, command: str, parts: Sequence[Part], actions: Sequen
         elif len(objects) == 1:
             doubled.append(at)  # `vacuum(garage) vacuum(hallway)`: the step on where the broom comes from goes
     return [s for at, s in enumerate(program) if at not in doubled], made, [actions[at] for at in doubled]
+
+
+def _swapped(step: Action, entity: str, other: str) -> Action:
+    """`step` with `other` wherever it has `entity`."""
+    return Action(step.name, tuple(other if a == entity else a for a in step.args))
+
+
+def unverbed(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention]
+             ) -> tuple[list[Action], list[Action]]:
+    """The program with an entity named only by a verb (`references.verb_mentions`: "Feed" of "Feed
+    the sheep some hay", which also names the farm's `feed`) replaced, in every step, by the one other
+    entity the command names that no step uses and that fits each step of the verb's action on it
+    (`feed(sheep, hay)`, and the `pick_up(hay)` before it); with the steps that changed. Only where one
+    such entity fits, and only where a step of the verb's own action has the verb's entity."""
+    verbs = verb_mentions(domain, command, mentions)
+    nouns = list(dict.fromkeys(m.entity for m in mentions if m not in verbs))
+    program, turned = list(actions), []
+    for verb in verbs:
+        entity, word = verb.entity, " ".join(_WORD.findall(verb.text.lower()))
+        own = [s for s in program if entity in s.args and word in {k.lower() for k in domain.actions[s.name].keywords}]
+        if entity in nouns or not own:
+            continue
+
+        used = set(entity_args(domain, program))
+        fits = [n for n in nouns if n not in used and all(domain.check(_swapped(s, entity, n)) is None for s in own)]
+        if len(fits) != 1:
+            continue
+        for at, step in enumerate(program):
+            if entity in step.args and domain.check(_swapped(step, entity, fits[0])) is None:
+                program[at] = _swapped(step, entity, fits[0])
+                turned.append(program[at])
+    return program, turned
 
 
 def _after_keyword(command: str, mention: Mention, keywords: Sequence[str]) -> bool:

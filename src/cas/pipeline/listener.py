@@ -27,7 +27,10 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
   answers, which no program knows when it is written: a statement points the answer out, turned the
   same way ("let me know where it was": "Here is where your phone was."); a question ("ask what they
-  would like to drink"), by a question action or not, keeps the step's own words.
+  would like to drink"), by a question action or not, asks it directly: its wh- phrase, then its
+  clause turned and asked ("ask my nephew which story he wants to hear": "Which story do you want to
+  hear?"; "where the bathroom is": "Where is the bathroom?"); where neither reads ("who is at the
+  door"), the step keeps its own words.
 
 Where the program has as many speech steps as the command has reports (two or more), each says one:
 the pairing whose steps share most words with their reports, of equal ones in the command's order (a
@@ -217,7 +220,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     first = words[0].lower()
     if first in WH:  # what the robot answers: it points the answer out ("Here is where your phone was.")
         if question or QUESTION_WORDS[0] in before:
-            return None
+            return _asked_directly(words, style, speaker)
         return _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)], ".", style)
     if first == "that":
         words = words[1:]
@@ -241,6 +244,24 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
     if asks or question:
         return _sentence(_question(words), "?", style)
     return _sentence(words, ".", style)
+
+
+_WH_SUBJECTS = SUBJECTS | frozenset({"it", "you", "i", "we", "there"}) | frozenset(CONTRACTIONS)
+_MAX_WH_PHRASE = 3  # "which story", "how many apples", before the subject
+
+
+def _asked_directly(words: list[str], style: tuple[bool, bool], speaker: bool) -> str | None:
+    """A wh- report asked as the question itself: its wh- phrase, then its clause turned and asked
+    ("which story he wants to hear": "Which story do you want to hear?"; "where he wants the hay":
+    "Where do you want the hay?"; "what time it is": "What time is it?"), or with its closing "is"
+    first where its subject is a noun ("where the bathroom is": "Where is the bathroom?"); None where
+    neither reads (the wh- word is the subject: "who is at the door"): the step keeps its words."""
+    at = next((k for k, w in enumerate(words[1:_MAX_WH_PHRASE + 1], 1) if w.lower() in _WH_SUBJECTS), None)
+    if at is not None:
+        return _sentence([*words[:at], *_question(_turned(words[at:], speaker=speaker))], "?", style)
+    if len(words) > 2 and words[-1].lower() in {"is", "are", "was", "were"}:
+        return _sentence([words[0], words[-1], *words[1:-1]], "?", style)
+    return None
 
 
 def _overlap(text: str, report: str) -> int:

@@ -17,6 +17,11 @@ speak). Where no example has the keyword, a greeting, a welcome or thanks says w
 Those kinds of speech count as no words of the step's own even where the domain lists none of them
 ("Thank the principal!" in a school whose speech keywords lack "thank" says "Thank you!").
 
+A command that gives the very words to say, a short greeting or wish and no clause ("go say hi to
+my friend", "say good morning to everyone", "say goodnight to the kids"), has the robot say those
+words, in the domain's style (`interjected`): "Hi!", not the model's "Go say hi!" or "goodnight to the
+kids.".
+
 Speech of names alone that is still left (`say("the principal")`) says nothing, and where the command
 asks for no speech at all, neither a speech keyword nor anything to report ("don't disturb the
 principal"), it goes (`said_nothing`).
@@ -112,6 +117,55 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
     return out
 
 
+# verbs whose object is the words said; "say something", "say a few words" give no words to say
+_SAYING = frozenset({"say", "shout", "whisper", "sing"})
+_MAX_WORDS_SAID = 3  # "say hi", "say good morning", "sing happy birthday"
+_NO_WORDS_GIVEN = frozenset({"something", "anything", "nothing", "few", "word", "words", "one", "again", "so",
+                             "yes", "no", "not", "please", "aloud", "out", "loud", "hello's"})
+
+
+def words_to_say(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report]) -> str | None:
+    """The words a command gives to say after a verb of saying ("say hi to my friend": "Hi!"), in the
+    domain's speech style; None where it gives none: no such verb, or what follows it names something,
+    opens a clause ("say that ..."), is more than `_MAX_WORDS_SAID` words or is no words of its own."""
+    if reports:
+        return None
+    named = {w for m in mentions for w in _words(m.text)}
+    words = _words(blanked(command, [(m.start, m.end) for m in mentions]))
+    stop = DETERMINERS | PRONOUNS | named | _NO_WORDS_GIVEN | ADDRESSEES
+    for i, word in enumerate(words):
+        if word not in _SAYING:
+            continue
+        said: list[str] = []
+        for w in words[i + 1:]:
+            if w in ("to", "and", "then", "at", "in", "for", "when", "before", "after"):
+                break
+            said.append(w)
+        if said and len(said) <= _MAX_WORDS_SAID and not set(said) & stop and said[0] not in LINKING \
+                and not set(said) & speech_keywords(domain):
+            capitalised, marked = speech_style(domain)
+            text = " ".join(said)
+            return (text[:1].upper() + text[1:] if capitalised else text) + ("!" if marked else "")
+    return None
+
+
+def interjected(domain: Domain, command: str, actions: Sequence[Action], mentions: Sequence[Mention],
+                reports: Sequence[Report]) -> list[Action]:
+    """`actions` with each speech step that has the words the command gives to say (`words_to_say`)
+    saying just them (module docstring)."""
+    text = words_to_say(domain, command, mentions, reports)
+    if text is None:
+        return list(actions)
+    given = _words(text)
+    out = []
+    for step in actions:
+        at = text_at(domain, step)
+        words = _words(step.args[at]) if at is not None and at < len(step.args) else []
+        inside = any(words[k:k + len(given)] == given for k in range(len(words)))
+        out.append(Action(step.name, (*step.args[:at], text, *step.args[at + 1:])) if at is not None and inside else step)
+    return out
+
+
 def addressable(domain: Domain) -> frozenset[str]:
     """The types of entities one speaks to, as the file says it: those a speech action's other
     parameters take (`inform(person, message)`), and the type of whom "me" names (the home's `user`,
@@ -189,4 +243,5 @@ def said_nothing(domain: Domain, command: str, actions: Sequence[Action], report
     return kept, gone
 
 
-__all__ = ["STOCK_PHRASES", "phrased", "said_nothing", "speech_keywords", "without_addressee"]
+__all__ = ["STOCK_PHRASES", "interjected", "phrased", "said_nothing", "speech_keywords", "without_addressee",
+           "words_to_say"]

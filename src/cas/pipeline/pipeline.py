@@ -31,7 +31,7 @@ from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
 from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
 from cas.pipeline.parts import command_parts
-from cas.pipeline.phrases import phrased, said_nothing, without_addressee
+from cas.pipeline.phrases import interjected, phrased, said_nothing, without_addressee
 from cas.pipeline.postprocess import ground, started_over, without_loops, without_repeats
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
@@ -515,6 +515,7 @@ class Pipeline:
             actions = phrased(self.domain, command, actions, inference.mentions,
                               self.domain.examples if self.examples is None else self.examples)
             actions = without_addressee(self.domain, command, actions, inference.mentions, inference.reports)
+            actions = interjected(self.domain, command, actions, inference.mentions, inference.reports)
             actions, silent = said_nothing(self.domain, command, actions, inference.reports)
         actions, brought_together = without_repeats(actions)
         t3 = time.perf_counter()

@@ -16,7 +16,10 @@ the medicine to room 101 and give it to the patient") only took it there: it goe
 took the thing before, the fetch step stands in its place. Things joined to it by "and" ("some chips
 and a soda for my friend") are given too, after the last step on any of them. "It" or "them" before whom
 the thing is for stands for a thing an earlier clause names ("find my keys and bring them to me"). Where several actions take
-the two, the worked examples' one is taken, if they use exactly one; else nothing. So "wait for the
+the two, the worked examples' one is taken, if they use exactly one, or, after "to", the one they use
+most with a second entity of the recipient's own type, else of its nearest ancestor ("take my keys to the car"
+is `place(keys, car)`: the home's examples place things at three locations and deliver one to a
+room, and no example takes a vehicle); else nothing. So "wait for the
 nurse" (no thing), "look for the keys" (nothing before them) and a thing the domain gives nobody add
 nothing.
 
@@ -85,6 +88,28 @@ def _giving_actions(domain: Domain) -> list[ActionSchema]:
     return [s for s in domain.actions.values() if len(s.params) == 2 and not any(p.is_text for p in s.params)]
 
 
+def _as_the_examples_give(domain: Domain, fits: Sequence[ActionSchema], whom: str) -> list[ActionSchema]:
+    """Of several actions that take a thing and `whom`, the one the worked examples use most often
+    with a second entity of `whom`'s own type, else of its nearest ancestor that any of them is used
+    with; all of them where none is used most. The home's examples deliver a thing to a room (the
+    living room) and place things at three other locations (`place(mail, table)`), so "take the apple
+    to the kitchen" delivers it, and "take my keys to the car", a vehicle, places them."""
+    target = domain.entity(whom)
+    if target is None:
+        return list(fits)
+    names = {schema.name for schema in fits}
+    seconds = [(step.name, other) for example in domain.examples for step in example.actions
+               if step.name in names and len(step.args) == 2 and (other := domain.entity(step.args[1])) is not None]
+    for kind in domain.type_closure(target):
+        counts = {schema.name: sum(1 for name, other in seconds if name == schema.name
+                                   and kind in domain.type_closure(other)) for schema in fits}
+        most = max(counts.values())
+        if most:
+            best = [s for s in fits if counts[s.name] == most]
+            return best if len(best) == 1 else list(fits)
+    return list(fits)
+
+
 def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Sequence[Action],
           limit: int, where_from: Sequence[str] | None = None) -> tuple[list[Action], list[Action], list[Action]]:
     """`actions` with the step that gives each fetched thing to whom the command fetches it for
@@ -134,6 +159,8 @@ def given(domain: Domain, command: str, mentions: Sequence[Mention], actions: Se
                     if domain.check(Action(s.name, (thing.entity, mention.entity))) is None]
             if len(fits) > 1:
                 fits = [s for s in fits if s.name in in_examples]
+            if len(fits) > 1 and preposition_before(command, mention) == TO:  # not "look for the chair"
+                fits = _as_the_examples_give(domain, fits, mention.entity)
             if len(fits) != 1:
                 continue
             # joined by "and" or a comma, or coordinated past where one comes from ("a water from the

@@ -38,6 +38,12 @@ are derived from the domain's names and initial facts; none is written for a par
 What the command names also keeps a neighbour's other instances out of an edit (`other_instances`): a
 neighbour's `approach(roommate_2)` is its own roommate, and "find your roommate" means `roommate`.
 
+A word that names an entity and is also an action keyword, where it begins a clause (the command's
+start, or after "and", "then", "please", "to", "you", a comma) and a noun phrase follows it ("Feed the
+sheep some hay", "Vacuum the hallway"), is most likely the verb (`verb_mentions`); it stays a mention
+(the embedded editor's answers were measured no better without it in its prompt), and the clauses'
+repairs bind what the verb asks to the other entities (`cas.pipeline.coverage.unverbed`).
+
 A mention keeps its place in the command. A mention read as several entities becomes several mentions
 with the same span. `PipelineConfig.references` turns all of this off for an ablation
 (docs/pipeline-settings.md).
@@ -236,6 +242,30 @@ def refine_mentions(domain: Domain, command: str, mentions: list[Mention],
                              else _by_relation(index, words, mention, named, elsewhere(mention)))]
         found = refined
     return list(dict.fromkeys(refined))
+
+
+# what may come before a verb that begins a clause, and a word that begins the noun phrase after it
+_CLAUSE_OPENERS = frozenset({"and", "then", "please", "to", "you", "also", "first", "now", "just", "or"})
+_PHRASE_STARTS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "its", "this", "that",
+                            "these", "those", "some", "all", "every", "each", "both", "it", "them", "him", "me", "us"})
+
+
+def verb_mentions(domain: Domain, command: str, mentions: Sequence[Mention]) -> list[Mention]:
+    """The `mentions` that are the verb of their clause (see the module's docstring)."""
+    keywords = domain.derived("keyword-forms", lambda: frozenset(normalize(k) for k in _keywords(domain)))
+    lowered = command.lower()
+
+    def is_verb(mention: Mention) -> bool:
+        if normalize(mention.text) not in keywords:
+            return False
+        before = lowered[:mention.start].rstrip()
+        previous = _WORD.findall(before)[-1:] if before and not _BREAK.search(before[-1]) else []
+        following = _WORD.findall(lowered[mention.end:])[:1]
+        return (not previous or previous[0] in _CLAUSE_OPENERS) and bool(following) and (
+            following[0] in _PHRASE_STARTS or any(m.start > mention.end and not lowered[mention.end:m.start].strip()
+                                                  for m in mentions))
+
+    return [m for m in mentions if is_verb(m)]
 
 
 def _numbered(index: ReferenceIndex, words: _Words, mentions: list[Mention]) -> list[Mention]:
