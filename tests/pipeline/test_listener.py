@@ -77,6 +77,7 @@ def test_a_wh_report_is_what_the_robot_answers_not_what_it_says():
     assert said_to_listener("where he wants the hay", ["ask", "the", "farmer"], False, (False, False)) == \
         "where do you want the hay?"
     assert said_to_listener("what time it is", ["ask", "my", "friend"], True) == "What time is it?"
+    assert said_to_listener("how their day was", ["ask", "my", "roommate"], True) == "How was your day?"
     assert said_to_listener("who is at the door", ["ask", "my", "roommate"], True) is None  # the wh- word is the subject
     assert said_to_listener("", [], False) is None
 
@@ -352,6 +353,9 @@ def test_a_command_that_gives_the_words_to_say_has_them_said(home_domain):
     assert said("Say goodnight to the kids.", "goodnight to the kids.") == ["Goodnight!"]
     assert said("Say good morning to everyone.", "good morning to everyone!") == ["Good morning!"]
     assert said("Say something nice to my friend.", "Say something nice!") == ["Say something nice!"]
+    assert said("Say welcome to each of the two guests.", "Say welcome to each of the two guests!") == ["Welcome!"]
+    # "to" before no one is part of the words, here too many to be a greeting
+    assert said("Say nice to meet you to the other guest.", "Say nice to meet you!") == ["Say nice to meet you!"]
     assert said("Say that dinner is ready.", "Dinner is ready.") == ["Dinner is ready."]
     assert said("Say hi to my friend.", "Welcome home!") == ["Welcome home!"]  # speech without the words stays
     assert words_to_say(home_domain, "Say Hamlet to my nephew.", resolver_for(home_domain).mentions("Say Hamlet to my nephew."), []) is None

@@ -254,13 +254,14 @@ def _asked_directly(words: list[str], style: tuple[bool, bool], speaker: bool) -
     """A wh- report asked as the question itself: its wh- phrase, then its clause turned and asked
     ("which story he wants to hear": "Which story do you want to hear?"; "where he wants the hay":
     "Where do you want the hay?"; "what time it is": "What time is it?"), or with its closing "is"
-    first where its subject is a noun ("where the bathroom is": "Where is the bathroom?"); None where
+    first where its subject is a noun, turned the same way ("where the bathroom is": "Where is the
+    bathroom?"; "how their day was": "How was your day?"); None where
     neither reads (the wh- word is the subject: "who is at the door"): the step keeps its words."""
     at = next((k for k, w in enumerate(words[1:_MAX_WH_PHRASE + 1], 1) if w.lower() in _WH_SUBJECTS), None)
     if at is not None:
         return _sentence([*words[:at], *_question(_turned(words[at:], speaker=speaker))], "?", style)
     if len(words) > 2 and words[-1].lower() in {"is", "are", "was", "were"}:
-        return _sentence([words[0], words[-1], *words[1:-1]], "?", style)
+        return _sentence([words[0], words[-1], *_turned(words[1:-1], speaker=speaker)], "?", style)
     return None
 
 

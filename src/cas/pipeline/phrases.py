@@ -120,6 +120,8 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
 # verbs whose object is the words said; "say something", "say a few words" give no words to say
 _SAYING = frozenset({"say", "shout", "whisper", "sing"})
 _MAX_WORDS_SAID = 3  # "say hi", "say good morning", "sing happy birthday"
+_WHOM_OPENERS = DETERMINERS | ADDRESSEES | {"each", "every", "all", "both"}
+_ENDS_WHAT_IS_SAID = frozenset({"and", "then", "at", "in", "for", "when", "before", "after"})
 _NO_WORDS_GIVEN = frozenset({"something", "anything", "nothing", "few", "word", "words", "one", "again", "so",
                              "yes", "no", "not", "please", "aloud", "out", "loud", "hello's"})
 
@@ -127,18 +129,28 @@ _NO_WORDS_GIVEN = frozenset({"something", "anything", "nothing", "few", "word", 
 def words_to_say(domain: Domain, command: str, mentions: Sequence[Mention], reports: Sequence[Report]) -> str | None:
     """The words a command gives to say after a verb of saying ("say hi to my friend": "Hi!"), in the
     domain's speech style; None where it gives none: no such verb, or what follows it names something,
-    opens a clause ("say that ..."), is more than `_MAX_WORDS_SAID` words or is no words of its own."""
+    opens a clause ("say that ..."), is more than `_MAX_WORDS_SAID` words or is no words of its own.
+    The words end at a clause's end or at "to" before whom they are said to ("to the guests", "to
+    everyone", a name), not at "nice to meet you"."""
     if reports:
         return None
     named = {w for m in mentions for w in _words(m.text)}
-    words = _words(blanked(command, [(m.start, m.end) for m in mentions]))
+    starts = {m.start for m in mentions}
+    tokens = list(_WORD.finditer(blanked(command, [(m.start, m.end) for m in mentions]).lower()))
     stop = DETERMINERS | PRONOUNS | named | _NO_WORDS_GIVEN | ADDRESSEES
-    for i, word in enumerate(words):
-        if word not in _SAYING:
+
+    def before_whom(k: int) -> bool:  # token k is "to" before whom it is said
+        rest = command[tokens[k].end():]
+        after = tokens[k].end() + len(rest) - len(rest.lstrip())  # where the next word begins
+        return after in starts or k + 1 == len(tokens) or tokens[k + 1].group() in _WHOM_OPENERS
+
+    for i, token in enumerate(tokens):
+        if token.group() not in _SAYING:
             continue
         said: list[str] = []
-        for w in words[i + 1:]:
-            if w in ("to", "and", "then", "at", "in", "for", "when", "before", "after"):
+        for k in range(i + 1, len(tokens)):
+            w = tokens[k].group()
+            if w in _ENDS_WHAT_IS_SAID or (w == "to" and before_whom(k)):
                 break
             said.append(w)
         if said and len(said) <= _MAX_WORDS_SAID and not set(said) & stop and said[0] not in LINKING \
