@@ -107,12 +107,12 @@ def _beside_the_speech(domain: Domain, parts: Sequence[Part], program: list[Acti
     place (`deliver(groceries, friend)` as `approach(friend)`).
 
     Where the program speaks itself and the part asks for no action but speech, its steps on what the
-    command never names go ("tell my roommate her keys are on
-    the end table" as `approach(roommate) receive(groceries) say(...)`; "remind my roommate to take out
-    the trash" as `grab(phone) say(...)`; "say that dinner is ready" as `approach(friend) say(...)`) but
-    those that take the robot to what is not one of the types spoken to (`addressable`: "tell everyone
-    dinner is ready" as `move_to(living_room) say(...)`), and where no step is left on whom the command names, one of
-    those types, the way to them comes before the speech: `approach(roommate)`."""
+    command never names go ("tell my roommate her keys are on the end table" as `approach(roommate)
+    receive(groceries) say(...)`; "remind my roommate to take out the trash" as `grab(phone)
+    say(...)`; "say that dinner is ready" as `approach(friend) say(...)`), but those that take the
+    robot to what is not of a type spoken to (`addressable`: "tell everyone dinner is ready" as
+    `move_to(living_room) say(...)`); and where no step is left on whom the command names of such a
+    type, the way to them comes before the speech: `approach(roommate)`."""
     speaking = set(speech_actions(domain))
     if len(parts) != 1 or not parts[0].says:
         return program, []

@@ -586,7 +586,6 @@ def unverbed(domain: Domain, command: str, actions: Sequence[Action], mentions: 
         own = [s for s in program if entity in s.args and word in {k.lower() for k in domain.actions[s.name].keywords}]
         if entity in nouns or not own:
             continue
-
         used = set(entity_args(domain, program))
         fits = [n for n in nouns if n not in used and all(domain.check(_swapped(s, entity, n)) is None for s in own)]
         if len(fits) != 1:
