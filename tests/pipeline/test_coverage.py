@@ -766,7 +766,7 @@ def test_a_command_that_only_speaks_and_speaks_keeps_no_step_on_what_it_never_na
                  'approach(roommate)\nreceive(groceries)\nsay("your keys are on the end table.")') == \
         (["approach(roommate)", 'say("Your keys are on the end table.")'], ["receive(groceries)"])
     assert steps("Remind my roommate to take out the trash.", 'grab(phone)\nsay("take out the trash.")') == \
-        (["approach(roommate)", 'say("Take out the trash.")'], ["grab(phone)"])
+        (["approach(roommate)", 'say("Don\'t forget to take out the trash.")'], ["grab(phone)"])
     assert steps("Say that dinner is ready.", 'approach(friend)\nsay("dinner is ready!")') == \
         (['say("Dinner is ready.")'], ["approach(friend)"])
     assert steps("Tell everyone dinner is ready.", 'move_to(living_room)\nsay("dinner is ready!")') == \

@@ -181,3 +181,29 @@ def test_the_embedded_default_carries_the_elephant_to_the_bedroom(home_domain):
     steps = [str(a) for a in pipeline_from_spec(home_domain, "default", use_cache=False)
              .translate("Carry the toy elephant upstairs to the bedroom.").actions]
     assert steps == ["grab(toy_elephant)", "deliver(toy_elephant, bedroom)"]
+
+
+def test_a_thing_left_where_the_next_step_takes_it_again_is_not_left(home_domain):
+    """"Go to the kitchen, open the fridge and take out the leftovers" as `open(refrigerator)
+    place(leftovers, refrigerator) close(refrigerator) grab(leftovers)`: no part asks for the putting,
+    and the next step on the leftovers takes them, so the putting goes. A putting the command asks for
+    stays, and so does one whose thing is not taken again."""
+    from cas.pipeline.fetching import left_and_taken
+    from cas.pipeline.parts import asked_by_any, command_parts
+
+    def kept(command, program):
+        parts = command_parts(home_domain, command)
+        actions, gone = left_and_taken(home_domain, asked_by_any(home_domain, parts), parse_sequence(program))
+        return " ".join(map(str, actions)), [str(a) for a in gone]
+
+    assert kept("Go to the kitchen, open the fridge and take out the leftovers.",
+                "move_to(kitchen) open(refrigerator) place(leftovers, refrigerator) close(refrigerator) grab(leftovers)") == \
+        ("move_to(kitchen) open(refrigerator) close(refrigerator) grab(leftovers)", ["place(leftovers, refrigerator)"])
+    assert kept("Put the leftovers on the table and then take them again.",
+                "place(leftovers, table) grab(leftovers)")[1] == []
+    assert kept("Open the fridge and take out the leftovers.", "open(refrigerator) place(leftovers, refrigerator)")[1] == []
+    llm = ScriptedLLM(["open(refrigerator)\nplace(leftovers, refrigerator)\nclose(refrigerator)\ngrab(leftovers)"] * 4)
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(
+        "Open the fridge and take out the leftovers.")
+    assert "place(leftovers, refrigerator)" not in [str(a) for a in result.actions]
+    assert any("takes again" in r.reason for r in result.removed)

@@ -40,7 +40,8 @@ def home():
     ("whether he is hungry", "ask my nephew", True, "Are you hungry?"),
     ("whether the car is ready", "ask my friend", True, "Is the car ready?"),
     # an infinitive: what to do, asked by a question action, or requested
-    ("take out the trash", "remind my roommate to", False, "Take out the trash."),
+    ("take out the trash", "remind my roommate to", False, "Don't forget to take out the trash."),
+    ("take out the trash", "tell my roommate to", False, "Take out the trash."),
     ("clean his room", "tell my nephew to", False, "Clean your room."),
     ("come down", "ask him to", True, "Could you come down?"),
     ("come to reception", "ask the intern to", False, "Please come to reception."),
@@ -362,3 +363,19 @@ def test_a_command_that_gives_the_words_to_say_has_them_said(home_domain):
     pipeline = Pipeline(home_domain, ScriptedLLM(['approach(friend)\nsay("Go say hi to my friend!")'] * 4),
                         config_from_options({"clauses": "on"}))
     assert [str(a) for a in pipeline.translate("Go say hi to my friend in the living room.").actions][-1] == 'say("Hi!")'
+
+
+def test_speech_names_the_commands_entity_where_it_names_another_of_its_type(home_domain):
+    """A neighbour's "Would you like some leftovers?" for "offer them some chips" asks about the chips;
+    a pronoun, an entity the command names, and speech with two candidates or none stay."""
+    from cas.pipeline.phrases import renamed
+
+    def said(command, text):
+        return renamed(home_domain, command, [Action("ask", (text,))])[0].args[0]
+
+    assert said("Welcome our guests and offer them some chips.", "Would you like some leftovers?") == \
+        "Would you like some chips?"
+    assert said("Offer my friend some chips.", "Can I help you?") == "Can I help you?"
+    assert said("Ask the guests if they want popcorn.", "Do you want popcorn or chips?") == "Do you want popcorn or chips?"
+    assert said("Offer my friend some chips or popcorn.", "Would you like some leftovers?") == "Would you like some leftovers?"
+    assert said("Greet my friend.", "Would you like some leftovers?") == "Would you like some leftovers?"

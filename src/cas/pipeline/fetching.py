@@ -136,6 +136,26 @@ def taken_again(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action]
     return kept, again
 
 
+def left_and_taken(domain: Domain, asked: set[str], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without each step that leaves a thing somewhere, of an action the command asks for
+    in no part (`asked`: the actions its parts ask for), where the next step on the thing is a fetch
+    step that takes it again ("open the fridge and take out the leftovers" as `open(refrigerator)
+    place(leftovers, refrigerator) close(refrigerator) grab(leftovers)`, the neighbour "put the
+    leftovers in the fridge" copied), and those steps. Only in a domain whose worked examples show
+    their fetch step (`fetch_steps`)."""
+    fetches = fetch_steps(domain)
+    out: list[Action] = []
+    gone: list[Action] = []
+    for at, step in enumerate(actions):
+        thing = step.args[0] if len(step.args) == 2 and step.name not in fetches | asked else None
+        after = next((later for later in actions[at + 1:] if thing in later.args), None) if thing else None
+        if after is not None and after.name in fetches and after.args == (thing,) and after.name in asked:
+            gone.append(step)
+        else:
+            out.append(step)
+    return out, gone
+
+
 def _of_other_kinds(domain: Domain, thing: str, place: str) -> bool:
     """Whether two entities of the domain are of different types (a thing and where it is left)."""
     return thing in domain.entities and place in domain.entities and \

@@ -23,7 +23,8 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
 - An **infinitive** ("remind my roommate to take out the trash", "ask him to come down"): what to do,
   turned the same way ("tell him to clean his room": "Clean your room."); a question action asks it
   ("Could you come down?"), and another says what "ask ... to" asks with "please" ("Please come to
-  reception.").
+  reception.") and what "remind ... to" reminds of as a reminder ("Don't forget to take out the
+  trash.").
 - A **wh-** report ("tell the guest where the bathroom is") is not what the robot says but what it
   answers, which no program knows when it is written: a statement points the answer out, turned the
   same way ("let me know where it was": "Here is where your phone was."); a question ("ask what they
@@ -86,6 +87,7 @@ WHETHER = frozenset({"whether", "if"})
 WH = frozenset({"where", "what", "who", "whom", "whose", "which", "why", "how", "when", "where's", "what's",
                 "who's", "how's"})
 QUESTION_WORDS = ("ask",)
+REMINDING = "remind"  # "remind him to ...": "Don't forget to ..."
 FIRST_PERSON = frozenset({"i", "me", "my", "myself", "us", "we"})  # the speaker: no "he" or "she" of a report
 NOT_THIRD_PERSON_S = frozenset({"this", "us", "its", "yes", "gas", "bus", "less", "always", "towards", "news",
                                 "plus", "thus", "perhaps"})
@@ -233,7 +235,10 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         words = _turned(words[1:] if first == "to" else words, imperative=True, speaker=speaker)
         if question:
             return _sentence(["could", "you", *words], "?", style)
-        # "ask the intern to come to reception" is a request: "please come to reception"
+        # "ask the intern to come to reception" is a request: "please come to reception"; "remind my
+        # roommate to take out the trash" a reminder: "don't forget to take out the trash"
+        if REMINDING in before:
+            return _sentence(["don't", "forget", "to", *words], ".", style)
         return _sentence(["please", *words] if QUESTION_WORDS[0] in before else words, ".", style)
     asks = first in WHETHER
     if asks:

@@ -22,6 +22,10 @@ my friend", "say good morning to everyone", "say goodnight to the kids"), has th
 words, in the domain's style (`interjected`): "Hi!", not the model's "Go say hi!" or "goodnight to the
 kids.".
 
+Speech that names an entity the command does not, where the command names one of its type instead,
+names the command's (`renamed`: a neighbour's "Would you like some leftovers?" for "offer them some
+chips" asks about the chips).
+
 Speech of names alone that is still left (`say("the principal")`) says nothing, and where the command
 asks for no speech at all, neither a speech keyword nor anything to report ("don't disturb the
 principal"), it goes (`said_nothing`).
@@ -178,6 +182,33 @@ def interjected(domain: Domain, command: str, actions: Sequence[Action], mention
     return out
 
 
+def renamed(domain: Domain, command: str, actions: Sequence[Action]) -> list[Action]:
+    """`actions` with each entity a speech step names that the command does not swapped for the one
+    entity of its type the command names and the step does not, in the command's own words ("Welcome
+    our guests and offer them some chips" as `ask("Would you like some leftovers?")`, a neighbour's
+    words: "Would you like some chips?"). Where no such entity, or several, is named, the words stay."""
+    resolver = resolver_for(domain)
+    named = resolver.mentions(command)
+    entities = {m.entity for m in named}
+    out = []
+    for step in actions:
+        at = text_at(domain, step)
+        text = step.args[at] if at is not None and at < len(step.args) else ""
+        said = resolver.mentions(text) if text else []
+        for mention in reversed(said):
+            # a pronoun ("can I help you", "call me") is no name of the neighbour's
+            if mention.entity in entities or domain.entity(mention.entity) is None \
+                    or mention.text.lower() in PRONOUNS | ADDRESSEES:
+                continue
+            own = [m for m in named if m.entity not in {s.entity for s in said}
+                   and domain.share_type(m.entity, mention.entity)]
+            if len({m.entity for m in own}) == 1:
+                words = own[0].text.lower() if not own[0].text.isupper() else own[0].text
+                text = text[:mention.start] + words + text[mention.end:]
+        out.append(step if not said or at is None else Action(step.name, (*step.args[:at], text, *step.args[at + 1:])))
+    return out
+
+
 def addressable(domain: Domain) -> frozenset[str]:
     """The types of entities one speaks to, as the file says it: those a speech action's other
     parameters take (`inform(person, message)`), and the type of whom "me" names (the home's `user`,
@@ -255,5 +286,5 @@ def said_nothing(domain: Domain, command: str, actions: Sequence[Action], report
     return kept, gone
 
 
-__all__ = ["STOCK_PHRASES", "interjected", "phrased", "said_nothing", "speech_keywords", "without_addressee",
+__all__ = ["STOCK_PHRASES", "interjected", "phrased", "renamed", "said_nothing", "speech_keywords", "without_addressee",
            "words_to_say"]

@@ -24,14 +24,14 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, left_on_the_way, taken_again, with_fetches
+from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, taken_again, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
 from cas.pipeline.ordering import as_order, runnable_order
 from cas.pipeline.parse import parse_output
-from cas.pipeline.parts import command_parts
-from cas.pipeline.phrases import interjected, phrased, said_nothing, without_addressee
+from cas.pipeline.parts import asked_by_any, command_parts
+from cas.pipeline.phrases import interjected, phrased, renamed, said_nothing, without_addressee
 from cas.pipeline.postprocess import ground, started_over, without_loops, without_repeats
 from cas.pipeline.recipients import given
 from cas.pipeline.references import other_instances
@@ -459,6 +459,7 @@ class Pipeline:
         by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
                           by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
+        actions, retaken = left_and_taken(self.domain, asked_by_any(self.domain, parts), actions) if parts else (actions, [])
         # (after the left-out parts, whose steps may take the thing on: "carry it ... to the bedroom")
         actions, on_the_way = left_on_the_way(self.domain, actions, inference.entities)
         turned += by_parts.turned
@@ -516,6 +517,7 @@ class Pipeline:
                               self.domain.examples if self.examples is None else self.examples)
             actions = without_addressee(self.domain, command, actions, inference.mentions, inference.reports)
             actions = interjected(self.domain, command, actions, inference.mentions, inference.reports)
+            actions = renamed(self.domain, command, actions)
             actions, silent = said_nothing(self.domain, command, actions, inference.reports)
         actions, brought_together = without_repeats(actions)
         t3 = time.perf_counter()
@@ -528,6 +530,8 @@ class Pipeline:
             actions=actions,
             removed=list(best.removed) + restart + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
+            [Removal(format_sequence([a]), "it leaves a thing that the next step on it takes again, and no part asks for the "
+                     "leaving", a) for a in retaken] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "it mixes two pairs the command names (done instead on the pair of its first "
                      "entity), or does the second pair's alone where the program does the first together", a) for a in crossed] +
