@@ -207,3 +207,28 @@ def test_a_thing_left_where_the_next_step_takes_it_again_is_not_left(home_domain
         "Open the fridge and take out the leftovers.")
     assert "place(leftovers, refrigerator)" not in [str(a) for a in result.actions]
     assert any("takes again" in r.reason for r in result.removed)
+
+
+def test_a_thing_taken_is_not_left_where_it_was_unless_asked(home_domain):
+    """"Open the cabinets in the living room and get the candy" as `... grab(candy)
+    place(candy, living_room_cabinets)`: the candy starts there (the home's initial facts) and no part
+    asks for putting it anywhere, so the putting goes; "put the candy back" asks for it."""
+    from cas.pipeline.fetching import left_where_it_was, starting_places
+    from cas.pipeline.parts import asked_by_any, command_parts
+
+    assert starting_places(home_domain)["candy"] == "living_room_cabinets"
+
+    def kept(command, program):
+        asked = asked_by_any(home_domain, command_parts(home_domain, command))
+        actions, gone = left_where_it_was(home_domain, asked, parse_sequence(program))
+        return " ".join(map(str, actions)), [str(a) for a in gone]
+
+    assert kept("Open the cabinets in the living room and get the candy.",
+                "open(living_room_cabinets) grab(candy) place(candy, living_room_cabinets)") == \
+        ("open(living_room_cabinets) grab(candy)", ["place(candy, living_room_cabinets)"])
+    assert kept("Take the candy and put it back.", "grab(candy) place(candy, living_room_cabinets)")[1] == []
+    assert kept("Get the candy.", "grab(candy) place(candy, table)")[1] == []  # somewhere else: not where it was
+    llm = ScriptedLLM(["open(living_room_cabinets)\ngrab(candy)\nplace(candy, living_room_cabinets)"] * 4)
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(
+        "Open the cabinets in the living room and get the candy.")
+    assert [str(a) for a in result.actions] == ["open(living_room_cabinets)", "grab(candy)"]

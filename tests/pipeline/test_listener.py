@@ -31,6 +31,8 @@ def home():
     ("table two wants their pasta without cheese", "tell the chef that", False,
      "Table two wants their pasta without cheese."),  # theirs: the subject is someone else
     ("they want their pasta", "tell them", False, "You want your pasta."),
+    ("Mr Brown has taken his pills", "tell the nurse that", False, "Mr Brown has taken his pills."),
+    ("the patient is asking for her", "tell the nurse that", False, "The patient is asking for you."),
     # whether, and a statement asked: the question itself, whichever action says it
     ("whether she wants tea", "ask", True, "Do you want tea?"),
     ("whether she wants tea", "ask", False, "Do you want tea?"),
@@ -353,6 +355,8 @@ def test_a_command_that_gives_the_words_to_say_has_them_said(home_domain):
     assert said("Go say hi to my friend in the living room.", "Go say hi!") == ["Hi!"]
     assert said("Say goodnight to the kids.", "goodnight to the kids.") == ["Goodnight!"]
     assert said("Say good morning to everyone.", "good morning to everyone!") == ["Good morning!"]
+    assert said("Wish my friend a happy birthday.", "a happy birthday") == ["Happy birthday!"]
+    assert said("Wish them good luck.", "good luck") == ["Good luck!"]
     assert said("Say something nice to my friend.", "Say something nice!") == ["Say something nice!"]
     assert said("Say welcome to each of the two guests.", "Say welcome to each of the two guests!") == ["Welcome!"]
     # "to" before no one is part of the words, here too many to be a greeting

@@ -156,6 +156,50 @@ def left_and_taken(domain: Domain, asked: set[str], actions: Sequence[Action]) -
     return out, gone
 
 
+def starting_places(domain: Domain) -> dict[str, str]:
+    """Where each thing the fetch step takes starts, read once from the domain's initial facts: the
+    one entity the fetch step cannot take that a fact of two entities ties it to (`item_at candy
+    living_room_cabinets`); none for a thing two facts put in two places."""
+    def build() -> dict[str, str]:
+        fetch = fetch_reading(domain)[0]
+        found: dict[str, set[str]] = {}
+        if fetch is None or not domain.pddl:
+            return {}
+        from cas.domain.pddl import init_facts
+
+        def takes(entity: str) -> bool:
+            return domain.check(Action(fetch, (entity,))) is None
+
+        for fact in init_facts(domain)[0]:
+            if len(fact) == 3 and all(a in domain.entities for a in fact[1:]) and takes(fact[1]) and not takes(fact[2]):
+                found.setdefault(fact[1], set()).add(fact[2])
+        return {thing: next(iter(where)) for thing, where in found.items() if len(where) == 1}
+
+    return domain.derived("starting-places", build)
+
+
+def left_where_it_was(domain: Domain, asked: set[str], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without each step, of an action no part asks for, that leaves a thing the program took
+    where it starts (`starting_places`: "open the cabinets in the living room and get the candy" as
+    `... grab(candy) place(candy, living_room_cabinets)`), and those steps. Only where the command asks
+    for something (`asked`), and in a domain with initial facts and a fetch step."""
+    fetches, start = fetch_steps(domain), starting_places(domain)
+    if not asked or not start:
+        return list(actions), []
+    out: list[Action] = []
+    gone: list[Action] = []
+    taken: set[str] = set()
+    for step in actions:
+        if step.name in fetches and len(step.args) == 1:
+            taken.add(step.args[0])
+        if len(step.args) == 2 and step.name not in asked | fetches and step.args[0] in taken \
+                and start.get(step.args[0]) == step.args[1]:
+            gone.append(step)
+        else:
+            out.append(step)
+    return out, gone
+
+
 def _of_other_kinds(domain: Domain, thing: str, place: str) -> bool:
     """Whether two entities of the domain are of different types (a thing and where it is left)."""
     return thing in domain.entities and place in domain.entities and \

@@ -9,8 +9,8 @@ worked examples write speech (`speech_style`: the home's people write a sentence
 its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has been moved")`).
 
 - A **statement** ("she has a package", "that dinner is ready", "their mother is on the phone"):
-  the third person turned to the second (where the subject is someone else, a plural pronoun is
-  theirs: "table two wants their pasta" stays): he, she, they -> you; him, them, her (an object) -> you;
+  the third person turned to the second (where the subject is someone else, a plural pronoun and a
+  possessive are theirs: "table two wants their pasta", "Mr Brown has taken his pills" stay): he, she, they -> you; him, them, her (an object) -> you;
   his, their, her (before a noun) -> your; himself... -> yourself; the verb right after a turned
   subject agrees ("she has" -> "you have", "he is" -> "you are", "she wants" -> "you want"). Said by
   a `say`: "You have a package."
@@ -136,8 +136,9 @@ def _base(verb: str) -> str:
 def _turned(words: list[str], imperative: bool = False, speaker: bool = False, third: bool = True) -> list[str]:
     """The words with the third person turned to the listener's second, and the command's second (the
     robot) to the robot's first ("you are done" -> "I am done"; module docstring). Where the
-    subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays; a
-    singular one is still the listener ("the patient is asking for her"). `imperative`: the words say
+    subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays, and
+    so does a possessive ("Mr Brown has taken his pills"); a singular object is still the listener
+    ("the patient is asking for her"). `imperative`: the words say
     what to do, so every one is the listener's ("clean their room"). `speaker`: the listener is the
     one who gave the command, whose first person is the listener's second ("my keys" -> "your keys").
     `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight)."""
@@ -158,6 +159,8 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
             out.append(SPEAKER_AGREEMENT[low])
         elif (theirs and low in PLURAL) or not third:
             out.append(word)
+        elif theirs and low in POSSESSIVES or (theirs and low == "her" and _before_a_noun(nxt)):
+            out.append(word)  # the subject's own: "Mr Brown has taken his pills"
         elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
         elif low in OBJECTS:
@@ -165,7 +168,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
         elif low in POSSESSIVES:
             out.append(POSSESSIVES[low])
         elif low == "her":  # a possessive before a word, an object at the end or before a preposition
-            out.append("your" if nxt and nxt.isalpha() and nxt not in {"to", "for", "in", "at", "on", "and"} else "you")
+            out.append("your" if _before_a_noun(nxt) else "you")
         elif low in CONTRACTIONS:
             out.append(CONTRACTIONS[low])
         elif k > 0 and words[k - 1].lower() in SUBJECTS:
@@ -173,6 +176,12 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
         else:
             out.append(word)
     return out
+
+
+def _before_a_noun(following: str) -> bool:
+    """Whether "her" before `following` is a possessive ("her keys"), not an object ("for her", "to her
+    and ...")."""
+    return bool(following) and following.isalpha() and following not in {"to", "for", "in", "at", "on", "and"}
 
 
 def _sentence(words: list[str], mark: str, style: tuple[bool, bool] = (True, True)) -> str:

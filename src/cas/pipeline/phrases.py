@@ -18,7 +18,8 @@ Those kinds of speech count as no words of the step's own even where the domain 
 ("Thank the principal!" in a school whose speech keywords lack "thank" says "Thank you!").
 
 A command that gives the very words to say, a short greeting or wish and no clause ("go say hi to
-my friend", "say good morning to everyone", "say goodnight to the kids"), has the robot say those
+my friend", "say good morning to everyone", "say goodnight to the kids", "wish Arthur a happy
+birthday"), has the robot say those
 words, in the domain's style (`interjected`): "Hi!", not the model's "Go say hi!" or "goodnight to the
 kids.".
 
@@ -122,7 +123,8 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
 
 
 # verbs whose object is the words said; "say something", "say a few words" give no words to say
-_SAYING = frozenset({"say", "shout", "whisper", "sing"})
+_WISHING = "wish"  # whom, then what is wished: "wish Arthur a happy birthday"
+_SAYING = frozenset({"say", "shout", "whisper", "sing", _WISHING})
 _MAX_WORDS_SAID = 3  # "say hi", "say good morning", "sing happy birthday"
 _WHOM_OPENERS = DETERMINERS | ADDRESSEES | {"each", "every", "all", "both"}
 _ENDS_WHAT_IS_SAID = frozenset({"and", "then", "at", "in", "for", "when", "before", "after"})
@@ -152,7 +154,11 @@ def words_to_say(domain: Domain, command: str, mentions: Sequence[Mention], repo
         if token.group() not in _SAYING:
             continue
         said: list[str] = []
-        for k in range(i + 1, len(tokens)):
+        first = i + 1
+        if token.group() == _WISHING:  # "wish Arthur a happy birthday", "wish them good luck"
+            while first < len(tokens) and tokens[first].group() in ADDRESSEES | DETERMINERS:
+                first += 1
+        for k in range(first, len(tokens)):
             w = tokens[k].group()
             if w in _ENDS_WHAT_IS_SAID or (w == "to" and before_whom(k)):
                 break

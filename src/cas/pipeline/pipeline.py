@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, taken_again, with_fetches
+from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, taken_again, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -459,7 +459,9 @@ class Pipeline:
         by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
                           by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
-        actions, retaken = left_and_taken(self.domain, asked_by_any(self.domain, parts), actions) if parts else (actions, [])
+        asked_here = asked_by_any(self.domain, parts)
+        actions, retaken = left_and_taken(self.domain, asked_here, actions) if parts else (actions, [])
+        actions, put_back = left_where_it_was(self.domain, asked_here, actions) if parts else (actions, [])
         # (after the left-out parts, whose steps may take the thing on: "carry it ... to the bedroom")
         actions, on_the_way = left_on_the_way(self.domain, actions, inference.entities)
         turned += by_parts.turned
@@ -532,6 +534,8 @@ class Pipeline:
             [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
             [Removal(format_sequence([a]), "it leaves a thing that the next step on it takes again, and no part asks for the "
                      "leaving", a) for a in retaken] +
+            [Removal(format_sequence([a]), "it leaves a thing the program took where it was, and no part asks for the "
+                     "leaving", a) for a in put_back] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "it mixes two pairs the command names (done instead on the pair of its first "
                      "entity), or does the second pair's alone where the program does the first together", a) for a in crossed] +
