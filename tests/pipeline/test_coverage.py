@@ -848,6 +848,15 @@ def test_a_kind_of_step_no_part_asks_for_is_not_done_to_a_place(home_domain):
     assert kept("Switch off the vacuum and vacuum the hallway.", "deactivate(vacuum) vacuum(hallway)")[1] == []
     assert kept("Walk to the kitchen.", "move_to(kitchen)")[1] == []
     assert kept("Walk through the hallway.", "open(front_door)")[1] == []  # nothing but the way would be left
+    # a person is no place: the office's escorting the visitor stays
+    from pathlib import Path
+
+    from cas.domain.load import load_domain
+
+    office = load_domain(Path(__file__).parents[2] / "examples" / "domains" / "office" / "office.yaml")
+    command = "Take the visitor to the meeting room and switch on the projector."
+    program = acts("go_to(meeting_room) escort(visitor, meeting_room) switch_on(projector)")
+    assert of_no_kind_asked(office, clauses_of(office, command), program) == (program, [])
     llm = ScriptedLLM(["grab(soda)\ndeliver(soda, living_room)\nvacuum(living_room)"] * 4)
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate("Bring two sodas to the living room.")
     assert "vacuum(living_room)" not in [str(a) for a in result.actions]

@@ -12,6 +12,7 @@ from cas.errors import BadInputError
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.fetching import fetch_reading, taken_again, with_fetches
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
+from cas.pipeline.resolve import resolver_for
 
 DOMAINS = Path(__file__).resolve().parents[2] / "examples" / "domains"
 
@@ -232,3 +233,28 @@ def test_a_thing_taken_is_not_left_where_it_was_unless_asked(home_domain):
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate(
         "Open the cabinets in the living room and get the candy.")
     assert [str(a) for a in result.actions] == ["open(living_room_cabinets)", "grab(candy)"]
+
+
+def test_what_the_command_never_names_is_not_moved_where_it_asks_for_no_moving(home_domain):
+    """"Close the fridge door" as `open(refrigerator) grab(groceries) place(groceries, refrigerator)
+    close(refrigerator)`, a neighbour's groceries put away: the command asks for no moving, so the
+    groceries' steps go, and the opening only they used is undone at once. A thing taken to be used
+    ("clean the table" takes the rag), and a command that asks for moving, keep their steps."""
+    from cas.pipeline.fetching import moved_unasked
+    from cas.pipeline.parts import asked_by_any, command_parts
+
+    def kept(command, program):
+        asked = asked_by_any(home_domain, command_parts(home_domain, command))
+        named = {m.entity for m in resolver_for(home_domain).mentions(command)}
+        actions, gone = moved_unasked(home_domain, asked, named, parse_sequence(program))
+        return " ".join(map(str, actions)), [str(a) for a in gone]
+
+    assert kept("Close the fridge door.",
+                "open(refrigerator) grab(groceries) place(groceries, refrigerator) close(refrigerator)") == \
+        ("open(refrigerator) close(refrigerator)", ["place(groceries, refrigerator)", "grab(groceries)"])
+    assert kept("Clean the dining table.", "grab(rag) wipe(table)")[1] == []
+    assert kept("Put the groceries away.", "grab(groceries) place(groceries, refrigerator)")[1] == []
+    llm = ScriptedLLM(["open(refrigerator)\ngrab(groceries)\nplace(groceries, refrigerator)\nclose(refrigerator)"] * 4)
+    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on", "opposites": "on"})).translate(
+        "Close the fridge door.")
+    assert [str(a) for a in result.actions] == ["close(refrigerator)"]

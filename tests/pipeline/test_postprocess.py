@@ -192,6 +192,14 @@ def test_a_step_the_repairs_bring_next_to_its_copy_goes(home_domain):
     assert [(r.text, r.at) for r in removed] == [("place(apple, refrigerator)", 3)]
     apart = parse_sequence("grab(apple) place(apple, table) grab(apple)")
     assert without_repeats(apart) == (apart, [])
+    assert without_repeats(apart, home_domain) == (apart, [])  # the placing named the apple between
+    # given the domain: a step again where nothing since named what it acts on is done already; speech
+    # is said again (to each guest)
+    again = parse_sequence("grab(cake) place(cake, table) open(refrigerator) place(cake, table)")
+    assert " ".join(map(str, without_repeats(again, home_domain)[0])) == "grab(cake) place(cake, table) open(refrigerator)"
+    assert without_repeats(again)[1] == []
+    welcome = parse_sequence('approach(guest_1) say("Welcome!") approach(guest_2) say("Welcome!")')
+    assert without_repeats(welcome, home_domain) == (welcome, [])
     from cas.datasets.pools import pipeline_from_spec
 
     steps = pipeline_from_spec(home_domain, "default", use_cache=False).translate("Put the apple in the bowl.").actions

@@ -74,7 +74,7 @@ from cas.pipeline.arrival import going_actions, navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
-from cas.pipeline.phrases import STOCK_PHRASES
+from cas.pipeline.phrases import STOCK_PHRASES, addressable
 from cas.pipeline.references import verb_mentions
 from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
@@ -294,7 +294,8 @@ def of_another_kind(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
 
 def of_no_kind_asked(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without each step of a kind (the file's `kind`) that no part asks for, done to a place
-    (an entity the domain's fetch step cannot take), where no part asks for its action ("bring a soda and
+    (one the navigation action takes; where the way goes anywhere, an entity the fetch step cannot take
+    and no one spoken to), where no part asks for its action ("bring a soda and
     some popcorn to the guests in the living room" with `vacuum(living_room)`, a neighbour's vote; "switch
     off the vacuum and put it away" with `vacuum(living_room)`); and those steps. Not the way anywhere,
     nor speech, nor what is done to a thing ("clean the table" takes the rag it does not ask for), nor
@@ -309,9 +310,16 @@ def of_no_kind_asked(domain: Domain, parts: Sequence[Part], actions: Sequence[Ac
     going = going_actions(domain, ("navigation", "search"))
     wanted = kin(domain, wants)
 
+    where, spoken_to = places(domain), addressable(domain)
+
+    def a_place(entity: str) -> bool:  # one the way goes to, else no thing to take nor anyone to speak to
+        if where:
+            return entity in where
+        return domain.check(Action(fetch, (entity,))) is not None and not any(domain.is_a(entity, k) for k in spoken_to)
+
     def on_a_place(step: Action) -> bool:
         args = entity_args(domain, [step])
-        return bool(args) and all(domain.check(Action(fetch, (a,))) is not None for a in args)
+        return bool(args) and all(a_place(a) for a in args)
 
     gone = [step for step in actions if step.name not in wanted and step.name not in going | speaking
             and domain.actions[step.name].kind not in kinds and on_a_place(step)]

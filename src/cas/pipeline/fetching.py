@@ -200,6 +200,36 @@ def left_where_it_was(domain: Domain, asked: set[str], actions: Sequence[Action]
     return out, gone
 
 
+def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Sequence[Action]
+                  ) -> tuple[list[Action], list[Action]]:
+    """`actions` without the steps that move a thing the command never names (`named`), where it asks
+    for something but neither the fetch step nor any action that moves a thing (one whose first entity
+    parameter takes what the fetch step takes): "close the fridge door" as `open(refrigerator)
+    grab(groceries) place(groceries, refrigerator) close(refrigerator)`, a neighbour's groceries put
+    away; the fetch of such a thing goes where no step left uses it. A thing taken to use ("clean the
+    table" as `grab(rag) wipe(table)`) is not moved and stays. With the steps taken out."""
+    fetch = fetch_reading(domain)[0]
+    if fetch is None or not asked:
+        return list(actions), []
+
+    def takes(entity: str) -> bool:
+        return domain.check(Action(fetch, (entity,))) is None
+
+    def moves_a_thing(name: str) -> bool:
+        params = [p for p in domain.actions[name].params if not p.is_text]
+        return len(params) >= 2 and any(takes(e) for e in domain.candidates(params[0]))
+
+    if fetch in asked or any(moves_a_thing(name) for name in asked):
+        return list(actions), []
+    moved = [step for step in actions if step.name != fetch and len(step.args) >= 2 and step.args[0] not in named
+             and takes(step.args[0]) and step.name in domain.actions and moves_a_thing(step.name)]
+    rest = [step for step in actions if step not in moved]
+    idle = [step for step in rest if step.name == fetch and step.args[0] not in named
+            and not any(step.args[0] in other.args for other in rest if other is not step)]
+    gone = moved + idle if moved else []
+    return [step for step in actions if step not in gone], gone
+
+
 def _of_other_kinds(domain: Domain, thing: str, place: str) -> bool:
     """Whether two entities of the domain are of different types (a thing and where it is left)."""
     return thing in domain.entities and place in domain.entities and \

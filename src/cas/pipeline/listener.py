@@ -144,6 +144,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
     `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight)."""
     first = words[0].lower() if words else ""
     theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're", "you"}
+    named = theirs and first not in _EMPTY_SUBJECTS  # someone is the subject, not "it is time to ..."
     out: list[str] = []
     for k, word in enumerate(words):
         low = word.lower()
@@ -159,7 +160,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
             out.append(SPEAKER_AGREEMENT[low])
         elif (theirs and low in PLURAL) or not third:
             out.append(word)
-        elif theirs and low in POSSESSIVES or (theirs and low == "her" and _before_a_noun(nxt)):
+        elif named and (low in POSSESSIVES or (low == "her" and _before_a_noun(nxt))):
             out.append(word)  # the subject's own: "Mr Brown has taken his pills"
         elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
@@ -176,6 +177,9 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
         else:
             out.append(word)
     return out
+
+
+_EMPTY_SUBJECTS = frozenset({"it", "it's", "there", "there's", "this", "that", "time"})
 
 
 def _before_a_noun(following: str) -> bool:

@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, taken_again, with_fetches
+from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, moved_unasked, taken_again, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -462,6 +462,11 @@ class Pipeline:
         asked_here = asked_by_any(self.domain, parts)
         actions, retaken = left_and_taken(self.domain, asked_here, actions) if parts else (actions, [])
         actions, put_back = left_where_it_was(self.domain, asked_here, actions) if parts else (actions, [])
+        named_here = {m.entity for m in inference.mentions}
+        actions, unasked_moves = moved_unasked(self.domain, asked_here, named_here, actions) if parts else (actions, [])
+        if unasked_moves and cfg.opposites:  # the opening only the moving used is undone at once now
+            actions, reopened = undone_at_once(self.domain, parts, actions)
+            unasked_moves += reopened
         # (after the left-out parts, whose steps may take the thing on: "carry it ... to the bedroom")
         actions, on_the_way = left_on_the_way(self.domain, actions, inference.entities)
         turned += by_parts.turned
@@ -521,7 +526,7 @@ class Pipeline:
             actions = interjected(self.domain, command, actions, inference.mentions, inference.reports)
             actions = renamed(self.domain, command, actions)
             actions, silent = said_nothing(self.domain, command, actions, inference.reports)
-        actions, brought_together = without_repeats(actions)
+        actions, brought_together = without_repeats(actions, self.domain)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -536,6 +541,8 @@ class Pipeline:
                      "leaving", a) for a in retaken] +
             [Removal(format_sequence([a]), "it leaves a thing the program took where it was, and no part asks for the "
                      "leaving", a) for a in put_back] +
+            [Removal(format_sequence([a]), "it moves what the command never names, which asks for no moving", a)
+             for a in unasked_moves] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "it mixes two pairs the command names (done instead on the pair of its first "
                      "entity), or does the second pair's alone where the program does the first together", a) for a in crossed] +

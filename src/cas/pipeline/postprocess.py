@@ -299,19 +299,32 @@ def without_loops(actions: Sequence[Action]) -> tuple[list[Action], list[Removal
     return kept, removed
 
 
-def without_repeats(actions: Sequence[Action]) -> tuple[list[Action], list[Removal]]:
+def without_repeats(actions: Sequence[Action], domain: Domain | None = None) -> tuple[list[Action], list[Removal]]:
     """`actions` with each step that is the very step right before it taken out, and those steps. The
     repairs after parsing move and add steps, and may bring two copies together that the model wrote
     apart (`place(apple, refrigerator) open(refrigerator) place(apple, refrigerator)`, the opening put
-    first): nobody writes a step twice back to back, as `process` reads a model's own repeat."""
+    first): nobody writes a step twice back to back, as `process` reads a model's own repeat. Nor a
+    step on entities again where no step since named what it acts on (given the `domain`, which says
+    what speech is): it is done already."""
     kept: list[Action] = []
     removed: list[Removal] = []
     for action in actions:
-        if kept and kept[-1] == action:
+        if kept and (kept[-1] == action or (domain is not None and _untouched_since(domain, kept, action))):
             removed.append(Removal(str(action), DUPLICATE, action, len(kept)))
             continue
         kept.append(action)
     return kept, removed
+
+
+def _untouched_since(domain: Domain, kept: Sequence[Action], action: Action) -> bool:
+    """Whether `action`, a step on entities only (not speech: "Welcome!" is said to each guest), is in
+    `kept` already with no step since naming any of them: it is done already (`grab(cake) place(cake,
+    table) open(refrigerator) place(cake, table)`)."""
+    if not action.args or action not in kept or action.name not in domain.actions \
+            or any(p.is_text for p in domain.actions[action.name].params):
+        return False
+    last = max(i for i, step in enumerate(kept) if step == action)
+    return not any(set(step.args) & set(action.args) for step in kept[last + 1:])
 
 
 STARTED_OVER = "the program starts over here: a copy of its first steps"
