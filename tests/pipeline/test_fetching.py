@@ -258,3 +258,22 @@ def test_what_the_command_never_names_is_not_moved_where_it_asks_for_no_moving(h
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on", "opposites": "on"})).translate(
         "Close the fridge door.")
     assert [str(a) for a in result.actions] == ["close(refrigerator)"]
+
+
+def test_a_program_does_not_end_by_taking_up_again_what_it_used(home_domain):
+    """VirtualHome's editor often ends with `put_back(pen, desk) grab(pen)`: the last step takes up a
+    thing the program took and then used or put down, which no person's program does, so it goes.
+    VirtualHome's taking is read from its keywords (it shows no fetch step); a last taking of
+    something new, or of a thing never used, stays."""
+    from cas.pipeline.fetching import taken_up_at_the_end, taking_actions
+
+    vh = load_domain("virtualhome")
+    assert taking_actions(vh) == frozenset({"grab"})
+    program = parse_sequence("grab(pen) write(paper) put_back(pen, desk) grab(pen)")
+    assert taken_up_at_the_end(vh, program) == (program[:-1], [program[-1]])
+    new = parse_sequence("grab(pen) write(paper) put_back(pen, desk) grab(paper)")
+    assert taken_up_at_the_end(vh, new) == (new, [])
+    twice = parse_sequence("walk(desk) grab(pen) grab(pen)")
+    assert taken_up_at_the_end(vh, twice) == (twice, [])
+    assert taken_up_at_the_end(home_domain, parse_sequence("grab(keys) place(keys, table) grab(keys)"))[1] == \
+        parse_sequence("grab(keys)")

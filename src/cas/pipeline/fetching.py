@@ -32,8 +32,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from cas.actions import Action
-from cas.domain.model import Domain
-from cas.pipeline.arrival import arrivals_of, carried_actions, first_place, navigation_action, places, thing_of
+from cas.domain.model import ANY, ActionSchema, Domain
+from cas.pipeline.arrival import action_for, arrivals_of, carried_actions, first_place, navigation_action, places, thing_of
 from cas.pipeline.search import search_action
 
 FETCH = ("auto", "on", "off")
@@ -228,6 +228,37 @@ def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Seq
             and not any(step.args[0] in other.args for other in rest if other is not step)]
     gone = moved + idle if moved else []
     return [step for step in actions if step not in gone], gone
+
+
+def taking_actions(domain: Domain) -> frozenset[str]:
+    """The actions that take a thing up: the fetch steps (`fetch_steps`), else the one-entity action
+    that "take", "pick up" or "grab" reads as through the keywords (VirtualHome's `grab`)."""
+    def build() -> frozenset[str]:
+        found = fetch_steps(domain)
+        if found:
+            return found
+
+        def one_entity(schema: ActionSchema) -> bool:
+            return len([p for p in schema.params if not p.is_text]) == 1 and ANY not in schema.params[0].types
+
+        read = action_for(domain, "fetch", (["take"], ["pick", "up"], ["grab"]), one_entity)
+        return frozenset({read.name} if read is not None else set())
+
+    return domain.derived("taking-actions", build)
+
+
+def taken_up_at_the_end(domain: Domain, actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
+    """`actions` without a last step that takes up again a thing the program took and then used or
+    put down (`grab(pen) write(paper) put_back(pen, desk) grab(pen)`: nobody's program ends by picking
+    the pen up again), and that step."""
+    taking = taking_actions(domain)
+    if len(actions) < 3 or actions[-1].name not in taking or len(actions[-1].args) != 1:
+        return list(actions), []
+    thing = actions[-1].args[0]
+    first = next((i for i, step in enumerate(actions[:-1]) if step.name in taking and step.args == (thing,)), None)
+    if first is None or not any(thing in step.args for step in actions[first + 1:-1]):
+        return list(actions), []
+    return list(actions[:-1]), [actions[-1]]
 
 
 def _of_other_kinds(domain: Domain, thing: str, place: str) -> bool:

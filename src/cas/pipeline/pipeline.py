@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, moved_unasked, taken_again, with_fetches
+from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, moved_unasked, taken_again, taken_up_at_the_end, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -527,6 +527,7 @@ class Pipeline:
             actions = renamed(self.domain, command, actions)
             actions, silent = said_nothing(self.domain, command, actions, inference.reports)
         actions, brought_together = without_repeats(actions, self.domain)
+        actions, taken_up = taken_up_at_the_end(self.domain, actions)
         t3 = time.perf_counter()
         completions = raw_texts
         return PipelineResult(
@@ -543,6 +544,8 @@ class Pipeline:
                      "leaving", a) for a in put_back] +
             [Removal(format_sequence([a]), "it moves what the command never names, which asks for no moving", a)
              for a in unasked_moves] +
+            [Removal(format_sequence([a]), "the program ends by taking up again what it took and used or put down", a)
+             for a in taken_up] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
             [Removal(format_sequence([a]), "it mixes two pairs the command names (done instead on the pair of its first "
                      "entity), or does the second pair's alone where the program does the first together", a) for a in crossed] +
