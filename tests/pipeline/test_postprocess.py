@@ -200,6 +200,14 @@ def test_a_step_the_repairs_bring_next_to_its_copy_goes(home_domain):
     assert without_repeats(again)[1] == []
     welcome = parse_sequence('approach(guest_1) say("Welcome!") approach(guest_2) say("Welcome!")')
     assert without_repeats(welcome, home_domain) == (welcome, [])
+    # the way elsewhere, or a step of no entities, between may undo it
+    back = parse_sequence("move_to(kitchen) grab(soda) move_to(bedroom) move_to(kitchen)")
+    assert without_repeats(back, home_domain) == (back, [])
+    from cas.domain.load import load_domain
+
+    vh = load_domain("virtualhome")
+    sat = parse_sequence("sit(chair) stand_up() sit(chair)")
+    assert without_repeats(sat, vh) == (sat, [])
     from cas.datasets.pools import pipeline_from_spec
 
     steps = pipeline_from_spec(home_domain, "default", use_cache=False).translate("Put the apple in the bowl.").actions

@@ -233,7 +233,7 @@ def test_what_is_reported_asks_for_no_action_of_its_own(front_office):
     config = config_from_options({"generators": "model,keywords"})
     result = Pipeline(front_office, llm, config).translate(command)
     # the keyword reading's report, said to Alice (cas.pipeline.listener)
-    assert [str(a) for a in result.actions] == ['notify(alice, "Collect your package from the mailroom.")'], result.to_dict()["candidates"]
+    assert [str(a) for a in result.actions] == ['notify(alice, "Don\'t forget to collect your package from the mailroom.")'], result.to_dict()["candidates"]
     assert result.to_dict()["reported_entities"] == ["package", "mailroom"]
     mentions = resolver_for(front_office).mentions(command)
     spans = [(r.start, r.end) for r in reported_speech(front_office, command, mentions)]

@@ -72,7 +72,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.pipeline.arrival import going_actions, navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
-from cas.pipeline.fetching import fetch_reading
+from cas.pipeline.fetching import fetch_reading, takes
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.phrases import STOCK_PHRASES, addressable
 from cas.pipeline.references import verb_mentions
@@ -315,7 +315,7 @@ def of_no_kind_asked(domain: Domain, parts: Sequence[Part], actions: Sequence[Ac
     def a_place(entity: str) -> bool:  # one the way goes to, else no thing to take nor anyone to speak to
         if where:
             return entity in where
-        return domain.check(Action(fetch, (entity,))) is not None and not any(domain.is_a(entity, k) for k in spoken_to)
+        return not takes(domain, fetch, entity) and not any(domain.is_a(entity, k) for k in spoken_to)
 
     def on_a_place(step: Action) -> bool:
         args = entity_args(domain, [step])

@@ -25,6 +25,13 @@ step limit.
 An action of no parameters that every worked example does right after going to one place (`charge()`
 at the charging bay: cas.pipeline.arrival's `sited`) gets the way there where the step before it is no
 move there ("store the pallet in aisle two and recharge").
+
+What a small editor copies from a neighbour around the taking is put right as well: a thing taken
+again where nothing since let it go (`taken_again`), left where the next step takes it again
+(`left_and_taken`), left back where the domain's initial facts start it (`left_where_it_was`), a
+thing the command never names moved where it asks for no moving (`moved_unasked`), and a program
+that ends by taking up again what it used (`taken_up_at_the_end`). Each only where no part of the
+command asks for the step that goes.
 """
 
 from __future__ import annotations
@@ -156,6 +163,11 @@ def left_and_taken(domain: Domain, asked: set[str], actions: Sequence[Action]) -
     return out, gone
 
 
+def takes(domain: Domain, fetch: str, entity: str) -> bool:
+    """Whether the fetch step may take `entity` (a thing, not where things are)."""
+    return domain.check(Action(fetch, (entity,))) is None
+
+
 def starting_places(domain: Domain) -> dict[str, str]:
     """Where each thing the fetch step takes starts, read once from the domain's initial facts: the
     one entity the fetch step cannot take that a fact of two entities ties it to (`item_at candy
@@ -167,11 +179,9 @@ def starting_places(domain: Domain) -> dict[str, str]:
             return {}
         from cas.domain.pddl import init_facts
 
-        def takes(entity: str) -> bool:
-            return domain.check(Action(fetch, (entity,))) is None
-
         for fact in init_facts(domain)[0]:
-            if len(fact) == 3 and all(a in domain.entities for a in fact[1:]) and takes(fact[1]) and not takes(fact[2]):
+            if len(fact) == 3 and all(a in domain.entities for a in fact[1:]) and takes(domain, fetch, fact[1]) \
+                    and not takes(domain, fetch, fact[2]):
                 found.setdefault(fact[1], set()).add(fact[2])
         return {thing: next(iter(where)) for thing, where in found.items() if len(where) == 1}
 
@@ -212,17 +222,17 @@ def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Seq
     if fetch is None or not asked:
         return list(actions), []
 
-    def takes(entity: str) -> bool:
-        return domain.check(Action(fetch, (entity,))) is None
+    def thing(entity: str) -> bool:
+        return takes(domain, fetch, entity)
 
     def moves_a_thing(name: str) -> bool:
         params = [p for p in domain.actions[name].params if not p.is_text]
-        return len(params) >= 2 and any(takes(e) for e in domain.candidates(params[0]))
+        return len(params) >= 2 and any(thing(e) for e in domain.candidates(params[0]))
 
     if fetch in asked or any(moves_a_thing(name) for name in asked):
         return list(actions), []
     moved = [step for step in actions if step.name != fetch and len(step.args) >= 2 and step.args[0] not in named
-             and takes(step.args[0]) and step.name in domain.actions and moves_a_thing(step.name)]
+             and thing(step.args[0]) and step.name in domain.actions and moves_a_thing(step.name)]
     rest = [step for step in actions if step not in moved]
     idle = [step for step in rest if step.name == fetch and step.args[0] not in named
             and not any(step.args[0] in other.args for other in rest if other is not step)]
@@ -239,7 +249,8 @@ def taking_actions(domain: Domain) -> frozenset[str]:
             return found
 
         def one_entity(schema: ActionSchema) -> bool:
-            return len([p for p in schema.params if not p.is_text]) == 1 and ANY not in schema.params[0].types
+            params = [p for p in schema.params if not p.is_text]
+            return len(params) == 1 and ANY not in params[0].types
 
         read = action_for(domain, "fetch", (["take"], ["pick", "up"], ["grab"]), one_entity)
         return frozenset({read.name} if read is not None else set())

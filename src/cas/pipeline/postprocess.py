@@ -304,8 +304,9 @@ def without_repeats(actions: Sequence[Action], domain: Domain | None = None) -> 
     repairs after parsing move and add steps, and may bring two copies together that the model wrote
     apart (`place(apple, refrigerator) open(refrigerator) place(apple, refrigerator)`, the opening put
     first): nobody writes a step twice back to back, as `process` reads a model's own repeat. Nor a
-    step on entities again where no step since named what it acts on (given the `domain`, which says
-    what speech is): it is done already."""
+    step on entities again where no step since named what it acts on or acted on no entity, nor, for
+    the way somewhere, went anywhere (given the `domain`, which says what speech and the way are): it
+    is done already."""
     kept: list[Action] = []
     removed: list[Removal] = []
     for action in actions:
@@ -324,7 +325,15 @@ def _untouched_since(domain: Domain, kept: Sequence[Action], action: Action) -> 
             or any(p.is_text for p in domain.actions[action.name].params):
         return False
     last = max(i for i, step in enumerate(kept) if step == action)
-    return not any(set(step.args) & set(action.args) for step in kept[last + 1:])
+    # a step on none of its entities may still undo it: for the way somewhere, the way elsewhere ("go to
+    # the kitchen" twice, with the way to the office between); for any, a step of no entities
+    # (`stand_up()` between two `sit(chair)`)
+    from cas.pipeline.arrival import going_actions  # (arrival reads the keywords through this module)
+
+    going = going_actions(domain, ("navigation", "search"))
+    way = action.name in going
+    return not any(set(step.args) & set(action.args) or not step.args or (way and step.name in going)
+                   for step in kept[last + 1:])
 
 
 STARTED_OVER = "the program starts over here: a copy of its first steps"
