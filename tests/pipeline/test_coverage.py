@@ -830,46 +830,13 @@ def test_the_embedded_default_goes_to_whom_it_tells_and_takes_the_keys_to_the_ca
     assert "place(keys, car)" in keys
 
 
-def test_a_kind_of_step_no_part_asks_for_is_not_done_to_a_place(home_domain):
-    """"Bring a soda and some popcorn to the guests in the living room" with `vacuum(living_room)` (the
-    neighbours' vote): no part asks for cleaning, and the living room is a place, so the vacuuming goes.
-    A thing taken that no part names stays ("clean the table" takes the rag), and so does a step of a
-    kind a part asks for."""
-    from cas.pipeline.coverage import of_no_kind_asked
-
-    def kept(command, program):
-        actions, gone = of_no_kind_asked(home_domain, clauses_of(home_domain, command), acts(program))
-        return " ".join(map(str, actions)), [str(a) for a in gone]
-
-    assert kept("Bring a soda and some popcorn to the guests in the living room.",
-                "grab(soda) grab(popcorn) deliver(soda, guest_1) deliver(popcorn, guest_1) vacuum(living_room)") == \
-        ("grab(soda) grab(popcorn) deliver(soda, guest_1) deliver(popcorn, guest_1)", ["vacuum(living_room)"])
-    assert kept("Clean the dining table.", "grab(rag) wipe(table)")[1] == []
-    assert kept("Switch off the vacuum and vacuum the hallway.", "deactivate(vacuum) vacuum(hallway)")[1] == []
-    assert kept("Walk to the kitchen.", "move_to(kitchen)")[1] == []
-    assert kept("Walk through the hallway.", "open(front_door)")[1] == []  # nothing but the way would be left
-    # a person is no place: the office's escorting the visitor stays
-    from pathlib import Path
-
-    from cas.domain.load import load_domain
-
-    office = load_domain(Path(__file__).parents[2] / "examples" / "domains" / "office" / "office.yaml")
-    command = "Take the visitor to the meeting room and switch on the projector."
-    program = acts("go_to(meeting_room) escort(visitor, meeting_room) switch_on(projector)")
-    assert of_no_kind_asked(office, clauses_of(office, command), program) == (program, [])
-    llm = ScriptedLLM(["grab(soda)\ndeliver(soda, living_room)\nvacuum(living_room)"] * 4)
-    result = Pipeline(home_domain, llm, config_from_options({"clauses": "on"})).translate("Bring two sodas to the living room.")
-    assert "vacuum(living_room)" not in [str(a) for a in result.actions]
-    assert any("no part asks for, done to a place" in r.reason for r in result.removed)
-
-
-def test_the_embedded_default_neither_vacuums_where_it_brings_nor_puts_back_what_it_gets(home_domain):
-    """Through the embedded model: "bring two sodas to the living room" vacuums nothing (the
-    neighbours' vote did), and the candy got from the cabinets is not put back there."""
+def test_the_embedded_default_does_not_put_back_what_it_gets(home_domain):
+    """Through the embedded model: the candy got from the cabinets is not put back there, and closing
+    the fridge moves nothing the command never names."""
     from cas.datasets.pools import pipeline_from_spec
 
     pipeline = pipeline_from_spec(home_domain, "default", use_cache=False)
-    sodas = [str(a) for a in pipeline.translate("Bring two sodas to the living room.").actions]
-    assert not any(s.startswith("vacuum(") for s in sodas) and "grab(soda)" in sodas
     candy = [str(a) for a in pipeline.translate("Open the cabinets in the living room and get the candy.").actions]
     assert "grab(candy)" in candy and "place(candy, living_room_cabinets)" not in candy
+    fridge = [str(a) for a in pipeline.translate("Close the fridge door.").actions]
+    assert "close(refrigerator)" in fridge and not any("groceries" in s for s in fridge)

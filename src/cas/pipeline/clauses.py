@@ -24,7 +24,7 @@ from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import ANY, Domain
 from cas.pipeline.arrival import going_actions
 from cas.pipeline.candidates import entity_args
-from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, of_no_kind_asked, rebound, unverbed
+from cas.pipeline.coverage import asked_instead, cover_clauses, in_order, left_out, of_another_kind, rebound, unverbed
 from cas.pipeline.echoes import fragments, said_back
 from cas.pipeline.parts import Part
 from cas.pipeline.phrases import addressable
@@ -45,7 +45,6 @@ class Mended:
     doubled: list[Action] = field(default_factory=list)  # wrong twins of a step on the asked object
     unasked: list[Action] = field(default_factory=list)  # steps on what a command that only speaks never names
     misplaced: list[Action] = field(default_factory=list)  # another part's kind of step, on this part's entity
-    unkind: list[Action] = field(default_factory=list)  # a kind of step no part asks for, done to a place
 
     def removals(self) -> list[Removal]:
         """The steps these repairs took out, each with its reason (`PipelineResult.removed`)."""
@@ -56,9 +55,7 @@ class Mended:
                 + [Removal(format_sequence([a]), "it acts on what the command does not name, and the command asks "
                            "only for speech", a) for a in self.unasked]
                 + [Removal(format_sequence([a]), "it is the kind of step another part asks for, on what this part names, "
-                           "which this part's own step deals with", a) for a in self.misplaced]
-                + [Removal(format_sequence([a]), "it is a kind of step no part asks for, done to a place", a)
-                   for a in self.unkind])
+                           "which this part's own step deals with", a) for a in self.misplaced])
 
 
 def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequence[Mention],
@@ -74,8 +71,7 @@ def mended(domain: Domain, command: str, parts: Sequence[Part], mentions: Sequen
         program, added, sent = cover_clauses(domain, parts, program, limit, translate, mentions)
         program, unasked = _beside_the_speech(domain, parts, program, added)
         program, misplaced = of_another_kind(domain, parts, program)
-        program, unkind = of_no_kind_asked(domain, parts, program)
-        return Mended(program, instead + bound + unbound, added, [], sent, echoed, doubled, unasked, misplaced, unkind)
+        return Mended(program, instead + bound + unbound, added, [], sent, echoed, doubled, unasked, misplaced)
 
     program, cut = fragments(domain, parts, actions)
     unechoed, echoed, said = said_back(domain, parts, program)

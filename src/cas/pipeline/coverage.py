@@ -70,11 +70,11 @@ from collections.abc import Callable, Sequence
 
 from cas.actions import Action
 from cas.domain.model import Domain
-from cas.pipeline.arrival import going_actions, navigation_action, places
+from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
-from cas.pipeline.fetching import fetch_reading, takes
+from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
-from cas.pipeline.phrases import STOCK_PHRASES, addressable
+from cas.pipeline.phrases import STOCK_PHRASES
 from cas.pipeline.references import verb_mentions
 from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
@@ -289,43 +289,6 @@ def of_another_kind(domain: Domain, parts: Sequence[Part], actions: Sequence[Act
             gone.append(step)
         else:
             kept.append(step)
-    return kept, gone
-
-
-def of_no_kind_asked(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
-    """The program without each step of a kind (the file's `kind`) that no part asks for, done to a place
-    (one the navigation action takes; where the way goes anywhere, an entity the fetch step cannot take
-    and no one spoken to), where no part asks for its action ("bring a soda and
-    some popcorn to the guests in the living room" with `vacuum(living_room)`, a neighbour's vote; "switch
-    off the vacuum and put it away" with `vacuum(living_room)`); and those steps. Not the way anywhere,
-    nor speech, nor what is done to a thing ("clean the table" takes the rag it does not ask for), nor
-    where nothing but the way would be left ("walk through the hallway" as `open(front_door)`); only in
-    a domain whose every asked action has a kind and whose worked examples show their fetch step."""
-    fetch = fetch_reading(domain)[0]
-    speaking = set(speech_actions(domain))
-    wants = set().union(*(_asks(domain, p, speaking) for p in parts)) if parts else set()
-    kinds = {domain.actions[name].kind for name in wants}
-    if fetch is None or not wants or None in kinds:
-        return list(actions), []
-    going = going_actions(domain, ("navigation", "search"))
-    wanted = kin(domain, wants)
-
-    where, spoken_to = places(domain), addressable(domain)
-
-    def a_place(entity: str) -> bool:  # one the way goes to, else no thing to take nor anyone to speak to
-        if where:
-            return entity in where
-        return not takes(domain, fetch, entity) and not any(domain.is_a(entity, k) for k in spoken_to)
-
-    def on_a_place(step: Action) -> bool:
-        args = entity_args(domain, [step])
-        return bool(args) and all(a_place(a) for a in args)
-
-    gone = [step for step in actions if step.name not in wanted and step.name not in going | speaking
-            and domain.actions[step.name].kind not in kinds and on_a_place(step)]
-    kept = [step for step in actions if step not in gone]
-    if all(step.name in going for step in kept):  # a guess of the editor's is more than the way alone
-        return list(actions), []
     return kept, gone
 
 
@@ -695,4 +658,4 @@ def in_order(domain: Domain, parts: Sequence[Part], actions: Sequence[Action],
 
 
 __all__ = ["asked_instead", "carried_things", "cover_clauses", "doing", "in_order", "insert_at", "left_out",
-           "of_another_kind", "of_no_kind_asked", "rebound", "standalone", "unverbed"]
+           "of_another_kind", "rebound", "standalone", "unverbed"]
