@@ -33,6 +33,7 @@ def home():
     ("they want their pasta", "tell them", False, "You want your pasta."),
     ("Mr Brown has taken his pills", "tell the nurse that", False, "Mr Brown has taken his pills."),
     ("it is time to brush his teeth", "tell my nephew", False, "It is time to brush your teeth."),
+    ("Ben needs her help", "find the intern and tell her that", False, "Ben needs your help."),
     ("the patient is asking for her", "tell the nurse that", False, "The patient is asking for you."),
     # whether, and a statement asked: the question itself, whichever action says it
     ("whether she wants tea", "ask", True, "Do you want tea?"),

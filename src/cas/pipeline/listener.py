@@ -133,12 +133,14 @@ def _base(verb: str) -> str:
     return verb[:-1]
 
 
-def _turned(words: list[str], imperative: bool = False, speaker: bool = False, third: bool = True) -> list[str]:
+def _turned(words: list[str], imperative: bool = False, speaker: bool = False, third: bool = True,
+            listeners: frozenset[str] = frozenset()) -> list[str]:
     """The words with the third person turned to the listener's second, and the command's second (the
     robot) to the robot's first ("you are done" -> "I am done"; module docstring). Where the
     subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays, and
-    so does a possessive ("Mr Brown has taken his pills"); a singular object is still the listener
-    ("the patient is asking for her"). `imperative`: the words say
+    so does a possessive ("Mr Brown has taken his pills") but that of the pronoun the command names
+    the listener by (`listeners`: "tell her that Ben needs her help"); a singular object is still the
+    listener ("the patient is asking for her"). `imperative`: the words say
     what to do, so every one is the listener's ("clean their room"). `speaker`: the listener is the
     one who gave the command, whose first person is the listener's second ("my keys" -> "your keys").
     `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight)."""
@@ -160,7 +162,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
             out.append(SPEAKER_AGREEMENT[low])
         elif (theirs and low in PLURAL) or not third:
             out.append(word)
-        elif named and (low in POSSESSIVES or (low == "her" and _before_a_noun(nxt))):
+        elif named and low not in listeners and (low in POSSESSIVES or (low == "her" and _before_a_noun(nxt))):
             out.append(word)  # the subject's own: "Mr Brown has taken his pills"
         elif low in SUBJECTS or (low == "her" and out and out[-1].lower() in {"is", "are", "was", "were"}):
             out.append("you")
@@ -179,6 +181,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
     return out
 
 
+LISTENERS_OWN = {"her": "her", "him": "his", "them": "their"}  # "tell her ..." -> "her" is the listener's
 _EMPTY_SUBJECTS = frozenset({"it", "it's", "there", "there's", "this", "that", "time"})
 
 
@@ -258,7 +261,10 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         words = words[1:]
     subject = words[0].lower() if words else ""
     if not (other and (subject in SUBJECTS or subject in CONTRACTIONS)):
-        words = _turned(words, speaker=speaker)
+        # the possessive of the pronoun the command names the listener by is theirs: "tell her that Ben
+        # needs her help"
+        listeners = frozenset(LISTENERS_OWN[w] for w in before if w in LISTENERS_OWN)
+        words = _turned(words, speaker=speaker, listeners=listeners)
     if asks or question:
         return _sentence(_question(words), "?", style)
     return _sentence(words, ".", style)
