@@ -38,7 +38,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from cas.actions import Action
+from cas.actions import Action, Removal, format_sequence
 from cas.domain.model import ANY, ActionSchema, Domain
 from cas.pipeline.arrival import action_for, arrivals_of, carried_actions, first_place, navigation_action, places, thing_of
 from cas.pipeline.search import search_action
@@ -238,6 +238,20 @@ def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Seq
             and not any(step.args[0] in other.args for other in rest if other is not step)]
     gone = moved + idle if moved else []
     return [step for step in actions if step not in gone], gone
+
+
+def around_the_taking(domain: Domain, asked: set[str], named: set[str], actions: Sequence[Action]
+                      ) -> tuple[list[Action], list[Removal], bool]:
+    """`actions` after `left_and_taken`, `left_where_it_was` and `moved_unasked` (`asked`: the actions
+    the command's parts ask for; `named`: the entities it names), each step taken out with its reason,
+    and whether a moving went (an opening only it used may now be undone at once)."""
+    actions, retaken = left_and_taken(domain, asked, actions)
+    actions, put_back = left_where_it_was(domain, asked, actions)
+    actions, moved = moved_unasked(domain, asked, named, actions)
+    reasons = ((retaken, "it leaves a thing that the next step on it takes again, and no part asks for the leaving"),
+               (put_back, "it leaves a thing the program took where it was, and no part asks for the leaving"),
+               (moved, "it moves what the command never names, which asks for no moving"))
+    return actions, [Removal(format_sequence([a]), reason, a) for steps, reason in reasons for a in steps], bool(moved)
 
 
 def taking_actions(domain: Domain) -> frozenset[str]:

@@ -19,9 +19,8 @@ Those kinds of speech count as no words of the step's own even where the domain 
 
 A command that gives the very words to say, a short greeting or wish and no clause ("go say hi to
 my friend", "say good morning to everyone", "say goodnight to the kids", "wish Arthur a happy
-birthday"), has the robot say those
-words, in the domain's style (`interjected`): "Hi!", not the model's "Go say hi!" or "goodnight to the
-kids.".
+birthday"), has the robot say those words, in the domain's style (`interjected`): "Hi!", not the
+model's "Go say hi!" or "goodnight to the kids.".
 
 Speech that names an entity the command does not, where the command names one of its type instead,
 names the command's (`renamed`: a neighbour's "Would you like some leftovers?" for "offer them some

@@ -24,7 +24,7 @@ from cas.pipeline.completion import completed
 from cas.pipeline.coordination import across_parts, expand_coordination, one_at_a_time, uncrossed
 from cas.pipeline.entities import EntityInference, EntitySource, as_source, infer_entities
 from cas.pipeline.examples import as_similarity, select_examples
-from cas.pipeline.fetching import as_fetch, left_and_taken, left_on_the_way, left_where_it_was, moved_unasked, taken_again, taken_up_at_the_end, with_fetches
+from cas.pipeline.fetching import around_the_taking, as_fetch, left_on_the_way, taken_again, taken_up_at_the_end, with_fetches
 from cas.pipeline.implied import implied_entities
 from cas.pipeline.listener import spoken
 from cas.pipeline.opposites import forbidden_steps, turned_round, undone_at_once
@@ -459,14 +459,14 @@ class Pipeline:
         by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
                           by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
-        asked_here = asked_by_any(self.domain, parts)
-        actions, retaken = left_and_taken(self.domain, asked_here, actions) if parts else (actions, [])
-        actions, put_back = left_where_it_was(self.domain, asked_here, actions) if parts else (actions, [])
-        named_here = {m.entity for m in inference.mentions}
-        actions, unasked_moves = moved_unasked(self.domain, asked_here, named_here, actions) if parts else (actions, [])
-        if unasked_moves and cfg.opposites:  # the opening only the moving used is undone at once now
-            actions, reopened = undone_at_once(self.domain, parts, actions)
-            unasked_moves += reopened
+        around_taking: list[Removal] = []
+        if parts:  # what a small editor copies around the taking (cas.pipeline.fetching)
+            actions, around_taking, unasked_move = around_the_taking(self.domain, asked_by_any(self.domain, parts),
+                                                                     {m.entity for m in inference.mentions}, actions)
+            if unasked_move and cfg.opposites:  # an opening only the moving used is undone at once now
+                actions, reopened = undone_at_once(self.domain, parts, actions)
+                around_taking += [Removal(format_sequence([a]), "it opened what only a step taken out used", a)
+                                  for a in reopened]
         # (after the left-out parts, whose steps may take the thing on: "carry it ... to the bedroom")
         actions, on_the_way = left_on_the_way(self.domain, actions, inference.entities)
         turned += by_parts.turned
@@ -538,12 +538,7 @@ class Pipeline:
             actions=actions,
             removed=list(best.removed) + restart + forbidden + by_parts.removals() + handed + idle +
             [Removal(format_sequence([a]), "it says nothing but names, and the command asks for no speech", a) for a in silent] +
-            [Removal(format_sequence([a]), "it leaves a thing that the next step on it takes again, and no part asks for the "
-                     "leaving", a) for a in retaken] +
-            [Removal(format_sequence([a]), "it leaves a thing the program took where it was, and no part asks for the "
-                     "leaving", a) for a in put_back] +
-            [Removal(format_sequence([a]), "it moves what the command never names, which asks for no moving", a)
-             for a in unasked_moves] +
+            around_taking +
             [Removal(format_sequence([a]), "the program ends by taking up again what it took and used or put down", a)
              for a in taken_up] +
             [Removal(format_sequence([a]), "it takes two things the command names together, in two parts", a) for a in across] +
