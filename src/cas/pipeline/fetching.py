@@ -210,6 +210,20 @@ def left_where_it_was(domain: Domain, asked: set[str], actions: Sequence[Action]
     return out, gone
 
 
+def _moving_actions(domain: Domain, fetch: str) -> frozenset[str]:
+    """The actions that move a thing: two entity parameters or more, the first taking something the
+    fetch step takes (`place`, `deliver`); read once per domain."""
+    def build() -> frozenset[str]:
+        found = set()
+        for name, schema in domain.actions.items():
+            params = [p for p in schema.params if not p.is_text]
+            if len(params) >= 2 and any(takes(domain, fetch, e) for e in domain.candidates(params[0])):
+                found.add(name)
+        return frozenset(found)
+
+    return domain.derived("moving-actions", build)
+
+
 def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Sequence[Action]
                   ) -> tuple[list[Action], list[Action]]:
     """`actions` without the steps that move a thing the command never names (`named`), where it asks
@@ -221,18 +235,11 @@ def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Seq
     fetch = fetch_reading(domain)[0]
     if fetch is None or not asked:
         return list(actions), []
-
-    def thing(entity: str) -> bool:
-        return takes(domain, fetch, entity)
-
-    def moves_a_thing(name: str) -> bool:
-        params = [p for p in domain.actions[name].params if not p.is_text]
-        return len(params) >= 2 and any(thing(e) for e in domain.candidates(params[0]))
-
-    if fetch in asked or any(moves_a_thing(name) for name in asked):
+    moving = _moving_actions(domain, fetch)
+    if fetch in asked or asked & moving:
         return list(actions), []
     moved = [step for step in actions if step.name != fetch and len(step.args) >= 2 and step.args[0] not in named
-             and thing(step.args[0]) and step.name in domain.actions and moves_a_thing(step.name)]
+             and takes(domain, fetch, step.args[0]) and step.name in moving]
     rest = [step for step in actions if step not in moved]
     idle = [step for step in rest if step.name == fetch and step.args[0] not in named
             and not any(step.args[0] in other.args for other in rest if other is not step)]

@@ -40,6 +40,7 @@ from cas.actions import Action
 from cas.domain.model import Domain, Example
 from cas.pipeline.candidates import PRONOUNS
 from cas.pipeline.listener import speech_style
+from cas.pipeline.references import EVERY
 from cas.pipeline.reported import ADDRESSEES, DETERMINERS, Report, speech_actions, text_at
 from cas.pipeline.resolve import Mention, blanked, resolver_for
 from cas.pipeline.unknown import known_words
@@ -125,7 +126,7 @@ def phrased(domain: Domain, command: str, actions: Sequence[Action], mentions: S
 _WISHING = "wish"  # whom, then what is wished: "wish Arthur a happy birthday"
 _SAYING = frozenset({"say", "shout", "whisper", "sing", _WISHING})
 _MAX_WORDS_SAID = 3  # "say hi", "say good morning", "sing happy birthday"
-_WHOM_OPENERS = DETERMINERS | ADDRESSEES | {"each", "every", "all", "both"}
+_WHOM_OPENERS = DETERMINERS | ADDRESSEES | EVERY | {"both"}  # "to each of the two guests"
 _ENDS_WHAT_IS_SAID = frozenset({"and", "then", "at", "in", "for", "when", "before", "after"})
 _NO_WORDS_GIVEN = frozenset({"something", "anything", "nothing", "few", "word", "words", "one", "again", "so",
                              "yes", "no", "not", "please", "aloud", "out", "loud", "hello's"})
