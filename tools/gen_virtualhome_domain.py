@@ -129,7 +129,8 @@ def scan() -> tuple[dict, Counter, set, set, dict]:
 # Editors with a YAML language server complete and check the file against the format's JSON Schema.
 SCHEMA_LINE = "# yaml-language-server: $schema=domain.schema.json"
 DEFAULT_MODEL = ("smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words"
-                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off+opposites=on")
+                 "+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off+opposites=on"
+                 "+generators=model,template+complete=on")
 # Words people use in their descriptions for an action whose VirtualHome verb they seldom write ("turn
 # on the dishwasher" for SwitchOn), so the command's parts ask for it (+clauses) and its opposite is
 # ruled out (+opposites). Only words that mean that action alone: "put" and "take" mean several.
@@ -151,7 +152,9 @@ def render() -> str:
     w("# the dev split, docs/pipeline-settings.md), editing programs of the VirtualHome EUP training split;\n")
     w("# a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are\n")
     w("# not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split);\n")
-    w("# a step the command's words rule out goes (+opposites=on: \"turn the dishwasher on\" not switched off).\n")
+    w("# a step the command's words rule out goes (+opposites=on: \"turn the dishwasher on\" not switched off);\n")
+    w("# a command worded as a training description is, other objects in their places, takes its program (+generators=\n")
+    w("# model,template); steps most neighbours share that reach what they reach are added (+complete=on).\n")
     w(f"default_model: {DEFAULT_MODEL}\n")
     w("plan_style: key_steps   # people write the key steps and leave the obvious ones out\n\n")
     w("types:\n  object: null\n  room: object\n\n")
