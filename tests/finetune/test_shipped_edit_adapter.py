@@ -36,3 +36,33 @@ def test_edit_adapter_edits_the_neighbour_towards_the_command():
     names = {arg for action in result.actions for arg in action.args}
     assert "television" in names  # the command's object, not the neighbour's stove
     assert result.raw["translation"].strip()
+
+
+def test_virtualhomes_default_takes_templates_and_completes_from_the_neighbours():
+    """Both chosen on the dev split and ahead of the default before on every measure there and on
+    validation (docs/pipeline-settings.md, "Templates and completion on VirtualHome")."""
+    from cas.domain.load import load_domain
+    from cas.llm.registry import spec_options
+    from cas.pipeline.pipeline import config_from_options, resolve_default
+
+    config = config_from_options(spec_options(resolve_default("default", load_domain("virtualhome")))[1])
+    assert "template" in config.generators and "model" in config.generators
+    assert config.completion
+
+
+@pytest.mark.model
+def test_virtualhomes_default_writes_a_training_programs_steps_for_its_own_description():
+    """A command worded as a pool description is (here: that description) gets its author's program,
+    steps the small editor drops included, with no model call (the `template` generator)."""
+    from cas.datasets.pools import example_pool, pipeline_from_spec
+    from cas.domain.load import load_domain
+
+    domain = load_domain("virtualhome")
+    pipeline = pipeline_from_spec(domain, "default", use_cache=False)
+    pool = example_pool("virtualhome-eup@train")
+    example = next(e for e in pool if len(e.actions) >= 6 and len(e.command.split()) >= 12
+                   and sum(1 for o in pool if o.command == e.command) == 1)
+    result = pipeline.translate(example.command)
+    assert result.chosen == "template" and result.raw["translation"] == ""
+    steps = [str(a) for a in result.actions]
+    assert sum(1 for a in map(str, example.actions) if a in steps) >= len(example.actions) - 1
