@@ -246,18 +246,35 @@ def test_what_the_command_never_names_is_not_moved_where_it_asks_for_no_moving(h
     def kept(command, program):
         asked = asked_by_any(home_domain, command_parts(home_domain, command))
         named = {m.entity for m in resolver_for(home_domain).mentions(command)}
-        actions, gone = moved_unasked(home_domain, asked, named, parse_sequence(program))
-        return " ".join(map(str, actions)), [str(a) for a in gone]
+        actions, gone, served = moved_unasked(home_domain, asked, named, parse_sequence(program))
+        return " ".join(map(str, actions)), [str(a) for a in gone + served]
 
     assert kept("Close the fridge door.",
                 "open(refrigerator) grab(groceries) place(groceries, refrigerator) close(refrigerator)") == \
         ("open(refrigerator) close(refrigerator)", ["place(groceries, refrigerator)", "grab(groceries)"])
+    # where the command does not name the fridge, its opening served only the moving and goes too
+    assert kept("Go to the kitchen and wait there.",
+                "open(refrigerator) grab(groceries) open(refrigerator) place(groceries, refrigerator)") == \
+        ("", ["place(groceries, refrigerator)", "grab(groceries)", "open(refrigerator)", "open(refrigerator)"])
+    assert kept("Go to the kitchen.", "move_to(kitchen) grab(groceries) place(groceries, countertop) wipe(table)")[0] == \
+        "move_to(kitchen) wipe(table)"
     assert kept("Clean the dining table.", "grab(rag) wipe(table)")[1] == []
     assert kept("Put the groceries away.", "grab(groceries) place(groceries, refrigerator)")[1] == []
     llm = ScriptedLLM(["open(refrigerator)\ngrab(groceries)\nplace(groceries, refrigerator)\nclose(refrigerator)"] * 4)
     result = Pipeline(home_domain, llm, config_from_options({"clauses": "on", "opposites": "on"})).translate(
         "Close the fridge door.")
     assert [str(a) for a in result.actions] == ["close(refrigerator)"]
+
+
+@pytest.mark.model
+def test_the_real_default_opens_no_fridge_for_a_neighbours_groceries(home_domain):
+    """Through the real embedded model and the home's default: "go to the kitchen and wait there" is
+    the way there, with no step on the groceries its neighbours put away, nor on the fridge they used."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    result = pipeline_from_spec(home_domain, "default", use_cache=False).translate("Go to the kitchen and wait there.")
+    assert "move_to(kitchen)" in [str(a) for a in result.actions]
+    assert not {"groceries", "refrigerator"} & {arg for a in result.actions for arg in a.args}
 
 
 def test_a_program_does_not_end_by_taking_up_again_what_it_used(home_domain):

@@ -49,6 +49,11 @@ def home():
     ("clean his room", "tell my nephew to", False, "Clean your room."),
     ("come down", "ask him to", True, "Could you come down?"),
     ("come to reception", "ask the intern to", False, "Please come to reception."),
+    # a listener named "her" or "him" is not "them", nor one named "them" "her"
+    ("enjoy them", "tell her to", False, "Enjoy them."),
+    ("put them away", "ask him to", True, "Could you put them away?"),
+    ("they are in the fridge", "tell her", False, "They are in the fridge."),
+    ("give her the keys", "tell them to", False, "Give her the keys."),
     # "not to": what not to do
     ("not to eat it all", "tell him", False, "Don't eat it all."),
     ("not to forget his keys", "remind my roommate", False, "Don't forget your keys."),
@@ -313,6 +318,38 @@ def test_as_many_speech_steps_as_reports_say_one_each(home):
     # the other way round in the program, each still says the report its words share
     swapped = spoken(home, command, parse('ask("need anything") say("I will be home late")'), reports, mentions)
     assert [str(a) for a in swapped] == ['ask("Do you need anything?")', 'say("I will be home late.")']
+
+
+def test_one_report_said_by_two_steps_in_a_row_is_said_once_by_the_verbs_action(home):
+    """"Give my roommate the leftovers and tell her to enjoy them" as `say(...) ask(...)` of the one
+    report: the step of the action "tell" names says it, once; with no step the verb names, the first;
+    two reports keep their two steps, and steps apart each keep theirs."""
+    def said(command, program):
+        mentions = resolver_for(home).mentions(command)
+        return [str(a) for a in spoken(home, command, parse(program), reported_speech(home, command, mentions), mentions)]
+
+    command = "Please give my roommate the leftovers and tell her to enjoy them."
+    assert said(command, 'approach(roommate) ask("you enjoy them?") say("you enjoy them?")') == \
+        ["approach(roommate)", 'say("Enjoy them.")']
+    assert said(command, 'say("you enjoy them?") ask("you enjoy them?")') == ['say("Enjoy them.")']
+    assert said("Let my friend know the car is ready.", 'ask("car is ready") say("car is ready")') == \
+        ['ask("Is the car ready?")']
+    assert said(command, 'say("enjoy them") approach(roommate) ask("enjoy them")') == \
+        ['say("Enjoy them.")', "approach(roommate)", 'ask("Could you enjoy them?")']
+    assert len(said("Tell my roommate I will be home late and ask if they need anything.",
+                    'say("I will be home late.") ask("need anything")')) == 2
+
+
+@pytest.mark.model
+def test_the_real_default_says_a_request_once_and_leaves_someone_elses_pronoun(home):
+    """Through the real embedded model and the home's default: "enjoy them" is said once, and "them"
+    (the leftovers) is not the roommate whom the command calls "her"."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    pipeline = pipeline_from_spec(home, "default", use_cache=False)
+    steps = [str(a) for a in pipeline.translate("Please give my roommate the leftovers and tell her to enjoy them.").actions]
+    speech = [s for s in steps if s.startswith(("say(", "ask("))]
+    assert speech == ['say("Enjoy them.")'] and "deliver(leftovers, roommate)" in steps
 
 
 def test_thanks_said_back_in_a_domain_without_the_verb_say_thanks(tmp_path):

@@ -225,26 +225,36 @@ def _moving_actions(domain: Domain, fetch: str) -> frozenset[str]:
 
 
 def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Sequence[Action]
-                  ) -> tuple[list[Action], list[Action]]:
+                  ) -> tuple[list[Action], list[Action], list[Action]]:
     """`actions` without the steps that move a thing the command never names (`named`), where it asks
     for something but neither the fetch step nor any action that moves a thing (one whose first entity
     parameter takes what the fetch step takes): "close the fridge door" as `open(refrigerator)
     grab(groceries) place(groceries, refrigerator) close(refrigerator)`, a neighbour's groceries put
     away; the fetch of such a thing goes where no step left uses it. A thing taken to use ("clean the
-    table" as `grab(rag) wipe(table)`) is not moved and stays. With the steps taken out."""
+    table" as `grab(rag) wipe(table)`) is not moved and stays. So does a step on where the moved thing
+    went or came from, where the command names it ("close the fridge door" closes it); where it does
+    not, and no step left acts on it, that step served only the moving and goes too ("go to the
+    kitchen" as `open(refrigerator) grab(groceries) place(groceries, refrigerator)` keeps no opening of
+    a fridge nobody asked about). With the moving steps taken out, and the steps that only served them."""
     fetch = fetch_reading(domain)[0]
     if fetch is None or not asked:
-        return list(actions), []
+        return list(actions), [], []
     moving = _moving_actions(domain, fetch)
     if fetch in asked or asked & moving:
-        return list(actions), []
+        return list(actions), [], []
     moved = [step for step in actions if step.name != fetch and len(step.args) >= 2 and step.args[0] not in named
              and takes(domain, fetch, step.args[0]) and step.name in moving]
     rest = [step for step in actions if step not in moved]
     idle = [step for step in rest if step.name == fetch and step.args[0] not in named
             and not any(step.args[0] in other.args for other in rest if other is not step)]
-    gone = moved + idle if moved else []
-    return [step for step in actions if step not in gone], gone
+    if not moved:
+        return list(actions), [], []
+    gone = moved + idle
+    left = [step for step in actions if step not in gone]
+    served = {arg for step in gone for arg in step.args}
+    served_only = [step for step in left if step.args and all(a in served and a not in named for a in step.args)
+                   and not any(set(step.args) & set(other.args) for other in left if other != step)]
+    return [step for step in left if step not in served_only], gone, served_only
 
 
 def around_the_taking(domain: Domain, asked: set[str], named: set[str], actions: Sequence[Action]
@@ -254,10 +264,11 @@ def around_the_taking(domain: Domain, asked: set[str], named: set[str], actions:
     and whether a moving went (an opening only it used may now be undone at once)."""
     actions, retaken = left_and_taken(domain, asked, actions)
     actions, put_back = left_where_it_was(domain, asked, actions)
-    actions, moved = moved_unasked(domain, asked, named, actions)
+    actions, moved, served = moved_unasked(domain, asked, named, actions)
     reasons = ((retaken, "it leaves a thing that the next step on it takes again, and no part asks for the leaving"),
                (put_back, "it leaves a thing the program took where it was, and no part asks for the leaving"),
-               (moved, "it moves what the command never names, which asks for no moving"))
+               (moved, "it moves what the command never names, which asks for no moving"),
+               (served, "it only served a moving of what the command never names, and acts on nothing it names"))
     return actions, [Removal(format_sequence([a]), reason, a) for steps, reason in reasons for a in steps], bool(moved)
 
 

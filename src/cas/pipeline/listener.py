@@ -134,7 +134,7 @@ def _base(verb: str) -> str:
 
 
 def _turned(words: list[str], imperative: bool = False, speaker: bool = False, third: bool = True,
-            listeners: frozenset[str] = frozenset()) -> list[str]:
+            listeners: frozenset[str] = frozenset(), others: frozenset[str] = frozenset()) -> list[str]:
     """The words with the third person turned to the listener's second, and the command's second (the
     robot) to the robot's first ("you are done" -> "I am done"; module docstring). Where the
     subject is someone else ("table two wants their pasta"), a plural pronoun is theirs and stays, and
@@ -143,7 +143,8 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
     listener ("the patient is asking for her"). `imperative`: the words say
     what to do, so every one is the listener's ("clean their room"). `speaker`: the listener is the
     one who gave the command, whose first person is the listener's second ("my keys" -> "your keys").
-    `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight)."""
+    `third`: off, the third person stays (a wh- report's "how much he weighs" is the puppy's weight).
+    `others`: pronouns that are someone else's, which stay (`_someone_elses`)."""
     first = words[0].lower() if words else ""
     theirs = not imperative and first not in SUBJECTS | set(POSSESSIVES) | {"her", "he's", "she's", "they're", "you"}
     named = theirs and first not in _EMPTY_SUBJECTS  # someone is the subject, not "it is time to ..."
@@ -160,7 +161,7 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
             out.append(SPEAKER[low])
         elif speaker and before in {"i", "i'm"} and low in SPEAKER_AGREEMENT:
             out.append(SPEAKER_AGREEMENT[low])
-        elif (theirs and low in PLURAL) or not third:
+        elif (theirs and low in PLURAL) or not third or low in others:
             out.append(word)
         elif named and low not in listeners and (low in POSSESSIVES or (low == "her" and _before_a_noun(nxt))):
             out.append(word)  # the subject's own: "Mr Brown has taken his pills"
@@ -182,6 +183,21 @@ def _turned(words: list[str], imperative: bool = False, speaker: bool = False, t
 
 
 LISTENERS_OWN = {"her": "her", "him": "his", "them": "their"}  # "tell her ..." -> "her" is the listener's
+SINGULAR = frozenset({"he", "she", "him", "her", "his", "hers", "himself", "herself", "he's", "she's", "he'll",
+                      "she'll", "he'd", "she'd"})
+
+
+def _someone_elses(before: Sequence[str]) -> frozenset[str]:
+    """The pronouns of a report that cannot be the listener's, by the pronoun the command names the
+    listener with (`before`: the clause's words before the report): one named "her" or "him" is not
+    "them" ("tell her to enjoy them": "Enjoy them."), and one named "them" is not "her" or "him" ("tell
+    them to give her the keys": "Give her the keys.")."""
+    named = {w for w in before if w in LISTENERS_OWN}
+    if named & {"her", "him"} and "them" not in named:
+        return PLURAL
+    if named == {"them"}:
+        return SINGULAR
+    return frozenset()
 _EMPTY_SUBJECTS = frozenset({"it", "it's", "there", "there's", "this", "that", "time"})
 
 
@@ -242,13 +258,14 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         return _sentence(["here", "is", first, *_turned(words[1:], speaker=speaker, third=False)], ".", style)
     if first == "that":
         words = words[1:]
+    others = _someone_elses(before)
     if first == "not" and [w.lower() for w in words[1:2]] == ["to"]:  # "tell him not to eat it all": "don't eat it all"
-        words = _turned(words[2:], imperative=True, speaker=speaker)
+        words = _turned(words[2:], imperative=True, speaker=speaker, others=others)
         if question:
             return _sentence(["could", "you", "please", "not", *words], "?", style)
         return _sentence(["don't", *words], ".", style)
     if before[-1:] == ["to"] or first == "to":  # "remind them to take out the trash": what to do
-        words = _turned(words[1:] if first == "to" else words, imperative=True, speaker=speaker)
+        words = _turned(words[1:] if first == "to" else words, imperative=True, speaker=speaker, others=others)
         if question:
             return _sentence(["could", "you", *words], "?", style)
         # "ask the intern to come to reception" is a request: "please come to reception"; "remind my
@@ -264,7 +281,7 @@ def said_to_listener(report: str, before: Sequence[str], question: bool,
         # the possessive of the pronoun the command names the listener by is theirs: "tell her that Ben
         # needs her help"
         listeners = frozenset(LISTENERS_OWN[w] for w in before if w in LISTENERS_OWN)
-        words = _turned(words, speaker=speaker, listeners=listeners)
+        words = _turned(words, speaker=speaker, listeners=listeners, others=others)
     if asks or question:
         return _sentence(_question(words), "?", style)
     return _sentence(words, ".", style)
@@ -307,6 +324,7 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
     at_of = {k: at for k, a in enumerate(actions) if (at := text_at(domain, a)) is not None and at < len(a.args)}
     paired = _paired(actions, at_of, reports)
     out = []
+    said_by: dict[int, Report] = {}  # the step's place in `out`: the report it says
     for k, step in enumerate(actions):
         if k not in at_of:
             out.append(step)
@@ -316,10 +334,18 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
         if not paired and _overlap(step.args[at], _said_with(best)) == 0:
             out.append(step)
             continue
+        clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
+        if len(at_of) > len(reports) and out and said_by.get(len(out) - 1) is best:
+            # the step before says this report already ("tell her to enjoy them" as `say(...) ask(...)`):
+            # one step says it, the one of the action the clause's verb names, else the first
+            if _named_by(domain, step.name, clause) and not _named_by(domain, out[-1].name, clause):
+                out.pop()
+            else:
+                continue
+        said_by[len(out)] = best
         if best.courtesy:
             out.append(Action(step.name, (*step.args[:at], courteous(best, style), *step.args[at + 1:])))
             continue
-        clause = re.split(r"[.;!?,]|\b(?:and|then)\b", command[:best.start].lower())[-1]
         speaker = _to_the_speaker(best, mentions)
         # said to the speaker, a pronoun subject is what it stands for, not the listener
         said = said_to_listener(_named_for_the_speaker(command, best, mentions) if speaker else best.text,
@@ -327,6 +353,12 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
                                 speaker or _someone_else(domain, best, mentions), speaker)
         out.append(step if said is None else Action(step.name, (*step.args[:at], said, *step.args[at + 1:])))
     return out
+
+
+def _named_by(domain: Domain, action: str, clause: str) -> bool:
+    """Whether one of the action's keywords is said in the clause ("tell" in "... and tell her to")."""
+    words = " " + " ".join(re.findall(r"[a-z']+", clause)) + " "
+    return any(f" {keyword.lower()} " in words for keyword in domain.actions[action].keywords)
 
 
 _MOST_PAIRED = 4  # reports whose pairings with speech steps are all tried
