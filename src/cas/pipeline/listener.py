@@ -35,8 +35,13 @@ its mark, `say("Dinner is ready.")`; an office file `tell(ben, "the meeting has 
 
 Where the program has as many speech steps as the command has reports (two or more), each says one:
 the pairing whose steps share most words with their reports, of equal ones in the command's order (a
-small model's question often says the first report again). A courtesy ("thank my roommate for
-cooking dinner") is said in its own words: "Thank you for cooking dinner!" (`courteous`).
+small model's question often says the first report again). Where it has more, and a step says the
+report the step right before it says, one of them says it: the step of the action whose keyword the
+clause's verb is ("tell her to enjoy them" as `say(...) ask(...)`: the `say`), else the first. A
+courtesy ("thank my roommate for cooking dinner") is said in its own words: "Thank you for cooking
+dinner!" (`courteous`). Where the command names the listener "her" or "him", "they" and "them" in
+the report are someone else's and stay ("Enjoy them."); where it names them "them", "he" and "her"
+are (`_someone_elses`).
 
 A question action is a speech action named "ask..." or whose text parameter is a `question` (the
 home's `ask`); a domain whose one speech action also reads "ask" (`tell`, `announce`) says statements
@@ -198,6 +203,8 @@ def _someone_elses(before: Sequence[str]) -> frozenset[str]:
     if named == {"them"}:
         return SINGULAR
     return frozenset()
+
+
 _EMPTY_SUBJECTS = frozenset({"it", "it's", "there", "there's", "this", "that", "time"})
 
 
@@ -315,7 +322,8 @@ def spoken(domain: Domain, command: str, actions: Sequence[Action], reports: Seq
            mentions: Sequence[Mention] = ()) -> list[Action]:
     """`actions` with each speech step that says a report (the one its words share most words with,
     at least one) saying it to the listener (`said_to_listener`); the rest as they are. Where there are
-    as many speech steps as reports (two to `_MOST_PAIRED`), each says one (`_paired`). `mentions`:
+    as many speech steps as reports (two to `_MOST_PAIRED`), each says one (`_paired`); where there
+    are more, a step saying the report the step before says is one step (module docstring). `mentions`:
     the command's, which tell whether someone else of the listener's kind is named before the report."""
     if not reports:
         return list(actions)

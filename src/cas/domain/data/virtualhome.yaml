@@ -9,8 +9,9 @@ description: "The VirtualHome ActivityPrograms vocabulary (Puig et al., CVPR 201
 # a sentence the chosen edit leaves out is translated on its own (+clauses=on); the edit's steps are
 # not reordered by the PDDL (+order=off: the small editor's doubled steps made it shuffle them, dev split);
 # a step the command's words rule out goes (+opposites=on: "turn the dishwasher on" not switched off);
-# a command worded as a training description is, other objects in their places, takes its program (+generators=
-# model,template); steps most neighbours share that reach what they reach are added (+complete=on).
+# a command worded as a training description is, other objects in their places, takes its program
+# (+generators=model,template); steps most neighbours share that reach what they reach are added
+# (+complete=on).
 default_model: smollm2+adapter=smollm2-virtualhome-edit+mode=edit+examples=virtualhome-eup@train+similarity=words+candidates=3+verifiers=consensus=1,neighbours=1+settle=on+clauses=on+order=off+opposites=on+generators=model,template+complete=on
 plan_style: key_steps   # people write the key steps and leave the obvious ones out
 
