@@ -186,3 +186,23 @@ def test_a_model_whose_example_pool_holds_the_evaluated_items_is_refused(tmp_pat
                                  progress=False, llms={spec: ScriptedLLM(lambda prompt: "move_to(kitchen)\n")})
     assert summary.added > 0
     assert "1 of the 2 items are also in the example pool" in caplog.text
+
+
+def test_a_stored_answer_says_which_steps_the_repairs_put_in(tmp_path):
+    """"Tell my roommate she has a package and open the door" answered with the speech alone: the
+    left-out part's steps are put in by `+clauses`, and the stored row says they were, by repair."""
+    item = {"id": "t-1", "title": "Package", "domain": "home", "commands": ["Tell my roommate she has a package and open the front door"],
+            "reference": ["approach(roommate)", 'say("You have a package.")', "open(front_door)"]}
+    path = tmp_path / "items.jsonl"
+    path.write_text(json.dumps(item) + "\n")
+    script = tmp_path / "script.json"
+    # the whole command's prompt gets the speech alone; the left-out part's own prompt, the opening
+    script.write_text(json.dumps({"responses": {"a package and open": 'approach(roommate)\nsay("you have a package")'},
+                                  "default": "open(front_door)"}))
+    db = tmp_path / "e.db"
+    run_evaluation(EvalConfig(dataset=str(path), models=[f"scripted:{script}+clauses=on"], run="r", db_path=str(db)),
+                   progress=False)
+    row = RunStore(db).results(RunStore(db).require_run("r").id)[0]
+    assert "open(front_door)" in row["actions"]
+    assert row["details"]["added"]["clauses_added"] == ["open(front_door)"]
+    assert "completed" not in row["details"]["added"]  # only the repairs that put something in

@@ -165,7 +165,15 @@ class _Model:
         details = {"removed": [r.to_dict() for r in result.removed], "entities": result.entities,
                    "timings": result.timings, "cached": result.cached, "chosen": result.chosen,
                    "candidates": result.candidates}
+        # the steps each repair put in, so a stored answer tells which of its steps no model wrote
+        added = {name: [str(a) for a in getattr(result, name)] for name in ADDED if getattr(result, name)}
+        if added:
+            details["added"] = added
         return result.actions, result.raw, details
+
+
+# PipelineResult's lists of steps a repair put in or changed (cas.pipeline.pipeline), stored per answer
+ADDED = ("completed", "clauses_added", "coordinated", "turned", "swapped", "given", "arrived", "fetched", "reordered")
 
 
 class _ItemError(Exception):
