@@ -244,11 +244,11 @@ def moved_unasked(domain: Domain, asked: set[str], named: set[str], actions: Seq
         return list(actions), [], []
     moved = [step for step in actions if step.name != fetch and len(step.args) >= 2 and step.args[0] not in named
              and takes(domain, fetch, step.args[0]) and step.name in moving]
+    if not moved:
+        return list(actions), [], []
     rest = [step for step in actions if step not in moved]
     idle = [step for step in rest if step.name == fetch and step.args[0] not in named
             and not any(step.args[0] in other.args for other in rest if other is not step)]
-    if not moved:
-        return list(actions), [], []
     gone = moved + idle
     left = [step for step in actions if step not in gone]
     served = {arg for step in gone for arg in step.args}
