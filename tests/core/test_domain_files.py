@@ -248,6 +248,17 @@ def test_a_pddl_file_that_does_not_parse_is_reported_by_cas_domain(tmp_path):
     assert out.stderr.startswith(f"cas: {tmp_path / 'kitchen.pddl'}: PDDL does not parse") and "line:" in out.stderr
 
 
+def test_a_pddl_type_error_names_its_line_and_action(tmp_path):
+    # `on` takes an item and a place; a container is an item, so `(on ?c ?i)` is ill-typed in put_in
+    pddl = KITCHEN_PDDL.replace(":precondition (holding ?i)\n    :effect (and (not (holding ?i)) (in ?i ?c))",
+                                ":precondition (and (holding ?i) (on ?c ?i))\n    :effect (and (not (holding ?i)) (in ?i ?c))")
+    assert pddl != KITCHEN_PDDL
+    out = _cas("domain", str(_write(tmp_path, pddl=pddl)))
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert out.stderr.startswith(f"cas: {tmp_path / 'kitchen.pddl'}:7: action 'put_in': PDDL does not parse"), out.stderr
+    assert "'on(c, i)' is not well-formed" in out.stderr
+
+
 def test_pddl_that_disagrees_with_the_domain_lists_every_disagreement(tmp_path):
     pddl = KITCHEN_PDDL.replace("(:action put_on", "(:action polish :parameters (?i - item ?p - place) :effect (on ?i ?p))\n  (:action put_on")
     text = KITCHEN.replace("pddl: kitchen.pddl", "pddl: {domain: kitchen.pddl, init: [shiny counter]}")

@@ -285,8 +285,9 @@ def _build(domain: Domain) -> PddlSemantics:
             warnings.simplefilter("ignore")  # "Name vacuum already defined": allowed above, on purpose
             problem = PDDLReader(environment=env).parse_problem_string(text, problem_text)
     except Exception as exc:  # unified-planning raises many kinds; all mean "this PDDL is wrong"
-        raise DomainError(f"{where}: PDDL does not parse with the domain's entities: "
-                          f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") from exc
+        message = str(exc).splitlines()[0] if str(exc) else ""
+        raise DomainError(f"{where}{_located(text, message)}: PDDL does not parse with the domain's entities: "
+                          f"{type(exc).__name__}: {message}") from exc
     sem = PddlSemantics(domain=domain, problem=problem, init=frozenset(init), pddl_text=text, fact_map=fact_map)
     for fluent in problem.fluents:
         sem.predicates[fluent.name] = fluent.arity
@@ -303,6 +304,23 @@ def _build(domain: Domain) -> PddlSemantics:
     if problems:
         _raise(problems)
     return sem
+
+
+def _located(text: str, message: str) -> str:
+    """`:LINE: action 'NAME'` for the expression a unified-planning error names (`'item_at(x, l)' is
+    not well-formed`), found in the PDDL text, so a type error points at its line as the YAML checks do;
+    empty where the message names no expression or it is not found."""
+    m = re.search(r"'([A-Za-z][\w\-]*)\(([^()']*)\)'", message)
+    if not m:
+        return ""
+    args = [a.strip() for a in m.group(2).split(",") if a.strip()]
+    pattern = r"\(\s*" + re.escape(m.group(1)) + "".join(r"\s+\??" + re.escape(a) for a in args) + r"\s*\)"
+    found = re.search(pattern, text, flags=re.IGNORECASE)
+    if not found:
+        return ""
+    line = text.count("\n", 0, found.start()) + 1
+    actions = list(re.finditer(r"\(\s*:action\s+([A-Za-z][\w\-]*)", text[:found.start()], flags=re.IGNORECASE))
+    return f":{line}" + (f": action '{actions[-1].group(1)}'" if actions else "")
 
 
 def _raise(problems: list[str]) -> None:
