@@ -17,6 +17,7 @@ from cas.domain.model import Domain, Example
 from cas.domain.statics import static_requirements
 from cas.errors import BadInputError, checked_option
 from cas.llm.base import LLM, load_seconds
+from cas.pipeline.accents import accented_words, plain, restore, restore_program
 from cas.pipeline.arrival import arrivals_of, arrived, arrives_by_default, as_arrive, command_locations, places
 from cas.pipeline.candidates import GENERATORS, Candidate, entity_args, keyword_candidate, retrieval_candidates
 from cas.pipeline.clauses import Mended, mended
@@ -387,6 +388,16 @@ class Pipeline:
 
     def translate(self, command: str) -> PipelineResult:
         command = clean_command(command)
+        read = plain(command)  # "café" read as "cafe", the entity's name (cas.pipeline.accents)
+        result = self._translate(read)
+        if read == command:
+            return result
+        words = accented_words(command)
+        from dataclasses import replace
+        return replace(result, command=command, actions=restore_program(self.domain, result.actions, words),
+                       reported_speech=[restore(text, words) for text in result.reported_speech])
+
+    def _translate(self, command: str) -> PipelineResult:
         cfg = self.config
         if cfg.via and cfg.via != self.domain.name:
             return self._translate_via(command)
