@@ -144,6 +144,16 @@ def test_speech_that_says_a_condition_back_goes(home_domain):
     assert fragments(home_domain, parts_of(home_domain, command), kept) == (kept, [])
 
 
+def test_speech_that_says_a_state_to_keep_back_goes(home_domain):
+    """"Keep the TV on and bring me a soda" as `grab(soda) deliver(soda, user) ask("Keep the TV on.")`
+    (round 23): a state to keep asks for no step, and is not what to say either."""
+    command = "Keep the TV on and bring me a soda."
+    steps = list(parse_sequence('grab(soda) deliver(soda, user) ask("Keep the TV on.")'))
+    assert fragments(home_domain, parts_of(home_domain, command), steps) == (steps[:2], steps[2:])
+    asked = list(parse_sequence('grab(soda) deliver(soda, user) ask("Do you want ice?")'))
+    assert fragments(home_domain, parts_of(home_domain, command), asked) == (asked, [])
+
+
 def test_speech_that_says_a_silent_part_back_without_its_names_goes(home_domain):
     """"Bring my roommate a glass of water and some crackers" with `say("Bring my water and some
     crackers.")`: the names and articles it leaves out are no words of its own."""

@@ -1,11 +1,13 @@
 """The opposite verb put right (cas.pipeline.opposites): a step is turned round only where the command
 plainly asks for its opposite, names its entity, and the step is the program's last on it."""
 
+import pytest
+
 from cas.actions import parse_sequence
 from cas.domain.model import Example
 from cas.llm.scripted import ScriptedLLM
 from cas.pipeline.opposites import turned_round, undone_at_once
-from cas.pipeline.parts import command_parts
+from cas.pipeline.parts import asked, command_parts
 from cas.pipeline.pipeline import Pipeline, PipelineConfig, config_from_options
 from cas.pipeline.resolve import resolver_for
 
@@ -184,3 +186,55 @@ def test_virtualhomes_default_keeps_a_device_on_that_the_command_turns_on():
                              ("off", ["open(dishwasher)", "switch_on(dishwasher)", "switch_off(dishwasher)"])):
         result = Pipeline(vh, ScriptedLLM(answer), config_from_options({"opposites": switch})).translate(command)
         assert [str(a) for a in result.actions] == expected
+
+
+def test_a_state_the_command_says_to_keep_is_undone_by_no_step(home_domain):
+    """"Turn off the bedroom lamp but leave the living room lamp on" (round 23: "... but leave the
+    projector running" turned the projector off too): the part that keeps a state asks for nothing,
+    and a step that undoes it goes, though another part asks for the same action on something else."""
+    from cas.pipeline.opposites import forbidden_steps, kept_as_they_are
+    from cas.pipeline.postprocess import kept_state
+    from cas.pipeline.verifiers import command_evidence, undoing
+
+    assert kept_state("leave the projector running".split()) == (0, "running")
+    assert kept_state("keep the door closed for the guests".split()) == (0, "closed")
+    assert kept_state("leave the phone on the coffee table".split()) is None  # put somewhere
+    assert kept_state("keep the receipt".split()) is None
+    assert kept_state("leave the light on in the hallway".split()) == (0, "on")
+    assert undoing(home_domain, "on") == {"deactivate"} and undoing(home_domain, "closed") == {"open"}
+    assert undoing(home_domain, "upside") == frozenset()
+
+    command = "Turn off the bedroom lamp but leave the living room lamp on."
+    parts = command_parts(home_domain, command)
+    assert [sorted(asked(home_domain, p)) for p in parts] == [["deactivate"], []]
+    assert kept_as_they_are(home_domain, parts) == [(frozenset({"living_room_lamp"}), frozenset({"deactivate"}))]
+    assert "place" not in command_evidence(home_domain, "Leave the light on in the hallway.", []).verb_actions
+    program = list(parse_sequence("deactivate(bedroom_lamp)\ndeactivate(living_room_lamp)"))
+    kept, out = forbidden_steps(home_domain, parts, program)
+    assert [str(a) for a in kept] == ["deactivate(bedroom_lamp)"] and [str(a) for a in out] == ["deactivate(living_room_lamp)"]
+    # "leave it on the table" is a putting: nothing is kept, the step stays
+    put = command_parts(home_domain, "Grab the phone and leave it on the coffee table.")
+    assert kept_as_they_are(home_domain, put) == []
+
+
+def test_the_left_out_part_is_done_where_the_kept_state_was_all_the_model_wrote(home_domain):
+    """The model turned off only the lamp to keep on: the step goes, and the part it left out is
+    translated on its own (before, a program emptied by a removal was left empty)."""
+    def respond(prompt: str) -> str:  # the whole command: the wrong lamp; its first part alone: the right one
+        task = prompt.split("Your task")[-1]
+        return "deactivate(living_room_lamp)" if "leave" in task else "deactivate(bedroom_lamp)"
+
+    pipe = Pipeline(home_domain, ScriptedLLM(respond), config_from_options({"opposites": "on", "clauses": "on"}))
+    result = pipe.translate("Turn off the bedroom lamp but leave the living room lamp on.")
+    assert [str(a) for a in result.actions] == ["deactivate(bedroom_lamp)"]
+    assert [r.text for r in result.removed] == ["deactivate(living_room_lamp)"]
+
+
+@pytest.mark.model
+def test_the_real_home_default_keeps_the_lamp_the_command_says_to_leave_on(home_domain):
+    """Through the real embedded model and the home default: no step turns off the lamp to leave on."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    result = pipeline_from_spec(home_domain, "default", use_cache=False).translate(
+        "Turn off the bedroom lamp but leave the living room lamp on.")
+    assert "deactivate(living_room_lamp)" not in [str(a) for a in result.actions], result.actions

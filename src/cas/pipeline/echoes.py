@@ -29,7 +29,8 @@ a warm hello": `say("With a warm hello!")` stays), and where another part asks f
 words the keywords lack, the speech may stand for that part however it is worded ("Turn off the alarm
 and wake my roommate up" as `... say("Turn off the alarm!")`): then it stays too. Speech that says
 back a condition, the part that tells when to act, goes in any case ("When my friend arrives, let them
-in" as `say("When my friend arrives.")`).
+in" as `say("When my friend arrives.")`), and so does speech that says back a state to keep ("Keep the
+TV on and bring me a soda" as `... ask("Keep the TV on.")`).
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ from cas.actions import Action
 from cas.domain.model import Domain
 from cas.domain.names import ARTICLES
 from cas.pipeline.parts import Part
+from cas.pipeline.postprocess import kept_state
 from cas.pipeline.reported import speech_actions
 from cas.pipeline.resolve import resolver_for
 from cas.pipeline.verifiers import named_words, says_back, spoken
@@ -113,8 +115,10 @@ def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) 
     """The program without its speech steps that are fragments of a silent part (module docstring),
     and those steps; the program unchanged where nothing else would be left."""
     speaking = set(speech_actions(domain))
-    # a condition ("when my friend arrives, ...") is when to act, never what to say
-    conditions = [p.text for p in parts if not p.says and _WORD.findall(p.text.lower())[:1] in _CONDITIONS]
+    # a condition ("when my friend arrives, ...") is when to act, and a state to keep ("keep the TV on")
+    # what not to change: never what to say
+    conditions = [p.text for p in parts if not p.says and (_WORD.findall(p.text.lower())[:1] in _CONDITIONS
+                                                          or kept_state(_WORD.findall(p.text.lower())))]
     # a part that asks for something in words the keywords lack ("wake my roommate up", "welcome our
     # guests") may be what the speech stands for, however it is worded: then only conditions go
     wordless = any(not p.says and not p.evidence.verb_actions and not _objects_only(p) and p.text not in conditions

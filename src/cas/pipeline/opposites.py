@@ -23,12 +23,15 @@ wants, so where it is plain the step is turned round:
 - A step the command **forbids** is taken out (`forbidden_steps`): an action of a keyword after a
   negation in a part ("vacuum the hallway, but don't open the front door"), on entities that part
   names, where no part asks for that action, and with it the domain's fetch of a thing only that
-  step used; so is a step on what only such a part names ("... but don't tell my roommate"). The
-  pipeline reports them among the removals, with why.
+  step used; so is a step on what only such a part names ("... but don't tell my roommate"). So is
+  a step that undoes what a part says to leave as it is ("turn the lights off but leave the projector
+  running": no `turn_off(projector)`, whatever other part asks for turning off). The pipeline
+  reports them among the removals, with why.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from cas.actions import Action
@@ -37,8 +40,11 @@ from cas.pipeline.arrival import going_actions
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.fetching import fetch_reading
 from cas.pipeline.parts import Part, asked, asked_by_any
+from cas.pipeline.postprocess import kept_state
 from cas.pipeline.resolve import Mention
-from cas.pipeline.verifiers import opposite
+from cas.pipeline.verifiers import opposite, undoing
+
+_WORD = re.compile(r"[a-z']+")
 
 
 def turned_round(domain: Domain, parts: Sequence[Part], mentions: Sequence[Mention], actions: Sequence[Action]
@@ -75,14 +81,32 @@ def _named_for(domain: Domain, parts: Sequence[Part], args: Sequence[str], actio
     return not naming or any(action in asked(domain, p) or not asked(domain, p) - going for p in naming)
 
 
+def kept_as_they_are(domain: Domain, parts: Sequence[Part]) -> list[tuple[frozenset[str], frozenset[str]]]:
+    """Per part that asks for a state to be kept ("leave the projector running", "keep the door
+    closed"), (the entities it names, the actions that would undo that state: `turn_off` for
+    "running", `open` for "closed"), read from the domain's opposite pairs."""
+    out = []
+    for part in parts:
+        kept = kept_state(_WORD.findall(part.text.lower()))
+        named = frozenset(part.evidence.entities) | frozenset(part.antecedents)
+        if kept and named:
+            undo = undoing(domain, kept[1])
+            if undo:
+                out.append((named, undo))
+    return out
+
+
 def forbidden_steps(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without the steps the command forbids (module docstring), and those steps."""
     wanted = asked_by_any(domain, parts)
+    keep = kept_as_they_are(domain, parts)
     program, out = [], []
     for step in actions:
         args = set(entity_args(domain, [step]))
-        if step.name not in wanted and any(step.name in p.evidence.forbidden and args and args <= set(p.evidence.entities)
-                                           for p in parts):
+        if args and any(step.name in undo and args <= named for named, undo in keep):
+            out.append(step)  # the state the command says to leave as it is, undone
+        elif step.name not in wanted and any(step.name in p.evidence.forbidden and args and args <= set(p.evidence.entities)
+                                             for p in parts):
             out.append(step)
         else:
             program.append(step)
@@ -127,4 +151,4 @@ def undone_at_once(domain: Domain, parts: Sequence[Part], actions: Sequence[Acti
     return program, out
 
 
-__all__ = ["forbidden_steps", "turned_round", "undone_at_once"]
+__all__ = ["forbidden_steps", "kept_as_they_are", "turned_round", "undone_at_once"]

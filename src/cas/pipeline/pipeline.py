@@ -468,7 +468,7 @@ class Pipeline:
             opposed = (evidence or command_evidence(self.domain, command, inference.entities)).opposed
             actions, completions_added = completed(self.domain, actions, votes, limit, self.excluded_entities(inference), opposed)
         by_parts = mended(self.domain, command, parts, inference.mentions, sources, actions, limit, self._clause_steps,
-                          by_words=self.orders()) if cfg.clauses and actions else Mended(actions)
+                          by_words=self.orders()) if cfg.clauses and (actions or forbidden) else Mended(actions)
         actions, clauses_added, reordered = by_parts.actions, by_parts.added, list(by_parts.reordered)
         around_taking: list[Removal] = []
         if parts:  # what a small editor copies around the taking (cas.pipeline.fetching)

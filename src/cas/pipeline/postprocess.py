@@ -46,17 +46,40 @@ CONDITIONS = frozenset({"if", "unless", "whether"})
 COPULAS = frozenset({"is", "are", "was", "were", "isn't", "aren't", "wasn't", "weren't"})
 
 
+# "leave the projector running", "keep the door closed": a state to keep, no step to take. The state
+# word ends the clause or comes before one of the words that may follow it ("... open for the guests").
+KEEPING = frozenset({"leave", "keep"})
+KEPT_STATES = frozenset({"on", "off", "open", "closed", "shut", "running", "going", "lit", "locked", "unlocked"})
+_AFTER_A_STATE = frozenset({"for", "while", "until", "when", "so", "because", "during", "please", "in", "at"})
+
+
+def kept_state(words: list[str]) -> tuple[int, str] | None:
+    """(the index of "leave" or "keep", the state word) where a clause asks that something stays as it
+    is ("leave the projector running", "keep the door closed for the guests"), else None. "Leave it on
+    the table" puts it somewhere: "on" is followed by what it is on."""
+    at = next((i for i, w in enumerate(words) if w in KEEPING), None)
+    if at is None:
+        return None
+    for i in range(at + 2, len(words)):
+        if words[i] in KEPT_STATES and (i + 1 == len(words) or words[i + 1] in _AFTER_A_STATE):
+            return at, words[i]
+    return None
+
+
 def negation_at(words: list[str]) -> int | None:
     """The index of the first word of a clause after which what follows asks for nothing, or None: a
     negation (`NEGATIONS`: "don't open the door"), or a copula in a condition (`CONDITIONS`, `COPULAS`:
-    "if the door is open"), where the keyword tells a state that holds. A negation of "forget" or "only"
-    forbids nothing: "don't forget to close the door" asks for it."""
+    "if the door is open"), where the keyword tells a state that holds, or a state to keep (`kept_state`:
+    "leave the projector running", the index before "leave", -1 where it opens the clause). A negation
+    of "forget" or "only" forbids nothing: "don't forget to close the door" asks for it."""
     words = [w.replace("\u2019", "'") for w in words]
     negated = next((i for i, w in enumerate(words) if w in NEGATIONS and words[i + 1:i + 2] not in (["forget"], ["only"])),
                    None)
     condition = next((i for i, w in enumerate(words) if w in CONDITIONS), None)
     state = next((i for i, w in enumerate(words) if condition is not None and i > condition and w in COPULAS), None)
-    return min((i for i in (negated, state) if i is not None), default=None)
+    kept = kept_state(words)
+    keeping = kept[0] - 1 if kept else None  # before "leave": its own keyword asks for nothing either
+    return min((i for i in (negated, state, keeping) if i is not None), default=None)
 
 
 def verb_forms(verb: str) -> list[str]:
@@ -410,5 +433,5 @@ def ground(domain: Domain, parsed: ParsedOutput) -> tuple[list[Action], list[Rem
     return postprocessor_for(domain).process(parsed)
 
 
-__all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "NEGATIONS", "PostProcessor", "ground", "negation_at", "postprocessor_for", "verb_forms",
-           "started_over", "without_loops", "without_repeats"]
+__all__ = ["CONDITIONS", "COPULAS", "GERUND_LEADS", "KEEPING", "KEPT_STATES", "NEGATIONS", "PostProcessor", "ground",
+           "kept_state", "negation_at", "postprocessor_for", "verb_forms", "started_over", "without_loops", "without_repeats"]

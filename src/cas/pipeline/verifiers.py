@@ -182,6 +182,21 @@ def opposite(domain: Domain, a: str, b: str) -> bool:
 
 
 _OPPOSITE_WORDS = (("on", "off"), ("open", "close"), ("activate", "deactivate"), ("lock", "unlock"), ("up", "down"))
+# a state a command says to keep, as the word of `_OPPOSITE_WORDS` of the action that makes it
+_STATE_WORDS = {"on": "on", "running": "on", "going": "on", "lit": "on", "off": "off", "open": "open",
+                "closed": "close", "shut": "close", "locked": "lock", "unlocked": "unlock"}
+
+
+def undoing(domain: Domain, state: str) -> frozenset[str]:
+    """The actions that undo a state a command says to keep ("running": `deactivate`, the opposite of
+    the action whose description says "on"; "closed": the opposite of the one that says "close")."""
+    word = _STATE_WORDS.get(state)
+    if word is None:
+        return frozenset()
+    other = {x: y for pair in _OPPOSITE_WORDS for x, y in (pair, pair[::-1])}[word]
+    words = {name: set(_WORD.findall(s.description.lower())) | {name} for name, s in domain.actions.items()}
+    pairs = domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
+    return frozenset(b for a, b in pairs if word in words[a] and other in words[b] and word not in words[b])
 
 
 def _opposite_pairs(domain: Domain) -> frozenset[tuple[str, str]]:
