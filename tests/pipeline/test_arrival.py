@@ -574,3 +574,67 @@ def test_a_move_of_a_later_clause_before_a_step_of_an_earlier_one_elsewhere_goes
                   "load(newspaper) navigate(room_102) unload(newspaper, guest)")[0] == \
         "navigate(front_desk) load(newspaper) navigate(room_102) unload(newspaper, guest)"
 
+
+
+SHOP = """\
+name: shop
+types: {place: null, person: null, thing: null}
+entities:
+  place: [workshop, storage_room, front_counter]
+  person: [mechanic, customer]
+  thing:
+    - {name: spare_tube, aliases: [tube], location: storage_room}
+    - {name: wrench, location: workshop}
+    - {name: helmet, location: front_counter}
+actions:
+  walk_to: {description: walk to a place, params: [{name: place, types: [place]}], keywords: [walk to, go to], role: navigation}
+  take: {description: take a thing, params: [{name: thing, types: [thing]}], keywords: [take, grab, get, fetch]}
+  give:
+    description: give the thing to a person
+    params: [{name: thing, types: [thing]}, {name: person, types: [person]}]
+    keywords: [give, hand, bring]
+  drop_off:
+    description: leave the thing at a place
+    params: [{name: thing, types: [thing]}, {name: place, types: [place]}]
+    keywords: [drop off, leave, put]
+  put_away: {description: put a thing back where it is kept, params: [{name: thing, types: [thing]}], keywords: [put away]}
+examples:
+  - {command: Give the mechanic a wrench., actions: 'walk_to(workshop) take(wrench) give(wrench, mechanic)'}
+  - {command: Leave a tube at the front counter., actions: 'walk_to(storage_room) take(spare_tube) drop_off(spare_tube, front_counter)'}
+  - {command: Put the helmet away., actions: 'put_away(helmet)'}
+"""
+
+
+def test_where_people_go_only_to_fetch_the_way_is_written_before_the_fetch_alone(tmp_path):
+    """A shop whose people write `walk_to` only to fetch a thing where it is kept (round 24's bike
+    shop): no example goes to a place right before a step there (`drop_off(spare_tube, front_counter)`
+    has no way before it), so before, nothing was fetched where it is found. Now the thing is fetched
+    there, a step at a place still gets no way, and a step done where the thing is gets none either."""
+    path = tmp_path / "shop.yaml"
+    path.write_text(SHOP, encoding="utf-8")
+    shop = load_domain(path)
+    arrivals = arrivals_of(shop)
+    assert (arrivals.before_steps, arrivals.fetch, arrivals.fetches_only) == (False, "take", True)
+    assert arrive(shop, "Give the customer a helmet.", "give(helmet, customer)")[0] == \
+        "walk_to(front_counter) take(helmet) give(helmet, customer)"
+    assert arrive(shop, "Bring a tube to the workshop.", "drop_off(spare_tube, workshop)")[0] == \
+        "walk_to(storage_room) take(spare_tube) drop_off(spare_tube, workshop)"  # no walk_to(workshop) after
+    assert arrive(shop, "Put the wrench away.", "put_away(wrench)") == ("put_away(wrench)", [])
+    # through the pipeline, with the scripted model's answer
+    result = Pipeline(shop, ScriptedLLM(["give(helmet, customer)"]), config_from_options({"arrive": "on"})) \
+        .translate("Give the customer a helmet.")
+    assert [str(a) for a in result.actions] == ["walk_to(front_counter)", "take(helmet)", "give(helmet, customer)"]
+
+
+@pytest.mark.model
+def test_the_real_default_fetches_where_people_go_only_to_fetch(tmp_path):
+    """Through the real embedded model, the shop's default (no `default_model`) fetches the tube where it
+    is kept before giving it."""
+    from cas.datasets.pools import pipeline_from_spec
+
+    path = tmp_path / "shop.yaml"
+    path.write_text(SHOP, encoding="utf-8")
+    shop = load_domain(path)
+    steps = [str(a) for a in pipeline_from_spec(shop, "default", use_cache=False)
+             .translate("Give the mechanic a spare tube.").actions]
+    assert steps[:2] == ["walk_to(storage_room)", "take(spare_tube)"] and "give(spare_tube, mechanic)" in steps, steps

@@ -100,10 +100,12 @@ def _echo_arrival(way: dict) -> None:
         typer.echo(f"the way to places (+arrive): none (no worked example uses {way['navigation']})")
         return
     steps = "before steps at a place" + (f" (not {', '.join(way['without'])})" if way["without"] else "") \
-        if way["before_steps"] else "only to the places a command names (no worked example goes to a place right before a step there)"
+        if way["before_steps"] else "to the places a command names" + (
+            ", and to where a thing is to fetch it (no worked example goes to a place right before a step there)"
+            if way["fetches_only"] else " only (no worked example goes to a place right before a step there)")
     carried = f" (also before {', '.join(way['carried'])} where nothing took them)" if way["carried"] else ""
     typer.echo(f"the way to places (+arrive): {way['navigation']}, {steps}"
-               + (f"; things fetched with {way['fetch']}{carried}" if way["fetch"] and way["before_steps"] else "")
+               + (f"; things fetched with {way['fetch']}{carried}" if way["fetch"] and (way["before_steps"] or way["fetches_only"]) else "")
                + (f"; people looked for with {way['search']}" if way["search"] else ""))
     for name, place in way["sited"].items() if way["before_steps"] else ():
         typer.echo(f"  {name}() is done at {place}")

@@ -113,6 +113,13 @@ class Arrivals:
     # actions of no parameters that every example does right after going to one place (`charge`: the dock)
     sited: tuple[tuple[str, str], ...] = ()
 
+    @property
+    def fetches_only(self) -> bool:
+        """Whether the examples write the way only to fetch a thing where it is found: they never go to a
+        place right before a step there (`drop_off(tube, workshop)` with no `walk_to` before it), but
+        they do go to where a thing is before their fetch step (`walk_to(storage_room) take(tube)`)."""
+        return not self.before_steps and self.fetch is not None
+
 
 def as_arrive(value: str) -> str:
     """`+arrive=auto|on|off` checked (one message for the library and the CLI)."""
@@ -288,7 +295,7 @@ def arrival_summary(domain: Domain) -> dict | None:
     found = locations(domain)
     arrivals = arrivals_of(domain)
     return {"navigation": nav.name, "places": sorted(where), "writes_way": arrivals.writes_way,
-            "before_steps": arrivals.before_steps,
+            "before_steps": arrivals.before_steps, "fetches_only": arrivals.fetches_only,
             "without": sorted(arrivals.without), "fetch": arrivals.fetch, "carried": sorted(arrivals.carried),
             "sited": dict(arrivals.sited),
             "locations": {n: loc for n, loc in found.items() if loc in where},
@@ -447,7 +454,7 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
 
     # a step at a place the robot is not at, or on a thing where it is found, where the examples write the way
     moved = [s for s in strays if s not in added]  # put back where its clause's steps are, or gone
-    if not arrivals.before_steps:
+    if not arrivals.before_steps and not arrivals.fetches_only:
         return out, added, moved
     # the program's own move to where a thing it puts back is found, right before it takes the thing
     # there, goes: the thing is not there ("take the books back to the library" is not `go_to(library)
@@ -489,8 +496,10 @@ def arrived(domain: Domain, command: str, mentions: Sequence[Mention], reports: 
             fetch = arrivals.fetch
             taking = Action(fetch, (thing,)) if k == 0 and fetch and fetch != step.name and _moves(domain, arrivals, step) \
                 and domain.check(Action(fetch, (thing,))) is None else None
-            ways.append((found(thing) or "", taking))
-        if target is not None and step.name not in arrivals.without:
+            # where people go only to fetch, a step on a thing done where it is (`put_away(wrench)`) has no way
+            if arrivals.before_steps or taking is not None or thing != step.args[0] or step.name == fetch:
+                ways.append((found(thing) or "", taking))
+        if target is not None and step.name not in arrivals.without and arrivals.before_steps:
             ways.append((target, None))
         for place, first in ways:
             earlier = _departure(steps, nav.name, place) if place != here else None
