@@ -154,6 +154,12 @@ def test_a_clause_that_leaves_the_verb_out_repeats_the_previous_one_with_its_ent
     assert reading(home_domain, "Vacuum the bedroom, then the hallway.") == ["vacuum(bedroom)", "vacuum(hallway)"]
     # a clause that says more than entities and prepositions is no such clause
     assert reading(home_domain, "Find my phone, it's probably in the kitchen.") == ["find(phone)"]
+    # the opposite particle after its entities asks for the opposite action (round 24: "turn the radio
+    # off and the compressor on" turned both off), read from the domain's descriptions
+    assert reading(home_domain, "Turn the bedroom lamp off and the living room lamp on.") == \
+        ["deactivate(bedroom_lamp)", "activate(living_room_lamp)"]
+    assert reading(home_domain, "Put the phone on the desk and the keys on the table.") == \
+        ["place(phone, desk)", "place(keys, table)"]  # "on" before what it is on: a place, no particle
 
 
 def test_a_verb_cut_from_what_it_takes_at_and_is_completed_by_the_clause_after(home_domain):

@@ -193,8 +193,9 @@ def test_a_state_the_command_says_to_keep_is_undone_by_no_step(home_domain):
     projector running" turned the projector off too): the part that keeps a state asks for nothing,
     and a step that undoes it goes, though another part asks for the same action on something else."""
     from cas.pipeline.opposites import forbidden_steps, kept_as_they_are
+    from cas.pipeline.pairs import undoing
     from cas.pipeline.postprocess import kept_state
-    from cas.pipeline.verifiers import command_evidence, undoing
+    from cas.pipeline.verifiers import command_evidence
 
     assert kept_state("leave the projector running".split()) == (0, "running")
     assert kept_state("keep the door closed for the guests".split()) == (0, "closed")
@@ -238,3 +239,14 @@ def test_the_real_home_default_keeps_the_lamp_the_command_says_to_leave_on(home_
     result = pipeline_from_spec(home_domain, "default", use_cache=False).translate(
         "Turn off the bedroom lamp but leave the living room lamp on.")
     assert "deactivate(living_room_lamp)" not in [str(a) for a in result.actions], result.actions
+
+
+def test_the_opposite_a_particle_asks_for_is_read_from_the_descriptions(home_domain):
+    from cas.pipeline.pairs import opposite, turned_by
+
+    assert opposite(home_domain, "activate", "deactivate") and opposite(home_domain, "open", "close")
+    assert turned_by(home_domain, "deactivate", "on") == "activate"
+    assert turned_by(home_domain, "activate", "off") == "deactivate"
+    assert turned_by(home_domain, "deactivate", "off") is None  # it says "off" already
+    assert turned_by(home_domain, "place", "on") is None  # "on" there is where, no opposite pair
+    assert turned_by(home_domain, "deactivate", "sideways") is None

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from cas.actions import Action, Removal
 from cas.domain.model import ActionSchema, Domain, Example
 from cas.pipeline.done import done_report
+from cas.pipeline.pairs import turned_by
 from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.reported import ADDRESSEES, PLACEHOLDERS, TELLING, Report, courtesy_words, report_words, reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, resolver_for
@@ -460,7 +461,8 @@ def _completed(domain: Domain, pending: tuple[list[list], list[Mention]] | None,
 def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clause: str) -> Action | None:
     """A clause with no verb that names only what the previous clause's verb takes ("put the yellow
     block on the green block and the blue block on the yellow block"): the previous step's action with
-    this clause's entities, every entity parameter filled by them, or the step on the one thing of the
+    this clause's entities (its opposite where the clause ends in the opposite particle: "turn the radio
+    off and the compressor on"), every entity parameter filled by them, or the step on the one thing of the
     previous step's kind where the rest are more than it takes ("... and the bowl in the sink"); None
     where they do not fill it or the clause says more than entities and prepositions ("it's probably in
     the kitchen")."""
@@ -469,6 +471,11 @@ def _gapped(domain: Domain, actions: list[Action], mentions: list[Mention], clau
     schema = domain.actions[actions[-1].name]
     if any(p.is_text for p in schema.params) or not schema.params:
         return None
+    # "turn the radio off and the compressor on": the particle after the entities asks for the opposite
+    tail = _WORD.findall(clause[max(m.end for m in mentions):].lower())
+    turned = turned_by(domain, schema.name, tail[-1]) if tail else None
+    if turned is not None:
+        schema = domain.actions[turned]
     action = _bind_clause(domain, [schema], mentions, "", [], "")
     if action is not None and len({m.entity for m in mentions}) <= len(action.args):
         return action

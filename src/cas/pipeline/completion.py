@@ -33,7 +33,7 @@ from collections.abc import Iterable, Sequence
 from cas.actions import Action
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
-from cas.pipeline.verifiers import opposite
+from cas.pipeline.pairs import opposite
 
 
 def completed(domain: Domain, actions: Sequence[Action], voters: Sequence[Sequence[Action]],

@@ -73,12 +73,13 @@ from cas.domain.model import Domain
 from cas.pipeline.arrival import navigation_action, places
 from cas.pipeline.candidates import entity_args, keyword_candidate
 from cas.pipeline.fetching import fetch_reading
+from cas.pipeline.pairs import opposite
 from cas.pipeline.parts import Part, asked, asked_by_any, command_parts, kin, stem
 from cas.pipeline.phrases import STOCK_PHRASES
 from cas.pipeline.references import verb_mentions
 from cas.pipeline.reported import reported_speech, speech_actions
 from cas.pipeline.resolve import Mention, blanked, resolver_for
-from cas.pipeline.verifiers import opposite, says_back, spoken
+from cas.pipeline.verifiers import says_back, spoken
 from cas.pipeline.wording import ends_with, preposition_before, words_before
 
 _WORD = re.compile(r"[A-Za-z']+")

@@ -7,7 +7,7 @@ wants, so where it is plain the step is turned round:
 - The command **asks for** the actions its parts ask for, read as the editor's flags read them
   (`cas.pipeline.parts`: keywords outside the entities it names and outside reported speech, so
   "light" in "the living room light" is no verb). An action is **ruled out** when its opposite
-  (cas.pipeline.verifiers.opposite: the same parameters, descriptions that differ by on/off,
+  (cas.pipeline.pairs.opposite: the same parameters, descriptions that differ by on/off,
   open/close...) is asked for and it is not.
 - A step of a ruled-out action becomes its asked opposite, on the same arguments, only when (1) the
   program has no step of that opposite on the same arguments (so "turn off every lamp" as
@@ -39,10 +39,10 @@ from cas.domain.model import Domain
 from cas.pipeline.arrival import going_actions
 from cas.pipeline.candidates import entity_args
 from cas.pipeline.fetching import fetch_reading
+from cas.pipeline.pairs import opposite, undoing
 from cas.pipeline.parts import Part, asked, asked_by_any
 from cas.pipeline.postprocess import kept_state
 from cas.pipeline.resolve import Mention
-from cas.pipeline.verifiers import opposite, undoing
 
 _WORD = re.compile(r"[a-z']+")
 

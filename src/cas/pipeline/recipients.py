@@ -67,8 +67,8 @@ from cas.pipeline.arrival import arrivals_of, clause_index, command_locations, f
 from cas.pipeline.candidates import clause_spans
 from cas.pipeline.coordination import coordinated_groups
 from cas.pipeline.fetching import fetch_reading, fetch_steps
+from cas.pipeline.pairs import opposite
 from cas.pipeline.resolve import Mention, resolver_for
-from cas.pipeline.verifiers import opposite
 from cas.pipeline.wording import SKIPPED, comes_from, ends_with, only_after, preposition_before, words_before
 
 _OBJECT_PRONOUNS = frozenset({"it", "them"})

@@ -71,6 +71,7 @@ from cas.domain.grammar import command_words
 from cas.domain.model import Domain, erase_text
 from cas.errors import CasError
 from cas.pipeline.candidates import PARTICLE_GAP, Candidate, clause_order, clause_spans, entity_args
+from cas.pipeline.pairs import opposite
 from cas.pipeline.postprocess import negation_at, postprocessor_for
 from cas.pipeline.resolve import blanked, resolver_for
 
@@ -173,44 +174,6 @@ def _opens_in_order(clause: str) -> int:
 def _speaks(domain: Domain, name: str) -> bool:
     """Whether an action says something: it takes free text."""
     return any(p.is_text for p in domain.actions[name].params)
-
-
-def opposite(domain: Domain, a: str, b: str) -> bool:
-    """Two actions are opposites when they take the same parameter types and their descriptions differ
-    only by on/off, open/close (read from the domain, so any domain's pairs are found)."""
-    return (a, b) in domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
-
-
-_OPPOSITE_WORDS = (("on", "off"), ("open", "close"), ("activate", "deactivate"), ("lock", "unlock"), ("up", "down"))
-# a state a command says to keep, as the word of `_OPPOSITE_WORDS` of the action that makes it
-_STATE_WORDS = {"on": "on", "running": "on", "going": "on", "lit": "on", "off": "off", "open": "open",
-                "closed": "close", "shut": "close", "locked": "lock", "unlocked": "unlock"}
-
-
-def undoing(domain: Domain, state: str) -> frozenset[str]:
-    """The actions that undo a state a command says to keep ("running": `deactivate`, the opposite of
-    the action whose description says "on"; "closed": the opposite of the one that says "close")."""
-    word = _STATE_WORDS.get(state)
-    if word is None:
-        return frozenset()
-    other = {x: y for pair in _OPPOSITE_WORDS for x, y in (pair, pair[::-1])}[word]
-    words = {name: set(_WORD.findall(s.description.lower())) | {name} for name, s in domain.actions.items()}
-    pairs = domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
-    return frozenset(b for a, b in pairs if word in words[a] and other in words[b] and word not in words[b])
-
-
-def _opposite_pairs(domain: Domain) -> frozenset[tuple[str, str]]:
-    """Every ordered pair of opposite actions, read once per domain (command evidence and completion
-    ask about every pair of actions for every command)."""
-    words = {name: set(_WORD.findall(s.description.lower())) | {name} for name, s in domain.actions.items()}
-    out = set()
-    for a, sa in domain.actions.items():
-        for b, sb in domain.actions.items():
-            if a == b or not sa.params or [p.types for p in sa.params] != [p.types for p in sb.params]:
-                continue
-            if any((x in words[a] and y in words[b]) or (y in words[a] and x in words[b]) for x, y in _OPPOSITE_WORDS):
-                out.add((a, b))
-    return frozenset(out)
 
 
 def score_entities(domain: Domain, ev: Evidence, cand: Candidate) -> float:

@@ -14,7 +14,7 @@ say in words what is wrong:
   claim that the program is wrong, and a part without an action keyword ("the guests have arrived") is
   context, never flagged.
 - `opposite`: a part's action is not done, but a step does its opposite (`activate` for "turn off"; the
-  opposites come from the actions' descriptions, `verifiers.opposite`) on what the part names.
+  opposites come from the actions' descriptions, `cas.pipeline.pairs.opposite`) on what the part names.
 - `echo`: a say/ask step that merely repeats the command (`verifiers.score_speech`).
 
 Words that name an entity are not read as keywords unless they stand where a verb does, and a keyword
