@@ -615,6 +615,10 @@ def test_where_people_go_only_to_fetch_the_way_is_written_before_the_fetch_alone
     shop = load_domain(path)
     arrivals = arrivals_of(shop)
     assert (arrivals.before_steps, arrivals.fetch, arrivals.fetches_only) == (False, "take", True)
+    # with PDDL the runnable repair writes what it needs, one thing at a time where the hand holds one:
+    # the lab's examples go somewhere only before their fetch step too, and it does not read so
+    lab = arrivals_of(load_domain(DOMAINS / "lab" / "lab.yaml"))
+    assert (lab.before_steps, lab.fetch, lab.fetches_only) == (False, "pick", False)
     assert arrive(shop, "Give the customer a helmet.", "give(helmet, customer)")[0] == \
         "walk_to(front_counter) take(helmet) give(helmet, customer)"
     assert arrive(shop, "Bring a tube to the workshop.", "drop_off(spare_tube, workshop)")[0] == \

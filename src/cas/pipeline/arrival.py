@@ -112,13 +112,12 @@ class Arrivals:
     carried: frozenset[str] = frozenset()  # actions the examples do to a thing only after fetching it (`drop_off`)
     # actions of no parameters that every example does right after going to one place (`charge`: the dock)
     sited: tuple[tuple[str, str], ...] = ()
-
-    @property
-    def fetches_only(self) -> bool:
-        """Whether the examples write the way only to fetch a thing where it is found: they never go to a
-        place right before a step there (`drop_off(tube, workshop)` with no `walk_to` before it), but
-        they do go to where a thing is before their fetch step (`walk_to(storage_room) take(tube)`)."""
-        return not self.before_steps and self.fetch is not None
+    # the examples write the way only to fetch a thing where it is found: they never go to a place right
+    # before a step there (`drop_off(tube, workshop)` with no `walk_to` before it), but they do go to where
+    # a thing is before their fetch step (`walk_to(storage_room) take(tube)`). Only in a domain without
+    # PDDL: with it, the steps the PDDL needs are the runnable repair's, which takes one thing at a time
+    # where the robot's hand holds one (the lab)
+    fetches_only: bool = False
 
 
 def as_arrive(value: str) -> str:
@@ -222,9 +221,11 @@ def arrivals_of(domain: Domain) -> Arrivals:
                 previous = step
         writes_way = not domain.examples or any(step.name == nav.name for ex in domain.examples for step in ex.actions)
         fetch = max(fetches, key=lambda name: fetches[name]) if fetches else None
-        return Arrivals(writes_way, any(w for w, _ in counts.values()),
+        before_steps = any(w for w, _ in counts.values())
+        return Arrivals(writes_way, before_steps,
                         frozenset(name for name, (w, wo) in counts.items() if wo > w), fetch,
-                        carried_actions(domain, fetch, nav.name, where), _sited(domain, nav.name, where))
+                        carried_actions(domain, fetch, nav.name, where), _sited(domain, nav.name, where),
+                        fetches_only=not before_steps and fetch is not None and not domain.pddl)
 
     return domain.derived("arrivals", build)
 
