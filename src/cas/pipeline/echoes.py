@@ -111,14 +111,20 @@ def _fragment(said: str, told: set[str]) -> bool:
     return any(w in told for w in words) and all(w in told or w in _FILLER for w in words)
 
 
+def _when_or_kept(part: Part) -> bool:
+    """Whether a part opens a condition ("when my friend arrives") or says a state to keep ("keep the
+    TV on")."""
+    words = _WORD.findall(part.text.lower())
+    return words[:1] in _CONDITIONS or kept_state(words) is not None
+
+
 def fragments(domain: Domain, parts: Sequence[Part], actions: Sequence[Action]) -> tuple[list[Action], list[Action]]:
     """The program without its speech steps that are fragments of a silent part (module docstring),
     and those steps; the program unchanged where nothing else would be left."""
     speaking = set(speech_actions(domain))
     # a condition ("when my friend arrives, ...") is when to act, and a state to keep ("keep the TV on")
     # what not to change: never what to say
-    conditions = [p.text for p in parts if not p.says and (_WORD.findall(p.text.lower())[:1] in _CONDITIONS
-                                                          or kept_state(_WORD.findall(p.text.lower())))]
+    conditions = [p.text for p in parts if not p.says and _when_or_kept(p)]
     # a part that asks for something in words the keywords lack ("wake my roommate up", "welcome our
     # guests") may be what the speech stands for, however it is worded: then only conditions go
     wordless = any(not p.says and not p.evidence.verb_actions and not _objects_only(p) and p.text not in conditions

@@ -25,12 +25,16 @@ def _words(domain: Domain) -> dict[str, set[str]]:
 def opposite(domain: Domain, a: str, b: str) -> bool:
     """Two actions are opposites when they take the same parameter types and their descriptions differ
     only by on/off, open/close (read from the domain, so any domain's pairs are found)."""
-    return (a, b) in domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
+    return (a, b) in _pairs(domain)
+
+
+def _pairs(domain: Domain) -> frozenset[tuple[str, str]]:
+    """Every ordered pair of opposite actions, read once per domain (command evidence and completion
+    ask about every pair of actions for every command)."""
+    return domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
 
 
 def _opposite_pairs(domain: Domain) -> frozenset[tuple[str, str]]:
-    """Every ordered pair of opposite actions, read once per domain (command evidence and completion
-    ask about every pair of actions for every command)."""
     words = _words(domain)
     out = set()
     for a, sa in domain.actions.items():
@@ -50,7 +54,7 @@ def turned_by(domain: Domain, action: str, word: str) -> str | None:
     words = _words(domain)
     if other is None or action not in words or word in words[action] or other not in words[action]:
         return None
-    found = [b for b in domain.actions if opposite(domain, action, b) and word in words[b] and other not in words[b]]
+    found = [b for a, b in _pairs(domain) if a == action and word in words[b] and other not in words[b]]
     return found[0] if len(found) == 1 else None
 
 
@@ -61,8 +65,7 @@ def undoing(domain: Domain, state: str) -> frozenset[str]:
     if word is None:
         return frozenset()
     other, words = _OTHER[word], _words(domain)
-    pairs = domain.derived("opposite-actions", lambda: _opposite_pairs(domain))
-    return frozenset(b for a, b in pairs if word in words[a] and other in words[b] and word not in words[b])
+    return frozenset(b for a, b in _pairs(domain) if word in words[a] and other in words[b] and word not in words[b])
 
 
 __all__ = ["OPPOSITE_WORDS", "opposite", "turned_by", "undoing"]
